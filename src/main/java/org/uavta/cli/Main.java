@@ -1,0 +1,56 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** Entry point of the {@code uavta} command. */
+@Command(name = "uavta", mixinStandardHelpOptions = true, version = "uavta 0.1.0",
+        description = "Mission decomposition, task allocation and replanning for a team of heterogeneous UAVs.",
+        subcommands = {DecomposeCommand.class, CommandLine.HelpCommand.class})
+public final class Main implements Runnable {
+
+    /** Exit code: the run finished but a mission failed or a problem was unsolvable. */
+    public static final int EXIT_FAILED = 1;
+    /** Exit code: bad input. */
+    public static final int EXIT_BAD_INPUT = 2;
+    /** Exit code: an internal error. */
+    public static final int EXIT_INTERNAL = 3;
+
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+
+    /** A configured command line; tests call it with their own writers. */
+    public static CommandLine commandLine(PrintWriter out, PrintWriter err) {
+        CommandLine cl = new CommandLine(new Main());
+        cl.setOut(out);
+        cl.setErr(err);
+        cl.setExecutionExceptionHandler((ex, cmd, parseResult) -> {
+            cmd.getErr().println("uavta: internal error: " + ex);
+            if (System.getenv("UAVTA_DEBUG") != null) {
+                ex.printStackTrace(cmd.getErr());
+            } else {
+                cmd.getErr().println("(set UAVTA_DEBUG=1 to see where)");
+            }
+            cmd.getErr().flush();
+            return EXIT_INTERNAL;
+        });
+        return cl;
+    }
+
+    /** Runs the command line and exits with its code. */
+    public static void main(String[] args) {
+        PrintWriter out = new PrintWriter(System.out, true);
+        PrintWriter err = new PrintWriter(System.err, true);
+        int code = commandLine(out, err).execute(args);
+        out.flush();
+        err.flush();
+        System.exit(code);
+    }
+}

@@ -1,0 +1,31 @@
+package org.uavta.decompose;
+
+import java.util.Comparator;
+import java.util.List;
+
+import org.uavta.model.DecompositionContext;
+import org.uavta.model.Sensor;
+import org.uavta.model.Vehicle;
+
+/**
+ * Swath geometry shared by mapping and search. The thesis assumes one sensor for the whole
+ * fleet; with several, the one with the fewest pixels across the track fixes the swath so
+ * that every vehicle meets the required resolution, and the height follows from its FOV.
+ *
+ * @param width  swath width in metres
+ * @param height flight height in metres
+ */
+record Coverage(double width, double height) {
+
+    static Coverage of(String missionId, double rez, DecompositionContext ctx) {
+        List<Vehicle> fleet = ctx.fleet();
+        if (fleet.isEmpty()) {
+            throw new IllegalArgumentException("mission " + missionId
+                    + " needs at least one vehicle in the operation: its sensor fixes the swath width");
+        }
+        Sensor s = fleet.stream().map(Vehicle::sensor)
+                .min(Comparator.comparingDouble(Sensor::rH).thenComparingDouble(Sensor::fovH)).orElseThrow();
+        double width = s.swathWidth(rez);
+        return new Coverage(width, s.heightForSwath(width));
+    }
+}

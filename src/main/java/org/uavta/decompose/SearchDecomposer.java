@@ -1,0 +1,42 @@
+package org.uavta.decompose;
+
+import java.util.ArrayList;
+import java.util.List;
+
+import org.uavta.model.DecompositionContext;
+import org.uavta.model.FlightTask;
+import org.uavta.model.PlanTime;
+import org.uavta.model.SearchMission;
+import org.uavta.model.Task;
+import org.uavta.model.TaskState;
+import org.uavta.model.TimeWindow;
+import org.uavta.model.Vehicle;
+
+/**
+ * Search (thesis 7.1.2): the strips of mapping, each one flight A to B only, all in the same
+ * direction, starting together at {@code t_start}; the deadline is the delay plus the time
+ * the slowest vehicle of the fleet needs for the strip. Task ids are {@code <mission>.s<strip>}.
+ */
+public final class SearchDecomposer implements Decomposer<SearchMission> {
+
+    @Override
+    public Class<SearchMission> missionType() {
+        return SearchMission.class;
+    }
+
+    @Override
+    public List<Task> decompose(SearchMission m, DecompositionContext ctx) {
+        Coverage cov = Coverage.of(m.id(), m.rez(), ctx);
+        double slowest = ctx.fleet().stream().mapToDouble(Vehicle::vOpt).min().orElseThrow();
+        PlanTime delay = ctx.timeline().toPlan(m.start());
+        List<Task> out = new ArrayList<>();
+        int stripNo = 0;
+        for (Strip s : StripPlanner.strips(m.area(), cov.width())) {
+            stripNo++;
+            TimeWindow w = new TimeWindow(delay, delay.plus(s.length() / slowest));
+            out.add(new FlightTask(m.id() + ".s" + stripNo, m.id(), s.a(), s.b(), cov.height(), false,
+                    ctx.timeline(), w, TaskState.PENDING));
+        }
+        return out;
+    }
+}

@@ -1,0 +1,34 @@
+package org.uavta.model;
+
+import java.util.Objects;
+
+/**
+ * Measurements on a square grid over an area: {@code ME = [area, d, h, t]} (thesis 3.4.5).
+ *
+ * @param id       mission id
+ * @param area     the area
+ * @param spacing  grid spacing d in metres, &gt; 0
+ * @param height   measurement height h in metres
+ * @param duration duration t of one measurement in seconds, &gt; 0
+ */
+public record MeasurementMission(String id, Area area, double spacing, double height, double duration) implements Mission {
+
+    public MeasurementMission {
+        Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(area, "area of mission " + id);
+        if (!(spacing > 0) || !Double.isFinite(spacing)) {
+            throw new IllegalArgumentException("spacing (" + spacing + ") of mission " + id + " must be > 0");
+        }
+        if (!(duration > 0) || !Double.isFinite(duration)) {
+            throw new IllegalArgumentException("duration (" + duration + ") of mission " + id + " must be > 0");
+        }
+        if (!(height >= 0) || !Double.isFinite(height)) {
+            throw new IllegalArgumentException("height (" + height + ") of mission " + id + " must be >= 0");
+        }
+    }
+
+    @Override
+    public String kind() {
+        return "measurement";
+    }
+}

@@ -1,0 +1,25 @@
+package org.uavta.model;
+
+/**
+ * A high-level mission the operator adds to an operation (thesis 3.4). Each is decomposed
+ * into elementary {@link Task}s.
+ */
+public sealed interface Mission permits MappingMission, SearchMission, TrackingMission, PatrolMission, MeasurementMission {
+
+    /** Unique id within the operation, e.g. {@code M1}. */
+    String id();
+
+    /** The kind of mission, as written in scenario files. */
+    String kind();
+
+    /**
+     * Priority used by objectives that weigh tasks (weighted completion time): tracking 10,
+     * search 5, others 1, unless the operator gave one.
+     */
+    default double defaultPriority() {
+        if (this instanceof TrackingMission) {
+            return 10.0;
+        }
+        return this instanceof SearchMission ? 5.0 : 1.0;
+    }
+}

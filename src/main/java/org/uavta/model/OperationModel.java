@@ -1,0 +1,229 @@
+package org.uavta.model;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+
+/**
+ * The state of one operation (thesis 6.1): its vehicles, its missions and their elementary
+ * tasks, the current time, the timeline task windows are written on, and the constants.
+ *
+ * <p>It is the single owner of this state; all methods are {@code synchronized}, so the
+ * simulation thread and a planner callback may call it concurrently. Values it returns are
+ * immutable snapshots.
+ */
+public final class OperationModel {
+
+    /** A mission as the model holds it: the mission, when it was added, and its priority. */
+    public record MissionEntry(Mission mission, AbsoluteTime addedAt, double priority) {
+        public MissionEntry {
+            Objects.requireNonNull(mission, "mission");
+            Objects.requireNonNull(addedAt, "addedAt");
+            if (!(priority > 0) || !Double.isFinite(priority)) {
+                throw new IllegalArgumentException("priority (" + priority + ") of mission " + mission.id() + " must be > 0");
+            }
+        }
+    }
+
+    private final Constants constants;
+    private final MissionDecomposer decomposer;
+    private final Map<String, Vehicle> vehicles = new LinkedHashMap<>();
+    private final Map<String, MissionEntry> missions = new LinkedHashMap<>();
+    private final Map<String, Task> tasks = new LinkedHashMap<>();
+    private AbsoluteTime now = AbsoluteTime.ZERO;
+    private Timeline timeline = Timeline.SIMULATION;
+
+    /**
+     * An empty operation.
+     *
+     * @param constants  the operation's constants
+     * @param decomposer how missions become tasks
+     */
+    public OperationModel(Constants constants, MissionDecomposer decomposer) {
+        this.constants = Objects.requireNonNull(constants, "constants");
+        this.decomposer = Objects.requireNonNull(decomposer, "decomposer");
+    }
+
+    /** The constants. */
+    public Constants constants() {
+        return constants;
+    }
+
+    /** Current absolute time. */
+    public synchronized AbsoluteTime now() {
+        return now;
+    }
+
+    /** The timeline task windows are currently written on. */
+    public synchronized Timeline timeline() {
+        return timeline;
+    }
+
+    /**
+     * Moves the current time forward and lets growing missions (patrol) add the tasks that
+     * now fall inside {@code PLAN_AHEAD_LIMIT}.
+     *
+     * @return the tasks added
+     * @throws IllegalArgumentException if {@code t} lies before the current time
+     */
+    public synchronized List<Task> advanceTo(AbsoluteTime t) {
+        if (t.isBefore(now)) {
+            throw new IllegalArgumentException("time cannot go back from " + now + " to " + t);
+        }
+        now = t;
+        List<Task> added = new ArrayList<>();
+        for (MissionEntry e : missions.values()) {
+            added.addAll(addTasks(e));
+        }
+        return added;
+    }
+
+    /**
+     * Moves every task window to {@code newTimeline} (same instants), as a replanning does.
+     */
+    public synchronized void rebaseTo(Timeline newTimeline) {
+        Objects.requireNonNull(newTimeline, "newTimeline");
+        tasks.replaceAll((id, task) -> task.rebase(newTimeline));
+        timeline = newTimeline;
+    }
+
+    /**
+     * Adds or replaces a vehicle.
+     */
+    public synchronized void putVehicle(Vehicle v) {
+        vehicles.put(v.id(), Objects.requireNonNull(v, "vehicle"));
+    }
+
+    /** The vehicles, in the order they were added. */
+    public synchronized List<Vehicle> vehicles() {
+        return List.copyOf(vehicles.values());
+    }
+
+    /** A vehicle by id. */
+    public synchronized Optional<Vehicle> vehicle(String id) {
+        return Optional.ofNullable(vehicles.get(id));
+    }
+
+    /**
+     * Adds a mission at the current time with its default priority and decomposes it.
+     *
+     * @return its tasks
+     * @throws IllegalArgumentException if a mission with that id exists or it cannot be decomposed
+     */
+    public synchronized List<Task> addMission(Mission mission) {
+        return addMission(mission, mission.defaultPriority());
+    }
+
+    /**
+     * Adds a mission at the current time with a priority and decomposes it.
+     *
+     * @return its tasks
+     * @throws IllegalArgumentException if a mission with that id exists or it cannot be decomposed
+     */
+    public synchronized List<Task> addMission(Mission mission, double priority) {
+        Objects.requireNonNull(mission, "mission");
+        if (missions.containsKey(mission.id())) {
+            throw new IllegalArgumentException("mission " + mission.id() + " exists already");
+        }
+        MissionEntry entry = new MissionEntry(mission, now, priority);
+        List<Task> added = addTasks(entry);
+        missions.put(mission.id(), entry);
+        return added;
+    }
+
+    private List<Task> addTasks(MissionEntry e) {
+        List<Task> fresh = new ArrayList<>();
+        DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants);
+        for (Task t : decomposer.decompose(e.mission(), ctx)) {
+            if (!t.missionId().equals(e.mission().id())) {
+                throw new IllegalStateException("decomposer gave task " + t.id() + " of mission " + t.missionId()
+                        + " for mission " + e.mission().id());
+            }
+            if (!tasks.containsKey(t.id())) {
+                fresh.add(t.rebase(timeline));
+            }
+        }
+        for (Task t : fresh) {
+            tasks.put(t.id(), t);
+        }
+        return List.copyOf(fresh);
+    }
+
+    /**
+     * Ends a mission: it and its open tasks are dropped; its completed tasks are kept for the
+     * record.
+     *
+     * @return the open tasks dropped
+     * @throws IllegalArgumentException if no such mission exists
+     */
+    public synchronized List<Task> removeMission(String missionId) {
+        if (missions.remove(missionId) == null) {
+            throw new IllegalArgumentException("no mission " + missionId);
+        }
+        List<Task> dropped = new ArrayList<>();
+        tasks.values().removeIf(t -> {
+            boolean drop = t.missionId().equals(missionId) && t.isOpen();
+            if (drop) {
+                dropped.add(t);
+            }
+            return drop;
+        });
+        return dropped;
+    }
+
+    /** The missions, in the order they were added. */
+    public synchronized List<MissionEntry> missions() {
+        return List.copyOf(missions.values());
+    }
+
+    /** A mission by id. */
+    public synchronized Optional<MissionEntry> mission(String id) {
+        return Optional.ofNullable(missions.get(id));
+    }
+
+    /** All tasks, in the order they were created. */
+    public synchronized List<Task> tasks() {
+        return List.copyOf(tasks.values());
+    }
+
+    /** The tasks of one mission. */
+    public synchronized List<Task> tasksOf(String missionId) {
+        return tasks.values().stream().filter(t -> t.missionId().equals(missionId)).toList();
+    }
+
+    /** Tasks not yet completed. */
+    public synchronized List<Task> openTasks() {
+        return tasks.values().stream().filter(Task::isOpen).toList();
+    }
+
+    /** A task by id. */
+    public synchronized Optional<Task> task(String id) {
+        return Optional.ofNullable(tasks.get(id));
+    }
+
+    /**
+     * Sets the state of a task.
+     *
+     * @throws IllegalArgumentException if no such task exists
+     */
+    public synchronized Task setState(String taskId, TaskState state) {
+        Task t = tasks.get(taskId);
+        if (t == null) {
+            throw new IllegalArgumentException("no task " + taskId);
+        }
+        Task updated = t.withState(state);
+        tasks.put(taskId, updated);
+        return updated;
+    }
+
+    /** Sets the state of several tasks at once. */
+    public synchronized void setStates(Collection<String> taskIds, TaskState state) {
+        for (String id : taskIds) {
+            setState(id, state);
+        }
+    }
+}

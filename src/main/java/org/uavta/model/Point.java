@@ -1,0 +1,31 @@
+package org.uavta.model;
+
+/**
+ * A point in the plane of the operation area, in metres.
+ *
+ * @param x east coordinate in metres
+ * @param y north coordinate in metres
+ */
+public record Point(double x, double y) {
+
+    public Point {
+        if (!Double.isFinite(x) || !Double.isFinite(y)) {
+            throw new IllegalArgumentException("point coordinates must be finite, got (" + x + ", " + y + ")");
+        }
+    }
+
+    /** The point (x, y). */
+    public static Point of(double x, double y) {
+        return new Point(x, y);
+    }
+
+    /** Euclidean distance to {@code o} in metres. */
+    public double distanceTo(Point o) {
+        return Math.hypot(x - o.x, y - o.y);
+    }
+
+    @Override
+    public String toString() {
+        return String.format(java.util.Locale.ROOT, "(%.1f, %.1f)", x, y);
+    }
+}

@@ -1,0 +1,55 @@
+package org.uavta.model;
+
+import java.util.Objects;
+
+/**
+ * A UAV as the planner sees it (thesis 3.1): {@code V = [x, y, t_rem, v_min, v_opt, v_max,
+ * sensor]}. {@code vOpt} is the cruise speed used for planning.
+ *
+ * @param id       unique id, e.g. {@code UAV_1}
+ * @param position current position in metres
+ * @param tRem     remaining flight time (endurance) in seconds, &ge; 0
+ * @param vMin     minimal speed in m/s (0 for a VTOL that can hover)
+ * @param vOpt     optimal cruise speed in m/s, in [vMin, vMax], &gt; 0
+ * @param vMax     maximal speed in m/s
+ * @param sensor   the sensor on board
+ */
+public record Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Sensor sensor) {
+
+    public Vehicle {
+        Objects.requireNonNull(id, "id");
+        if (id.isBlank()) {
+            throw new IllegalArgumentException("vehicle id must not be blank");
+        }
+        Objects.requireNonNull(position, "position of vehicle " + id);
+        Objects.requireNonNull(sensor, "sensor of vehicle " + id);
+        if (!(tRem >= 0) || Double.isNaN(tRem)) {
+            throw new IllegalArgumentException("tRem (" + tRem + ") of vehicle " + id + " must be >= 0");
+        }
+        if (!(vMin >= 0) || !Double.isFinite(vMin)) {
+            throw new IllegalArgumentException("vMin (" + vMin + ") of vehicle " + id + " must be >= 0");
+        }
+        if (!(vMax >= 0) || !Double.isFinite(vMax)) {
+            throw new IllegalArgumentException("vMax (" + vMax + ") of vehicle " + id + " must be >= 0");
+        }
+        if (!(vOpt > 0) || vOpt < vMin || vOpt > vMax) {
+            throw new IllegalArgumentException("vOpt (" + vOpt + ") of vehicle " + id
+                    + " must be positive and lie in [vMin " + vMin + ", vMax " + vMax + "]");
+        }
+    }
+
+    /** Whether it can hover (a VTOL: minimal speed 0); a fixed-wing loiters in a circle instead. */
+    public boolean canHover() {
+        return vMin == 0.0;
+    }
+
+    /** The same vehicle at another position. */
+    public Vehicle at(Point newPosition) {
+        return new Vehicle(id, newPosition, tRem, vMin, vOpt, vMax, sensor);
+    }
+
+    /** The same vehicle with another remaining flight time. */
+    public Vehicle withRemaining(double newTRem) {
+        return new Vehicle(id, position, newTRem, vMin, vOpt, vMax, sensor);
+    }
+}

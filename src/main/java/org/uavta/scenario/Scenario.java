@@ -1,0 +1,36 @@
+package org.uavta.scenario;
+
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Constants;
+
+/**
+ * A scenario: the world, the fleet and the operator's timed actions, as in the thesis'
+ * experiments (chapter 8).
+ *
+ * @param name        short name
+ * @param description what it shows
+ * @param world       bounds of the world
+ * @param constants   constants of the operation
+ * @param spawnAt     when the fleet appears
+ * @param fleet       the vehicles
+ * @param events      the operator's actions, in time order
+ * @param endAt       when the run stops at the latest; empty: when every task is done
+ */
+public record Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
+                       List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt) {
+
+    public Scenario {
+        Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(description, "description");
+        Objects.requireNonNull(world, "world");
+        Objects.requireNonNull(constants, "constants");
+        Objects.requireNonNull(spawnAt, "spawnAt");
+        fleet = List.copyOf(fleet);
+        events = List.copyOf(events);
+        Objects.requireNonNull(endAt, "endAt");
+    }
+}

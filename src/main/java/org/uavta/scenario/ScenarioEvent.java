@@ -1,0 +1,40 @@
+package org.uavta.scenario;
+
+import java.util.Objects;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Mission;
+
+/** A timed action of the operator in a scenario (the thesis' ScenarioPlayer). */
+public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission {
+
+    /** When it happens, absolute. */
+    AbsoluteTime at();
+
+    /**
+     * The operator adds a mission.
+     *
+     * @param at       when
+     * @param mission  the mission
+     * @param priority its priority for weighted objectives
+     */
+    record AddMission(AbsoluteTime at, Mission mission, double priority) implements ScenarioEvent {
+        public AddMission {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(mission, "mission");
+        }
+    }
+
+    /**
+     * The operator ends a mission.
+     *
+     * @param at        when
+     * @param missionId the mission
+     */
+    record EndMission(AbsoluteTime at, String missionId) implements ScenarioEvent {
+        public EndMission {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(missionId, "missionId");
+        }
+    }
+}

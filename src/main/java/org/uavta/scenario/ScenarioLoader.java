@@ -1,0 +1,393 @@
+package org.uavta.scenario;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import org.uavta.decompose.Geometry;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Area;
+import org.uavta.model.Constants;
+import org.uavta.model.MappingMission;
+import org.uavta.model.MeasurementMission;
+import org.uavta.model.Mission;
+import org.uavta.model.PatrolMission;
+import org.uavta.model.Point;
+import org.uavta.model.SearchMission;
+import org.uavta.model.TrackingMission;
+import org.uavta.model.Vehicle;
+
+/**
+ * Reads scenario files (the format is documented in {@code docs/scenario-format.md}). Every
+ * problem in a file is reported, each with the file, the JSON path and the value; nothing
+ * but a {@link LoadResult} comes out, whatever the input.
+ */
+public final class ScenarioLoader {
+
+    private static final List<String> KINDS = List.of("mapping", "search", "tracking", "patrol", "measurement");
+
+    private ScenarioLoader() {
+    }
+
+    /** Reads a scenario file; its {@code uavTypes} path, if any, is relative to the file's folder. */
+    public static LoadResult<Scenario> load(Path file) {
+        String name = file.toString();
+        Json.Tree tree = Json.readTree(file);
+        if (tree.node() == null) {
+            return new LoadResult.Rejected<>(tree.problems());
+        }
+        try {
+            return read(name, tree.node(), file.toAbsolutePath().getParent());
+        } catch (RuntimeException e) {
+            // a defect of ours, not of the file; still reported as data with what we know
+            return new LoadResult.Rejected<>(List.of(new InputProblem(name, "$",
+                    "internal error while reading the file: " + e)));
+        }
+    }
+
+    /**
+     * Reads a scenario from a JSON tree.
+     *
+     * @param file   the file name used in messages
+     * @param tree   the parsed JSON
+     * @param folder folder that relative paths in it start from, or null for none
+     */
+    public static LoadResult<Scenario> read(String file, JsonNode tree, Path folder) {
+        JsonInput in = new JsonInput(file);
+        Optional<JsonInput.Obj> rootOpt = in.object(tree, "$");
+        if (rootOpt.isEmpty()) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
+        JsonInput.Obj root = rootOpt.get();
+        Optional<String> name = root.text("name", true);
+        String description = root.text("description", false).orElse("");
+        UavTypeCatalog catalog = catalog(in, root, folder);
+        WorldBounds world = root.field("world", false).flatMap(n -> world(in, n, root.path("world"))).orElse(WorldBounds.THESIS);
+        Constants constants = root.field("constants", false).flatMap(n -> constants(in, n, root.path("constants")))
+                .orElse(Constants.DEFAULT);
+        Optional<Long> spawnAt = root.integer("spawnAt", true, 0);
+        Optional<Long> endAt = root.integer("endAt", false, 0);
+        List<FleetEntry> fleet = root.field("fleet", true)
+                .map(n -> fleet(in, n, root.path("fleet"), catalog, world)).orElse(List.of());
+        List<ScenarioEvent> events = root.field("events", true)
+                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L))).orElse(List.of());
+        root.done();
+        if (endAt.isPresent() && spawnAt.isPresent() && endAt.get() <= spawnAt.get()) {
+            in.report(root.path("endAt"), "value " + endAt.get() + " must lie after spawnAt (" + spawnAt.get() + ")");
+        }
+        if (in.hasProblems()) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
+        return new LoadResult.Loaded<>(new Scenario(name.orElseThrow(), description, world, constants,
+                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis)));
+    }
+
+    private static UavTypeCatalog catalog(JsonInput in, JsonInput.Obj root, Path folder) {
+        Optional<String> ref = root.text("uavTypes", false);
+        if (ref.isEmpty()) {
+            return UavTypeCatalog.bundled();
+        }
+        Path p = folder == null ? Path.of(ref.get()) : folder.resolve(ref.get()).normalize();
+        if (!Files.isRegularFile(p)) {
+            in.report(root.path("uavTypes"), "no such file \"" + ref.get() + "\" (looked for " + p + ")");
+            return null;
+        }
+        LoadResult<UavTypeCatalog> r = UavTypeCatalog.load(p);
+        if (r instanceof LoadResult.Rejected<UavTypeCatalog> rej) {
+            for (InputProblem q : rej.problems()) {
+                in.report(root.path("uavTypes"), "in " + q);
+            }
+            return null;
+        }
+        return ((LoadResult.Loaded<UavTypeCatalog>) r).value();
+    }
+
+    private static Optional<WorldBounds> world(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            var xMin = o.number("xMin", true, v -> true, "a number");
+            var xMax = o.number("xMax", true, v -> true, "a number");
+            var yMin = o.number("yMin", true, v -> true, "a number");
+            var yMax = o.number("yMax", true, v -> true, "a number");
+            o.done();
+            if (xMin.isEmpty() || xMax.isEmpty() || yMin.isEmpty() || yMax.isEmpty()) {
+                return Optional.empty();
+            }
+            try {
+                return Optional.of(new WorldBounds(xMin.get(), xMax.get(), yMin.get(), yMax.get()));
+            } catch (IllegalArgumentException e) {
+                in.report(path, e.getMessage());
+                return Optional.empty();
+            }
+        });
+    }
+
+    private static Optional<Constants> constants(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            double fl = o.number("flightLength", false, v -> v > 0, "> 0 m").orElse(Constants.DEFAULT.flightLength());
+            double pa = o.number("planAheadLimit", false, v -> v > 0, "> 0 s").orElse(Constants.DEFAULT.planAheadLimit());
+            o.done();
+            return Optional.of(new Constants(fl, pa));
+        });
+    }
+
+    private static List<FleetEntry> fleet(JsonInput in, JsonNode n, String path, UavTypeCatalog catalog, WorldBounds world) {
+        List<FleetEntry> out = new ArrayList<>();
+        Set<String> ids = new HashSet<>();
+        List<JsonNode> items = in.array(n, path).orElse(List.of());
+        if (items.isEmpty() && n != null && n.isArray()) {
+            in.report(path, "the fleet needs at least one vehicle");
+        }
+        for (int i = 0; i < items.size(); i++) {
+            String p = path + "[" + i + "]";
+            in.object(items.get(i), p).ifPresent(o -> {
+                Optional<String> id = o.text("id", true);
+                Optional<String> typeName = o.text("type", true);
+                Optional<Point> pos = o.field("position", true).flatMap(v -> point(in, v, o.path("position")));
+                Optional<Double> endurance = o.number("endurance", false, v -> v >= 0, ">= 0 s");
+                o.done();
+                id.ifPresent(s -> {
+                    if (!ids.add(s)) {
+                        in.report(o.path("id"), "duplicate vehicle id \"" + s + "\"");
+                    }
+                });
+                Optional<UavType> type = Optional.empty();
+                if (typeName.isPresent() && catalog != null) {
+                    type = catalog.type(typeName.get());
+                    if (type.isEmpty()) {
+                        in.report(o.path("type"), "unknown UAV type \"" + typeName.get() + "\" (known: "
+                                + String.join(", ", catalog.names()) + ")");
+                    }
+                }
+                pos.ifPresent(q -> {
+                    if (!world.contains(q)) {
+                        in.report(o.path("position"), "position " + q + " lies outside the world " + world);
+                    }
+                });
+                if (id.isPresent() && type.isPresent() && pos.isPresent()) {
+                    UavType t = type.get();
+                    Vehicle v = t.vehicle(id.get(), pos.get(), endurance.orElse(t.endurance()));
+                    out.add(new FleetEntry(t.name(), v));
+                }
+            });
+        }
+        return out;
+    }
+
+    private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt) {
+        List<ScenarioEvent> out = new ArrayList<>();
+        Map<String, Long> addedAt = new HashMap<>();
+        Map<String, Integer> autoIds = new HashMap<>();
+        List<JsonNode> items = in.array(n, path).orElse(List.of());
+        List<Integer> order = new ArrayList<>();
+        for (int i = 0; i < items.size(); i++) {
+            order.add(i);
+        }
+        // stable time order; ids of ended missions are resolved against earlier additions
+        order.sort(Comparator.comparingLong(i -> {
+            JsonNode at = items.get(i).get("at");
+            return at != null && at.isIntegralNumber() ? at.longValue() : Long.MAX_VALUE;
+        }));
+        for (int i : order) {
+            String p = path + "[" + i + "]";
+            in.object(items.get(i), p).ifPresent(o -> {
+                Optional<Long> at = o.integer("at", true, 0);
+                boolean hasAdd = o.has("add");
+                boolean hasEnd = o.has("end");
+                if (hasAdd == hasEnd) {
+                    in.report(p, "an event needs exactly one of \"add\" (a mission) or \"end\" (a mission id)");
+                    o.field("add", false);
+                    o.field("end", false);
+                    o.done();
+                    return;
+                }
+                if (hasAdd) {
+                    Optional<JsonNode> m = o.field("add", true);
+                    Optional<Double> priority = o.number("priority", false, v -> v > 0, "> 0");
+                    o.done();
+                    at.ifPresent(t -> {
+                        if (t < spawnAt) {
+                            in.report(o.path("at"), "value " + t + " lies before spawnAt (" + spawnAt
+                                    + "): a mission needs the fleet in the air");
+                        }
+                    });
+                    m.flatMap(mn -> mission(in, mn, o.path("add"), autoIds)).ifPresent(mission -> {
+                        if (addedAt.containsKey(mission.id())) {
+                            in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
+                        } else if (at.isPresent()) {
+                            addedAt.put(mission.id(), at.get());
+                            out.add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
+                                    priority.orElse(mission.defaultPriority())));
+                        }
+                    });
+                } else {
+                    Optional<String> id = o.text("end", true);
+                    o.done();
+                    if (id.isPresent() && at.isPresent()) {
+                        Long added = addedAt.get(id.get());
+                        if (added == null) {
+                            in.report(o.path("end"), "no mission \"" + id.get() + "\" is added before " + at.get() + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.EndMission(AbsoluteTime.ofMillis(at.get()), id.get()));
+                        }
+                    }
+                }
+            });
+        }
+        return out;
+    }
+
+    private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<String> kind = o.text("type", true);
+            Optional<String> givenId = o.text("id", false);
+            if (kind.isPresent() && !KINDS.contains(kind.get())) {
+                in.report(o.path("type"), "unknown mission type \"" + kind.get() + "\" (known: " + String.join(", ", KINDS) + ")");
+                return Optional.empty();
+            }
+            if (kind.isEmpty()) {
+                return Optional.empty();
+            }
+            String id = givenId.orElseGet(() -> autoId(kind.get(), autoIds));
+            Optional<Mission> m = switch (kind.get()) {
+                case "mapping" -> {
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var rez = o.number("rez", true, v -> v > 0, "> 0");
+                    yield build(in, path, () -> new MappingMission(id, area.orElseThrow(), rez.orElseThrow()),
+                            area.isPresent() && rez.isPresent());
+                }
+                case "search" -> {
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var rez = o.number("rez", true, v -> v > 0, "> 0");
+                    var start = o.integer("start", true, 0);
+                    yield build(in, path, () -> new SearchMission(id, area.orElseThrow(), rez.orElseThrow(),
+                            AbsoluteTime.ofMillis(start.orElseThrow())), area.isPresent() && rez.isPresent() && start.isPresent());
+                }
+                case "tracking" -> {
+                    var target = o.field("target", true).flatMap(a -> point(in, a, o.path("target")));
+                    var vMin = o.number("vMin", true, v -> v >= 0, ">= 0 m/s");
+                    var vMax = o.number("vMax", true, v -> v >= 0, ">= 0 m/s");
+                    var deadline = o.integer("deadline", false, 0);
+                    yield build(in, path, () -> new TrackingMission(id, target.orElseThrow(), vMin.orElseThrow(), vMax.orElseThrow(),
+                                    deadline.filter(d -> d > 0).map(AbsoluteTime::ofMillis)),
+                            target.isPresent() && vMin.isPresent() && vMax.isPresent());
+                }
+                case "patrol" -> {
+                    var route = o.field("route", true).flatMap(a -> route(in, a, o.path("route")));
+                    var height = o.number("height", true, v -> v >= 0, ">= 0 m");
+                    var period = o.number("period", true, v -> v > 0, "> 0 s");
+                    yield build(in, path, () -> new PatrolMission(id, route.orElseThrow(), height.orElseThrow(), period.orElseThrow()),
+                            route.isPresent() && height.isPresent() && period.isPresent());
+                }
+                default -> {
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var spacing = o.number("spacing", true, v -> v > 0, "> 0 m");
+                    var height = o.number("height", true, v -> v >= 0, ">= 0 m");
+                    var duration = o.number("duration", true, v -> v > 0, "> 0 s");
+                    yield build(in, path, () -> new MeasurementMission(id, area.orElseThrow(), spacing.orElseThrow(),
+                                    height.orElseThrow(), duration.orElseThrow()),
+                            area.isPresent() && spacing.isPresent() && height.isPresent() && duration.isPresent());
+                }
+            };
+            o.done();
+            return m;
+        });
+    }
+
+    private static String autoId(String kind, Map<String, Integer> autoIds) {
+        String prefix = switch (kind) {
+            case "mapping" -> "M";
+            case "search" -> "S";
+            case "tracking" -> "T";
+            case "patrol" -> "P";
+            default -> "ME";
+        };
+        int n = autoIds.merge(prefix, 1, Integer::sum);
+        return prefix + n;
+    }
+
+    private static Optional<Mission> build(JsonInput in, String path, java.util.function.Supplier<Mission> make, boolean complete) {
+        if (!complete) {
+            return Optional.empty();
+        }
+        try {
+            return Optional.of(make.get());
+        } catch (IllegalArgumentException e) {
+            in.report(path, e.getMessage());
+            return Optional.empty();
+        }
+    }
+
+    private static Optional<Point> point(JsonInput in, JsonNode n, String path) {
+        if (n == null || !n.isArray() || n.size() != 2) {
+            in.report(path, "expected a point [x, y], got " + JsonInput.show(n));
+            return Optional.empty();
+        }
+        var x = in.number(n.get(0), path + "[0]", v -> true, "a number");
+        var y = in.number(n.get(1), path + "[1]", v -> true, "a number");
+        return x.isPresent() && y.isPresent() ? Optional.of(Point.of(x.get(), y.get())) : Optional.empty();
+    }
+
+    private static Optional<List<Point>> route(JsonInput in, JsonNode n, String path) {
+        Optional<List<JsonNode>> items = in.array(n, path);
+        if (items.isEmpty()) {
+            return Optional.empty();
+        }
+        List<Point> pts = new ArrayList<>();
+        boolean ok = true;
+        for (int i = 0; i < items.get().size(); i++) {
+            Optional<Point> p = point(in, items.get().get(i), path + "[" + i + "]");
+            ok &= p.isPresent();
+            p.ifPresent(pts::add);
+        }
+        if (ok && pts.size() < 2) {
+            in.report(path, "a route needs at least 2 way-points, got " + pts.size());
+            return Optional.empty();
+        }
+        return ok ? Optional.of(pts) : Optional.empty();
+    }
+
+    /** An area: the thesis' bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...]. */
+    private static Optional<Area> area(JsonInput in, JsonNode n, String path) {
+        if (n != null && n.isArray() && n.size() == 4 && n.get(0).isNumber()) {
+            double[] v = new double[4];
+            for (int i = 0; i < 4; i++) {
+                Optional<Double> d = in.number(n.get(i), path + "[" + i + "]", x -> true, "a number");
+                if (d.isEmpty()) {
+                    return Optional.empty();
+                }
+                v[i] = d.get();
+            }
+            if (!(v[0] < v[2]) || !(v[1] < v[3])) {
+                in.report(path, "bounding box " + n + " needs x1 < x2 and y1 < y2");
+                return Optional.empty();
+            }
+            return Optional.of(Area.rectangle(v[0], v[1], v[2], v[3]));
+        }
+        if (n != null && n.isArray() && n.size() > 0 && n.get(0).isArray()) {
+            Optional<List<Point>> pts = route(in, n, path);
+            if (pts.isEmpty()) {
+                return Optional.empty();
+            }
+            List<Point> v = new ArrayList<>(pts.get());
+            if (v.size() > 3 && v.get(0).equals(v.get(v.size() - 1))) {
+                v.remove(v.size() - 1);
+            }
+            Optional<String> why = Geometry.whyNotSimplePolygon(v);
+            if (why.isPresent()) {
+                in.report(path, why.get() + ": " + n);
+                return Optional.empty();
+            }
+            return Optional.of(new Area(v));
+        }
+        in.report(path, "expected a bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...], got " + JsonInput.show(n));
+        return Optional.empty();
+    }
+}

@@ -1,0 +1,41 @@
+package org.uavta.scenario;
+
+import org.uavta.decompose.StandardDecomposer;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.OperationModel;
+
+/** Building an {@link OperationModel} from a scenario without simulating it. */
+public final class ScenarioModels {
+
+    private ScenarioModels() {
+    }
+
+    /**
+     * The model of a scenario at {@code upTo}: the fleet at its starting positions and every
+     * operator action up to and including that time applied, in order.
+     *
+     * @throws IllegalArgumentException when a mission cannot be decomposed
+     */
+    public static OperationModel at(Scenario s, AbsoluteTime upTo) {
+        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
+        model.advanceTo(s.spawnAt().isAfter(upTo) ? upTo : s.spawnAt());
+        s.fleet().forEach(f -> model.putVehicle(f.vehicle()));
+        for (ScenarioEvent e : s.events()) {
+            if (e.at().isAfter(upTo)) {
+                break;
+            }
+            model.advanceTo(e.at());
+            if (e instanceof ScenarioEvent.AddMission a) {
+                model.addMission(a.mission(), a.priority());
+            } else if (e instanceof ScenarioEvent.EndMission end) {
+                model.removeMission(end.missionId());
+            }
+        }
+        return model;
+    }
+
+    /** The time of the first operator action, or the spawn time if there is none. */
+    public static AbsoluteTime firstEvent(Scenario s) {
+        return s.events().isEmpty() ? s.spawnAt() : s.events().get(0).at();
+    }
+}

@@ -1,0 +1,29 @@
+package org.uavta.scenario;
+
+import org.uavta.model.Point;
+
+/**
+ * The rectangle the vehicles fly in, metres.
+ *
+ * @param xMin west edge
+ * @param xMax east edge
+ * @param yMin south edge
+ * @param yMax north edge
+ */
+public record WorldBounds(double xMin, double xMax, double yMin, double yMax) {
+
+    /** The world of the thesis' experiments (chapter 8). */
+    public static final WorldBounds THESIS = new WorldBounds(-1024, 1024, -643, 643);
+
+    public WorldBounds {
+        if (!(xMin < xMax) || !(yMin < yMax)) {
+            throw new IllegalArgumentException("world bounds need xMin < xMax and yMin < yMax, got ["
+                    + xMin + ", " + xMax + "] x [" + yMin + ", " + yMax + "]");
+        }
+    }
+
+    /** Whether the point lies inside or on the edge. */
+    public boolean contains(Point p) {
+        return p.x() >= xMin && p.x() <= xMax && p.y() >= yMin && p.y() <= yMax;
+    }
+}

@@ -1,0 +1,122 @@
+package org.uavta.scenario;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.TestScenarios;
+import org.uavta.model.MappingMission;
+
+class ScenarioLoaderTest {
+
+    @TempDir
+    Path dir;
+
+    private Path write(String name, String json) throws IOException {
+        Path p = dir.resolve(name);
+        Files.writeString(p, json);
+        return p;
+    }
+
+    private static List<String> problems(LoadResult<Scenario> r) {
+        assertThat(r).isInstanceOf(LoadResult.Rejected.class);
+        return ((LoadResult.Rejected<Scenario>) r).problems().stream().map(InputProblem::toString).toList();
+    }
+
+    @Test
+    void allThesisScenariosLoad() {
+        for (String name : List.of("mapping", "tracking", "search", "patrol", "measurement", "replan",
+                "measurement-36", "measurement-49", "measurement-64", "measurement-81")) {
+            Scenario s = TestScenarios.load(name);
+            assertThat(s.name()).isEqualTo(name);
+            assertThat(s.spawnAt().millis()).isEqualTo(5000);
+            assertThat(s.events()).isNotEmpty().allMatch(e -> e.at().millis() >= 6000);
+        }
+        Scenario mapping = TestScenarios.load("mapping");
+        assertThat(mapping.fleet()).extracting(FleetEntry::id).containsExactly("UAV_1", "UAV_2", "UAV_3");
+        assertThat(mapping.fleet().get(0).vehicle().vOpt()).isEqualTo(30.0);
+        assertThat(((ScenarioEvent.AddMission) mapping.events().get(0)).mission()).isInstanceOf(MappingMission.class);
+    }
+
+    @Test
+    void threeMistakesGiveThreeMessagesWithFilePathAndValue() throws IOException {
+        Path p = write("x.json", """
+                {"name": "x", "spawnAt": 5000,
+                 "fleet": [{"id": "UAV_1", "type": "fast", "position": [0, 0]},
+                           {"id": "UAV_2", "type": "normal", "position": [0, "north"]},
+                           {"id": "UAV_3", "type": "fastest", "position": [10, 10]}],
+                 "events": [{"at": 6000, "add": {"type": "mapping", "area": [0, 0, 100, 100], "rez": -0.2}}]}
+                """);
+        List<String> msgs = problems(ScenarioLoader.load(p));
+        assertThat(msgs).containsExactlyInAnyOrder(
+                p + ": $.fleet[1].position[1]: expected a number, got \"north\"",
+                p + ": $.fleet[2].type: unknown UAV type \"fastest\" (known: slow, normal, fast)",
+                p + ": $.events[0].add.rez: value -0.2 out of range: must be > 0");
+    }
+
+    @Test
+    void unknownAndMissingFieldsAreNamed() throws IOException {
+        Path p = write("y.json", """
+                {"name": "y", "spawnAt": 5000, "colour": "red",
+                 "fleet": [{"id": "UAV_1", "position": [0, 0]}],
+                 "events": [{"at": 6000, "add": {"type": "tracking", "target": [1, 2], "vMin": 18, "vMax": 12}},
+                            {"at": 7000, "end": "T9"}]}
+                """);
+        List<String> msgs = problems(ScenarioLoader.load(p));
+        assertThat(msgs).hasSize(4);
+        assertThat(msgs).anyMatch(m -> m.startsWith(p + ": $.colour: unknown field \"colour\""));
+        assertThat(msgs).anyMatch(m -> m.equals(p + ": $.fleet[0].type: missing field \"type\""));
+        assertThat(msgs).anyMatch(m -> m.startsWith(p + ": $.events[0].add: target speeds of mission T1"));
+        assertThat(msgs).anyMatch(m -> m.equals(p + ": $.events[1].end: no mission \"T9\" is added before 7000 ms"));
+    }
+
+    @Test
+    void malformedJsonGivesItsLineAndColumn() throws IOException {
+        Path p = write("z.json", "{\"name\": \"z\",\n \"spawnAt\": 5000,,}");
+        List<String> msgs = problems(ScenarioLoader.load(p));
+        assertThat(msgs).hasSize(1);
+        assertThat(msgs.get(0)).startsWith(p + ": $: not valid JSON (line 2, column");
+    }
+
+    @Test
+    void aMissingFileIsAProblemNotAnException() {
+        List<String> msgs = problems(ScenarioLoader.load(dir.resolve("nope.json")));
+        assertThat(msgs).containsExactly(dir.resolve("nope.json") + ": $: no such file");
+    }
+
+    @Test
+    void aSelfCrossingPolygonIsRejected() throws IOException {
+        Path p = write("w.json", """
+                {"name": "w", "spawnAt": 5000, "fleet": [{"id": "U", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 6000, "add": {"type": "measurement", "area": [[0,0],[100,100],[100,0],[0,100]],
+                             "spacing": 10, "height": 50, "duration": 5}}]}
+                """);
+        List<String> msgs = problems(ScenarioLoader.load(p));
+        assertThat(msgs).hasSize(1);
+        assertThat(msgs.get(0)).startsWith(p + ": $.events[0].add.area: ");
+    }
+
+    @Test
+    void aPolygonAreaAndAnInlineTypeFileAreAccepted() throws IOException {
+        write("types.json", """
+                {"types": {"quad": {"vMin": 0, "vOpt": 8, "vMax": 12, "endurance": 1200,
+                  "sensor": {"fovV": 60, "fovH": 80, "rV": 1080, "rH": 1920, "fps": 25}}}}
+                """);
+        Path p = write("v.json", """
+                {"name": "v", "spawnAt": 5000, "uavTypes": "types.json",
+                 "fleet": [{"id": "Q1", "type": "quad", "position": [0, 0], "endurance": 600}],
+                 "events": [{"at": 6000, "add": {"id": "A", "type": "mapping", "rez": 0.1,
+                             "area": [[0,0],[400,0],[400,300],[200,500],[0,300]]}, "priority": 3}]}
+                """);
+        LoadResult<Scenario> r = ScenarioLoader.load(p);
+        assertThat(r).isInstanceOf(LoadResult.Loaded.class);
+        Scenario s = ((LoadResult.Loaded<Scenario>) r).value();
+        assertThat(s.fleet().get(0).vehicle().tRem()).isEqualTo(600.0);
+        assertThat(((ScenarioEvent.AddMission) s.events().get(0)).priority()).isEqualTo(3.0);
+    }
+}
