@@ -1,0 +1,75 @@
+package org.uavta.planning;
+
+import java.util.Objects;
+
+import org.uavta.model.Point;
+
+/**
+ * One step of a vehicle's plan, in plan-relative seconds: a task, a move or a wait
+ * (thesis 6.2).
+ */
+public sealed interface PlanElement permits PlanElement.TaskStep, PlanElement.Move, PlanElement.Wait {
+
+    /** Where the vehicle is when the element starts. */
+    Point from();
+
+    /** Where the vehicle is when the element ends. */
+    Point to();
+
+    /** Start, plan-relative seconds. */
+    double start();
+
+    /** Duration in seconds, &ge; 0. */
+    double duration();
+
+    /** End, plan-relative seconds. */
+    default double end() {
+        return start() + duration();
+    }
+
+    private static void check(double start, double duration, Point from, Point to) {
+        Objects.requireNonNull(from, "from");
+        Objects.requireNonNull(to, "to");
+        if (!Double.isFinite(start) || !(duration >= 0) || !Double.isFinite(duration)) {
+            throw new IllegalArgumentException("plan element needs a finite start and a duration >= 0, got start "
+                    + start + ", duration " + duration);
+        }
+    }
+
+    /**
+     * Doing an elementary task: a flight from {@code from} to {@code to} (its direction), a
+     * visit or a track at {@code from} = {@code to}.
+     *
+     * @param taskId the task
+     */
+    record TaskStep(String taskId, Point from, Point to, double start, double duration) implements PlanElement {
+        public TaskStep {
+            Objects.requireNonNull(taskId, "taskId");
+            check(start, duration, from, to);
+        }
+    }
+
+    /** Moving between two places along the travel model at v_opt. */
+    record Move(Point from, Point to, double start, double duration) implements PlanElement {
+        public Move {
+            check(start, duration, from, to);
+        }
+    }
+
+    /** Waiting at a place (a hover or a loiter circle). */
+    record Wait(Point at, double start, double duration) implements PlanElement {
+        public Wait {
+            check(start, duration, at, at);
+        }
+
+        @Override
+        public Point from() {
+            return at;
+        }
+
+        @Override
+        public Point to() {
+            return at;
+        }
+    }
+}

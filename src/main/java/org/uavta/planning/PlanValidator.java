@@ -1,0 +1,145 @@
+package org.uavta.planning;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import org.uavta.model.Point;
+
+/**
+ * An independent check of a plan against its problem, written apart from every backend (as
+ * VAL checks the plans of PDDL planners). It returns every violation it finds as data.
+ */
+public final class PlanValidator {
+
+    /** Tolerance on durations, seconds. */
+    public static final double DURATION_TOLERANCE = 0.01;
+    /** Tolerance on times (windows, order), seconds. */
+    public static final double TIME_TOLERANCE = 0.01;
+    /** Tolerance on places, metres. */
+    public static final double PLACE_TOLERANCE = 1e-3;
+
+    private PlanValidator() {
+    }
+
+    /** Every violation of {@code plan} against {@code problem}; empty when the plan is valid. */
+    public static List<Violation> validate(PlanningProblem problem, Plan plan) {
+        List<Violation> out = new ArrayList<>();
+        Map<String, Integer> done = new HashMap<>();
+        for (Map.Entry<String, List<PlanElement>> r : plan.routes().entrySet()) {
+            String vid = r.getKey();
+            var vehicle = problem.vehicle(vid);
+            if (vehicle.isEmpty()) {
+                out.add(new Violation(Violation.Rule.UNKNOWN_ID, vid, null, "the problem has no vehicle " + vid));
+                continue;
+            }
+            checkRoute(problem, vehicle.get(), r.getValue(), done, out);
+        }
+        for (Unassigned u : plan.unassigned()) {
+            if (problem.task(u.taskId()).isEmpty()) {
+                out.add(new Violation(Violation.Rule.UNKNOWN_ID, null, u.taskId(), "unassigned task " + u.taskId() + " is not in the problem"));
+            } else if (done.containsKey(u.taskId())) {
+                out.add(new Violation(Violation.Rule.COVERAGE, null, u.taskId(), "task is both planned and reported unassigned"));
+            }
+            done.merge(u.taskId(), 0, Integer::sum);
+        }
+        for (ProblemTask t : problem.tasks()) {
+            int n = done.getOrDefault(t.id(), -1);
+            if (n < 0) {
+                out.add(new Violation(Violation.Rule.COVERAGE, null, t.id(), "task is neither planned nor reported unassigned"));
+            } else if (n > 1) {
+                out.add(new Violation(Violation.Rule.COVERAGE, null, t.id(), "task is done " + n + " times"));
+            }
+        }
+        return out;
+    }
+
+    private static void checkRoute(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route,
+                                   Map<String, Integer> done, List<Violation> out) {
+        Point at = v.start();
+        double lastEnd = Double.NEGATIVE_INFINITY;
+        boolean tracking = false;
+        for (int i = 0; i < route.size(); i++) {
+            PlanElement e = route.get(i);
+            String what = describe(i, e);
+            if (tracking) {
+                out.add(new Violation(Violation.Rule.TRACK, v.id(), null, what + " follows a track task"));
+            }
+            if (e.start() < lastEnd - TIME_TOLERANCE) {
+                out.add(new Violation(Violation.Rule.OVERLAP, v.id(), null,
+                        String.format(Locale.ROOT, "%s starts at %.3f s before the previous element ends at %.3f s", what, e.start(), lastEnd)));
+            }
+            if (e.from().distanceTo(at) > PLACE_TOLERANCE) {
+                out.add(new Violation(Violation.Rule.DISCONTINUITY, v.id(), null,
+                        what + " starts at " + e.from() + " but the vehicle is at " + at));
+            }
+            boolean acts = !(e instanceof PlanElement.Wait);
+            if (acts && e.start() < v.availableFrom() - TIME_TOLERANCE) {
+                out.add(new Violation(Violation.Rule.BEFORE_AVAILABLE, v.id(), null,
+                        String.format(Locale.ROOT, "%s starts at %.3f s; the vehicle is available from %.3f s", what, e.start(), v.availableFrom())));
+            }
+            if (acts && e.end() > v.enduranceEnd() + TIME_TOLERANCE) {
+                out.add(new Violation(Violation.Rule.ENDURANCE, v.id(), null,
+                        String.format(Locale.ROOT, "%s ends at %.3f s; the endurance runs out at %.3f s", what, e.end(), v.enduranceEnd())));
+            }
+            if (e instanceof PlanElement.Move m) {
+                double expected = problem.travel().distance(m.from(), m.to()) / v.vOpt();
+                checkDuration(out, v, null, what, m.duration(), expected);
+            } else if (e instanceof PlanElement.TaskStep s) {
+                tracking = checkTask(problem, v, s, what, done, out);
+            }
+            lastEnd = Math.max(lastEnd, e.end());
+            at = e.to();
+        }
+    }
+
+    private static boolean checkTask(PlanningProblem problem, ProblemVehicle v, PlanElement.TaskStep s, String what,
+                                     Map<String, Integer> done, List<Violation> out) {
+        var task = problem.task(s.taskId());
+        if (task.isEmpty()) {
+            out.add(new Violation(Violation.Rule.UNKNOWN_ID, v.id(), s.taskId(), what + ": the problem has no task " + s.taskId()));
+            return false;
+        }
+        ProblemTask t = task.get();
+        done.merge(t.id(), 1, Integer::sum);
+        boolean forward = s.from().distanceTo(t.a()) <= PLACE_TOLERANCE && s.to().distanceTo(t.b()) <= PLACE_TOLERANCE;
+        boolean backward = s.from().distanceTo(t.b()) <= PLACE_TOLERANCE && s.to().distanceTo(t.a()) <= PLACE_TOLERANCE;
+        if (!forward && !(backward && t.reversible())) {
+            out.add(new Violation(Violation.Rule.DIRECTION, v.id(), t.id(), what + " goes " + s.from() + " -> " + s.to()
+                    + "; the task allows " + t.a() + " -> " + t.b() + (t.reversible() ? " and back" : " only")));
+        }
+        checkDuration(out, v, t.id(), what, s.duration(), t.duration(v));
+        if (s.start() < t.earliest() - TIME_TOLERANCE) {
+            out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
+                    String.format(Locale.ROOT, "%s starts at %.3f s before its delay %.3f s", what, s.start(), t.earliest())));
+        }
+        if (s.end() > t.latest() + TIME_TOLERANCE) {
+            out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
+                    String.format(Locale.ROOT, "%s ends at %.3f s after its deadline %.3f s", what, s.end(), t.latest())));
+        }
+        if (t.kind() == TaskKind.TRACK) {
+            if (!t.capable(v)) {
+                out.add(new Violation(Violation.Rule.TRACK, v.id(), t.id(), String.format(Locale.ROOT,
+                        "vehicle speeds [%.1f, %.1f] m/s do not cover the target's [%.1f, %.1f] m/s",
+                        v.vMin(), v.vMax(), t.targetMinSpeed(), t.targetMaxSpeed())));
+            }
+            return true;
+        }
+        return false;
+    }
+
+    private static void checkDuration(List<Violation> out, ProblemVehicle v, String taskId, String what, double actual, double expected) {
+        if (Math.abs(actual - expected) > DURATION_TOLERANCE) {
+            out.add(new Violation(Violation.Rule.DURATION, v.id(), taskId,
+                    String.format(Locale.ROOT, "%s lasts %.3f s; it should last %.3f s", what, actual, expected)));
+        }
+    }
+
+    private static String describe(int i, PlanElement e) {
+        String kind = e instanceof PlanElement.TaskStep t ? "task " + t.taskId()
+                : e instanceof PlanElement.Move ? "move" : "wait";
+        return "element " + i + " (" + kind + ")";
+    }
+}

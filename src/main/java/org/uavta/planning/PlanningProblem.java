@@ -1,0 +1,190 @@
+package org.uavta.planning;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.Set;
+
+import org.uavta.model.Timeline;
+
+/**
+ * A snapshot for one replanning: the vehicles and the open elementary tasks, all in
+ * plan-relative seconds from the start of {@link #timeline()}, the objective and the travel
+ * model. Every backend takes one and returns a {@link Plan} with the same meaning:
+ * a vehicle starts at its start point when it is available, flies every move at v_opt along
+ * the travel model, does each task once inside its window, and ends every action before its
+ * endurance runs out; a track task is only for a capable vehicle and is its last.
+ */
+public final class PlanningProblem {
+
+    /** How long the track task itself lasts in a plan, seconds (the vehicle then tracks for ever). */
+    public static final double TRACK_DURATION = 1.0;
+
+    private final String name;
+    private final Timeline timeline;
+    private final Variant variant;
+    private final List<ProblemVehicle> vehicles;
+    private final List<ProblemTask> tasks;
+    private final Objective objective;
+    private final TravelModel travel;
+    private final Map<String, ProblemVehicle> vehicleById;
+    private final Map<String, ProblemTask> taskById;
+
+    private PlanningProblem(Builder b) {
+        this.name = b.name;
+        this.timeline = b.timeline;
+        this.variant = b.variant;
+        this.vehicles = List.copyOf(b.vehicles);
+        this.tasks = List.copyOf(b.tasks);
+        this.objective = b.objective;
+        this.travel = b.travel;
+        Map<String, ProblemVehicle> vs = new LinkedHashMap<>();
+        vehicles.forEach(v -> vs.put(v.id(), v));
+        Map<String, ProblemTask> ts = new LinkedHashMap<>();
+        tasks.forEach(t -> ts.put(t.id(), t));
+        this.vehicleById = vs;
+        this.taskById = ts;
+    }
+
+    /** A builder for a problem on {@code timeline}. */
+    public static Builder builder(String name, Timeline timeline) {
+        return new Builder(name, timeline);
+    }
+
+    /** A name for messages and files, e.g. {@code mapping#1-interrupting}. */
+    public String name() {
+        return name;
+    }
+
+    /** Plan time 0 of this problem. */
+    public Timeline timeline() {
+        return timeline;
+    }
+
+    /** Which treatment of executing tasks made this problem. */
+    public Variant variant() {
+        return variant;
+    }
+
+    /** The vehicles, in a stable order. */
+    public List<ProblemVehicle> vehicles() {
+        return vehicles;
+    }
+
+    /** The tasks, in a stable order. */
+    public List<ProblemTask> tasks() {
+        return tasks;
+    }
+
+    /** The objective plans are compared by. */
+    public Objective objective() {
+        return objective;
+    }
+
+    /** The travel model every move distance comes from. */
+    public TravelModel travel() {
+        return travel;
+    }
+
+    /** A vehicle by id. */
+    public Optional<ProblemVehicle> vehicle(String id) {
+        return Optional.ofNullable(vehicleById.get(id));
+    }
+
+    /** A task by id. */
+    public Optional<ProblemTask> task(String id) {
+        return Optional.ofNullable(taskById.get(id));
+    }
+
+    /** A copy of this problem with another objective. */
+    public PlanningProblem withObjective(Objective o) {
+        Builder b = toBuilder();
+        b.objective(o);
+        return b.build();
+    }
+
+    /** A builder holding this problem's contents. */
+    public Builder toBuilder() {
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel);
+        vehicles.forEach(b::vehicle);
+        tasks.forEach(b::task);
+        return b;
+    }
+
+    @Override
+    public String toString() {
+        return "PlanningProblem[" + name + ", " + vehicles.size() + " vehicles, " + tasks.size() + " tasks, "
+                + variant + ", " + objective.name() + "]";
+    }
+
+    /** Validating builder: rejects duplicate ids, naming them. */
+    public static final class Builder {
+        private final String name;
+        private final Timeline timeline;
+        private Variant variant = Variant.INTERRUPTING;
+        private final List<ProblemVehicle> vehicles = new ArrayList<>();
+        private final List<ProblemTask> tasks = new ArrayList<>();
+        private final Set<String> vehicleIds = new HashSet<>();
+        private final Set<String> taskIds = new HashSet<>();
+        private Objective objective = Objective.THESIS;
+        private TravelModel travel = TravelModel.STRAIGHT_LINE;
+
+        private Builder(String name, Timeline timeline) {
+            this.name = Objects.requireNonNull(name, "name");
+            this.timeline = Objects.requireNonNull(timeline, "timeline");
+        }
+
+        /** Sets the variant (default interrupting). */
+        public Builder variant(Variant v) {
+            this.variant = Objects.requireNonNull(v, "variant");
+            return this;
+        }
+
+        /** Sets the objective (default {@link Objective#THESIS}). */
+        public Builder objective(Objective o) {
+            this.objective = Objects.requireNonNull(o, "objective");
+            return this;
+        }
+
+        /** Sets the travel model (default straight lines). */
+        public Builder travel(TravelModel t) {
+            this.travel = Objects.requireNonNull(t, "travel");
+            return this;
+        }
+
+        /**
+         * Adds a vehicle.
+         *
+         * @throws IllegalArgumentException on a duplicate id
+         */
+        public Builder vehicle(ProblemVehicle v) {
+            if (!vehicleIds.add(v.id())) {
+                throw new IllegalArgumentException("duplicate vehicle id " + v.id() + " in problem " + name);
+            }
+            vehicles.add(v);
+            return this;
+        }
+
+        /**
+         * Adds a task.
+         *
+         * @throws IllegalArgumentException on a duplicate id
+         */
+        public Builder task(ProblemTask t) {
+            if (!taskIds.add(t.id())) {
+                throw new IllegalArgumentException("duplicate task id " + t.id() + " in problem " + name);
+            }
+            tasks.add(t);
+            return this;
+        }
+
+        /** The problem. */
+        public PlanningProblem build() {
+            return new PlanningProblem(this);
+        }
+    }
+}

@@ -1,0 +1,165 @@
+package org.uavta.planning;
+
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.Set;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.FlightTask;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Task;
+import org.uavta.model.TaskState;
+import org.uavta.model.Timeline;
+import org.uavta.model.TimeWindow;
+import org.uavta.model.TrackTask;
+import org.uavta.model.Vehicle;
+import org.uavta.model.VisitTask;
+
+/**
+ * Builds the planning problems of one replanning from the operation model and the plan being
+ * flown (thesis 7.3.3): it estimates where each vehicle will be at {@code t_offset} and what
+ * it will be doing, which tasks will be done by then, and moves every task window onto the
+ * new timeline that starts at {@code t_offset}.
+ *
+ * <p>A vehicle whose plan reaches a track task by {@code t_offset} is tracking and takes no
+ * other task (thesis 2.1.3); it and its track task stay out of both problems.
+ */
+public final class ProblemFactory {
+
+    private ProblemFactory() {
+    }
+
+    /**
+     * The interrupting and non-interrupting problems of a replanning starting at {@code offset}.
+     *
+     * @param model     the operation
+     * @param current   the plan being flown, if any
+     * @param offset    when the new plan starts (now + t_rep)
+     * @param objective the objective
+     * @param travel    the travel model
+     * @param name      a name for the problems
+     */
+    public static ProblemPair build(OperationModel model, Optional<Plan> current, AbsoluteTime offset,
+                                    Objective objective, TravelModel travel, String name) {
+        Objects.requireNonNull(current, "current");
+        Timeline tl = Timeline.startingAt(offset);
+        AbsoluteTime now = model.now();
+        double ahead = Math.max(0.0, offset.secondsSince(now));
+        PlanningProblem.Builder intr = PlanningProblem.builder(name + "-interrupting", tl)
+                .variant(Variant.INTERRUPTING).objective(objective).travel(travel);
+        PlanningProblem.Builder non = PlanningProblem.builder(name + "-non-interrupting", tl)
+                .variant(Variant.NON_INTERRUPTING).objective(objective).travel(travel);
+        Set<String> done = new HashSet<>();
+        Map<String, String> executing = new HashMap<>();
+        Set<String> trackingTasks = new HashSet<>();
+        for (Vehicle v : model.vehicles()) {
+            double endurance = v.tRem() - ahead;
+            Estimate e = current.map(p -> estimate(model, p, v, offset)).orElse(Estimate.idle(v.position()));
+            done.addAll(e.done);
+            if (e.trackingTask != null) {
+                trackingTasks.add(e.trackingTask);
+                continue;
+            }
+            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax()));
+            if (e.executing != null) {
+                executing.put(e.executing, v.id());
+                non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax()));
+            } else {
+                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax()));
+            }
+        }
+        for (Task t : model.openTasks()) {
+            if (done.contains(t.id()) || trackingTasks.contains(t.id()) || t.state() == TaskState.COMPLETED) {
+                continue;
+            }
+            double priority = model.mission(t.missionId()).map(OperationModel.MissionEntry::priority).orElse(1.0);
+            ProblemTask pt = toProblemTask(t, tl, priority);
+            intr.task(pt);
+            if (!executing.containsKey(t.id())) {
+                non.task(pt);
+            }
+        }
+        return new ProblemPair(intr.build(), non.build(), done, executing);
+    }
+
+    /** One task on the timeline {@code tl}. */
+    public static ProblemTask toProblemTask(Task t, Timeline tl, double priority) {
+        TimeWindow w = t.window().rebase(t.timeline(), tl);
+        double earliest = w.delay().seconds();
+        double latest = w.hasDeadline() ? w.deadline().seconds() : Double.POSITIVE_INFINITY;
+        if (t instanceof FlightTask f) {
+            return new ProblemTask(t.id(), t.missionId(), TaskKind.FLIGHT, f.a(), f.b(), f.reversible(), 0,
+                    earliest, latest, 0, 0, priority);
+        }
+        if (t instanceof VisitTask v) {
+            return new ProblemTask(t.id(), t.missionId(), TaskKind.VISIT, v.at(), v.at(), false, v.duration(),
+                    earliest, latest, 0, 0, priority);
+        }
+        TrackTask k = (TrackTask) t;
+        return new ProblemTask(t.id(), t.missionId(), TaskKind.TRACK, k.at(), k.at(), false, 0,
+                earliest, latest, k.targetMinSpeed(), k.targetMaxSpeed(), priority);
+    }
+
+    /** Where a vehicle will be at the offset and what it will be doing, from the current plan. */
+    private static final class Estimate {
+        Point position;
+        String executing;
+        Point executingEnd;
+        double executingRemaining;
+        String trackingTask;
+        final Set<String> done = new HashSet<>();
+
+        static Estimate idle(Point p) {
+            Estimate e = new Estimate();
+            e.position = p;
+            return e;
+        }
+    }
+
+    private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset) {
+        double tau = plan.timeline().toPlan(offset).seconds();
+        List<PlanElement> route = plan.route(v.id());
+        Estimate e = Estimate.idle(v.position());
+        if (route.isEmpty()) {
+            return e;
+        }
+        if (tau < route.get(0).start()) {
+            e.position = route.get(0).from();
+            return e;
+        }
+        e.position = route.get(route.size() - 1).to();
+        for (PlanElement el : route) {
+            boolean isTask = el instanceof PlanElement.TaskStep;
+            String taskId = isTask ? ((PlanElement.TaskStep) el).taskId() : null;
+            Optional<Task> task = taskId == null ? Optional.empty() : model.task(taskId);
+            if (task.isPresent() && task.get() instanceof TrackTask && el.start() <= tau + 1e-9) {
+                e.trackingTask = taskId;
+                e.position = el.to();
+                return e;
+            }
+            if (el.end() <= tau + 1e-9) {
+                if (taskId != null) {
+                    e.done.add(taskId);
+                }
+                continue;
+            }
+            if (el.start() > tau) {
+                break;
+            }
+            double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
+            e.position = Point.of(el.from().x() + f * (el.to().x() - el.from().x()), el.from().y() + f * (el.to().y() - el.from().y()));
+            if (taskId != null && task.isPresent()) {
+                e.executing = taskId;
+                e.executingEnd = el.to();
+                e.executingRemaining = el.end() - tau;
+            }
+            break;
+        }
+        return e;
+    }
+}

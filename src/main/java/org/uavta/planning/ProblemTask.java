@@ -1,0 +1,68 @@
+package org.uavta.planning;
+
+import java.util.Objects;
+
+import org.uavta.model.Point;
+
+/**
+ * An open elementary task as one planning problem sees it, in plan-relative seconds.
+ *
+ * @param id             task id (as in the operation model)
+ * @param missionId      its mission
+ * @param kind           flight, visit or track
+ * @param a              flight start A, or the point of a visit or track
+ * @param b              flight end B; equal to {@code a} for a visit or track
+ * @param reversible     whether a flight may be flown B to A
+ * @param visitDuration  duration of a visit in seconds (0 for other kinds)
+ * @param earliest       earliest start, may be negative (no constraint before the plan starts)
+ * @param latest         latest end, {@code Double.POSITIVE_INFINITY} for none
+ * @param targetMinSpeed track only: target's minimal speed
+ * @param targetMaxSpeed track only: target's maximal speed
+ * @param priority       weight for objectives that weigh completion times, &gt; 0
+ */
+public record ProblemTask(String id, String missionId, TaskKind kind, Point a, Point b, boolean reversible,
+                          double visitDuration, double earliest, double latest, double targetMinSpeed,
+                          double targetMaxSpeed, double priority) {
+
+    public ProblemTask {
+        Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(missionId, "missionId of task " + id);
+        Objects.requireNonNull(kind, "kind of task " + id);
+        Objects.requireNonNull(a, "a of task " + id);
+        Objects.requireNonNull(b, "b of task " + id);
+        if (kind == TaskKind.FLIGHT && a.equals(b)) {
+            throw new IllegalArgumentException("flight task " + id + " has A = B");
+        }
+        if (kind != TaskKind.FLIGHT && !a.equals(b)) {
+            throw new IllegalArgumentException(kind + " task " + id + " must have a = b");
+        }
+        if (kind == TaskKind.VISIT && !(visitDuration > 0)) {
+            throw new IllegalArgumentException("visit task " + id + " needs a duration > 0, got " + visitDuration);
+        }
+        if (Double.isNaN(earliest) || Double.isNaN(latest) || earliest == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException("window of task " + id + " is not a number");
+        }
+        if (!(priority > 0)) {
+            throw new IllegalArgumentException("priority (" + priority + ") of task " + id + " must be > 0");
+        }
+    }
+
+    /** Duration of the task itself when done by {@code v}: flight length / vOpt, the visit duration, or {@link PlanningProblem#TRACK_DURATION}. */
+    public double duration(ProblemVehicle v) {
+        return switch (kind) {
+            case FLIGHT -> a.distanceTo(b) / v.vOpt();
+            case VISIT -> visitDuration;
+            case TRACK -> PlanningProblem.TRACK_DURATION;
+        };
+    }
+
+    /** Whether {@code v} may do this task at all (the speed constraints of a track task). */
+    public boolean capable(ProblemVehicle v) {
+        return kind != TaskKind.TRACK || (v.vMin() <= targetMinSpeed && v.vMax() >= targetMaxSpeed);
+    }
+
+    /** Whether a deadline is set. */
+    public boolean hasDeadline() {
+        return latest != Double.POSITIVE_INFINITY;
+    }
+}

@@ -1,0 +1,36 @@
+package org.uavta.planning;
+
+import java.util.Objects;
+
+import org.uavta.model.Point;
+
+/**
+ * A vehicle as one planning problem sees it, in plan-relative seconds.
+ *
+ * @param id             vehicle id
+ * @param start          where it is when it becomes available
+ * @param availableFrom  when it may start its first action, &ge; 0
+ * @param enduranceEnd   when its endurance runs out: every action must end by then
+ *                       ({@code Double.POSITIVE_INFINITY} for none)
+ * @param vMin           minimal speed, m/s
+ * @param vOpt           cruise speed used for every duration, m/s
+ * @param vMax           maximal speed, m/s
+ */
+public record ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd,
+                             double vMin, double vOpt, double vMax) {
+
+    public ProblemVehicle {
+        Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(start, "start of vehicle " + id);
+        if (!(availableFrom >= 0) || !Double.isFinite(availableFrom)) {
+            throw new IllegalArgumentException("availableFrom (" + availableFrom + ") of vehicle " + id + " must be >= 0");
+        }
+        if (Double.isNaN(enduranceEnd)) {
+            throw new IllegalArgumentException("enduranceEnd of vehicle " + id + " is NaN");
+        }
+        if (!(vOpt > 0) || vOpt < vMin || vOpt > vMax) {
+            throw new IllegalArgumentException("vOpt (" + vOpt + ") of vehicle " + id + " must lie in [vMin " + vMin
+                    + ", vMax " + vMax + "] and be > 0");
+        }
+    }
+}

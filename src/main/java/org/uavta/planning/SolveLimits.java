@@ -1,0 +1,57 @@
+package org.uavta.planning;
+
+import java.time.Duration;
+import java.util.Objects;
+
+/**
+ * How long a backend may search. The search stops at whichever limit comes first. Tests use
+ * an iteration budget and a seed, so that results repeat; the command line uses wall-clock
+ * budgets.
+ *
+ * @param wallClock     wall-clock budget
+ * @param maxIterations iteration budget of an iterative search ({@code Long.MAX_VALUE} for none)
+ * @param stallIterations stop when this many iterations in a row bring no improvement ({@code Long.MAX_VALUE} for never)
+ * @param seed          seed of every random choice
+ * @param threads       how many threads a backend may use (independent searches; 1 for one)
+ */
+public record SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads) {
+
+    public SolveLimits {
+        Objects.requireNonNull(wallClock, "wallClock");
+        if (wallClock.isNegative() || wallClock.isZero()) {
+            throw new IllegalArgumentException("wallClock (" + wallClock + ") must be positive");
+        }
+        if (maxIterations < 0 || stallIterations < 1) {
+            throw new IllegalArgumentException("maxIterations (" + maxIterations + ") must be >= 0 and stallIterations ("
+                    + stallIterations + ") >= 1");
+        }
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads (" + threads + ") must be >= 1");
+        }
+    }
+
+    /** A wall-clock budget only, seed 1, both cores. */
+    public static SolveLimits wallClock(Duration d) {
+        return new SolveLimits(d, Long.MAX_VALUE, Long.MAX_VALUE, 1, 2);
+    }
+
+    /** An iteration budget (with a generous wall-clock cap), one thread, reproducible. */
+    public static SolveLimits iterations(long iterations, long seed) {
+        return new SolveLimits(Duration.ofMinutes(10), iterations, Long.MAX_VALUE, seed, 1);
+    }
+
+    /** The same limits with another seed. */
+    public SolveLimits withSeed(long s) {
+        return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads);
+    }
+
+    /** The same limits with another thread count. */
+    public SolveLimits withThreads(int n) {
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, n);
+    }
+
+    /** The same limits with a stall limit. */
+    public SolveLimits withStall(long n) {
+        return new SolveLimits(wallClock, maxIterations, n, seed, threads);
+    }
+}

@@ -1,0 +1,31 @@
+package org.uavta.planning;
+
+import java.util.Objects;
+
+/**
+ * A task a plan leaves out, and why.
+ *
+ * @param taskId the task
+ * @param reason why no vehicle does it
+ * @param detail the numbers behind the reason
+ */
+public record Unassigned(String taskId, Reason reason, String detail) {
+
+    /** Why a task is left out. */
+    public enum Reason {
+        /** No vehicle meets its constraints (the speed range of a track task). */
+        NO_CAPABLE_VEHICLE,
+        /** No capable vehicle can do it inside its window, even with nothing else to do. */
+        WINDOW_UNREACHABLE,
+        /** No capable vehicle can do it before its endurance runs out, even with nothing else to do. */
+        ENDURANCE,
+        /** Each capable vehicle could do it alone, but not together with the tasks it was given. */
+        CONFLICT
+    }
+
+    public Unassigned {
+        Objects.requireNonNull(taskId, "taskId");
+        Objects.requireNonNull(reason, "reason");
+        Objects.requireNonNull(detail, "detail");
+    }
+}

@@ -1,0 +1,129 @@
+package org.uavta.planning.lns;
+
+/**
+ * The cheapest way to put one task into one route: constant-time feasibility and end-time
+ * checks per position from the route's latest starts and suffix end functions.
+ */
+final class Insertion {
+
+    int pos = -1;
+    int mode = -1;
+    double newEnd;
+    double dMove;
+    double dWeighted;
+    /** Objective of the whole solution after the insertion (against the makespan of the other routes then). */
+    double score = Double.POSITIVE_INFINITY;
+
+    boolean feasible() {
+        return pos >= 0;
+    }
+
+    void clear() {
+        pos = -1;
+        mode = -1;
+        score = Double.POSITIVE_INFINITY;
+    }
+
+    void set(Insertion o) {
+        pos = o.pos;
+        mode = o.mode;
+        newEnd = o.newEnd;
+        dMove = o.dMove;
+        dWeighted = o.dWeighted;
+        score = o.score;
+    }
+
+    /**
+     * Finds the best position and mode of task {@code u} in route {@code r}.
+     *
+     * @param otherMax makespan of the other routes
+     * @param moveAll  total move time of the solution
+     * @param wAll     total weighted completion of the solution
+     */
+    static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out) {
+        out.clear();
+        int v = r.v;
+        if (!in.capable[v][u]) {
+            return;
+        }
+        int n = r.n;
+        boolean rTrack = r.endsWithTrack(in);
+        int firstPos = 0;
+        int lastPos = n;
+        if (in.track[u]) {
+            if (rTrack) {
+                return;
+            }
+            firstPos = n;
+        } else if (rTrack) {
+            lastPos = n - 1;
+        }
+        double dur = in.duration(v, u);
+        double early = in.earliest[u];
+        double late = in.latest[u];
+        for (int p = firstPos; p <= lastPos; p++) {
+            double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
+            int prevPt = r.exitPoint(in, p - 1);
+            int nextPt = p < n ? r.entryPoint(in, p) : -1;
+            double oldLink = p < n ? in.travel(v, prevPt, nextPt) : 0.0;
+            for (int m = 0; m < in.modeCount[u]; m++) {
+                int en = in.entry[u][m];
+                int ex = in.exit[u][m];
+                double tIn = in.travel(v, prevPt, en);
+                double s = Math.max(prevEnd + tIn, early);
+                double e = s + dur;
+                if (e > late + Route.EPS) {
+                    continue;
+                }
+                double newEnd;
+                double dMove;
+                if (p == n) {
+                    if (e > in.vEndCap[v] + Route.EPS) {
+                        continue;
+                    }
+                    newEnd = e;
+                    dMove = tIn;
+                } else {
+                    double tOut = in.travel(v, ex, nextPt);
+                    double arr = e + tOut;
+                    if (arr > r.latestStart[p] + Route.EPS) {
+                        continue;
+                    }
+                    newEnd = Math.max(arr + r.fa[p], r.fb[p]);
+                    dMove = tIn + tOut - oldLink;
+                }
+                double dW = 0.0;
+                if (in.wc) {
+                    dW = in.priority[u] * e + suffixShift(in, r, p, e + (p < n ? in.travel(v, ex, nextPt) : 0.0));
+                }
+                double score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
+                if (score < out.score - 1e-12) {
+                    out.pos = p;
+                    out.mode = m;
+                    out.newEnd = newEnd;
+                    out.dMove = dMove;
+                    out.dWeighted = dW;
+                    out.score = score;
+                }
+            }
+        }
+    }
+
+    /** Change of the weighted completion of the suffix from {@code p} when its first task is reached at {@code arrival}. */
+    private static double suffixShift(Instance in, Route r, int p, double arrival) {
+        double delta = 0.0;
+        double a = arrival;
+        for (int i = p; i < r.n; i++) {
+            int k = r.task[i];
+            double s = Math.max(a, in.earliest[k]);
+            double shift = s - r.start[i];
+            if (shift <= 1e-12) {
+                break;
+            }
+            delta += in.priority[k] * shift;
+            double e = s + in.duration(r.v, k);
+            a = i + 1 < r.n ? e + in.travel(r.v, in.exit[k][r.mode[i]], in.entry[r.task[i + 1]][r.mode[i + 1]]) : e;
+        }
+        return delta;
+    }
+}

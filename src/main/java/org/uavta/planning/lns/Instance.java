@@ -1,0 +1,124 @@
+package org.uavta.planning.lns;
+
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.uavta.model.Point;
+import org.uavta.planning.Objective;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
+import org.uavta.planning.TaskKind;
+
+/** A planning problem as flat arrays: distinct places, distances, per-task modes (directions). */
+final class Instance {
+
+    final PlanningProblem problem;
+    final Objective objective;
+    final boolean wc;
+    final int nV;
+    final int nT;
+    final int nP;
+    final Point[] points;
+    final double[] dist;
+    final double[] vAvail;
+    final double[] vEndCap;
+    final double[] vInvSpeed;
+    final int[] vStart;
+    final int[] modeCount;
+    final int[][] entry;
+    final int[][] exit;
+    final double[] earliest;
+    final double[] latest;
+    final boolean[] track;
+    final boolean[] flight;
+    final double[] flightLen;
+    final double[] fixedDur;
+    final double[] priority;
+    final boolean[][] capable;
+
+    Instance(PlanningProblem p) {
+        this.problem = p;
+        this.objective = p.objective();
+        this.wc = objective.usesCompletionTimes();
+        List<ProblemVehicle> vs = p.vehicles();
+        List<ProblemTask> ts = p.tasks();
+        nV = vs.size();
+        nT = ts.size();
+        Map<Point, Integer> index = new HashMap<>();
+        java.util.ArrayList<Point> pts = new java.util.ArrayList<>();
+        vAvail = new double[nV];
+        vEndCap = new double[nV];
+        vInvSpeed = new double[nV];
+        vStart = new int[nV];
+        for (int v = 0; v < nV; v++) {
+            ProblemVehicle pv = vs.get(v);
+            vAvail[v] = pv.availableFrom();
+            vEndCap[v] = pv.enduranceEnd();
+            vInvSpeed[v] = 1.0 / pv.vOpt();
+            vStart[v] = indexOf(pv.start(), index, pts);
+        }
+        modeCount = new int[nT];
+        entry = new int[nT][];
+        exit = new int[nT][];
+        earliest = new double[nT];
+        latest = new double[nT];
+        track = new boolean[nT];
+        flight = new boolean[nT];
+        flightLen = new double[nT];
+        fixedDur = new double[nT];
+        priority = new double[nT];
+        capable = new boolean[nV][nT];
+        for (int t = 0; t < nT; t++) {
+            ProblemTask pt = ts.get(t);
+            int a = indexOf(pt.a(), index, pts);
+            int b = indexOf(pt.b(), index, pts);
+            flight[t] = pt.kind() == TaskKind.FLIGHT;
+            track[t] = pt.kind() == TaskKind.TRACK;
+            if (flight[t] && pt.reversible()) {
+                modeCount[t] = 2;
+                entry[t] = new int[]{a, b};
+                exit[t] = new int[]{b, a};
+            } else {
+                modeCount[t] = 1;
+                entry[t] = new int[]{a};
+                exit[t] = new int[]{b};
+            }
+            earliest[t] = Math.max(0.0, pt.earliest());
+            latest[t] = pt.latest();
+            flightLen[t] = flight[t] ? pt.a().distanceTo(pt.b()) : 0.0;
+            fixedDur[t] = flight[t] ? 0.0 : (track[t] ? PlanningProblem.TRACK_DURATION : pt.visitDuration());
+            priority[t] = pt.priority();
+            for (int v = 0; v < nV; v++) {
+                capable[v][t] = pt.capable(vs.get(v));
+            }
+        }
+        nP = pts.size();
+        points = pts.toArray(new Point[0]);
+        dist = new double[nP * nP];
+        for (int i = 0; i < nP; i++) {
+            for (int j = 0; j < nP; j++) {
+                dist[i * nP + j] = i == j ? 0.0 : p.travel().distance(points[i], points[j]);
+            }
+        }
+    }
+
+    private static int indexOf(Point p, Map<Point, Integer> index, List<Point> pts) {
+        Integer i = index.get(p);
+        if (i == null) {
+            i = pts.size();
+            index.put(p, i);
+            pts.add(p);
+        }
+        return i;
+    }
+
+    double travel(int v, int from, int to) {
+        return dist[from * nP + to] * vInvSpeed[v];
+    }
+
+    double duration(int v, int t) {
+        return flight[t] ? flightLen[t] * vInvSpeed[v] : fixedDur[t];
+    }
+}

@@ -1,0 +1,568 @@
+package org.uavta.planning.lns;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.function.LongSupplier;
+
+/**
+ * One run of the large neighbourhood search, single-threaded and deterministic for a seed
+ * and an iteration budget.
+ */
+final class LnsSearch {
+
+    /** What a run found. */
+    record Result(Solution best, double cost, long firstNanos, long bestNanos, long iterations, int improvements,
+                  boolean stalled) {
+    }
+
+    private final Instance in;
+    private final NativeOptions opt;
+    private final SplittableRandom rng;
+    private final LongSupplier clock;
+    private final boolean[] excluded;
+    private int[][] neighbours;
+
+    LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
+        this.in = in;
+        this.opt = opt;
+        this.rng = new SplittableRandom(seed);
+        this.clock = clock;
+        this.excluded = excluded;
+    }
+
+    Result run(long maxIterations, long stallIterations, long deadlineNanos) {
+        long t0 = clock.getAsLong();
+        Solution cur = new Solution(in);
+        int[] all = new int[in.nT];
+        int c = 0;
+        for (int t = 0; t < in.nT; t++) {
+            if (!excluded[t]) {
+                all[c++] = t;
+            }
+        }
+        recreate(cur, Arrays.copyOf(all, c), in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
+        polish(cur);
+        long firstNanos = clock.getAsLong() - t0;
+        Solution best = cur.copy();
+        double curCost = cur.cost(in);
+        double bestCost = curCost;
+        long bestNanos = firstNanos;
+        int improvements = 1;
+        int assignedCount = c;
+        if (assignedCount <= 1 || maxIterations == 0) {
+            return new Result(best, bestCost, firstNanos, bestNanos, 0, improvements, false);
+        }
+        Solution cand = cur.copy();
+        double base = Math.max(1e-9, cur.objective(in));
+        double tStart = opt.startTemperature() * base;
+        double tEnd = opt.endTemperature() * base;
+        long iter = 0;
+        long sinceBest = 0;
+        boolean stalled = false;
+        long budgetNanos = Math.max(1, deadlineNanos - t0);
+        while (iter < maxIterations) {
+            long now = clock.getAsLong();
+            if (now >= deadlineNanos) {
+                break;
+            }
+            if (sinceBest >= stallIterations) {
+                stalled = true;
+                break;
+            }
+            double progress = Math.max(maxIterations == Long.MAX_VALUE ? 0.0 : (double) iter / maxIterations,
+                    (double) (now - t0) / budgetNanos);
+            double temperature = tStart * Math.pow(tEnd / tStart, Math.min(1.0, progress));
+            cand.copyFrom(cur);
+            int[] removed = ruin(cand, c);
+            recreate(cand, withUnassigned(cand, removed), chooseRegret(), opt.noise() * rng.nextDouble());
+            double candCost = cand.cost(in);
+            if (candCost < curCost * (1.0 + opt.polishWithin()) && polish(cand)) {
+                candCost = cand.cost(in);
+            }
+            iter++;
+            sinceBest++;
+            if (candCost < curCost - 1e-9 || rng.nextDouble() < Math.exp(-(candCost - curCost) / temperature)) {
+                Solution swap = cur;
+                cur = cand;
+                cand = swap;
+                curCost = candCost;
+                if (curCost < bestCost - 1e-9) {
+                    best.copyFrom(cur);
+                    bestCost = curCost;
+                    bestNanos = clock.getAsLong() - t0;
+                    improvements++;
+                    sinceBest = 0;
+                }
+            }
+        }
+        return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
+    }
+
+    private int chooseRegret() {
+        double x = rng.nextDouble();
+        if (x < 0.5) {
+            return 2;
+        }
+        return x < 0.75 ? 3 : 1;
+    }
+
+    /** The removed tasks plus those the solution had left out (they get another chance). */
+    private int[] withUnassigned(Solution s, int[] removed) {
+        if (s.unassignedCount == 0) {
+            return removed;
+        }
+        int[] out = Arrays.copyOf(removed, removed.length + s.unassignedCount);
+        int k = removed.length;
+        boolean[] inRemoved = new boolean[in.nT];
+        for (int r : removed) {
+            inRemoved[r] = true;
+        }
+        for (int t = 0; t < in.nT; t++) {
+            if (!excluded[t] && s.routeOf[t] < 0 && !inRemoved[t]) {
+                out[k++] = t;
+            }
+        }
+        s.unassignedCount = 0;
+        return Arrays.copyOf(out, k);
+    }
+
+    // ---------------------------------------------------------------- local search
+
+    /**
+     * Intra-route improvement: reverses segments (flipping the direction of reversible
+     * flights, 2-opt) and moves single tasks to other positions of their route (or-opt),
+     * until neither improves. Returns whether anything changed.
+     */
+    boolean polish(Solution s) {
+        boolean any = false;
+        for (int ri = 0; ri < s.routes.length; ri++) {
+            Route r = s.routes[ri];
+            if (r.n == 0) {
+                continue;
+            }
+            Route scratch = new Route(r.v, r.n + 1);
+            double other = s.makespanWithout(ri);
+            double moveOthers = s.moveTime() - r.moveTime;
+            double wOthers = in.wc ? s.weighted() - r.weighted : 0.0;
+            double cur = routeScore(r, other, moveOthers, wOthers);
+            boolean improved = true;
+            while (improved) {
+                improved = false;
+                int last = r.endsWithTrack(in) ? r.n - 2 : r.n - 1;
+                for (int i = 0; i <= last && !improved; i++) {
+                    for (int j = i; j <= last && !improved; j++) {
+                        scratch.copyFrom(r);
+                        reverse(scratch, i, j);
+                        if (scratch.update(in)) {
+                            double sc = routeScore(scratch, other, moveOthers, wOthers);
+                            if (sc < cur - 1e-9) {
+                                r.copyFrom(scratch);
+                                cur = sc;
+                                improved = true;
+                            }
+                        }
+                    }
+                }
+                for (int i = 0; i <= last && !improved; i++) {
+                    for (int j = 0; j <= last && !improved; j++) {
+                        if (i == j) {
+                            continue;
+                        }
+                        scratch.copyFrom(r);
+                        int t = scratch.task[i];
+                        int m = scratch.mode[i];
+                        scratch.removeAt(i);
+                        scratch.insert(j, t, m);
+                        if (scratch.update(in)) {
+                            double sc = routeScore(scratch, other, moveOthers, wOthers);
+                            if (sc < cur - 1e-9) {
+                                r.copyFrom(scratch);
+                                cur = sc;
+                                improved = true;
+                            }
+                        }
+                    }
+                }
+                any |= improved;
+            }
+        }
+        return any;
+    }
+
+    private double routeScore(Route r, double otherMax, double moveOthers, double wOthers) {
+        double end = r.n > 0 ? Math.max(otherMax, r.endTime) : otherMax;
+        return in.objective.cost(end, moveOthers + r.moveTime, wOthers + r.weighted);
+    }
+
+    private void reverse(Route r, int i, int j) {
+        while (i <= j) {
+            int ti = r.task[i];
+            int mi = r.mode[i];
+            int tj = r.task[j];
+            int mj = r.mode[j];
+            r.task[i] = tj;
+            r.mode[i] = in.modeCount[tj] == 2 ? 1 - mj : mj;
+            if (i != j) {
+                r.task[j] = ti;
+                r.mode[j] = in.modeCount[ti] == 2 ? 1 - mi : mi;
+            }
+            i++;
+            j--;
+        }
+    }
+
+    // ---------------------------------------------------------------- ruin
+
+    private int[] ruin(Solution s, int assignable) {
+        int planned = 0;
+        for (Route r : s.routes) {
+            planned += r.n;
+        }
+        if (planned == 0) {
+            return new int[0];
+        }
+        int qMin = Math.min(planned, opt.minRemoved());
+        // small instances may lose every task at once; large ones a fraction, capped
+        int byFraction = Math.max((int) Math.round(opt.maxRemovedFraction() * planned), Math.min(planned, 10));
+        int qMax = Math.min(planned, Math.max(qMin, Math.min(opt.maxRemoved(), byFraction)));
+        int q = qMin + (qMax > qMin ? rng.nextInt(qMax - qMin + 1) : 0);
+        boolean[] mark = new boolean[in.nT];
+        int op = rng.nextInt(5);
+        switch (op) {
+            case 0 -> randomRemoval(s, q, mark);
+            case 1 -> radialRemoval(s, q, mark);
+            case 2 -> worstRemoval(s, q, mark);
+            case 3 -> stringRemoval(s, q, mark);
+            default -> routeRemoval(s, q, mark);
+        }
+        return applyRemoval(s, mark);
+    }
+
+    private int[] applyRemoval(Solution s, boolean[] mark) {
+        int[] out = new int[in.nT];
+        int k = 0;
+        for (Route r : s.routes) {
+            boolean touched = false;
+            for (int i = r.n - 1; i >= 0; i--) {
+                int t = r.task[i];
+                if (mark[t]) {
+                    r.removeAt(i);
+                    s.routeOf[t] = -1;
+                    out[k++] = t;
+                    touched = true;
+                }
+            }
+            if (touched) {
+                r.update(in);
+            }
+        }
+        return Arrays.copyOf(out, k);
+    }
+
+    private int randomPlanned(Solution s) {
+        int planned = 0;
+        for (Route r : s.routes) {
+            planned += r.n;
+        }
+        int pick = rng.nextInt(planned);
+        for (Route r : s.routes) {
+            if (pick < r.n) {
+                return r.task[pick];
+            }
+            pick -= r.n;
+        }
+        throw new IllegalStateException("no planned task");
+    }
+
+    private void randomRemoval(Solution s, int q, boolean[] mark) {
+        int got = 0;
+        while (got < q) {
+            int t = randomPlanned(s);
+            if (!mark[t]) {
+                mark[t] = true;
+                got++;
+            }
+        }
+    }
+
+    private int[] neighboursOf(int t) {
+        if (neighbours == null) {
+            neighbours = new int[in.nT][];
+        }
+        if (neighbours[t] == null) {
+            Integer[] idx = new Integer[in.nT];
+            for (int i = 0; i < in.nT; i++) {
+                idx[i] = i;
+            }
+            int p = in.entry[t][0];
+            Arrays.sort(idx, (a, b) -> Double.compare(in.dist[p * in.nP + in.entry[a][0]], in.dist[p * in.nP + in.entry[b][0]]));
+            int[] n = new int[in.nT];
+            for (int i = 0; i < in.nT; i++) {
+                n[i] = idx[i];
+            }
+            neighbours[t] = n;
+        }
+        return neighbours[t];
+    }
+
+    private void radialRemoval(Solution s, int q, boolean[] mark) {
+        int seed = randomPlanned(s);
+        int got = 0;
+        for (int t : neighboursOf(seed)) {
+            if (got >= q) {
+                break;
+            }
+            if (s.routeOf[t] >= 0 && !mark[t]) {
+                mark[t] = true;
+                got++;
+            }
+        }
+    }
+
+    private void worstRemoval(Solution s, int q, boolean[] mark) {
+        List<double[]> gains = new ArrayList<>();
+        for (Route r : s.routes) {
+            for (int i = 0; i < r.n; i++) {
+                int prev = r.exitPoint(in, i - 1);
+                int en = r.entryPoint(in, i);
+                int ex = r.exitPoint(in, i);
+                double gain = in.travel(r.v, prev, en);
+                if (i + 1 < r.n) {
+                    int nx = r.entryPoint(in, i + 1);
+                    gain += in.travel(r.v, ex, nx) - in.travel(r.v, prev, nx);
+                }
+                gain += (r.start[i] - (i == 0 ? in.vAvail[r.v] : r.end[i - 1]));
+                gains.add(new double[]{gain, r.task[i]});
+            }
+        }
+        gains.sort((a, b) -> Double.compare(b[0], a[0]));
+        int got = 0;
+        while (got < q && !gains.isEmpty()) {
+            int idx = (int) Math.floor(Math.pow(rng.nextDouble(), 3) * gains.size());
+            int t = (int) gains.remove(idx)[1];
+            if (!mark[t]) {
+                mark[t] = true;
+                got++;
+            }
+        }
+    }
+
+    private void stringRemoval(Solution s, int q, boolean[] mark) {
+        int seed = randomPlanned(s);
+        int maxLen = Math.max(1, Math.min(opt.maxStringLength(), q));
+        boolean[] routeDone = new boolean[in.nV];
+        int got = 0;
+        for (int t : neighboursOf(seed)) {
+            if (got >= q) {
+                break;
+            }
+            int ri = s.routeOf[t];
+            if (ri < 0 || routeDone[ri]) {
+                continue;
+            }
+            routeDone[ri] = true;
+            Route r = s.routes[ri];
+            int len = 1 + rng.nextInt(Math.min(maxLen, r.n));
+            int pos = r.indexOf(t);
+            int from = Math.max(0, Math.min(pos - rng.nextInt(len), r.n - len));
+            for (int i = from; i < from + len && got < q; i++) {
+                if (!mark[r.task[i]]) {
+                    mark[r.task[i]] = true;
+                    got++;
+                }
+            }
+        }
+    }
+
+    private void routeRemoval(Solution s, int q, boolean[] mark) {
+        int got = 0;
+        int tries = 0;
+        while (got < q && tries++ < 4 * in.nV) {
+            Route r = s.routes[rng.nextInt(in.nV)];
+            for (int i = 0; i < r.n && got < q; i++) {
+                if (!mark[r.task[i]]) {
+                    mark[r.task[i]] = true;
+                    got++;
+                }
+            }
+        }
+        if (got < q) {
+            randomRemoval(s, Math.min(q - got, countPlanned(s) - got), mark);
+        }
+    }
+
+    private static int countPlanned(Solution s) {
+        int n = 0;
+        for (Route r : s.routes) {
+            n += r.n;
+        }
+        return n;
+    }
+
+    // ---------------------------------------------------------------- recreate
+
+    /**
+     * Inserts the pending tasks: regret-k ({@code k >= 2}) or greedy in random order
+     * ({@code k == 1}), costs perturbed by up to {@code noise} (a fraction).
+     */
+    void recreate(Solution s, int[] pending, int k, double noise) {
+        if (pending.length == 0) {
+            return;
+        }
+        if (k <= 1) {
+            greedy(s, pending, noise);
+        } else {
+            regret(s, pending, k, noise);
+        }
+    }
+
+    private void greedy(Solution s, int[] pending, double noise) {
+        int[] order = pending.clone();
+        for (int i = order.length - 1; i > 0; i--) {
+            int j = rng.nextInt(i + 1);
+            int tmp = order[i];
+            order[i] = order[j];
+            order[j] = tmp;
+        }
+        Insertion ins = new Insertion();
+        Insertion bestIns = new Insertion();
+        for (int u : order) {
+            double moveAll = s.moveTime();
+            double wAll = in.wc ? s.weighted() : 0.0;
+            int bestR = -1;
+            double bestScore = Double.POSITIVE_INFINITY;
+            double[] top = top2(s);
+            for (int r = 0; r < in.nV; r++) {
+                double other = r == (int) top[2] ? top[1] : top[0];
+                Insertion.best(in, s.routes[r], u, other, moveAll, wAll, ins);
+                if (ins.feasible()) {
+                    double sc = ins.score * (1.0 + noise * rng.nextDouble());
+                    if (sc < bestScore) {
+                        bestScore = sc;
+                        bestR = r;
+                        bestIns.set(ins);
+                    }
+                }
+            }
+            if (bestR < 0) {
+                s.unassignedCount++;
+            } else {
+                apply(s, bestR, u, bestIns);
+            }
+        }
+    }
+
+    private void apply(Solution s, int r, int u, Insertion ins) {
+        Route route = s.routes[r];
+        route.insert(ins.pos, u, ins.mode);
+        route.update(in);
+        s.routeOf[u] = r;
+    }
+
+    /** [max end, second max end, index of the route with the max] over non-empty routes. */
+    private static double[] top2(Solution s) {
+        double m1 = 0;
+        double m2 = 0;
+        int arg = -1;
+        for (int i = 0; i < s.routes.length; i++) {
+            Route r = s.routes[i];
+            if (r.n == 0) {
+                continue;
+            }
+            if (r.endTime > m1) {
+                m2 = m1;
+                m1 = r.endTime;
+                arg = i;
+            } else if (r.endTime > m2) {
+                m2 = r.endTime;
+            }
+        }
+        return new double[]{m1, m2, arg};
+    }
+
+    private void regret(Solution s, int[] pending, int k, double noise) {
+        int q = pending.length;
+        int nV = in.nV;
+        Insertion[][] cache = new Insertion[q][nV];
+        boolean[] done = new boolean[q];
+        double[] top = top2(s);
+        double moveAll = s.moveTime();
+        double wAll = in.wc ? s.weighted() : 0.0;
+        for (int i = 0; i < q; i++) {
+            for (int r = 0; r < nV; r++) {
+                cache[i][r] = new Insertion();
+                double other = r == (int) top[2] ? top[1] : top[0];
+                Insertion.best(in, s.routes[r], pending[i], other, moveAll, wAll, cache[i][r]);
+            }
+        }
+        double[] scores = new double[nV];
+        int left = q;
+        while (left > 0) {
+            top = top2(s);
+            moveAll = s.moveTime();
+            wAll = in.wc ? s.weighted() : 0.0;
+            int pick = -1;
+            int pickRoute = -1;
+            double pickRegret = Double.NEGATIVE_INFINITY;
+            double pickBest = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < q; i++) {
+                if (done[i]) {
+                    continue;
+                }
+                int feasible = 0;
+                int bestR = -1;
+                double bs = Double.POSITIVE_INFINITY;
+                for (int r = 0; r < nV; r++) {
+                    Insertion c = cache[i][r];
+                    if (!c.feasible()) {
+                        continue;
+                    }
+                    double other = r == (int) top[2] ? top[1] : top[0];
+                    double sc = in.objective.cost(Math.max(other, c.newEnd), moveAll + c.dMove, wAll + c.dWeighted);
+                    if (noise > 0) {
+                        sc *= 1.0 + noise * rng.nextDouble();
+                    }
+                    scores[feasible++] = sc;
+                    if (sc < bs) {
+                        bs = sc;
+                        bestR = r;
+                    }
+                }
+                if (feasible == 0) {
+                    done[i] = true;
+                    left--;
+                    s.unassignedCount++;
+                    continue;
+                }
+                Arrays.sort(scores, 0, feasible);
+                double regret = 0;
+                for (int j = 1; j < k; j++) {
+                    regret += j < feasible ? scores[j] - scores[0] : 1e7;
+                }
+                if (regret > pickRegret + 1e-9 || (Math.abs(regret - pickRegret) <= 1e-9 && scores[0] < pickBest)) {
+                    pick = i;
+                    pickRoute = bestR;
+                    pickRegret = regret;
+                    pickBest = scores[0];
+                }
+            }
+            if (pick < 0) {
+                break;
+            }
+            apply(s, pickRoute, pending[pick], cache[pick][pickRoute]);
+            done[pick] = true;
+            left--;
+            double[] top2 = top2(s);
+            double mv = s.moveTime();
+            double wa = in.wc ? s.weighted() : 0.0;
+            for (int i = 0; i < q; i++) {
+                if (!done[i]) {
+                    double other = pickRoute == (int) top2[2] ? top2[1] : top2[0];
+                    Insertion.best(in, s.routes[pickRoute], pending[i], other, mv, wa, cache[i][pickRoute]);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,35 @@
+package org.uavta.planning.lns;
+
+/**
+ * Tuning of the embedded planner. {@link #DEFAULT} is what the command line uses.
+ *
+ * @param minRemoved              fewest tasks a ruin removes
+ * @param maxRemoved              most tasks a ruin removes
+ * @param maxRemovedFraction      most tasks a ruin removes, as a fraction of the planned ones
+ * @param maxStringLength         longest string the string removal cuts from one route
+ * @param noise                   largest relative noise on insertion costs during recreation
+ * @param startTemperature        simulated annealing: start temperature as a fraction of the first solution's objective
+ * @param endTemperature          end temperature, same unit
+ * @param regretConstructionLimit up to this many tasks the first solution is built by regret-2, above by greedy insertion
+ * @param polishWithin            candidates within this fraction of the best cost get intra-route local search
+ */
+public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
+                            double startTemperature, double endTemperature, int regretConstructionLimit,
+                            double polishWithin) {
+
+    /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
+    public static final NativeOptions DEFAULT = new NativeOptions(2, 60, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0);
+
+    public NativeOptions {
+        if (minRemoved < 1 || maxRemoved < minRemoved) {
+            throw new IllegalArgumentException("need 1 <= minRemoved (" + minRemoved + ") <= maxRemoved (" + maxRemoved + ")");
+        }
+        if (!(maxRemovedFraction > 0 && maxRemovedFraction <= 1)) {
+            throw new IllegalArgumentException("maxRemovedFraction (" + maxRemovedFraction + ") must lie in (0, 1]");
+        }
+        if (maxStringLength < 1 || noise < 0 || !(startTemperature > 0) || !(endTemperature > 0) || endTemperature > startTemperature) {
+            throw new IllegalArgumentException("bad options: maxStringLength " + maxStringLength + ", noise " + noise
+                    + ", temperatures " + startTemperature + " -> " + endTemperature);
+        }
+    }
+}

@@ -1,0 +1,171 @@
+package org.uavta.planning.lns;
+
+import java.util.Arrays;
+
+/**
+ * The tasks of one vehicle in order, each with its mode, and the schedule derived from them:
+ * start and end of each task, latest start of each task that keeps the suffix feasible, and
+ * the end-time function {@code end(arrival at i) = max(arrival + a[i], b[i])} of each suffix.
+ */
+final class Route {
+
+    static final double EPS = 1e-7;
+
+    final int v;
+    int n;
+    int[] task;
+    int[] mode;
+    double[] start;
+    double[] end;
+    double[] latestStart;
+    double[] fa;
+    double[] fb;
+    double endTime;
+    double moveTime;
+    double weighted;
+
+    Route(int v, int capacity) {
+        this.v = v;
+        int c = Math.max(4, capacity);
+        task = new int[c];
+        mode = new int[c];
+        start = new double[c];
+        end = new double[c];
+        latestStart = new double[c];
+        fa = new double[c + 1];
+        fb = new double[c + 1];
+    }
+
+    Route copy() {
+        Route r = new Route(v, task.length);
+        r.n = n;
+        System.arraycopy(task, 0, r.task, 0, n);
+        System.arraycopy(mode, 0, r.mode, 0, n);
+        System.arraycopy(start, 0, r.start, 0, n);
+        System.arraycopy(end, 0, r.end, 0, n);
+        System.arraycopy(latestStart, 0, r.latestStart, 0, n);
+        System.arraycopy(fa, 0, r.fa, 0, n + 1);
+        System.arraycopy(fb, 0, r.fb, 0, n + 1);
+        r.endTime = endTime;
+        r.moveTime = moveTime;
+        r.weighted = weighted;
+        return r;
+    }
+
+    void copyFrom(Route o) {
+        if (o.v != v) {
+            throw new IllegalArgumentException("route of vehicle " + o.v + " copied into route of vehicle " + v);
+        }
+        ensure(o.n);
+        n = o.n;
+        System.arraycopy(o.task, 0, task, 0, n);
+        System.arraycopy(o.mode, 0, mode, 0, n);
+        System.arraycopy(o.start, 0, start, 0, n);
+        System.arraycopy(o.end, 0, end, 0, n);
+        System.arraycopy(o.latestStart, 0, latestStart, 0, n);
+        System.arraycopy(o.fa, 0, fa, 0, n + 1);
+        System.arraycopy(o.fb, 0, fb, 0, n + 1);
+        endTime = o.endTime;
+        moveTime = o.moveTime;
+        weighted = o.weighted;
+    }
+
+    private void ensure(int cap) {
+        if (task.length < cap + 1) {
+            int c = Math.max(cap + 1, task.length * 2);
+            task = Arrays.copyOf(task, c);
+            mode = Arrays.copyOf(mode, c);
+            start = Arrays.copyOf(start, c);
+            end = Arrays.copyOf(end, c);
+            latestStart = Arrays.copyOf(latestStart, c);
+            fa = Arrays.copyOf(fa, c + 1);
+            fb = Arrays.copyOf(fb, c + 1);
+        }
+    }
+
+    boolean endsWithTrack(Instance in) {
+        return n > 0 && in.track[task[n - 1]];
+    }
+
+    void insert(int pos, int t, int m) {
+        ensure(n + 1);
+        System.arraycopy(task, pos, task, pos + 1, n - pos);
+        System.arraycopy(mode, pos, mode, pos + 1, n - pos);
+        task[pos] = t;
+        mode[pos] = m;
+        n++;
+    }
+
+    void removeAt(int pos) {
+        System.arraycopy(task, pos + 1, task, pos, n - pos - 1);
+        System.arraycopy(mode, pos + 1, mode, pos, n - pos - 1);
+        n--;
+    }
+
+    int indexOf(int t) {
+        for (int i = 0; i < n; i++) {
+            if (task[i] == t) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    int exitPoint(Instance in, int i) {
+        return i < 0 ? in.vStart[v] : in.exit[task[i]][mode[i]];
+    }
+
+    int entryPoint(Instance in, int i) {
+        return in.entry[task[i]][mode[i]];
+    }
+
+    /**
+     * Recomputes the schedule. Returns false if the sequence is infeasible (a window or the
+     * endurance is broken), which the search never lets happen for a route it keeps.
+     */
+    boolean update(Instance in) {
+        double t = in.vAvail[v];
+        int at = in.vStart[v];
+        double moves = 0;
+        double wsum = 0;
+        boolean ok = true;
+        for (int i = 0; i < n; i++) {
+            int k = task[i];
+            int e = in.entry[k][mode[i]];
+            double tr = in.travel(v, at, e);
+            moves += tr;
+            double s = Math.max(t + tr, in.earliest[k]);
+            double f = s + in.duration(v, k);
+            if (f > in.latest[k] + EPS) {
+                ok = false;
+            }
+            start[i] = s;
+            end[i] = f;
+            wsum += in.priority[k] * f;
+            t = f;
+            at = in.exit[k][mode[i]];
+        }
+        endTime = n == 0 ? 0.0 : t;
+        if (n > 0 && t > in.vEndCap[v] + EPS) {
+            ok = false;
+        }
+        moveTime = moves;
+        weighted = wsum;
+        fa[n] = 0.0;
+        fb[n] = Double.NEGATIVE_INFINITY;
+        double nextLs = Double.POSITIVE_INFINITY;
+        for (int i = n - 1; i >= 0; i--) {
+            int k = task[i];
+            double dur = in.duration(v, k);
+            double link = i == n - 1 ? 0.0 : in.travel(v, in.exit[k][mode[i]], in.entry[task[i + 1]][mode[i + 1]]);
+            double d = dur + link;
+            fa[i] = d + fa[i + 1];
+            fb[i] = Math.max(in.earliest[k] + d + fa[i + 1], fb[i + 1]);
+            double ls = i == n - 1 ? Math.min(in.latest[k], in.vEndCap[v]) - dur
+                    : Math.min(in.latest[k] - dur, nextLs - link - dur);
+            latestStart[i] = ls;
+            nextLs = ls;
+        }
+        return ok;
+    }
+}

@@ -1,0 +1,92 @@
+package org.uavta.planning.lns;
+
+import java.util.Arrays;
+
+/** Routes of all vehicles and the tasks left out; cost under the instance's objective. */
+final class Solution {
+
+    /** Cost of leaving a task out: dominates every objective value of a real plan. */
+    static final double UNASSIGNED_PENALTY = 1e9;
+
+    final Route[] routes;
+    final int[] routeOf;
+    int unassignedCount;
+
+    Solution(Instance in) {
+        routes = new Route[in.nV];
+        for (int v = 0; v < in.nV; v++) {
+            routes[v] = new Route(v, Math.max(4, 2 * in.nT / Math.max(1, in.nV)));
+        }
+        routeOf = new int[in.nT];
+        Arrays.fill(routeOf, -1);
+    }
+
+    private Solution(Route[] routes, int[] routeOf, int unassignedCount) {
+        this.routes = routes;
+        this.routeOf = routeOf;
+        this.unassignedCount = unassignedCount;
+    }
+
+    Solution copy() {
+        Route[] rs = new Route[routes.length];
+        for (int i = 0; i < rs.length; i++) {
+            rs[i] = routes[i].copy();
+        }
+        return new Solution(rs, routeOf.clone(), unassignedCount);
+    }
+
+    void copyFrom(Solution o) {
+        for (int i = 0; i < routes.length; i++) {
+            routes[i].copyFrom(o.routes[i]);
+        }
+        System.arraycopy(o.routeOf, 0, routeOf, 0, routeOf.length);
+        unassignedCount = o.unassignedCount;
+    }
+
+    double makespan() {
+        double m = 0;
+        for (Route r : routes) {
+            if (r.n > 0) {
+                m = Math.max(m, r.endTime);
+            }
+        }
+        return m;
+    }
+
+    /** Largest end time of the non-empty routes other than {@code skip}. */
+    double makespanWithout(int skip) {
+        double m = 0;
+        for (int i = 0; i < routes.length; i++) {
+            if (i != skip && routes[i].n > 0) {
+                m = Math.max(m, routes[i].endTime);
+            }
+        }
+        return m;
+    }
+
+    double moveTime() {
+        double s = 0;
+        for (Route r : routes) {
+            s += r.moveTime;
+        }
+        return s;
+    }
+
+    double weighted() {
+        double s = 0;
+        for (Route r : routes) {
+            s += r.weighted;
+        }
+        return s;
+    }
+
+    /** The objective's value of the planned part. */
+    double objective(Instance in) {
+        return in.objective.cost(makespan(), moveTime(), in.wc ? weighted() : 0.0);
+    }
+
+    /** Objective plus the penalty for tasks left out. */
+    double cost(Instance in) {
+        return objective(in) + UNASSIGNED_PENALTY * unassignedCount;
+    }
+}

@@ -1,0 +1,157 @@
+package org.uavta.planning.lns;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.junit.jupiter.api.Test;
+import org.uavta.model.Point;
+import org.uavta.model.Timeline;
+import org.uavta.planning.Objective;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanElement;
+import org.uavta.planning.PlanJson;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TaskKind;
+import org.uavta.planning.TestProblems;
+import org.uavta.planning.Unassigned;
+
+class NativeBackendTest {
+
+    private final NativeBackend backend = new NativeBackend();
+
+    private Plan solve(PlanningProblem p, long iterations) {
+        return TestProblems.solvedAndValid(p, backend.solve(p, SolveLimits.iterations(iterations, 7)));
+    }
+
+    @Test
+    void trackingGivesT1ToUav2AndT2ToUav3() {
+        PlanningProblem p = TestProblems.firstPlanning("tracking").interrupting();
+        Plan plan = solve(p, 300);
+        assertThat(plan.vehicleOf("T1.track")).contains("UAV_2");
+        assertThat(plan.vehicleOf("T2.track")).contains("UAV_3");
+        // the optimum LPG-td finds too (fixture tracking-n3): 33.68
+        assertThat(plan.thesisMetric()).isCloseTo(33.68, within(0.01));
+    }
+
+    @Test
+    void measurementGridReachesTheBestKnown() {
+        Plan plan = solve(TestProblems.firstPlanning("measurement").interrupting(), 2000);
+        assertThat(plan.thesisMetric()).isCloseTo(400.36, within(0.01));
+    }
+
+    @Test
+    void mappingIsNoWorseThanTheThesisHandMadePlan() {
+        PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting();
+        Plan hand = handMadeMappingPlan(p);
+        TestProblems.assertValid(p, hand);
+        Plan plan = solve(p, 3000);
+        assertThat(plan.thesisMetric()).isLessThanOrEqualTo(hand.thesisMetric() + 1e-6);
+    }
+
+    /**
+     * Section 8.1's hand-made plan on our decomposition: lines 1-2 (from the top) to UAV_1,
+     * line 3 to UAV_2, line 4 to UAV_3, each line flown from its end nearest the vehicle.
+     */
+    static Plan handMadeMappingPlan(PlanningProblem p) {
+        Map<String, List<PlanElement>> routes = new LinkedHashMap<>();
+        routes.put("UAV_1", lines(p, "UAV_1", "M1.s3", "M1.s4"));
+        routes.put("UAV_2", lines(p, "UAV_2", "M1.s2"));
+        routes.put("UAV_3", lines(p, "UAV_3", "M1.s1"));
+        return new Plan(p.timeline(), routes, List.of());
+    }
+
+    private static List<PlanElement> lines(PlanningProblem p, String vehicle, String... strips) {
+        ProblemVehicle v = p.vehicle(vehicle).orElseThrow();
+        List<PlanElement> out = new ArrayList<>();
+        Point at = v.start();
+        double t = 0;
+        for (String strip : strips) {
+            List<ProblemTask> parts = p.tasks().stream().filter(k -> k.id().startsWith(strip + ".")).toList();
+            Point first = parts.get(0).a();
+            Point last = parts.get(parts.size() - 1).b();
+            boolean forward = at.distanceTo(first) <= at.distanceTo(last);
+            List<ProblemTask> order = new ArrayList<>(parts);
+            if (!forward) {
+                java.util.Collections.reverse(order);
+            }
+            for (ProblemTask k : order) {
+                Point from = forward ? k.a() : k.b();
+                Point to = forward ? k.b() : k.a();
+                if (!from.equals(at)) {
+                    double d = at.distanceTo(from) / v.vOpt();
+                    out.add(new PlanElement.Move(at, from, t, d));
+                    t += d;
+                }
+                double d = k.duration(v);
+                out.add(new PlanElement.TaskStep(k.id(), from, to, t, d));
+                t += d;
+                at = to;
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void sameSeedAndBudgetGiveTheSamePlan() {
+        PlanningProblem p = TestProblems.firstPlanning("measurement-36").interrupting();
+        SolveLimits l = SolveLimits.iterations(500, 42);
+        String a = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l)).plan());
+        String b = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l)).plan());
+        assertThat(a).isEqualTo(b);
+        String two1 = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l.withThreads(2))).plan());
+        String two2 = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l.withThreads(2))).plan());
+        assertThat(two1).isEqualTo(two2);
+    }
+
+    @Test
+    void impossibleTasksAreReportedWithTheirReasonAndTheRestIsPlanned() {
+        PlanningProblem p = PlanningProblem.builder("impossible", Timeline.SIMULATION)
+                .vehicle(new ProblemVehicle("V1", Point.of(0, 0), 0, 500, 10, 30, 35))
+                .vehicle(new ProblemVehicle("V2", Point.of(100, 0), 0, 500, 5, 15, 20))
+                .task(new ProblemTask("fast-target", "T", TaskKind.TRACK, Point.of(50, 50), Point.of(50, 50), false, 0,
+                        0, Double.POSITIVE_INFINITY, 8, 40, 10))
+                .task(new ProblemTask("too-soon", "P", TaskKind.VISIT, Point.of(3000, 0), Point.of(3000, 0), false, 5,
+                        0, 20, 0, 0, 1))
+                .task(new ProblemTask("too-far", "P", TaskKind.VISIT, Point.of(30000, 0), Point.of(30000, 0), false, 5,
+                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .task(new ProblemTask("fine", "P", TaskKind.VISIT, Point.of(200, 0), Point.of(200, 0), false, 5,
+                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .build();
+        Plan plan = solve(p, 100);
+        assertThat(plan.unassigned()).extracting(Unassigned::taskId, Unassigned::reason).containsExactlyInAnyOrder(
+                org.assertj.core.groups.Tuple.tuple("fast-target", Unassigned.Reason.NO_CAPABLE_VEHICLE),
+                org.assertj.core.groups.Tuple.tuple("too-soon", Unassigned.Reason.WINDOW_UNREACHABLE),
+                org.assertj.core.groups.Tuple.tuple("too-far", Unassigned.Reason.ENDURANCE));
+        assertThat(plan.vehicleOf("fine")).isPresent();
+    }
+
+    @Test
+    void weightedCompletionStartsTheTrackingFirst() {
+        // the track task (priority 10) must end as early as possible: B flies straight to it
+        PlanningProblem p = PlanningProblem.builder("wc", Timeline.SIMULATION)
+                .vehicle(new ProblemVehicle("A", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 5, 15, 20))
+                .vehicle(new ProblemVehicle("B", Point.of(600, 0), 0, Double.POSITIVE_INFINITY, 5, 15, 20))
+                .task(new ProblemTask("track", "T", TaskKind.TRACK, Point.of(300, 0), Point.of(300, 0), false, 0,
+                        0, Double.POSITIVE_INFINITY, 10, 15, 10))
+                .task(new ProblemTask("v1", "M", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 30,
+                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .task(new ProblemTask("v2", "M", TaskKind.VISIT, Point.of(20, 0), Point.of(20, 0), false, 30,
+                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .build();
+        Plan wc = solve(p.withObjective(Objective.WEIGHTED_COMPLETION), 300);
+        double trackEnd = wc.taskSteps(wc.vehicleOf("track").orElseThrow()).stream()
+                .filter(s -> s.taskId().equals("track")).findFirst().orElseThrow().end();
+        // straight from B: 300 m at 15 m/s, then the 1 s track step
+        assertThat(trackEnd).isCloseTo(21.0, within(1e-6));
+        assertThat(wc.vehicleOf("v1")).contains("A");
+    }
+}
