@@ -91,6 +91,14 @@
         <directory>config</directory>
         <targetPath>config</targetPath>
       </resource>
+      <resource>
+        <directory>pddl</directory>
+        <targetPath>pddl</targetPath>
+        <includes>
+          <include>domain.pddl</include>
+          <include>solve.sh</include>
+        </includes>
+      </resource>
     </resources>
     <plugins>
       <plugin>

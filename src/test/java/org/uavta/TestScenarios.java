@@ -25,6 +25,20 @@ public final class TestScenarios {
         return dir.resolve("scenarios").resolve(name + ".json");
     }
 
+    /** The project's top folder. */
+    public static Path root() {
+        return path("mapping").getParent().getParent();
+    }
+
+    /** The shared planner fixtures, {@code ../shared/fixtures/} beside the project. */
+    public static Path fixtures() {
+        Path f = root().getParent().resolve("shared").resolve("fixtures");
+        if (!Files.isDirectory(f)) {
+            throw new IllegalStateException("no planner fixtures at " + f);
+        }
+        return f;
+    }
+
     /** The scenario {@code scenarios/NAME.json}; fails the test if it does not load. */
     public static Scenario load(String name) {
         LoadResult<Scenario> r = ScenarioLoader.load(path(name));

@@ -1,0 +1,203 @@
+package org.uavta.planning.pddl;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.Deque;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.LongSupplier;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+
+/**
+ * Runs an external planner under supervision: started from an argument list, both streams
+ * drained concurrently, a wall-clock deadline, and at the deadline (or when the planner ends
+ * and leaves children behind) the whole process tree ended: SIGTERM to every process of the
+ * tree, then SIGKILL to whatever still lives after the grace period. Descendants are tracked
+ * while the planner runs, so a child that outlives its parent is ended too.
+ */
+public final class PlannerProcess {
+
+    private static final Logger LOG = LoggerFactory.getLogger(PlannerProcess.class);
+    private static final int STDERR_TAIL = 40;
+
+    /**
+     * What a run gave.
+     *
+     * @param exitStatus exit status (128 + N for signal N); -1 if it did not start
+     * @param timedOut   whether the deadline ended it
+     * @param startError why it did not start, or null
+     * @param stdout     every line it wrote to standard output
+     * @param stderrTail the last lines it wrote to standard error
+     * @param elapsed    wall-clock time from start to the end of the tree
+     */
+    public record Result(int exitStatus, boolean timedOut, String startError, List<String> stdout, List<String> stderrTail,
+                         Duration elapsed) {
+        public Result {
+            stdout = List.copyOf(stdout);
+            stderrTail = List.copyOf(stderrTail);
+        }
+    }
+
+    private PlannerProcess() {
+    }
+
+    /**
+     * Runs {@code command} in {@code workDir} until it ends or {@code deadline} passes.
+     *
+     * @param grace time between SIGTERM and SIGKILL
+     * @param clock monotonic nanoseconds
+     */
+    public static Result run(List<String> command, Path workDir, Duration deadline, Duration grace, LongSupplier clock) {
+        long t0 = clock.getAsLong();
+        ProcessBuilder pb = new ProcessBuilder(command).directory(workDir.toFile());
+        Process p;
+        try {
+            p = pb.start();
+        } catch (IOException e) {
+            return new Result(-1, false, e.getMessage(), List.of(), List.of(), Duration.ofNanos(clock.getAsLong() - t0));
+        }
+        List<String> out = Collections.synchronizedList(new ArrayList<>());
+        Deque<String> err = new ArrayDeque<>();
+        Thread outReader = drain(p.getInputStream(), line -> out.add(line), "uavta-planner-stdout");
+        Thread errReader = drain(p.getErrorStream(), line -> {
+            synchronized (err) {
+                err.addLast(line);
+                while (err.size() > STDERR_TAIL) {
+                    err.removeFirst();
+                }
+            }
+        }, "uavta-planner-stderr");
+        Map<Long, ProcessHandle> tree = new LinkedHashMap<>();
+        long deadlineNanos = t0 + deadline.toNanos();
+        boolean timedOut = false;
+        try {
+            while (true) {
+                track(p.toHandle(), tree);
+                long left = deadlineNanos - clock.getAsLong();
+                if (left <= 0) {
+                    timedOut = p.isAlive();
+                    break;
+                }
+                if (p.waitFor(Math.min(left, 50_000_000L), java.util.concurrent.TimeUnit.NANOSECONDS)) {
+                    break;
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            timedOut = true;
+        }
+        track(p.toHandle(), tree);
+        endTree(p.toHandle(), tree, grace);
+        join(outReader);
+        join(errReader);
+        int status;
+        try {
+            status = p.waitFor();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            status = -1;
+        }
+        List<String> tail;
+        synchronized (err) {
+            tail = List.copyOf(err);
+        }
+        List<String> stdout;
+        synchronized (out) {
+            stdout = List.copyOf(out);
+        }
+        return new Result(status, timedOut, null, stdout, tail, Duration.ofNanos(clock.getAsLong() - t0));
+    }
+
+    private static void track(ProcessHandle root, Map<Long, ProcessHandle> tree) {
+        tree.putIfAbsent(root.pid(), root);
+        root.descendants().forEach(h -> tree.putIfAbsent(h.pid(), h));
+    }
+
+    /** Ends the process and every process of its tree seen so far. */
+    private static void endTree(ProcessHandle root, Map<Long, ProcessHandle> tree, Duration grace) {
+        track(root, tree);
+        List<ProcessHandle> alive = tree.values().stream().filter(PlannerProcess::running).toList();
+        if (alive.isEmpty()) {
+            return;
+        }
+        LOG.debug("ending planner process tree {}", alive.stream().map(ProcessHandle::pid).toList());
+        alive.forEach(ProcessHandle::destroy);
+        long until = System.nanoTime() + grace.toNanos();
+        while (System.nanoTime() < until && tree.values().stream().anyMatch(PlannerProcess::running)) {
+            root.descendants().forEach(h -> tree.putIfAbsent(h.pid(), h));
+            try {
+                Thread.sleep(20);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                break;
+            }
+        }
+        for (ProcessHandle h : tree.values()) {
+            if (running(h)) {
+                h.destroyForcibly();
+            }
+        }
+        long hard = System.nanoTime() + 1_000_000_000L;
+        while (System.nanoTime() < hard && tree.values().stream().anyMatch(PlannerProcess::running)) {
+            try {
+                Thread.sleep(10);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return;
+            }
+        }
+    }
+
+    /**
+     * Whether a process still runs: alive and not a zombie (an orphan killed here waits for
+     * its new parent to reap it, which a container's init may do late).
+     */
+    static boolean running(ProcessHandle h) {
+        if (!h.isAlive()) {
+            return false;
+        }
+        Path stat = Path.of("/proc", Long.toString(h.pid()), "stat");
+        try {
+            String s = java.nio.file.Files.readString(stat);
+            int close = s.lastIndexOf(')');
+            return close < 0 || close + 2 >= s.length() || s.charAt(close + 2) != 'Z';
+        } catch (IOException | RuntimeException e) {
+            return h.isAlive();
+        }
+    }
+
+    private static Thread drain(InputStream in, java.util.function.Consumer<String> sink, String name) {
+        Thread t = new Thread(() -> {
+            try (BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))) {
+                String line;
+                while ((line = r.readLine()) != null) {
+                    sink.accept(line);
+                }
+            } catch (IOException e) {
+                LOG.debug("stream {} closed: {}", name, e.getMessage());
+            }
+        }, name);
+        t.setDaemon(true);
+        t.start();
+        return t;
+    }
+
+    private static void join(Thread t) {
+        try {
+            t.join(500);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}

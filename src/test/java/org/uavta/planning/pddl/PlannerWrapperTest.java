@@ -1,0 +1,143 @@
+package org.uavta.planning.pddl;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TestProblems;
+import org.uavta.planning.lns.NativeBackend;
+
+/**
+ * The OPTIC backend against fake planners (test resources) that replay a transcript slowly,
+ * ignore SIGTERM, fork a child, or run out of memory: the deadline holds within a second,
+ * no process is left behind, and the best plan so far comes back.
+ */
+class PlannerWrapperTest {
+
+    private static final Duration DEADLINE = Duration.ofSeconds(2);
+    private static final Duration GRACE = Duration.ofMillis(500);
+
+    @TempDir
+    Path dir;
+
+    private final PlanningProblem problem = TestProblems.firstPlanning("patrol").interrupting();
+    private double secondMetric;
+
+    @AfterEach
+    void nothingIsLeftBehind() throws IOException {
+        assertThat(ProcessHandle.current().descendants().filter(PlannerProcess::running).toList())
+                .as("processes left behind").isEmpty();
+        Path pids = dir.resolve("pids");
+        if (Files.exists(pids)) {
+            for (String pid : Files.readAllLines(pids)) {
+                assertThat(ProcessHandle.of(Long.parseLong(pid.trim())).filter(PlannerProcess::running)).as("pid " + pid).isEmpty();
+            }
+        }
+    }
+
+    /** Copies a fake planner and an OPTIC-style transcript of two real plans (the second better) into the temp dir. */
+    private Path fake(String script) throws IOException {
+        Path target = dir.resolve(script);
+        try (InputStream in = getClass().getResourceAsStream("/fake-planners/" + script)) {
+            Files.copy(in, target);
+        }
+        target.toFile().setExecutable(true);
+        PddlProblem pddl = ProblemBuilder.build(problem);
+        NativeBackend nb = new NativeBackend();
+        Plan first = ((PlanningOutcome.Solved) nb.solve(problem, SolveLimits.iterations(0, 1))).plan();
+        Plan second = ((PlanningOutcome.Solved) nb.solve(problem, SolveLimits.iterations(500, 1))).plan();
+        secondMetric = second.thesisMetric();
+        List<String> t = new ArrayList<>(List.of("Number of literals: 24", "Initial heuristic = 9.000",
+                "b (8.000 | 6.666)b (7.000 | 9.333)(G)", "; LP calculated the cost", "",
+                "; Plan found with metric " + String.format(java.util.Locale.ROOT, "%.3f", first.thesisMetric()),
+                "; Time 0.00"));
+        t.addAll(PddlPlanWriter.write(pddl, first));
+        t.addAll(List.of("", "Resorting to best-first search", "b (7.000 | 3.333)(G)", "",
+                "; Plan found with metric " + String.format(java.util.Locale.ROOT, "%.3f", secondMetric), "; Time 0.02"));
+        t.addAll(PddlPlanWriter.write(pddl, second));
+        t.add("");
+        Files.write(dir.resolve("transcript.txt"), t);
+        return target;
+    }
+
+    private PlanningOutcome run(Path binary, long memoryKib) {
+        OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(binary, true, "test")), memoryKib, GRACE, System::nanoTime);
+        return b.solve(problem, new SolveLimits(DEADLINE, Long.MAX_VALUE, Long.MAX_VALUE, 1, 1));
+    }
+
+    private void assertBestPlanWithinDeadline(PlanningOutcome o) {
+        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(Duration.ofSeconds(1)));
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> {
+            assertThat(s.finished()).isFalse();
+            assertThat(s.plansFound()).isEqualTo(2);
+            assertThat(s.metric()).isCloseTo(secondMetric, org.assertj.core.data.Offset.offset(0.001));
+            TestProblems.assertValid(problem, s.plan());
+        });
+    }
+
+    @Test
+    void aSlowReplayIsStoppedAtTheDeadlineWithTheBestPlanSoFar() throws IOException {
+        assertBestPlanWithinDeadline(run(fake("replay-slowly.sh"), 4_000_000));
+    }
+
+    @Test
+    void aPlannerThatIgnoresSigtermIsKilled() throws IOException {
+        assertBestPlanWithinDeadline(run(fake("ignore-sigterm.sh"), 4_000_000));
+    }
+
+    @Test
+    void aChildThatWouldOutliveThePlannerIsEndedToo() throws IOException {
+        assertBestPlanWithinDeadline(run(fake("fork-child.sh"), 4_000_000));
+    }
+
+    @Test
+    void runningOutOfMemoryIsACrashWithTheTailOfStderr() throws IOException {
+        PlanningOutcome o = run(fake("eat-memory.sh"), 200_000);
+        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(Duration.ofSeconds(1)));
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Crashed.class, c -> {
+            assertThat(c.exitStatus()).isNotZero();
+            assertThat(String.join("\n", c.stderrTail())).contains("MemoryError");
+        });
+    }
+
+    @Test
+    void aMissingBinaryIsNotInstalledNamingThePath() {
+        Path missing = dir.resolve("no-such-optic");
+        OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(missing, false, "flag")));
+        assertThat(b.solve(problem, SolveLimits.iterations(1, 1))).isInstanceOfSatisfying(PlanningOutcome.NotInstalled.class,
+                n -> assertThat(n.pathTried()).contains(missing.toString()).contains("flag"));
+        assertThat(new OpticBackend(Optional.empty()).solve(problem, SolveLimits.iterations(1, 1)))
+                .isInstanceOf(PlanningOutcome.NotInstalled.class);
+    }
+
+    @Test
+    void theLocatorTakesTheFlagFirstAndNeverFallsBackFromANamedPath() throws IOException {
+        Path bin = dir.resolve("optic-clp");
+        Files.writeString(bin, "#!/bin/sh\n");
+        bin.toFile().setExecutable(true);
+        var env = java.util.Map.of("UAVTA_OPTIC", "/nowhere/optic", "PATH", dir.toString());
+        assertThat(PlannerLocator.locate(bin.toString(), "/cfg/optic", "UAVTA_OPTIC", env, List.of(), "optic-clp"))
+                .hasValueSatisfying(l -> assertThat(l.how()).isEqualTo("flag"));
+        assertThat(PlannerLocator.locate(null, null, "UAVTA_OPTIC", env, List.of(), "optic-clp"))
+                .hasValueSatisfying(l -> {
+                    assertThat(l.how()).isEqualTo("UAVTA_OPTIC");
+                    assertThat(l.found()).isFalse();
+                });
+        assertThat(PlannerLocator.locate(null, null, "UAVTA_OPTIC", java.util.Map.of("PATH", dir.toString()), List.of(), "optic-clp"))
+                .hasValueSatisfying(l -> assertThat(l.how()).isEqualTo("PATH"));
+    }
+}

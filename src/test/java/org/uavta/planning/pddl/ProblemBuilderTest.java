@@ -1,0 +1,94 @@
+package org.uavta.planning.pddl;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.Optional;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.junit.jupiter.api.Test;
+import org.uavta.model.Point;
+import org.uavta.model.Timeline;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
+import org.uavta.planning.TaskKind;
+import org.uavta.planning.TestProblems;
+import org.uavta.planning.Unassigned;
+
+class ProblemBuilderTest {
+
+    private static final Pattern DISTANCE = Pattern.compile("\\(= \\(distance (\\S+) (\\S+)\\) ([0-9.]+)\\)");
+
+    @Test
+    void theSameProblemGivesTheSameBytes() {
+        PlanningProblem p = TestProblems.firstPlanning("patrol").interrupting();
+        assertThat(ProblemBuilder.build(p).text()).isEqualTo(ProblemBuilder.build(p).text());
+        assertThat(ProblemBuilder.build(TestProblems.firstPlanning("patrol").interrupting()).text())
+                .isEqualTo(ProblemBuilder.build(p).text());
+    }
+
+    @Test
+    void noDistanceIsZeroAndAVehicleOnAGridPointStartsThere() {
+        String text = ProblemBuilder.build(TestProblems.firstPlanning("measurement").interrupting()).text();
+        Matcher m = DISTANCE.matcher(text);
+        int n = 0;
+        while (m.find()) {
+            n++;
+            assertThat(Double.parseDouble(m.group(3))).as(m.group()).isGreaterThan(0);
+            assertThat(m.group(1)).isNotEqualTo(m.group(2));
+        }
+        // 25 grid points, UAV_1 on one of them: 25 + 2 locations, both directions of every pair
+        assertThat(n).isEqualTo(27 * 26);
+        assertThat(text).doesNotContain("s-uav_1").contains("(is-at uav_1 l18)");
+    }
+
+    @Test
+    void coincidentTaskPointsShareOneLocation() {
+        PddlProblem p = ProblemBuilder.build(TestProblems.firstPlanning("mapping").interrupting());
+        // 4 strips of 3 parts: 4 points per strip, and 3 vehicle starts
+        assertThat(p.locations()).hasSize(16 + 3);
+        assertThat(p.text()).contains("(t-flight m1-s1-p1 l1 l2) (t-flight m1-s1-p1 l2 l1)")
+                .contains("(t-flight m1-s1-p2 l2 l3)");
+    }
+
+    @Test
+    void windowsAvailabilityAndEnduranceAreTimedLiterals() {
+        PlanningProblem p = PlanningProblem.builder("w", Timeline.SIMULATION)
+                .vehicle(new ProblemVehicle("UAV_1", Point.of(0, 0), 0, 900, 10, 30, 35))
+                .vehicle(new ProblemVehicle("UAV_2", Point.of(10, 0), 12.5, Double.POSITIVE_INFINITY, 5, 15, 20))
+                .task(new ProblemTask("P1.k1.s1", "P1", TaskKind.FLIGHT, Point.of(100, 0), Point.of(200, 0), true, 0,
+                        35, 85, 0, 0, 1))
+                .task(new ProblemTask("S1.s1", "S1", TaskKind.FLIGHT, Point.of(100, 50), Point.of(200, 50), false, 0,
+                        49, 75.5, 0, 0, 1))
+                .task(new ProblemTask("T1.track", "T1", TaskKind.TRACK, Point.of(300, 0), Point.of(300, 0), false, 0,
+                        -15, 19, 12, 18, 10))
+                .task(new ProblemTask("old", "P1", TaskKind.VISIT, Point.of(0, 50), Point.of(0, 50), false, 5,
+                        -100, -50, 0, 0, 1))
+                .build();
+        PddlProblem pddl = ProblemBuilder.build(p);
+        String t = pddl.text();
+        assertThat(t).contains("(available uav_1) (has-endurance uav_1) (at 900.000 (not (has-endurance uav_1)))")
+                .contains("(at 12.500 (available uav_2)) (has-endurance uav_2) (= (speed uav_2) 15.000)")
+                .contains("(at 35.000 (t-flight p1-k1-s1 l1 l2)) (at 85.000 (not (t-flight p1-k1-s1 l1 l2)))"
+                        + " (at 35.000 (t-flight p1-k1-s1 l2 l1)) (at 85.000 (not (t-flight p1-k1-s1 l2 l1)))")
+                .contains("(at 49.000 (t-flight s1-s1 l3 l4)) (at 75.500 (not (t-flight s1-s1 l3 l4)))")
+                .doesNotContain("(t-flight s1-s1 l4 l3)")
+                .contains("(= (target-min-speed t1-track) 12.000) (= (target-max-speed t1-track) 18.000) (t-track t1-track l5)"
+                        + " (at 19.000 (not (t-track t1-track l5)))")
+                .contains("(:goal (and (completed p1-k1-s1) (completed s1-s1) (completed t1-track)))")
+                .contains("(:metric minimize (+ (total-time) (move-time)))");
+        assertThat(pddl.left()).extracting(Unassigned::taskId).containsExactly("old");
+        assertThat(pddl.names().vehicle("UAV_1")).isEqualTo(Optional.of("UAV_1"));
+        assertThat(pddl.names().task("T1-TRACK")).contains("T1.track");
+    }
+
+    @Test
+    void namesAreSanitisedAndUnique() {
+        PddlNames n = new PddlNames();
+        assertThat(n.name("task", "M1.s1.p1")).isEqualTo("m1-s1-p1");
+        assertThat(n.name("task", "M1-s1-p1")).isEqualTo("m1-s1-p1_2");
+        assertThat(n.name("task", "1st mission")).isEqualTo("x1st-mission");
+        assertThat(n.id("task", "M1-S1-P1_2")).contains("M1-s1-p1");
+    }
+}
