@@ -1,0 +1,118 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import org.uavta.bench.Bench;
+import org.uavta.bench.BenchInstance;
+import org.uavta.bench.BenchInstances;
+import org.uavta.planning.PlanningBackend;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.backends.BackendChoice;
+import org.uavta.planning.backends.Backends;
+import org.uavta.planning.lns.NativeBackend;
+import org.uavta.scenario.InvalidInputException;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/** {@code uavta bench}: the benchmark table. */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = {"Solve named instances with every backend that can run here, side by side, and print a table:",
+                "time to the first and to the final plan, the metric (makespan + move time), and its ratio to the best known",
+                "(* marks a ratio to the best of this run where none is known). Every plan is checked by the validator."})
+final class BenchCommand implements Callable<Integer> {
+
+    @Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--instances", split = ",", paramLabel = "NAME",
+            description = "instances to run (default: all): grid-25, grid-36, grid-49, grid-64, grid-81, mapping, patrol, replan,"
+                    + " gen-200-10, gen-500-20, gen-1000-50")
+    List<String> instances;
+
+    @Option(names = "--budget", paramLabel = "TIME", defaultValue = "1s", converter = DurationConverter.class,
+            description = "wall-clock budget per instance and backend (default: ${DEFAULT-VALUE})")
+    Duration budget;
+
+    @Option(names = "--backends", split = ",", paramLabel = "NAME", defaultValue = "native,lpg,optic",
+            description = "backends to compare; lpg and optic only where installed (default: ${DEFAULT-VALUE})")
+    List<String> backends;
+
+    @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
+    long seed;
+
+    @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios", description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
+    Path scenarios;
+
+    @Option(names = "--convergence", description = "also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s)")
+    boolean convergence;
+
+    @Override
+    public Integer call() throws Exception {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        List<BenchInstance> list;
+        try {
+            list = BenchInstances.load(scenarios, instances == null ? BenchInstances.NAMES : instances);
+        } catch (InvalidInputException e) {
+            e.problems().forEach(err::println);
+            return Main.EXIT_BAD_INPUT;
+        } catch (IllegalArgumentException e) {
+            err.println("--instances: " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
+        List<PlanningBackend> bs = new ArrayList<>();
+        for (String b : backends) {
+            BackendChoice c;
+            try {
+                c = BackendChoice.parse(b);
+            } catch (IllegalArgumentException e) {
+                err.println("--backends: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+            Backends.Selection sel = Backends.select(c, Backends.Paths.fromEnvironment());
+            boolean runs = c == BackendChoice.NATIVE || !(sel.backend().solve(list.get(0).problem(),
+                    SolveLimits.iterations(1, 1).withThreads(1)) instanceof PlanningOutcome.NotInstalled);
+            out.println((runs ? "backend " : "skipped ") + sel.how());
+            if (runs) {
+                bs.add(sel.backend());
+            }
+        }
+        out.printf(Locale.ROOT, "machine: %d cores, Java %s, max heap %d MiB; budget %d ms per run, seed %d%n",
+                Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
+                Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed);
+        SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
+        Bench.run(list, bs, limits, out);
+        if (convergence) {
+            BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
+            NativeBackend nb = new NativeBackend();
+            double m10 = ((PlanningOutcome.Solved) nb.solve(big.problem(), limits.withSeed(seed).withThreads(2)
+                    .withStall(Long.MAX_VALUE))).plan().thesisMetric();
+            SolveLimits ten = new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
+            SolveLimits sixty = new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
+            double a = ((PlanningOutcome.Solved) nb.solve(big.problem(), ten)).plan().thesisMetric();
+            double b = ((PlanningOutcome.Solved) nb.solve(big.problem(), sixty)).plan().thesisMetric();
+            out.printf(Locale.ROOT, "convergence gen-1000-50: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: 10 s is %.2f %% above 60 s%n",
+                    m10, budget.toMillis(), a, b, 100 * (a / b - 1));
+        }
+        long peak = 0;
+        for (MemoryPoolMXBean p : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (p.getType() == MemoryType.HEAP && p.getPeakUsage() != null) {
+                peak += p.getPeakUsage().getUsed();
+            }
+        }
+        out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
+        out.flush();
+        return 0;
+    }
+}

@@ -1,0 +1,76 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+
+import org.uavta.planning.PlanJson;
+import org.uavta.planning.Planner;
+import org.uavta.planning.ProblemPair;
+import org.uavta.planning.backends.Backends;
+import org.uavta.scenario.Scenario;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code uavta plan SCENARIO}: plan once, without flying. */
+@Command(name = "plan", mixinStandardHelpOptions = true,
+        description = {"Plan a scenario once, at the time its first missions appear, without flying; print the plan and its metric.",
+                "Exit 0 when every task is planned, 1 when a task is left out or no plan was found, 2 on bad input."})
+final class PlanCommand implements Callable<Integer> {
+
+    @Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
+    Path scenarioFile;
+
+    @Mixin
+    PlannerOptionsMixin options;
+
+    @Option(names = "--t-rep", paramLabel = "SECONDS", defaultValue = "15",
+            description = "the plan starts this long after the missions appear (t_rep; default: ${DEFAULT-VALUE}, as in the thesis)")
+    double tRep;
+
+    @Option(names = "--json", description = "print the plan as JSON")
+    boolean json;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (!(tRep >= 0)) {
+            err.println("--t-rep: value " + tRep + " must be >= 0");
+            return Main.EXIT_BAD_INPUT;
+        }
+        Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
+        if (s.isEmpty()) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        PlannerOptions o = options.options;
+        Backends.Selection sel = o.backend(spec.commandLine());
+        ProblemPair pair = FirstPlanning.of(s.get(), tRep, o.objective(spec.commandLine()));
+        try (Planner planner = new Planner(sel.backend())) {
+            Planner.Result r = planner.plan(1, pair, o.limits());
+            if (json) {
+                r.plan().ifPresent(p -> out.println(PlanJson.write(p)));
+            } else {
+                out.println("planner: " + sel.how());
+                out.printf("problem: %s, plan time 0 = %d ms: %d vehicles, %d tasks%n", s.get().name(),
+                        pair.interrupting().timeline().offset().millis(), pair.interrupting().vehicles().size(),
+                        pair.interrupting().tasks().size());
+                r.plan().ifPresent(p -> PlanPrinter.print(out, r.chosenProblem().orElseThrow(), p));
+                PlanPrinter.summary(out, r);
+            }
+            out.flush();
+            if (r.plan().isEmpty()) {
+                err.println("no plan: " + PlanPrinter.describe(r.interrupting()));
+                return Main.EXIT_FAILED;
+            }
+            return r.plan().get().unassigned().isEmpty() ? 0 : Main.EXIT_FAILED;
+        }
+    }
+}
