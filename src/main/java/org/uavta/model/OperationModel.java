@@ -34,6 +34,7 @@ public final class OperationModel {
     private final Map<String, Vehicle> vehicles = new LinkedHashMap<>();
     private final Map<String, MissionEntry> missions = new LinkedHashMap<>();
     private final Map<String, Task> tasks = new LinkedHashMap<>();
+    private final java.util.Set<String> retired = new java.util.HashSet<>();
     private AbsoluteTime now = AbsoluteTime.ZERO;
     private Timeline timeline = Timeline.SIMULATION;
 
@@ -143,7 +144,7 @@ public final class OperationModel {
                 throw new IllegalStateException("decomposer gave task " + t.id() + " of mission " + t.missionId()
                         + " for mission " + e.mission().id());
             }
-            if (!tasks.containsKey(t.id())) {
+            if (!tasks.containsKey(t.id()) && !retired.contains(t.id())) {
                 fresh.add(t.rebase(timeline));
             }
         }
@@ -218,6 +219,25 @@ public final class OperationModel {
         Task updated = t.withState(state);
         tasks.put(taskId, updated);
         return updated;
+    }
+
+    /**
+     * Gives up open tasks (their window has passed): they leave the model for good; a
+     * mission that decomposes again does not bring them back.
+     *
+     * @return the tasks removed
+     */
+    public synchronized List<Task> dropTasks(Collection<String> taskIds) {
+        List<Task> out = new ArrayList<>();
+        for (String id : taskIds) {
+            Task t = tasks.get(id);
+            if (t != null && t.isOpen()) {
+                tasks.remove(id);
+                retired.add(id);
+                out.add(t);
+            }
+        }
+        return out;
     }
 
     /** Sets the state of several tasks at once. */

@@ -46,6 +46,17 @@ public final class ProblemFactory {
      */
     public static ProblemPair build(OperationModel model, Optional<Plan> current, AbsoluteTime offset,
                                     Objective objective, TravelModel travel, String name) {
+        return build(model, current, offset, objective, travel, name, Set.of());
+    }
+
+    /**
+     * The same, leaving out vehicles that take no task whatever the plan says (those tracking
+     * a target).
+     *
+     * @param unavailable ids of vehicles to leave out of both problems
+     */
+    public static ProblemPair build(OperationModel model, Optional<Plan> current, AbsoluteTime offset,
+                                    Objective objective, TravelModel travel, String name, Set<String> unavailable) {
         Objects.requireNonNull(current, "current");
         Timeline tl = Timeline.startingAt(offset);
         AbsoluteTime now = model.now();
@@ -58,6 +69,9 @@ public final class ProblemFactory {
         Map<String, String> executing = new HashMap<>();
         Set<String> trackingTasks = new HashSet<>();
         for (Vehicle v : model.vehicles()) {
+            if (unavailable.contains(v.id())) {
+                continue;
+            }
             double endurance = v.tRem() - ahead;
             Estimate e = current.map(p -> estimate(model, p, v, offset)).orElse(Estimate.idle(v.position()));
             done.addAll(e.done);

@@ -1,0 +1,380 @@
+package org.uavta.control;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.Set;
+import java.util.SplittableRandom;
+import java.util.concurrent.CompletableFuture;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.FlightTask;
+import org.uavta.model.Mission;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Task;
+import org.uavta.model.TaskState;
+import org.uavta.model.TrackTask;
+import org.uavta.model.Vehicle;
+import org.uavta.model.VisitTask;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanElement;
+import org.uavta.planning.Planner;
+import org.uavta.planning.ProblemFactory;
+import org.uavta.planning.ProblemPair;
+import org.uavta.planning.Unassigned;
+import org.uavta.planning.Variant;
+
+/**
+ * The controller (thesis 6.3): holds the model, the planner and the current plan; registers
+ * vehicles; adds and ends missions for the operator and replans on each change, and when
+ * patrols need their next periods; applies the newest plan as way-points; follows way-point
+ * completion.
+ *
+ * <p>Threads: every method is called on the simulation thread. Planning runs on the
+ * planner's threads; a result is applied on the simulation thread by {@link #tick}, at its
+ * plan's start (t_offset), and only if no newer replanning has started.
+ */
+public final class Controller implements SimulationListener {
+
+    private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
+
+    private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
+                           CompletableFuture<Planner.Result> result) {
+    }
+
+    private final OperationModel model;
+    private final Planner planner;
+    private final ControllerConfig config;
+    private final RunRecorder recorder;
+    private final SplittableRandom rng;
+    private Simulator sim;
+    private final Map<String, Vehicle> registered = new LinkedHashMap<>();
+    private final Map<String, AbsoluteTime> registeredAt = new HashMap<>();
+    private final Map<String, List<WayPoint>> remaining = new HashMap<>();
+    private final Map<String, String> tracking = new HashMap<>();
+    private final Map<String, Point> trackTarget = new HashMap<>();
+    private Optional<Plan> current = Optional.empty();
+    private long generation;
+    private Pending pending;
+    private final List<String> reasons = new ArrayList<>();
+
+    /**
+     * A controller.
+     *
+     * @param model    the operation
+     * @param planner  the planning module
+     * @param config   how to replan
+     * @param recorder where the run is recorded
+     */
+    public Controller(OperationModel model, Planner planner, ControllerConfig config, RunRecorder recorder) {
+        this.model = Objects.requireNonNull(model, "model");
+        this.planner = Objects.requireNonNull(planner, "planner");
+        this.config = Objects.requireNonNull(config, "config");
+        this.recorder = Objects.requireNonNull(recorder, "recorder");
+        this.rng = new SplittableRandom(config.seed());
+    }
+
+    /** Connects the simulator the controller commands. */
+    public void attach(Simulator simulator) {
+        this.sim = Objects.requireNonNull(simulator, "simulator");
+    }
+
+    /** The operation model. */
+    public OperationModel model() {
+        return model;
+    }
+
+    /** The plan being flown, if any. */
+    public Optional<Plan> currentPlan() {
+        return current;
+    }
+
+    /** Vehicles tracking a target, with their tracking mission. */
+    public Map<String, String> tracking() {
+        return Map.copyOf(tracking);
+    }
+
+    /** Whether a replanning is under way or due. */
+    public boolean busy() {
+        return pending != null || !reasons.isEmpty();
+    }
+
+    // ------------------------------------------------------------------ simulator side
+
+    @Override
+    public void vehicleRegistered(Vehicle description) {
+        registered.put(description.id(), description);
+        registeredAt.put(description.id(), sim.now());
+        model.putVehicle(description);
+        recorder.event(new RunEvent.VehicleRegistered(sim.now(), description.id()));
+    }
+
+    @Override
+    public void wayPointReached(WayPointEvent e) {
+        String v = e.vehicleId();
+        WayPoint wp = e.wayPoint();
+        boolean visit = wp.startsTask().isPresent() && wp.startsTask().equals(wp.endsTask());
+        if (e.phase() == WayPointEvent.Phase.ARRIVED) {
+            // a flight or a track ends on arrival, even where the vehicle then holds
+            if (wp.endsTask().isPresent() && !visit) {
+                complete(wp.endsTask().get(), v, e.arrivedAt());
+            }
+            return;
+        }
+        List<WayPoint> rest = remaining.getOrDefault(v, new ArrayList<>());
+        int i = rest.indexOf(wp);
+        if (i >= 0) {
+            rest.subList(0, i + 1).clear();
+        }
+        if (visit) {
+            start(wp.startsTask().get(), v, e.holdStart());
+            complete(wp.endsTask().get(), v, e.doneAt());
+        } else {
+            wp.endsTask().ifPresent(t -> complete(t, v, e.arrivedAt()));
+            wp.startsTask().ifPresent(t -> start(t, v, e.doneAt()));
+        }
+        if (tracking.containsKey(v) && (wp.tracking() || wp.endsTask().isPresent())) {
+            Point c = trackTarget.get(v);
+            double ang = rng.nextDouble() * 2 * Math.PI;
+            double r = config.trackingRadius() * Math.sqrt(rng.nextDouble());
+            WayPoint next = new WayPoint(Point.of(c.x() + r * Math.cos(ang), c.y() + r * Math.sin(ang)), wp.height(),
+                    Optional.empty(), Optional.empty(), 0, Optional.empty(), Optional.empty(), true);
+            append(v, next);
+        } else if (rest.isEmpty()) {
+            append(v, WayPoint.waitAt(sim.position(v), wp.height(), sim.now().plusSeconds(config.waitLoopSeconds())));
+        }
+    }
+
+    private void append(String v, WayPoint wp) {
+        remaining.computeIfAbsent(v, k -> new ArrayList<>()).add(wp);
+        sim.appendWayPoints(v, List.of(wp));
+    }
+
+    private void start(String taskId, String vehicle, AbsoluteTime at) {
+        if (model.task(taskId).filter(Task::isOpen).isPresent()) {
+            model.setState(taskId, TaskState.EXECUTING);
+            recorder.started(taskId, at);
+            recorder.event(new RunEvent.TaskStarted(at, taskId, vehicle));
+        }
+    }
+
+    private void complete(String taskId, String vehicle, AbsoluteTime at) {
+        Optional<Task> t = model.task(taskId);
+        if (t.isEmpty() || !t.get().isOpen()) {
+            return;
+        }
+        model.setState(taskId, TaskState.COMPLETED);
+        recorder.completed(taskId, vehicle, at);
+        recorder.event(new RunEvent.TaskCompleted(at, taskId, vehicle));
+        if (t.get() instanceof TrackTask k) {
+            tracking.put(vehicle, k.missionId());
+            trackTarget.put(vehicle, k.at());
+            recorder.event(new RunEvent.TrackingStarted(at, k.missionId(), vehicle));
+            // the vehicle now tracks: nothing else is planned for it
+            remaining.put(vehicle, new ArrayList<>());
+            sim.replaceFlightPlan(vehicle, at, List.of());
+        }
+    }
+
+    // ------------------------------------------------------------------ operator side
+
+    /** The operator adds a mission now, with its default priority. */
+    public void addMission(Mission m) {
+        addMission(m, m.defaultPriority());
+    }
+
+    /** The operator adds a mission now. */
+    public void addMission(Mission m, double priority) {
+        AbsoluteTime now = sim.now();
+        model.advanceTo(now);
+        List<Task> tasks = model.addMission(m, priority);
+        tasks.forEach(t -> recorder.task(t.id(), t.missionId()));
+        recorder.event(new RunEvent.MissionAdded(now, m.id(), m.kind(), tasks.size()));
+        reasons.add("mission " + m.id() + " added");
+    }
+
+    /** The operator ends a mission now: its open tasks go, a vehicle tracking for it is freed. */
+    public void endMission(String missionId) {
+        AbsoluteTime now = sim.now();
+        List<Task> dropped = model.removeMission(missionId);
+        recorder.event(new RunEvent.MissionEnded(now, missionId, dropped.size()));
+        for (String v : new ArrayList<>(tracking.keySet())) {
+            if (tracking.get(v).equals(missionId)) {
+                tracking.remove(v);
+                trackTarget.remove(v);
+                WayPoint hold = WayPoint.waitAt(sim.position(v), 100, now.plusSeconds(config.waitLoopSeconds()));
+                remaining.put(v, new ArrayList<>(List.of(hold)));
+                sim.replaceFlightPlan(v, now, List.of(hold));
+            }
+        }
+        reasons.add("mission " + missionId + " ended");
+    }
+
+    // ------------------------------------------------------------------ time
+
+    /**
+     * Called by the simulation on its thread as time goes on: lets patrols grow, gives up
+     * tasks whose window has passed, applies a plan that is due, and starts a replanning
+     * when one is needed. In virtual time ({@link ControllerConfig#waitForPlans()}) it blocks
+     * at a plan's t_offset until that plan is there.
+     */
+    public void tick(AbsoluteTime now) {
+        List<Task> grown = model.advanceTo(now);
+        if (!grown.isEmpty()) {
+            grown.forEach(t -> recorder.task(t.id(), t.missionId()));
+            reasons.add(grown.size() + " tasks of new patrol periods");
+        }
+        dropExpired(now);
+        if (pending != null && !pending.offset().isAfter(now)) {
+            if (config.waitForPlans() || pending.result().isDone()) {
+                apply(pending, pending.result().join(), now);
+                pending = null;
+            }
+        } else if (pending != null && !config.waitForPlans() && pending.result().isDone()) {
+            // real time: an early plan waits for its offset; nothing to do yet
+            LOG.trace("plan {} ready before its offset", pending.generation());
+        }
+        if (!reasons.isEmpty()) {
+            replan(now, String.join("; ", reasons));
+            reasons.clear();
+        }
+    }
+
+    private void dropExpired(AbsoluteTime now) {
+        List<String> expired = new ArrayList<>();
+        for (Task t : model.openTasks()) {
+            if (t.state() == TaskState.PENDING && t.window().hasDeadline()
+                    && t.timeline().toAbsolute(t.window().deadline()).isBefore(now)) {
+                expired.add(t.id());
+            }
+        }
+        if (!expired.isEmpty()) {
+            model.dropTasks(expired);
+            recorder.event(new RunEvent.TasksDropped(now, expired, "their deadline passed before a vehicle did them"));
+            LOG.info("gave up {} tasks whose deadline passed: {}", expired.size(), expired);
+        }
+    }
+
+    private void refreshVehicles(AbsoluteTime now) {
+        for (Vehicle v : registered.values()) {
+            double used = now.secondsSince(registeredAt.get(v.id()));
+            model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used)));
+        }
+    }
+
+    private void replan(AbsoluteTime now, String reason) {
+        refreshVehicles(now);
+        long gen = ++generation;
+        AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
+        ProblemPair pair = ProblemFactory.build(model, current, offset, config.objective(), config.travel(), "plan-" + gen,
+                new HashSet<>(tracking.keySet()));
+        recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
+        LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
+        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, config.limits().withSeed(config.limits().seed() + gen), r -> {
+        });
+        if (pending != null) {
+            Pending old = pending;
+            if (config.waitForPlans()) {
+                // virtual time: record the superseded replanning now, so that runs repeat exactly
+                record(old, old.result().join(), false);
+            } else {
+                old.result().thenAccept(r -> record(old, r, false));
+            }
+        }
+        pending = new Pending(gen, now, offset, reason, pair, f);
+    }
+
+    private void record(Pending p, Planner.Result r, boolean applied) {
+        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
+                r.chosen(), r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
+                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), applied,
+                r.plan().map(Plan::unassigned).orElse(List.of())));
+        if (!applied) {
+            recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(),
+                    r.plan().isEmpty() ? "no plan was found" : "a newer replanning started"));
+        }
+    }
+
+    private void apply(Pending p, Planner.Result r, AbsoluteTime now) {
+        if (r.plan().isEmpty()) {
+            record(p, r, false);
+            LOG.warn("replanning {} found no plan; the vehicles go on with the current one", p.generation());
+            return;
+        }
+        record(p, r, true);
+        Plan plan = r.plan().get();
+        Variant variant = r.chosen().orElseThrow();
+        current = Optional.of(plan);
+        model.rebaseTo(plan.timeline());
+        Set<String> planned = new HashSet<>();
+        for (var route : plan.routes().entrySet()) {
+            for (PlanElement.TaskStep s : plan.taskSteps(route.getKey())) {
+                planned.add(s.taskId());
+                recorder.planned(s.taskId(), route.getKey());
+                if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
+                    model.setState(s.taskId(), TaskState.PENDING);
+                }
+            }
+        }
+        Map<String, String> keepExecuting = variant == Variant.NON_INTERRUPTING ? p.pair().executingAtOffset() : Map.of();
+        for (String v : registered.keySet()) {
+            if (tracking.containsKey(v)) {
+                continue;
+            }
+            List<WayPoint> wps = new ArrayList<>();
+            Point from = sim.position(v);
+            for (var e : keepExecuting.entrySet()) {
+                if (e.getValue().equals(v)) {
+                    // the unchangeable part: the way-points up to the end of the task it finishes
+                    List<WayPoint> rest = remaining.getOrDefault(v, List.of());
+                    for (int k = 0; k < rest.size(); k++) {
+                        WayPoint end = rest.get(k);
+                        if (end.endsTask().filter(e.getKey()::equals).isPresent()) {
+                            wps.addAll(rest.subList(0, k));
+                            // the old plan's next task and hold, merged into this way-point, are not kept
+                            boolean visit = end.startsTask().equals(end.endsTask());
+                            wps.add(visit ? end : new WayPoint(end.point(), end.height(), end.expectedAt(), Optional.empty(), 0,
+                                    Optional.empty(), end.endsTask(), false));
+                            from = end.point();
+                            break;
+                        }
+                    }
+                }
+            }
+            wps.addAll(WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit));
+            remaining.put(v, new ArrayList<>(wps));
+            sim.replaceFlightPlan(v, p.offset(), wps);
+        }
+        recorder.event(new RunEvent.PlanApplied(now, p.generation(), variant.name().toLowerCase(java.util.Locale.ROOT)));
+        Set<String> leftOut = new HashSet<>();
+        plan.unassigned().stream().map(Unassigned::taskId).forEach(leftOut::add);
+        boolean missing = model.openTasks().stream().anyMatch(t -> t.state() == TaskState.PENDING
+                && !planned.contains(t.id()) && !leftOut.contains(t.id()) && !keepExecuting.containsKey(t.id()));
+        if (missing) {
+            reasons.add("tasks the plan assumed done are not done yet");
+        }
+    }
+
+    private double heightOf(String taskId) {
+        Optional<Task> t = model.task(taskId);
+        if (t.isPresent() && t.get() instanceof FlightTask f) {
+            return f.height();
+        }
+        if (t.isPresent() && t.get() instanceof VisitTask v) {
+            return v.height();
+        }
+        return 100;
+    }
+
+    private boolean isVisit(String taskId) {
+        return model.task(taskId).filter(t -> t instanceof VisitTask).isPresent();
+    }
+}

@@ -1,0 +1,42 @@
+package org.uavta.control;
+
+import java.util.Objects;
+
+import org.uavta.planning.Objective;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TravelModel;
+
+/**
+ * How the controller replans.
+ *
+ * @param tRepSeconds       a new plan starts this long after its replanning starts (t_rep, 15 s in the thesis)
+ * @param limits            limits of each planning
+ * @param objective         objective of every problem
+ * @param travel            travel model of every problem
+ * @param waitForPlans      virtual time: the simulation waits at t_offset until the plan is there (reproducible);
+ *                          false in real time, where a late plan starts from the vehicle's current position
+ * @param trackingRadius    auto-tracking: random way-points within this many metres of the target
+ * @param waitLoopSeconds   a vehicle without a plan holds in loops of this length
+ * @param seed              seed of the controller's own random choices (auto-tracking way-points)
+ */
+public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
+                               boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed) {
+
+    public ControllerConfig {
+        Objects.requireNonNull(limits, "limits");
+        Objects.requireNonNull(objective, "objective");
+        Objects.requireNonNull(travel, "travel");
+        if (!(tRepSeconds >= 0) || !Double.isFinite(tRepSeconds)) {
+            throw new IllegalArgumentException("tRepSeconds (" + tRepSeconds + ") must be >= 0");
+        }
+        if (!(trackingRadius > 0) || !(waitLoopSeconds > 0)) {
+            throw new IllegalArgumentException("trackingRadius (" + trackingRadius + ") and waitLoopSeconds ("
+                    + waitLoopSeconds + ") must be > 0");
+        }
+    }
+
+    /** The thesis' settings (t_rep 15 s) with these limits, waiting for plans in virtual time. */
+    public static ControllerConfig thesis(SolveLimits limits) {
+        return new ControllerConfig(15, limits, Objective.THESIS, TravelModel.STRAIGHT_LINE, true, 40, 30, limits.seed());
+    }
+}

@@ -1,0 +1,94 @@
+package org.uavta.control;
+
+import java.time.Duration;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.Unassigned;
+import org.uavta.planning.Variant;
+
+/**
+ * What happened in a run: every replanning, every task, every vehicle's trajectory, and the
+ * events in time order.
+ *
+ * @param replannings  in the order they started
+ * @param tasks        by task id, in the order they were created
+ * @param trajectories by vehicle id: samples of the flown path
+ * @param events       every event, in time order
+ * @param end          when the run stopped
+ */
+public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> tasks,
+                        Map<String, List<Sample>> trajectories, List<RunEvent> events, AbsoluteTime end) {
+
+    public RunRecord {
+        replannings = List.copyOf(replannings);
+        tasks = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(tasks));
+        trajectories = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(trajectories));
+        events = List.copyOf(events);
+    }
+
+    /**
+     * One replanning.
+     *
+     * @param generation        its number
+     * @param requestedAt       when it started
+     * @param offset            when its plan starts
+     * @param reason            why it was started
+     * @param backend           the backend
+     * @param chosen            the variant kept
+     * @param costInterrupting  cost of the interrupting plan (NaN if none)
+     * @param costNonInterrupting cost of the non-interrupting plan (NaN if none)
+     * @param planningTime      how long planning took
+     * @param problem           the problem of the kept plan (the interrupting one if none was kept)
+     * @param plan              the kept plan
+     * @param applied           whether it was applied (false when a newer replanning started first)
+     * @param unassigned        tasks the kept plan leaves out
+     */
+    public record Replanning(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend,
+                             Optional<Variant> chosen, double costInterrupting, double costNonInterrupting,
+                             Duration planningTime, PlanningProblem problem, Optional<Plan> plan, boolean applied,
+                             List<Unassigned> unassigned) {
+    }
+
+    /**
+     * One task.
+     *
+     * @param taskId      the task
+     * @param missionId   its mission
+     * @param plannedFor  the vehicle the last applied plan gave it to
+     * @param startedAt   when a vehicle began it
+     * @param completedAt when it was completed
+     * @param doneBy      the vehicle that completed it
+     */
+    public record TaskRecord(String taskId, String missionId, Optional<String> plannedFor, Optional<AbsoluteTime> startedAt,
+                             Optional<AbsoluteTime> completedAt, Optional<String> doneBy) {
+    }
+
+    /**
+     * A point of a trajectory.
+     *
+     * @param at    when
+     * @param point where
+     */
+    public record Sample(AbsoluteTime at, Point point) {
+    }
+
+    /** The tasks of one mission. */
+    public List<TaskRecord> tasksOf(String missionId) {
+        return tasks.values().stream().filter(t -> t.missionId().equals(missionId)).toList();
+    }
+
+    /** When every task of a mission was completed, if all were. */
+    public Optional<AbsoluteTime> missionCompleted(String missionId) {
+        List<TaskRecord> ts = tasksOf(missionId);
+        if (ts.isEmpty() || ts.stream().anyMatch(t -> t.completedAt().isEmpty())) {
+            return Optional.empty();
+        }
+        return ts.stream().map(t -> t.completedAt().orElseThrow()).max(AbsoluteTime::compareTo);
+    }
+}

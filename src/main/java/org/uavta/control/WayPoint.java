@@ -1,0 +1,68 @@
+package org.uavta.control;
+
+import java.util.Objects;
+import java.util.Optional;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+
+/**
+ * A way-point of a vehicle's flight plan (thesis 7.4).
+ *
+ * @param point        where to fly
+ * @param height       flight height, metres
+ * @param expectedAt   when the plan expects the vehicle there (the simulator may fly faster, up to v_max, to keep it), if known
+ * @param notBefore    stay (hover or loiter) until then before going on, if set
+ * @param holdSeconds  then stay this long more (a visit); 0 for none
+ * @param startsTask   the task that begins when the vehicle leaves this way-point (a flight's A, a visit's point), if any
+ * @param endsTask     the task that ends when this way-point is done (a flight's B, a visit's point, a track's target), if any
+ * @param tracking     whether it is part of tracking a target
+ */
+public record WayPoint(Point point, double height, Optional<AbsoluteTime> expectedAt, Optional<AbsoluteTime> notBefore,
+                       double holdSeconds, Optional<String> startsTask, Optional<String> endsTask, boolean tracking) {
+
+    public WayPoint {
+        Objects.requireNonNull(point, "point");
+        Objects.requireNonNull(expectedAt, "expectedAt");
+        Objects.requireNonNull(notBefore, "notBefore");
+        Objects.requireNonNull(startsTask, "startsTask");
+        Objects.requireNonNull(endsTask, "endsTask");
+        if (!(holdSeconds >= 0)) {
+            throw new IllegalArgumentException("holdSeconds (" + holdSeconds + ") must be >= 0");
+        }
+    }
+
+    /** A plain way-point to fly through. */
+    public static WayPoint through(Point p, double height, Optional<AbsoluteTime> expectedAt) {
+        return new WayPoint(p, height, expectedAt, Optional.empty(), 0, Optional.empty(), Optional.empty(), false);
+    }
+
+    /** A way-point to wait at until {@code until} (a loiter for a fixed-wing, a hover for a VTOL). */
+    public static WayPoint waitAt(Point p, double height, AbsoluteTime until) {
+        return new WayPoint(p, height, Optional.empty(), Optional.of(until), 0, Optional.empty(), Optional.empty(), false);
+    }
+
+    /** Whether the vehicle stays at this way-point for a while. */
+    public boolean holds() {
+        return notBefore.isPresent() || holdSeconds > 0;
+    }
+
+    WayPoint withStart(String taskId, Optional<AbsoluteTime> notBeforeTime) {
+        return new WayPoint(point, height, expectedAt, laterOf(notBefore, notBeforeTime), holdSeconds, Optional.of(taskId), endsTask, tracking);
+    }
+
+    WayPoint withHold(Optional<AbsoluteTime> notBeforeTime, double seconds, String startTask, String endTask) {
+        return new WayPoint(point, height, expectedAt, laterOf(notBefore, notBeforeTime), holdSeconds + seconds,
+                startTask != null ? Optional.of(startTask) : startsTask, endTask != null ? Optional.of(endTask) : endsTask, tracking);
+    }
+
+    private static Optional<AbsoluteTime> laterOf(Optional<AbsoluteTime> a, Optional<AbsoluteTime> b) {
+        if (a.isEmpty()) {
+            return b;
+        }
+        if (b.isEmpty()) {
+            return a;
+        }
+        return Optional.of(a.get().isAfter(b.get()) ? a.get() : b.get());
+    }
+}

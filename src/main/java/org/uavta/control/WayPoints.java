@@ -1,0 +1,89 @@
+package org.uavta.control;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.function.Function;
+
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+import org.uavta.model.Timeline;
+import org.uavta.planning.PlanElement;
+
+/**
+ * A vehicle's plan elements as way-points (thesis 7.4): no two consecutive way-points at the
+ * same place (except after a visit, whose way-point must end with the visit); a wait becomes
+ * a hold (loiter or hover) until the next element starts; a flight is its start (the task
+ * begins when the vehicle leaves it) and its end (the task ends on arrival); a visit is one
+ * way-point held for its duration; a track is one way-point at the target.
+ */
+public final class WayPoints {
+
+    private static final double SAME = 1e-6;
+
+    private WayPoints() {
+    }
+
+    /**
+     * The way-points of a route.
+     *
+     * @param route    the elements, in time order
+     * @param timeline the plan's timeline
+     * @param from     where the vehicle is when the route begins
+     * @param heightOf the flight height of a task, by id
+     * @param isVisit  whether a task id is a visit
+     */
+    public static List<WayPoint> of(List<PlanElement> route, Timeline timeline, Point from, Function<String, Double> heightOf,
+                                    Function<String, Boolean> isVisit) {
+        List<WayPoint> out = new ArrayList<>();
+        Point at = from;
+        double height = 100;
+        for (PlanElement e : route) {
+            AbsoluteTime start = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start()));
+            AbsoluteTime end = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.end()));
+            if (e instanceof PlanElement.Move m) {
+                out.add(WayPoint.through(m.to(), height, Optional.of(end)));
+                at = m.to();
+            } else if (e instanceof PlanElement.Wait w) {
+                holdAt(out, at, w.at(), height, Optional.of(end), 0, null, null);
+                at = w.at();
+            } else {
+                PlanElement.TaskStep s = (PlanElement.TaskStep) e;
+                height = heightOf.apply(s.taskId());
+                if (Boolean.TRUE.equals(isVisit.apply(s.taskId()))) {
+                    holdAt(out, at, s.from(), height, Optional.of(start), s.duration(), s.taskId(), s.taskId());
+                } else if (s.from().distanceTo(s.to()) <= SAME) {
+                    // a track: one way-point at the target; the task ends on arrival
+                    WayPoint last = out.isEmpty() ? null : out.get(out.size() - 1);
+                    if (last != null && last.point().distanceTo(s.from()) <= SAME) {
+                        out.set(out.size() - 1, new WayPoint(last.point(), height, last.expectedAt(), last.notBefore(),
+                                last.holdSeconds(), last.startsTask(), Optional.of(s.taskId()), false));
+                    } else {
+                        out.add(new WayPoint(s.from(), height, Optional.of(end), Optional.empty(), 0,
+                                Optional.empty(), Optional.of(s.taskId()), false));
+                    }
+                } else {
+                    holdAt(out, at, s.from(), height, Optional.of(start), 0, s.taskId(), null);
+                    out.add(new WayPoint(s.to(), height, Optional.of(end), Optional.empty(), 0, Optional.empty(),
+                            Optional.of(s.taskId()), false));
+                }
+                at = s.to();
+            }
+        }
+        return out;
+    }
+
+    /** Holds at {@code p}: on the last way-point if it is there, else on a new one. */
+    private static void holdAt(List<WayPoint> out, Point at, Point p, double height, Optional<AbsoluteTime> notBefore,
+                               double seconds, String startTask, String endTask) {
+        WayPoint last = out.isEmpty() ? null : out.get(out.size() - 1);
+        // a visit's way-point is not held longer: its end is when its own hold ends
+        boolean visit = last != null && last.startsTask().isPresent() && last.startsTask().equals(last.endsTask());
+        if (last != null && last.point().distanceTo(p) <= SAME && !visit) {
+            out.set(out.size() - 1, last.withHold(notBefore, seconds, startTask, endTask));
+            return;
+        }
+        out.add(new WayPoint(p, height, Optional.empty(), Optional.empty(), 0, Optional.empty(), Optional.empty(), false)
+                .withHold(notBefore, seconds, startTask, endTask));
+    }
+}

@@ -1,0 +1,309 @@
+package org.uavta.sim;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+
+import org.uavta.control.SimulationListener;
+import org.uavta.control.Simulator;
+import org.uavta.control.WayPoint;
+import org.uavta.control.WayPointEvent;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+import org.uavta.model.Vehicle;
+
+/**
+ * A deterministic 2D flight simulator. Time advances in fixed steps of {@link Config#stepMillis()}
+ * by {@link #step()}; vehicles are stepped in registration order and way-point events are
+ * delivered after every vehicle has moved, in that order. Nothing here is random.
+ *
+ * <p>Kinematics: a vehicle flies toward its current way-point at v_opt, or at the speed that
+ * brings it there at the way-point's expected time, kept in [v_min, v_max]. A fixed-wing
+ * (v_min &gt; 0) turns at most {@link Config#turnRateDegPerS()}; a VTOL (v_min = 0) turns at
+ * once. A way-point is reached within {@link Config#acceptRadius()} metres, or when a
+ * fixed-wing passes it within two turn radii. Holding is a hover for a VTOL and a loiter
+ * circle of {@link Config#loiterRadius()} metres at v_min for a fixed-wing (AgentFly could not
+ * hover, thesis 7.4).
+ */
+public final class FlightSimulator implements Simulator {
+
+    /**
+     * Settings.
+     *
+     * @param stepMillis      length of a step, ms
+     * @param turnRateDegPerS fixed-wing turn rate, degrees per second
+     * @param acceptRadius    a way-point is reached this close, metres
+     * @param loiterRadius    radius of a fixed-wing's loiter circle, metres
+     * @param xMin            world west edge: the map's extent; vehicles may fly past it (the thesis' own ME1
+     *                        grid reaches y = -650, 7 m past the south edge), which {@link #outside} tells
+     * @param xMax            world east edge
+     * @param yMin            world south edge
+     * @param yMax            world north edge
+     */
+    public record Config(long stepMillis, double turnRateDegPerS, double acceptRadius, double loiterRadius,
+                         double xMin, double xMax, double yMin, double yMax) {
+
+        /** 100 ms steps, 60 deg/s, 5 m, 25 m, the thesis' world. */
+        public static final Config DEFAULT = new Config(100, 60, 5, 25, -1024, 1024, -643, 643);
+
+        public Config {
+            if (stepMillis < 1 || !(turnRateDegPerS > 0) || !(acceptRadius > 0) || !(loiterRadius > 0)) {
+                throw new IllegalArgumentException("bad simulator settings: step " + stepMillis + " ms, turn rate "
+                        + turnRateDegPerS + ", accept radius " + acceptRadius + ", loiter radius " + loiterRadius);
+            }
+        }
+    }
+
+    private final class Body {
+        final Vehicle spec;
+        double x;
+        double y;
+        double heading;
+        double speed;
+        boolean spawned;
+        final Deque<WayPoint> plan = new ArrayDeque<>();
+        AbsoluteTime replaceFrom;
+        List<WayPoint> replacement;
+        AbsoluteTime arrivedAt;
+        AbsoluteTime holdStart;
+        AbsoluteTime holdEnd;
+
+        Body(Vehicle v) {
+            spec = v;
+            x = v.position().x();
+            y = v.position().y();
+            speed = v.canHover() ? 0 : v.vMin();
+        }
+
+        double turnRate() {
+            return Math.toRadians(config.turnRateDegPerS());
+        }
+
+        double turnRadius() {
+            return spec.canHover() ? 0 : Math.max(speed, spec.vMin()) / turnRate();
+        }
+    }
+
+    private final Config config;
+    private final Map<String, Body> bodies = new LinkedHashMap<>();
+    private AbsoluteTime now;
+    private SimulationListener listener;
+
+    /** A simulator starting at time 0. */
+    public FlightSimulator(Config config) {
+        this.config = Objects.requireNonNull(config, "config");
+        this.now = AbsoluteTime.ZERO;
+    }
+
+    /** The listener told of registrations and way-points (the controller). */
+    public void setListener(SimulationListener l) {
+        this.listener = Objects.requireNonNull(l, "listener");
+    }
+
+    /** Registers a vehicle; it appears at its position when {@link #spawn} is called. */
+    public void register(Vehicle v) {
+        if (bodies.containsKey(v.id())) {
+            throw new IllegalArgumentException("vehicle " + v.id() + " is registered already");
+        }
+        bodies.put(v.id(), new Body(v));
+        listener.vehicleRegistered(v);
+    }
+
+    /** Spawns a registered vehicle: it starts to fly (holding where it is until it gets way-points). */
+    public void spawn(String id) {
+        body(id).spawned = true;
+    }
+
+    /** The ids of the registered vehicles, in registration order. */
+    public List<String> vehicles() {
+        return List.copyOf(bodies.keySet());
+    }
+
+    /** Whether the vehicle has spawned. */
+    public boolean spawned(String id) {
+        return body(id).spawned;
+    }
+
+    /** Whether a point lies outside the world's edges. */
+    public boolean outside(Point p) {
+        return p.x() < config.xMin() || p.x() > config.xMax() || p.y() < config.yMin() || p.y() > config.yMax();
+    }
+
+    /** The way-points a vehicle still has to fly. */
+    public List<WayPoint> flightPlan(String id) {
+        return List.copyOf(body(id).plan);
+    }
+
+    @Override
+    public AbsoluteTime now() {
+        return now;
+    }
+
+    @Override
+    public Point position(String vehicleId) {
+        Body b = body(vehicleId);
+        return Point.of(b.x, b.y);
+    }
+
+    @Override
+    public void replaceFlightPlan(String vehicleId, AbsoluteTime from, List<WayPoint> wayPoints) {
+        Body b = body(vehicleId);
+        if (!from.isAfter(now)) {
+            replace(b, wayPoints);
+        } else {
+            b.replaceFrom = from;
+            b.replacement = new ArrayList<>(wayPoints);
+        }
+    }
+
+    @Override
+    public void appendWayPoints(String vehicleId, List<WayPoint> wayPoints) {
+        Body b = body(vehicleId);
+        if (b.replacement != null) {
+            b.replacement.addAll(wayPoints);
+        } else {
+            b.plan.addAll(wayPoints);
+        }
+    }
+
+    private void replace(Body b, List<WayPoint> wps) {
+        b.plan.clear();
+        b.plan.addAll(wps);
+        b.replaceFrom = null;
+        b.replacement = null;
+        b.arrivedAt = null;
+        b.holdStart = null;
+        b.holdEnd = null;
+    }
+
+    private Body body(String id) {
+        Body b = bodies.get(id);
+        if (b == null) {
+            throw new IllegalArgumentException("no vehicle " + id);
+        }
+        return b;
+    }
+
+    /** Advances time by one step and delivers the way-point events of the step. */
+    public void step() {
+        double dt = config.stepMillis() / 1000.0;
+        AbsoluteTime next = now.plusMillis(config.stepMillis());
+        List<WayPointEvent> events = new ArrayList<>();
+        for (Map.Entry<String, Body> e : bodies.entrySet()) {
+            Body b = e.getValue();
+            if (!b.spawned) {
+                continue;
+            }
+            if (b.replaceFrom != null && !b.replaceFrom.isAfter(now)) {
+                replace(b, b.replacement);
+            }
+            move(e.getKey(), b, dt, next, events);
+        }
+        now = next;
+        for (WayPointEvent ev : events) {
+            listener.wayPointReached(ev);
+        }
+    }
+
+    private void move(String id, Body b, double dt, AbsoluteTime next, List<WayPointEvent> events) {
+        WayPoint wp = b.plan.peekFirst();
+        if (wp == null) {
+            hold(b, Point.of(b.x, b.y), dt);
+            return;
+        }
+        if (b.arrivedAt == null) {
+            flyTo(b, wp, dt);
+            double d = Math.hypot(wp.point().x() - b.x, wp.point().y() - b.y);
+            double bearing = Math.atan2(wp.point().y() - b.y, wp.point().x() - b.x);
+            boolean passed = !b.spec.canHover() && d <= 2 * b.turnRadius() && Math.cos(bearing - b.heading) < 0;
+            if (d <= config.acceptRadius() || passed) {
+                b.arrivedAt = next;
+                if (!wp.holds()) {
+                    events.add(new WayPointEvent(WayPointEvent.Phase.DONE, id, wp, next, next, next));
+                    b.plan.pollFirst();
+                    b.arrivedAt = null;
+                    return;
+                }
+                AbsoluteTime start = wp.notBefore().filter(t -> t.isAfter(next)).orElse(next);
+                b.holdStart = start;
+                b.holdEnd = start.plusSeconds(wp.holdSeconds());
+                events.add(new WayPointEvent(WayPointEvent.Phase.ARRIVED, id, wp, next, start, b.holdEnd));
+            }
+            return;
+        }
+        hold(b, wp.point(), dt);
+        if (!next.isBefore(b.holdEnd)) {
+            events.add(new WayPointEvent(WayPointEvent.Phase.DONE, id, wp, b.arrivedAt, b.holdStart, next));
+            b.plan.pollFirst();
+            b.arrivedAt = null;
+            b.holdStart = null;
+            b.holdEnd = null;
+        }
+    }
+
+    private void flyTo(Body b, WayPoint wp, double dt) {
+        double dx = wp.point().x() - b.x;
+        double dy = wp.point().y() - b.y;
+        double d = Math.hypot(dx, dy);
+        double desiredSpeed = b.spec.vOpt();
+        if (wp.expectedAt().isPresent()) {
+            double left = wp.expectedAt().get().secondsSince(now);
+            desiredSpeed = left <= dt ? b.spec.vMax() : d / left;
+        }
+        b.speed = Math.max(b.spec.vMin(), Math.min(b.spec.vMax(), desiredSpeed));
+        double bearing = Math.atan2(dy, dx);
+        if (b.spec.canHover()) {
+            b.heading = bearing;
+            double stepLen = Math.min(b.speed * dt, d);
+            b.x += stepLen * Math.cos(bearing);
+            b.y += stepLen * Math.sin(bearing);
+        } else {
+            turnToward(b, bearing, dt);
+            b.x += b.speed * dt * Math.cos(b.heading);
+            b.y += b.speed * dt * Math.sin(b.heading);
+        }
+    }
+
+    private void hold(Body b, Point c, double dt) {
+        if (b.spec.canHover()) {
+            double d = Math.hypot(c.x() - b.x, c.y() - b.y);
+            if (d > 1e-9) {
+                double stepLen = Math.min(b.spec.vOpt() * dt, d);
+                double bearing = Math.atan2(c.y() - b.y, c.x() - b.x);
+                b.x += stepLen * Math.cos(bearing);
+                b.y += stepLen * Math.sin(bearing);
+                b.speed = stepLen / dt;
+            } else {
+                b.speed = 0;
+            }
+            return;
+        }
+        // loiter: fly the tangent of a circle around c, pulled back to its radius
+        b.speed = b.spec.vMin();
+        double rx = b.x - c.x();
+        double ry = b.y - c.y();
+        double r = Math.hypot(rx, ry);
+        double R = config.loiterRadius();
+        double desired;
+        if (r < 1e-6) {
+            desired = b.heading;
+        } else {
+            double radial = Math.atan2(ry, rx);
+            double correction = Math.max(-1, Math.min(1, (r - R) / R)) * (Math.PI / 2);
+            desired = radial + Math.PI / 2 + correction;
+        }
+        turnToward(b, desired, dt);
+        b.x += b.speed * dt * Math.cos(b.heading);
+        b.y += b.speed * dt * Math.sin(b.heading);
+    }
+
+    private void turnToward(Body b, double desired, double dt) {
+        double diff = Math.atan2(Math.sin(desired - b.heading), Math.cos(desired - b.heading));
+        double max = b.turnRate() * dt;
+        b.heading += Math.max(-max, Math.min(max, diff));
+    }
+}
