@@ -8,7 +8,7 @@ import picocli.CommandLine.Command;
 /** Entry point of the {@code uavta} command. */
 @Command(name = "uavta", mixinStandardHelpOptions = true, version = "uavta 0.1.0",
         description = "Mission decomposition, task allocation and replanning for a team of heterogeneous UAVs.",
-        subcommands = {DecomposeCommand.class, PlanCommand.class, PddlCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {RunCommand.class, DecomposeCommand.class, PlanCommand.class, PddlCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
 
     /** Exit code: the run finished but a mission failed or a problem was unsolvable. */
@@ -44,9 +44,17 @@ public final class Main implements Runnable {
         return cl;
     }
 
+    private static PrintWriter systemOut;
+
+    /** Whether the command line writes to this process's standard output (not a test's writer). */
+    static boolean usesSystemOut(CommandLine cl) {
+        return systemOut != null && cl.getOut() == systemOut;
+    }
+
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
         PrintWriter out = new PrintWriter(System.out, true);
+        systemOut = out;
         PrintWriter err = new PrintWriter(System.err, true);
         int code = commandLine(out, err).execute(args);
         out.flush();

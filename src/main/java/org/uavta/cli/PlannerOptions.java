@@ -36,6 +36,10 @@ final class PlannerOptions {
             description = "iteration budget of the embedded planner per search thread (default: none); with it, runs repeat exactly")
     Long iterations;
 
+    @Option(names = "--stall", paramLabel = "N", defaultValue = "2000",
+            description = "the embedded planner stops after N iterations without improvement (default: ${DEFAULT-VALUE})")
+    long stall;
+
     @Option(names = "--threads", paramLabel = "N", defaultValue = "2",
             description = "independent search threads of the embedded planner (default: ${DEFAULT-VALUE})")
     int threads;
@@ -59,7 +63,10 @@ final class PlannerOptions {
         if (threads < 1) {
             throw new CommandLine.ParameterException(new CommandLine(this), "--threads: value " + threads + " must be >= 1");
         }
-        return new SolveLimits(budget, iterations == null ? Long.MAX_VALUE : iterations, Long.MAX_VALUE, seed, threads);
+        if (stall < 1) {
+            throw new CommandLine.ParameterException(new CommandLine(this), "--stall: value " + stall + " must be >= 1");
+        }
+        return new SolveLimits(budget, iterations == null ? Long.MAX_VALUE : iterations, stall, seed, threads);
     }
 
     /** The objective the options name. */

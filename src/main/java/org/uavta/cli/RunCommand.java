@@ -1,0 +1,120 @@
+package org.uavta.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+
+import org.uavta.control.ControllerConfig;
+import org.uavta.control.RunRecord;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.planning.TravelModel;
+import org.uavta.planning.backends.Backends;
+import org.uavta.report.ReportWriter;
+import org.uavta.report.RunSummary;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioPlayer;
+import org.uavta.sim.FlightSimulator;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code uavta run SCENARIO}: simulate a scenario to its end and write the reports. */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = {"Simulate a scenario in the bundled 2D flight simulator to its end, replanning as missions come and go;",
+                "print a summary and write the reports (map, timeline, plans, events, summary, GeoJSON, HTML).",
+                "Exit 0 when every mission met its goal, 1 when one failed or a planning found no plan, 2 on bad input."})
+final class RunCommand implements Callable<Integer> {
+
+    @Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
+    Path scenarioFile;
+
+    @Mixin
+    PlannerOptionsMixin options;
+
+    @Option(names = "--t-rep", paramLabel = "SECONDS", defaultValue = "15",
+            description = "a new plan starts this long after its replanning starts (t_rep; default: ${DEFAULT-VALUE}, as in the thesis)")
+    double tRep;
+
+    @Option(names = "--until", paramLabel = "TIME", converter = DurationConverter.class,
+            description = "stop the simulation at this simulated time, e.g. 300s (default: the scenario's endAt)")
+    Duration until;
+
+    @Option(names = "--realtime", description = "pace the simulation to the wall clock (a late plan then starts from where the UAV is)")
+    boolean realtime;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "folder for the reports (default: runs/<scenario>-<time>/)")
+    Path out;
+
+    @Option(names = "--no-reports", description = "do not write the reports")
+    boolean noReports;
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter o = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (!(tRep >= 0) || !Double.isFinite(tRep)) {
+            err.println("--t-rep: value " + tRep + " must be >= 0");
+            return Main.EXIT_BAD_INPUT;
+        }
+        Optional<Scenario> loaded = ScenarioInput.load(scenarioFile, err);
+        if (loaded.isEmpty()) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        Scenario s = loaded.get();
+        PlannerOptions po = options.options;
+        Backends.Selection sel = po.backend(spec.commandLine());
+        o.println("planner: " + sel.how());
+        ControllerConfig cc = new ControllerConfig(tRep, po.limits(), po.objective(spec.commandLine()), TravelModel.STRAIGHT_LINE,
+                !realtime, 40, 30, po.seed);
+        boolean terminal = System.console() != null && o == spec.commandLine().getOut() && System.getenv("CI") == null
+                && spec.commandLine().getOut().checkError() == false && isSystemOut();
+        long[] lastLine = {-30_000};
+        ScenarioPlayer.Progress progress = (now, done, total, replannings) -> {
+            String line = String.format(Locale.ROOT, "t = %7.1f s   tasks %d / %d   replannings %d", now.millis() / 1000.0, done, total, replannings);
+            if (terminal) {
+                o.print("\r" + line);
+                o.flush();
+            } else if (now.millis() - lastLine[0] >= 30_000) {
+                lastLine[0] = now.millis();
+                o.println(line);
+                o.flush();
+            }
+        };
+        ScenarioPlayer.Options opts = new ScenarioPlayer.Options(sel.backend(), cc, FlightSimulator.Config.DEFAULT,
+                Optional.ofNullable(until).map(d -> AbsoluteTime.ofMillis(d.toMillis())), realtime, 1000, progress);
+        RunRecord record = ScenarioPlayer.play(s, opts);
+        if (terminal) {
+            o.println();
+        }
+        RunSummary summary = RunSummary.of(s, record);
+        Summaries.print(o, summary);
+        if (!noReports) {
+            Path dir = out != null ? out : Path.of("runs", s.name() + "-"
+                    + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
+            try {
+                ReportWriter.write(dir, s, record, summary);
+                o.println("reports: " + dir.resolve("report.html"));
+            } catch (IOException e) {
+                err.println(dir + ": cannot write the reports: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+        }
+        o.flush();
+        return summary.allOk() ? 0 : Main.EXIT_FAILED;
+    }
+
+    private boolean isSystemOut() {
+        return Main.usesSystemOut(spec.commandLine());
+    }
+}

@@ -1,0 +1,38 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+import java.util.Locale;
+
+import org.uavta.report.RunSummary;
+
+/** The summary of a run as text. */
+final class Summaries {
+
+    private Summaries() {
+    }
+
+    static void print(PrintWriter o, RunSummary s) {
+        o.printf(Locale.ROOT, "%s: run ended at %.1f s%n", s.scenario(), s.endMs() / 1000.0);
+        o.println("missions:");
+        for (RunSummary.MissionLine m : s.missions()) {
+            o.printf(Locale.ROOT, "  %-6s %-11s %3d / %-3d tasks  %s%n", m.id(), m.kind(), m.done(), m.tasks(),
+                    m.ok() ? "done" + m.completedMs().map(x -> String.format(Locale.ROOT, " at %.1f s", x / 1000.0)).orElse("")
+                            : "FAILED: " + m.note());
+        }
+        o.println("UAVs:");
+        for (RunSummary.VehicleLine v : s.vehicles()) {
+            o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s%n", v.id(), v.type(), v.tasks(), v.distanceM(), v.busyS());
+        }
+        o.println("replannings:");
+        for (RunSummary.ReplanningLine l : s.replannings()) {
+            o.printf(Locale.ROOT, "  #%-3d at %6.1f s  %-7s kept %-16s interrupting %8s  non-interrupting %8s  %5d ms  %s%s%n",
+                    l.generation(), l.atMs() / 1000.0, l.backend(), l.variant(), cost(l.costInterrupting()),
+                    cost(l.costNonInterrupting()), l.planningMs(), l.applied() ? "applied" : "superseded",
+                    l.unassigned() > 0 ? ", " + l.unassigned() + " tasks left out" : "");
+        }
+    }
+
+    private static String cost(double v) {
+        return Double.isNaN(v) ? "-" : String.format(Locale.ROOT, "%.2f", v);
+    }
+}

@@ -1,0 +1,283 @@
+package org.uavta.report;
+
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+import javax.imageio.ImageIO;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.JsonSerializer;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.SerializerProvider;
+import com.fasterxml.jackson.databind.module.SimpleModule;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.svg.SVGGraphics2D;
+import org.uavta.control.RunEvent;
+import org.uavta.control.RunRecord;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Area;
+import org.uavta.model.MappingMission;
+import org.uavta.model.MeasurementMission;
+import org.uavta.model.Mission;
+import org.uavta.model.PatrolMission;
+import org.uavta.model.Point;
+import org.uavta.model.SearchMission;
+import org.uavta.model.TrackingMission;
+import org.uavta.planning.PlanElement;
+import org.uavta.planning.PlanJson;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.TaskKind;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
+
+/**
+ * Writes the reports of a run into a folder: {@code map.svg}, {@code map.png},
+ * {@code timeline.svg}, {@code timeline.png}, {@code plan-K.json} for each replanning,
+ * {@code events.jsonl}, {@code summary.json}, {@code plan.geojson} and {@code report.html}.
+ * GeoJSON coordinates are the scenario's local metres (x east, y north), not WGS84.
+ */
+public final class ReportWriter {
+
+    /** Width of the PNG and SVG pictures, pixels. */
+    public static final int WIDTH = 1400;
+
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT)
+            .registerModule(new SimpleModule().addSerializer(AbsoluteTime.class, new JsonSerializer<>() {
+                @Override
+                public void serialize(AbsoluteTime t, JsonGenerator g, SerializerProvider p) throws IOException {
+                    g.writeNumber(t.millis());
+                }
+            }));
+
+    private ReportWriter() {
+    }
+
+    /** Writes every report; returns the files written. */
+    public static List<Path> write(Path dir, Scenario s, RunRecord r, RunSummary summary) throws IOException {
+        Files.createDirectories(dir);
+        List<Path> out = new ArrayList<>();
+        MapRenderer map = new MapRenderer(s, r);
+        int h = map.height(WIDTH);
+        SVGGraphics2D svg = new SVGGraphics2D(WIDTH, h);
+        map.draw(svg, WIDTH);
+        out.add(writeString(dir.resolve("map.svg"), svg.getSVGDocument()));
+        BufferedImage img = new BufferedImage(WIDTH, h, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        map.draw(g, WIDTH);
+        g.dispose();
+        Path png = dir.resolve("map.png");
+        ImageIO.write(img, "png", png.toFile());
+        out.add(png);
+        JFreeChart chart = TimelineChart.of(s, r);
+        int th = 160 + 60 * s.fleet().size();
+        SVGGraphics2D tsvg = new SVGGraphics2D(WIDTH, th);
+        chart.draw(tsvg, new java.awt.Rectangle(0, 0, WIDTH, th));
+        out.add(writeString(dir.resolve("timeline.svg"), tsvg.getSVGDocument()));
+        Path tpng = dir.resolve("timeline.png");
+        ChartUtils.saveChartAsPNG(tpng.toFile(), chart, WIDTH, th);
+        out.add(tpng);
+        for (RunRecord.Replanning rp : r.replannings()) {
+            if (rp.plan().isPresent()) {
+                out.add(writeString(dir.resolve("plan-" + rp.generation() + ".json"), PlanJson.write(rp.plan().get())));
+            }
+        }
+        Path events = dir.resolve("events.jsonl");
+        try (Writer w = Files.newBufferedWriter(events, StandardCharsets.UTF_8)) {
+            ObjectMapper compact = JSON.copy().disable(SerializationFeature.INDENT_OUTPUT);
+            for (RunEvent e : r.events()) {
+                ObjectNode n = compact.createObjectNode();
+                n.put("type", e.getClass().getSimpleName());
+                n.setAll((ObjectNode) compact.valueToTree(e));
+                w.write(compact.writeValueAsString(n));
+                w.write('\n');
+            }
+        }
+        out.add(events);
+        out.add(writeString(dir.resolve("summary.json"), JSON.writeValueAsString(summaryTree(summary))));
+        out.add(writeString(dir.resolve("plan.geojson"), JSON.writeValueAsString(geoJson(s, r))));
+        out.add(writeString(dir.resolve("report.html"), html(s, summary)));
+        return out;
+    }
+
+    private static Path writeString(Path p, String text) throws IOException {
+        Files.writeString(p, text, StandardCharsets.UTF_8);
+        return p;
+    }
+
+    /** The summary as JSON (NaN costs as null). */
+    static ObjectNode summaryTree(RunSummary s) {
+        ObjectNode root = JSON.createObjectNode();
+        root.put("scenario", s.scenario());
+        root.put("endMs", s.endMs());
+        root.put("allOk", s.allOk());
+        ArrayNode ms = root.putArray("missions");
+        for (RunSummary.MissionLine m : s.missions()) {
+            ObjectNode n = ms.addObject();
+            n.put("id", m.id()).put("kind", m.kind()).put("tasks", m.tasks()).put("done", m.done()).put("ok", m.ok());
+            if (m.completedMs().isPresent()) {
+                n.put("completedMs", m.completedMs().get());
+            } else {
+                n.putNull("completedMs");
+            }
+            n.put("note", m.note());
+        }
+        ArrayNode vs = root.putArray("vehicles");
+        for (RunSummary.VehicleLine v : s.vehicles()) {
+            vs.addObject().put("id", v.id()).put("type", v.type()).put("tasks", v.tasks()).put("distanceM", round(v.distanceM()))
+                    .put("busyS", round(v.busyS()));
+        }
+        ArrayNode rs = root.putArray("replannings");
+        for (RunSummary.ReplanningLine l : s.replannings()) {
+            ObjectNode n = rs.addObject();
+            n.put("generation", l.generation()).put("atMs", l.atMs()).put("offsetMs", l.offsetMs()).put("reason", l.reason())
+                    .put("backend", l.backend()).put("variant", l.variant());
+            putCost(n, "costInterrupting", l.costInterrupting());
+            putCost(n, "costNonInterrupting", l.costNonInterrupting());
+            n.put("planningMs", l.planningMs()).put("applied", l.applied()).put("unassigned", l.unassigned());
+        }
+        return root;
+    }
+
+    private static void putCost(ObjectNode n, String k, double v) {
+        if (Double.isNaN(v)) {
+            n.putNull(k);
+        } else {
+            n.put(k, round(v));
+        }
+    }
+
+    private static double round(double v) {
+        return Math.rint(v * 1000) / 1000;
+    }
+
+    private static ObjectNode geoJson(Scenario s, RunRecord r) {
+        ObjectNode root = JSON.createObjectNode();
+        root.put("type", "FeatureCollection");
+        ArrayNode fs = root.putArray("features");
+        for (ScenarioEvent e : s.events()) {
+            if (e instanceof ScenarioEvent.AddMission a) {
+                Mission m = a.mission();
+                Area area = m instanceof MappingMission x ? x.area() : m instanceof SearchMission y ? y.area()
+                        : m instanceof MeasurementMission z ? z.area() : null;
+                if (area != null) {
+                    List<Point> ring = new ArrayList<>(area.vertices());
+                    ring.add(ring.get(0));
+                    feature(fs, "Polygon", List.of(ring), Map.of("mission", m.id(), "kind", m.kind(), "role", "area"));
+                } else if (m instanceof PatrolMission p) {
+                    feature(fs, "LineString", p.route(), Map.of("mission", m.id(), "kind", m.kind(), "role", "route"));
+                } else if (m instanceof TrackingMission t) {
+                    feature(fs, "Point", t.target(), Map.of("mission", m.id(), "kind", m.kind(), "role", "target"));
+                }
+            }
+        }
+        Map<String, ProblemTask> tasks = new LinkedHashMap<>();
+        r.replannings().forEach(rp -> rp.problem().tasks().forEach(t -> tasks.putIfAbsent(t.id(), t)));
+        for (ProblemTask t : tasks.values()) {
+            Map<String, Object> props = Map.of("task", t.id(), "mission", t.missionId(), "kind", t.kind().name().toLowerCase(Locale.ROOT),
+                    "role", "task");
+            if (t.kind() == TaskKind.FLIGHT) {
+                feature(fs, "LineString", List.of(t.a(), t.b()), props);
+            } else {
+                feature(fs, "Point", t.a(), props);
+            }
+        }
+        Map<String, List<Point>> planned = new LinkedHashMap<>();
+        for (ExecutedPlan.Piece p : ExecutedPlan.of(r)) {
+            if (!(p.element() instanceof PlanElement.Wait)) {
+                List<Point> line = planned.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>());
+                if (line.isEmpty() || !line.get(line.size() - 1).equals(p.element().from())) {
+                    line.add(p.element().from());
+                }
+                line.add(p.element().to());
+            }
+        }
+        planned.forEach((v, line) -> {
+            if (line.size() >= 2) {
+                feature(fs, "LineString", line, Map.of("vehicle", v, "role", "planned path"));
+            }
+        });
+        r.trajectories().forEach((v, tr) -> {
+            if (tr.size() >= 2) {
+                feature(fs, "LineString", tr.stream().map(RunRecord.Sample::point).toList(), Map.of("vehicle", v, "role", "flown trajectory"));
+            }
+        });
+        return root;
+    }
+
+    private static void feature(ArrayNode fs, String type, Object coords, Map<String, Object> props) {
+        ObjectNode f = fs.addObject();
+        f.put("type", "Feature");
+        ObjectNode g = f.putObject("geometry");
+        g.put("type", type);
+        g.set("coordinates", JSON.valueToTree(coordinates(coords)));
+        f.set("properties", JSON.valueToTree(props));
+    }
+
+    private static Object coordinates(Object c) {
+        if (c instanceof Point p) {
+            return List.of(p.x(), p.y());
+        }
+        List<Object> out = new ArrayList<>();
+        for (Object o : (List<?>) c) {
+            out.add(coordinates(o));
+        }
+        return out;
+    }
+
+    private static String esc(String s) {
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+    }
+
+    private static String html(Scenario s, RunSummary sum) {
+        StringBuilder b = new StringBuilder();
+        b.append("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>").append(esc(s.name()))
+                .append(" — uavta run</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1450px}"
+                        + "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
+                        + ".bad{color:#c00}.ok{color:#070}img{max-width:100%;border:1px solid #ddd}</style></head><body>\n");
+        b.append("<h1>").append(esc(s.name())).append("</h1>\n<p>").append(esc(s.description())).append("</p>\n");
+        b.append(String.format(Locale.ROOT, "<p>Run ended at %.1f s: %s.</p>%n", sum.endMs() / 1000.0,
+                sum.allOk() ? "<span class=\"ok\">every mission met its goal</span>" : "<span class=\"bad\">a mission failed</span>"));
+        b.append("<h2>Missions</h2>\n<table><tr><th>mission</th><th>kind</th><th>tasks done</th><th>completed [s]</th><th>outcome</th></tr>\n");
+        for (RunSummary.MissionLine m : sum.missions()) {
+            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d / %d</td><td>%s</td><td class=\"%s\">%s</td></tr>%n",
+                    esc(m.id()), m.kind(), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
+                    m.ok() ? "ok" : "bad", m.ok() ? "done" : esc(m.note())));
+        }
+        b.append("</table>\n<h2>UAVs</h2>\n<table><tr><th>UAV</th><th>type</th><th>tasks</th><th>distance [m]</th><th>busy [s]</th></tr>\n");
+        for (RunSummary.VehicleLine v : sum.vehicles()) {
+            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d</td><td>%.0f</td><td>%.1f</td></tr>%n",
+                    esc(v.id()), esc(v.type()), v.tasks(), v.distanceM(), v.busyS()));
+        }
+        b.append("</table>\n<h2>Replannings</h2>\n<table><tr><th>#</th><th>at [s]</th><th>plan from [s]</th><th>why</th><th>backend</th>"
+                + "<th>kept</th><th>interrupting</th><th>non-interrupting</th><th>planning [ms]</th><th>applied</th></tr>\n");
+        for (RunSummary.ReplanningLine l : sum.replannings()) {
+            b.append(String.format(Locale.ROOT, "<tr><td>%d</td><td>%.1f</td><td>%.1f</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
+                            + "<td>%d</td><td>%s</td></tr>%n", l.generation(), l.atMs() / 1000.0, l.offsetMs() / 1000.0, esc(l.reason()),
+                    l.backend(), l.variant(), cost(l.costInterrupting()), cost(l.costNonInterrupting()), l.planningMs(),
+                    l.applied() ? "yes" : "no (superseded)"));
+        }
+        b.append("</table>\n<h2>Map</h2>\n<img src=\"map.svg\" alt=\"map of the run\">\n<h2>Timeline</h2>\n"
+                + "<img src=\"timeline.svg\" alt=\"timeline of the run\">\n<p>Files: <a href=\"summary.json\">summary.json</a>, "
+                + "<a href=\"events.jsonl\">events.jsonl</a>, <a href=\"plan.geojson\">plan.geojson</a>, plan-K.json per replanning.</p>\n"
+                + "</body></html>\n");
+        return b.toString();
+    }
+
+    private static String cost(double v) {
+        return Double.isNaN(v) ? "-" : String.format(Locale.ROOT, "%.2f", v);
+    }
+}
