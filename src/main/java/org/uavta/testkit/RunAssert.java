@@ -1,0 +1,232 @@
+package org.uavta.testkit;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+
+import org.uavta.control.RunRecord;
+import org.uavta.model.PlanTime;
+import org.uavta.planning.PlanValidator;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.Violation;
+import org.uavta.report.RunSummary;
+
+/** Fluent assertions on a {@link RunResult}. */
+public final class RunAssert {
+
+    /** Slack between simulated and planned times: a step and the acceptance radius. */
+    public static final double TIME_TOLERANCE_S = 0.5;
+
+    private final RunResult run;
+
+    private RunAssert(RunResult run) {
+        this.run = run;
+    }
+
+    /** Assertions on a run. */
+    public static RunAssert assertThat(RunResult run) {
+        return new RunAssert(run);
+    }
+
+    private static AssertionError fail(String fmt, Object... args) {
+        return new AssertionError(String.format(Locale.ROOT, fmt, args));
+    }
+
+    /** Every plan of every replanning passes the independent validator against its problem. */
+    public RunAssert everyPlanIsValid() {
+        if (run.record().replannings().isEmpty()) {
+            throw fail("no replanning happened in %s", run.scenario().name());
+        }
+        for (RunRecord.Replanning rp : run.record().replannings()) {
+            if (rp.plan().isEmpty()) {
+                throw fail("replanning %d at %s found no plan", rp.generation(), rp.requestedAt());
+            }
+            List<Violation> v = PlanValidator.validate(rp.problem(), rp.plan().get());
+            if (!v.isEmpty()) {
+                throw fail("the plan of replanning %d breaks its problem:%n  %s", rp.generation(),
+                        String.join("\n  ", v.stream().map(Violation::toString).toList()));
+            }
+        }
+        return this;
+    }
+
+    /** Every mission met its goal (as the summary judges it). */
+    public RunAssert everyMissionMetItsGoal() {
+        for (RunSummary.MissionLine m : run.summary().missions()) {
+            if (!m.ok()) {
+                throw fail("mission %s (%s) failed: %s", m.id(), m.kind(), m.note());
+            }
+        }
+        return this;
+    }
+
+    /** Each completed task was done by the UAV the last plan gave it, inside its window (in simulated time). */
+    public RunAssert everyTaskFlownAsPlanned() {
+        Map<String, double[]> windows = windows();
+        List<String> bad = new ArrayList<>();
+        for (RunRecord.TaskRecord t : run.record().tasks().values()) {
+            if (t.completedAt().isEmpty()) {
+                continue;
+            }
+            if (!t.doneBy().equals(t.plannedFor())) {
+                bad.add(t.taskId() + " was done by " + t.doneBy().orElse("?") + ", planned for " + t.plannedFor().orElse("nobody"));
+            }
+            double[] w = windows.get(t.taskId());
+            double start = t.startedAt().orElseThrow().millis() / 1000.0;
+            double end = t.completedAt().get().millis() / 1000.0;
+            if (w != null && start < w[0] - TIME_TOLERANCE_S) {
+                bad.add(String.format(Locale.ROOT, "%s started at %.1f s before its delay %.1f s", t.taskId(), start, w[0]));
+            }
+            if (w != null && end > w[1] + TIME_TOLERANCE_S) {
+                bad.add(String.format(Locale.ROOT, "%s ended at %.1f s after its deadline %.1f s", t.taskId(), end, w[1]));
+            }
+        }
+        if (!bad.isEmpty()) {
+            throw fail("tasks not flown as planned:%n  %s", String.join("\n  ", bad));
+        }
+        return this;
+    }
+
+    private Map<String, double[]> windows() {
+        Map<String, double[]> w = new java.util.HashMap<>();
+        for (RunRecord.Replanning rp : run.record().replannings()) {
+            if (!rp.applied()) {
+                continue;
+            }
+            for (ProblemTask t : rp.problem().tasks()) {
+                double a = rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(Math.max(0, t.earliest()))).millis() / 1000.0;
+                double b = t.hasDeadline() ? rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(t.latest())).millis() / 1000.0
+                        : Double.POSITIVE_INFINITY;
+                w.put(t.id(), new double[]{a, b});
+            }
+        }
+        return w;
+    }
+
+    /** Assertions on one task. */
+    public TaskAssert task(String taskId) {
+        RunRecord.TaskRecord t = run.record().tasks().get(taskId);
+        if (t == null) {
+            throw fail("no task %s in the run (tasks: %s)", taskId, run.record().tasks().keySet());
+        }
+        return new TaskAssert(this, t);
+    }
+
+    /** Assertions on one mission. */
+    public MissionAssert mission(String missionId) {
+        Optional<RunSummary.MissionLine> m = run.summary().missions().stream().filter(x -> x.id().equals(missionId)).findFirst();
+        if (m.isEmpty()) {
+            throw fail("no mission %s in the run", missionId);
+        }
+        return new MissionAssert(this, m.get());
+    }
+
+    /** Assertions on one replanning. */
+    public ReplanningAssert replanning(long generation) {
+        return run.record().replannings().stream().filter(r -> r.generation() == generation).findFirst()
+                .map(r -> new ReplanningAssert(this, r))
+                .orElseThrow(() -> fail("no replanning %d (there were %d)", generation, run.record().replannings().size()));
+    }
+
+    /** Assertions on a task. */
+    public static final class TaskAssert {
+        private final RunAssert back;
+        private final RunRecord.TaskRecord t;
+
+        private TaskAssert(RunAssert back, RunRecord.TaskRecord t) {
+            this.back = back;
+            this.t = t;
+        }
+
+        /** It was completed by that UAV. */
+        public TaskAssert wasDoneBy(String vehicleId) {
+            if (!t.doneBy().filter(vehicleId::equals).isPresent()) {
+                throw fail("task %s: expected to be done by %s, but %s", t.taskId(), vehicleId,
+                        t.doneBy().map(v -> "it was done by " + v).orElse("it was not done"));
+            }
+            return this;
+        }
+
+        /** It was completed at or before this absolute time (ms). */
+        public TaskAssert completedBefore(long millis) {
+            if (t.completedAt().isEmpty() || t.completedAt().get().millis() > millis) {
+                throw fail("task %s: expected to be completed by %d ms, but %s", t.taskId(), millis,
+                        t.completedAt().map(c -> "it was completed at " + c.millis() + " ms").orElse("it was not completed"));
+            }
+            return this;
+        }
+
+        /** Back to the run. */
+        public RunAssert and() {
+            return back;
+        }
+    }
+
+    /** Assertions on a mission. */
+    public static final class MissionAssert {
+        private final RunAssert back;
+        private final RunSummary.MissionLine m;
+
+        private MissionAssert(RunAssert back, RunSummary.MissionLine m) {
+            this.back = back;
+            this.m = m;
+        }
+
+        /** It met its goal. */
+        public MissionAssert metItsGoal() {
+            if (!m.ok()) {
+                throw fail("mission %s: expected to meet its goal, but %s", m.id(), m.note());
+            }
+            return this;
+        }
+
+        /** All its tasks were done by this absolute time (ms). */
+        public MissionAssert completedBefore(long millis) {
+            if (m.completedMs().isEmpty() || m.completedMs().get() > millis) {
+                throw fail("mission %s: expected to be completed by %d ms, but %s", m.id(), millis,
+                        m.completedMs().map(c -> "it was completed at " + c + " ms").orElse("it was not completed: " + m.note()));
+            }
+            return this;
+        }
+
+        /** Back to the run. */
+        public RunAssert and() {
+            return back;
+        }
+    }
+
+    /** Assertions on a replanning. */
+    public static final class ReplanningAssert {
+        private final RunAssert back;
+        private final RunRecord.Replanning r;
+
+        private ReplanningAssert(RunAssert back, RunRecord.Replanning r) {
+            this.back = back;
+            this.r = r;
+        }
+
+        /** Its kept plan costs at most this (under the problem's objective). */
+        public ReplanningAssert costAtMost(double bound) {
+            double c = r.plan().map(p -> p.cost(r.problem())).orElse(Double.NaN);
+            if (!(c <= bound)) {
+                throw fail("replanning %d: expected a cost of at most %.3f, got %.3f", r.generation(), bound, c);
+            }
+            return this;
+        }
+
+        /** It was applied (no newer replanning overtook it). */
+        public ReplanningAssert wasApplied() {
+            if (!r.applied()) {
+                throw fail("replanning %d: expected to be applied, but a newer one overtook it", r.generation());
+            }
+            return this;
+        }
+
+        /** Back to the run. */
+        public RunAssert and() {
+            return back;
+        }
+    }
+}

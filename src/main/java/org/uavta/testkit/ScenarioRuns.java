@@ -1,0 +1,105 @@
+package org.uavta.testkit;
+
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.Objects;
+import java.util.Optional;
+
+import org.uavta.control.ControllerConfig;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.planning.Objective;
+import org.uavta.planning.PlanningBackend;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TravelModel;
+import org.uavta.planning.lns.NativeBackend;
+import org.uavta.scenario.InvalidInputException;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioLoader;
+import org.uavta.scenario.ScenarioPlayer;
+import org.uavta.sim.FlightSimulator;
+
+/**
+ * Runs a scenario in the bundled simulator for a test: virtual time, the embedded planner
+ * with an iteration budget and a seed (so the run repeats exactly), t_rep of 15 s, unless
+ * told otherwise.
+ */
+public final class ScenarioRuns {
+
+    private final Scenario scenario;
+    private long seed = 1;
+    private long iterations = 1500;
+    private double tRep = 15;
+    private Objective objective = Objective.THESIS;
+    private PlanningBackend backend = new NativeBackend();
+    private Optional<AbsoluteTime> until = Optional.empty();
+
+    private ScenarioRuns(Scenario s) {
+        this.scenario = Objects.requireNonNull(s, "scenario");
+    }
+
+    /**
+     * A run of a scenario file.
+     *
+     * @throws IllegalArgumentException listing the file's problems if it does not load
+     */
+    public static ScenarioRuns of(Path scenarioFile) {
+        try {
+            return new ScenarioRuns(ScenarioLoader.load(scenarioFile).orElseThrow());
+        } catch (InvalidInputException e) {
+            throw new IllegalArgumentException(e.getMessage(), e);
+        }
+    }
+
+    /** A run of a scenario value. */
+    public static ScenarioRuns of(Scenario s) {
+        return new ScenarioRuns(s);
+    }
+
+    /** The seed of the planner and the controller (default 1). */
+    public ScenarioRuns seed(long s) {
+        this.seed = s;
+        return this;
+    }
+
+    /** The planner's iteration budget per planning (default 1500). */
+    public ScenarioRuns iterations(long n) {
+        if (n < 0) {
+            throw new IllegalArgumentException("iterations (" + n + ") must be >= 0");
+        }
+        this.iterations = n;
+        return this;
+    }
+
+    /** t_rep in seconds (default 15, as in the thesis). */
+    public ScenarioRuns tRep(double seconds) {
+        this.tRep = seconds;
+        return this;
+    }
+
+    /** The objective (default the thesis' metric). */
+    public ScenarioRuns objective(Objective o) {
+        this.objective = Objects.requireNonNull(o, "objective");
+        return this;
+    }
+
+    /** Another planning backend (default the embedded planner). */
+    public ScenarioRuns backend(PlanningBackend b) {
+        this.backend = Objects.requireNonNull(b, "backend");
+        return this;
+    }
+
+    /** Stop at this simulated time (default the scenario's endAt). */
+    public ScenarioRuns until(Duration d) {
+        this.until = Optional.of(AbsoluteTime.ofMillis(d.toMillis()));
+        return this;
+    }
+
+    /** Plays the scenario. */
+    public RunResult run() {
+        ControllerConfig cc = new ControllerConfig(tRep, SolveLimits.iterations(iterations, seed), objective, TravelModel.STRAIGHT_LINE,
+                true, 40, 30, seed);
+        ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
+                ScenarioPlayer.Progress.NONE);
+        return new RunResult(scenario, ScenarioPlayer.play(scenario, o));
+    }
+}
