@@ -52,6 +52,9 @@ import org.uavta.scenario.ScenarioEvent;
  */
 public final class ReportWriter {
 
+    /** SVG files start with an XML declaration and no DOCTYPE, so that no parser goes to the network for a DTD. */
+    private static final String XML_HEADER = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+
     /** Width of the PNG and SVG pictures, pixels. */
     public static final int WIDTH = 1400;
 
@@ -74,7 +77,7 @@ public final class ReportWriter {
         int h = map.height(WIDTH);
         SVGGraphics2D svg = new SVGGraphics2D(WIDTH, h);
         map.draw(svg, WIDTH);
-        out.add(writeString(dir.resolve("map.svg"), svg.getSVGDocument()));
+        out.add(writeString(dir.resolve("map.svg"), XML_HEADER + svg.getSVGElement()));
         BufferedImage img = new BufferedImage(WIDTH, h, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         map.draw(g, WIDTH);
@@ -86,7 +89,7 @@ public final class ReportWriter {
         int th = 160 + 60 * s.fleet().size();
         SVGGraphics2D tsvg = new SVGGraphics2D(WIDTH, th);
         chart.draw(tsvg, new java.awt.Rectangle(0, 0, WIDTH, th));
-        out.add(writeString(dir.resolve("timeline.svg"), tsvg.getSVGDocument()));
+        out.add(writeString(dir.resolve("timeline.svg"), XML_HEADER + tsvg.getSVGElement()));
         Path tpng = dir.resolve("timeline.png");
         ChartUtils.saveChartAsPNG(tpng.toFile(), chart, WIDTH, th);
         out.add(tpng);

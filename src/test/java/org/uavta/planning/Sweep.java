@@ -9,7 +9,7 @@ class Sweep {
         double noise = Double.parseDouble(args[1]);
         double frac = Double.parseDouble(args[2]);
         long iters = Long.parseLong(args[3]);
-        NativeOptions o = new NativeOptions(2, 60, frac, 10, noise, t0, t0 / 100, 400, 0.0);
+        NativeOptions o = new NativeOptions(2, 60, frac, 10, noise, t0, t0 / 100, 400, 0.0, 25, 200);
         for (int a = 4; a < args.length; a++) {
             PlanningProblem p = TestProblems.firstPlanning(args[a]).interrupting();
             StringBuilder sb = new StringBuilder(args[a]);

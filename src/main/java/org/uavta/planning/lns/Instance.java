@@ -104,6 +104,44 @@ final class Instance {
         }
     }
 
+    /** How many nearest tasks each task keeps as neighbours. */
+    static final int NEIGHBOURS = 64;
+
+    private int[][] neighbours;
+
+    /**
+     * The tasks nearest to {@code t} (by their first entry points), nearest first, itself
+     * included; at most {@link #NEIGHBOURS}. Computed once for all tasks, shared by threads.
+     */
+    synchronized int[] neighbours(int t) {
+        if (neighbours == null) {
+            neighbours = new int[nT][];
+            int k = Math.min(NEIGHBOURS, nT);
+            for (int a = 0; a < nT; a++) {
+                int[] best = new int[k];
+                double[] bd = new double[k];
+                int n = 0;
+                int pa = entry[a][0];
+                for (int b = 0; b < nT; b++) {
+                    double d = dist[pa * nP + entry[b][0]];
+                    if (n == k && d >= bd[k - 1]) {
+                        continue;
+                    }
+                    int i = n < k ? n++ : k - 1;
+                    while (i > 0 && bd[i - 1] > d) {
+                        bd[i] = bd[i - 1];
+                        best[i] = best[i - 1];
+                        i--;
+                    }
+                    bd[i] = d;
+                    best[i] = b;
+                }
+                neighbours[a] = best;
+            }
+        }
+        return neighbours[t];
+    }
+
     private static int indexOf(Point p, Map<Point, Integer> index, List<Point> pts) {
         Integer i = index.get(p);
         if (i == null) {

@@ -22,7 +22,6 @@ final class LnsSearch {
     private final SplittableRandom rng;
     private final LongSupplier clock;
     private final boolean[] excluded;
-    private int[][] neighbours;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
         this.in = in;
@@ -43,7 +42,10 @@ final class LnsSearch {
             }
         }
         recreate(cur, Arrays.copyOf(all, c), in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
-        polish(cur);
+        boolean polishing = c <= opt.polishUpTo();
+        if (polishing) {
+            polish(cur);
+        }
         long firstNanos = clock.getAsLong() - t0;
         Solution best = cur.copy();
         double curCost = cur.cost(in);
@@ -56,15 +58,21 @@ final class LnsSearch {
         }
         Solution cand = cur.copy();
         double base = Math.max(1e-9, cur.objective(in));
-        double tStart = opt.startTemperature() * base;
-        double tEnd = opt.endTemperature() * base;
+        // temperatures and noise are fractions of the cost; a cost grows with the number of
+        // tasks while a single move changes it by about a task's share, so large instances cool
+        double scale = Math.min(1.0, opt.scaleFrom() / (double) Math.max(1, c));
+        double tStart = opt.startTemperature() * base * scale;
+        double tEnd = opt.endTemperature() * base * scale;
+        double noise = opt.noise() * scale;
         long iter = 0;
         long sinceBest = 0;
         boolean stalled = false;
         long budgetNanos = Math.max(1, deadlineNanos - t0);
+        // without local search during the search, a twentieth of the budget is kept for it at the end
+        long loopDeadline = polishing ? deadlineNanos : deadlineNanos - budgetNanos / 20;
         while (iter < maxIterations) {
             long now = clock.getAsLong();
-            if (now >= deadlineNanos) {
+            if (now >= loopDeadline) {
                 break;
             }
             if (sinceBest >= stallIterations) {
@@ -76,9 +84,9 @@ final class LnsSearch {
             double temperature = tStart * Math.pow(tEnd / tStart, Math.min(1.0, progress));
             cand.copyFrom(cur);
             int[] removed = ruin(cand, c);
-            recreate(cand, withUnassigned(cand, removed), chooseRegret(), opt.noise() * rng.nextDouble());
+            recreate(cand, withUnassigned(cand, removed), chooseRegret(), noise * rng.nextDouble());
             double candCost = cand.cost(in);
-            if (candCost < curCost * (1.0 + opt.polishWithin()) && polish(cand)) {
+            if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && polish(cand)) {
                 candCost = cand.cost(in);
             }
             iter++;
@@ -95,6 +103,16 @@ final class LnsSearch {
                     improvements++;
                     sinceBest = 0;
                 }
+            }
+        }
+        if (!polishing) {
+            // large instances: the search leaves local search to the end, once, on the best,
+            // as far as the deadline allows
+            java.util.Arrays.fill(best.touched, true);
+            if (polish(best, deadlineNanos) && best.cost(in) < bestCost - 1e-9) {
+                bestCost = best.cost(in);
+                bestNanos = clock.getAsLong() - t0;
+                improvements++;
             }
         }
         return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
@@ -131,15 +149,23 @@ final class LnsSearch {
     // ---------------------------------------------------------------- local search
 
     /**
-     * Intra-route improvement: reverses segments (flipping the direction of reversible
-     * flights, 2-opt) and moves single tasks to other positions of their route (or-opt),
-     * until neither improves. Returns whether anything changed.
+     * Intra-route improvement of the routes changed since the last copy: reverses segments
+     * (flipping the direction of reversible flights, 2-opt) and moves single tasks to other
+     * positions of their route (or-opt), until neither improves. Returns whether anything changed.
      */
     boolean polish(Solution s) {
+        return polish(s, Long.MAX_VALUE);
+    }
+
+    /** The same, stopping between routes once {@code deadlineNanos} has passed. */
+    boolean polish(Solution s, long deadlineNanos) {
         boolean any = false;
         for (int ri = 0; ri < s.routes.length; ri++) {
+            if (deadlineNanos != Long.MAX_VALUE && clock.getAsLong() >= deadlineNanos) {
+                break;
+            }
             Route r = s.routes[ri];
-            if (r.n == 0) {
+            if (r.n == 0 || !s.touched[ri]) {
                 continue;
             }
             Route scratch = new Route(r.v, r.n + 1);
@@ -147,12 +173,11 @@ final class LnsSearch {
             double moveOthers = s.moveTime() - r.moveTime;
             double wOthers = in.wc ? s.weighted() - r.weighted : 0.0;
             double cur = routeScore(r, other, moveOthers, wOthers);
-            boolean improved = true;
-            while (improved) {
-                improved = false;
-                int last = r.endsWithTrack(in) ? r.n - 2 : r.n - 1;
-                for (int i = 0; i <= last && !improved; i++) {
-                    for (int j = i; j <= last && !improved; j++) {
+            // passes of first improvements that go on scanning after a change, at most three
+            for (int pass = 0; pass < 3; pass++) {
+                boolean improved = false;
+                for (int i = 0; i <= lastMovable(r); i++) {
+                    for (int j = i; j <= lastMovable(r); j++) {
                         scratch.copyFrom(r);
                         reverse(scratch, i, j);
                         if (scratch.update(in)) {
@@ -165,8 +190,8 @@ final class LnsSearch {
                         }
                     }
                 }
-                for (int i = 0; i <= last && !improved; i++) {
-                    for (int j = 0; j <= last && !improved; j++) {
+                for (int i = 0; i <= lastMovable(r); i++) {
+                    for (int j = 0; j <= lastMovable(r); j++) {
                         if (i == j) {
                             continue;
                         }
@@ -186,9 +211,17 @@ final class LnsSearch {
                     }
                 }
                 any |= improved;
+                if (!improved) {
+                    break;
+                }
             }
         }
         return any;
+    }
+
+    /** Index of the last task local search may move: a final track task stays last. */
+    private int lastMovable(Route r) {
+        return r.endsWithTrack(in) ? r.n - 2 : r.n - 1;
     }
 
     private double routeScore(Route r, double otherMax, double moveOthers, double wOthers) {
@@ -256,6 +289,7 @@ final class LnsSearch {
             }
             if (touched) {
                 r.update(in);
+                s.touched[r.v] = true;
             }
         }
         return Arrays.copyOf(out, k);
@@ -288,23 +322,7 @@ final class LnsSearch {
     }
 
     private int[] neighboursOf(int t) {
-        if (neighbours == null) {
-            neighbours = new int[in.nT][];
-        }
-        if (neighbours[t] == null) {
-            Integer[] idx = new Integer[in.nT];
-            for (int i = 0; i < in.nT; i++) {
-                idx[i] = i;
-            }
-            int p = in.entry[t][0];
-            Arrays.sort(idx, (a, b) -> Double.compare(in.dist[p * in.nP + in.entry[a][0]], in.dist[p * in.nP + in.entry[b][0]]));
-            int[] n = new int[in.nT];
-            for (int i = 0; i < in.nT; i++) {
-                n[i] = idx[i];
-            }
-            neighbours[t] = n;
-        }
-        return neighbours[t];
+        return in.neighbours(t);
     }
 
     private void radialRemoval(Solution s, int q, boolean[] mark) {
@@ -403,6 +421,65 @@ final class LnsSearch {
 
     // ---------------------------------------------------------------- recreate
 
+    /** Fleets larger than this get granular insertion: only routes near the task are tried. */
+    private static final int GRANULAR_FLEET = 12;
+    private static final int GRANULAR_NEIGHBOURS = 20;
+    private static final int GRANULAR_STARTS = 3;
+    private int[][] nearestStarts;
+
+    /**
+     * The routes worth trying for task {@code u}: for a large fleet, the routes of its nearest
+     * planned neighbours and of the vehicles that start nearest to it; all routes when that
+     * leaves no capable one, or for a small fleet.
+     */
+    private boolean[] candidates(Solution s, int u, boolean[] out) {
+        if (in.nV <= GRANULAR_FLEET) {
+            java.util.Arrays.fill(out, true);
+            return out;
+        }
+        java.util.Arrays.fill(out, false);
+        int[] nb = neighboursOf(u);
+        int seen = 0;
+        for (int i = 0; i < nb.length && seen < GRANULAR_NEIGHBOURS; i++) {
+            int r = s.routeOf[nb[i]];
+            if (nb[i] != u && r >= 0) {
+                out[r] = true;
+                seen++;
+            }
+        }
+        for (int v : nearestStarts(u)) {
+            out[v] = true;
+        }
+        for (int v = 0; v < in.nV; v++) {
+            if (out[v] && in.capable[v][u]) {
+                return out;
+            }
+        }
+        java.util.Arrays.fill(out, true);
+        return out;
+    }
+
+    private int[] nearestStarts(int u) {
+        if (nearestStarts == null) {
+            nearestStarts = new int[in.nT][];
+        }
+        if (nearestStarts[u] == null) {
+            Integer[] idx = new Integer[in.nV];
+            for (int v = 0; v < in.nV; v++) {
+                idx[v] = v;
+            }
+            int p = in.entry[u][0];
+            Arrays.sort(idx, (a, b) -> Double.compare(in.dist[p * in.nP + in.vStart[a]], in.dist[p * in.nP + in.vStart[b]]));
+            int k = Math.min(GRANULAR_STARTS, in.nV);
+            int[] out = new int[k];
+            for (int i = 0; i < k; i++) {
+                out[i] = idx[i];
+            }
+            nearestStarts[u] = out;
+        }
+        return nearestStarts[u];
+    }
+
     /**
      * Inserts the pending tasks: regret-k ({@code k >= 2}) or greedy in random order
      * ({@code k == 1}), costs perturbed by up to {@code noise} (a fraction).
@@ -428,13 +505,18 @@ final class LnsSearch {
         }
         Insertion ins = new Insertion();
         Insertion bestIns = new Insertion();
+        boolean[] cand = new boolean[in.nV];
         for (int u : order) {
             double moveAll = s.moveTime();
             double wAll = in.wc ? s.weighted() : 0.0;
             int bestR = -1;
             double bestScore = Double.POSITIVE_INFINITY;
             double[] top = top2(s);
+            candidates(s, u, cand);
             for (int r = 0; r < in.nV; r++) {
+                if (!cand[r]) {
+                    continue;
+                }
                 double other = r == (int) top[2] ? top[1] : top[0];
                 Insertion.best(in, s.routes[r], u, other, moveAll, wAll, ins);
                 if (ins.feasible()) {
@@ -459,6 +541,7 @@ final class LnsSearch {
         route.insert(ins.pos, u, ins.mode);
         route.update(in);
         s.routeOf[u] = r;
+        s.touched[r] = true;
     }
 
     /** [max end, second max end, index of the route with the max] over non-empty routes. */
@@ -490,11 +573,15 @@ final class LnsSearch {
         double[] top = top2(s);
         double moveAll = s.moveTime();
         double wAll = in.wc ? s.weighted() : 0.0;
+        boolean[][] cand = new boolean[q][nV];
         for (int i = 0; i < q; i++) {
+            candidates(s, pending[i], cand[i]);
             for (int r = 0; r < nV; r++) {
                 cache[i][r] = new Insertion();
-                double other = r == (int) top[2] ? top[1] : top[0];
-                Insertion.best(in, s.routes[r], pending[i], other, moveAll, wAll, cache[i][r]);
+                if (cand[i][r]) {
+                    double other = r == (int) top[2] ? top[1] : top[0];
+                    Insertion.best(in, s.routes[r], pending[i], other, moveAll, wAll, cache[i][r]);
+                }
             }
         }
         double[] scores = new double[nV];
@@ -536,7 +623,18 @@ final class LnsSearch {
                     s.unassignedCount++;
                     continue;
                 }
-                Arrays.sort(scores, 0, feasible);
+                int kk = Math.min(k, feasible);
+                for (int a = 0; a < kk; a++) {
+                    int m = a;
+                    for (int b = a + 1; b < feasible; b++) {
+                        if (scores[b] < scores[m]) {
+                            m = b;
+                        }
+                    }
+                    double tmp = scores[a];
+                    scores[a] = scores[m];
+                    scores[m] = tmp;
+                }
                 double regret = 0;
                 for (int j = 1; j < k; j++) {
                     regret += j < feasible ? scores[j] - scores[0] : 1e7;
@@ -558,7 +656,7 @@ final class LnsSearch {
             double mv = s.moveTime();
             double wa = in.wc ? s.weighted() : 0.0;
             for (int i = 0; i < q; i++) {
-                if (!done[i]) {
+                if (!done[i] && cand[i][pickRoute]) {
                     double other = pickRoute == (int) top2[2] ? top2[1] : top2[0];
                     Insertion.best(in, s.routes[pickRoute], pending[i], other, mv, wa, cache[i][pickRoute]);
                 }

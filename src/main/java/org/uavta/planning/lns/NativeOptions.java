@@ -11,14 +11,17 @@ package org.uavta.planning.lns;
  * @param startTemperature        simulated annealing: start temperature as a fraction of the first solution's objective
  * @param endTemperature          end temperature, same unit
  * @param regretConstructionLimit up to this many tasks the first solution is built by regret-2, above by greedy insertion
- * @param polishWithin            candidates within this fraction of the best cost get intra-route local search
+ * @param polishWithin            candidates within this fraction of the current cost get intra-route local search
+ * @param scaleFrom               above this many tasks, temperatures and noise shrink as {@code scaleFrom / tasks}
+ * @param polishUpTo              up to this many tasks candidates get local search during the search; above, only the
+ *                                final best does
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
-                            double polishWithin) {
+                            double polishWithin, int scaleFrom, int polishUpTo) {
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
-    public static final NativeOptions DEFAULT = new NativeOptions(2, 60, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0);
+    public static final NativeOptions DEFAULT = new NativeOptions(2, 60, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -26,6 +29,9 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         }
         if (!(maxRemovedFraction > 0 && maxRemovedFraction <= 1)) {
             throw new IllegalArgumentException("maxRemovedFraction (" + maxRemovedFraction + ") must lie in (0, 1]");
+        }
+        if (scaleFrom < 1) {
+            throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");
         }
         if (maxStringLength < 1 || noise < 0 || !(startTemperature > 0) || !(endTemperature > 0) || endTemperature > startTemperature) {
             throw new IllegalArgumentException("bad options: maxStringLength " + maxStringLength + ", noise " + noise

@@ -10,6 +10,8 @@ final class Solution {
 
     final Route[] routes;
     final int[] routeOf;
+    /** Routes changed since the last {@link #copyFrom}, for local search on just those. */
+    final boolean[] touched;
     int unassignedCount;
 
     Solution(Instance in) {
@@ -19,11 +21,14 @@ final class Solution {
         }
         routeOf = new int[in.nT];
         Arrays.fill(routeOf, -1);
+        touched = new boolean[in.nV];
+        Arrays.fill(touched, true);
     }
 
     private Solution(Route[] routes, int[] routeOf, int unassignedCount) {
         this.routes = routes;
         this.routeOf = routeOf;
+        this.touched = new boolean[routes.length];
         this.unassignedCount = unassignedCount;
     }
 
@@ -40,6 +45,7 @@ final class Solution {
             routes[i].copyFrom(o.routes[i]);
         }
         System.arraycopy(o.routeOf, 0, routeOf, 0, routeOf.length);
+        Arrays.fill(touched, false);
         unassignedCount = o.unassignedCount;
     }
 

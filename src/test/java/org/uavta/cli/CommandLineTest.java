@@ -1,0 +1,150 @@
+package org.uavta.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import javax.imageio.ImageIO;
+import javax.xml.parsers.DocumentBuilderFactory;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.TestScenarios;
+import org.uavta.planning.PlanJson;
+import picocli.CommandLine;
+
+/** The command line through picocli's writers: exit codes 0, 1 and 2 each from a real case, help of every command. */
+class CommandLineTest {
+
+    @TempDir
+    Path dir;
+
+    record Run(int code, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.commandLine(new PrintWriter(out), new PrintWriter(err)).execute(args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    /** A tracking scenario whose target no UAV of the fleet can follow (slow UAVs, a 25-40 m/s target). */
+    private Path impossibleTracking() throws Exception {
+        Path p = dir.resolve("impossible.json");
+        Files.writeString(p, """
+                {"name": "impossible", "spawnAt": 5000, "endAt": 60000,
+                 "fleet": [{"id": "UAV_1", "type": "slow", "position": [0, 0]}],
+                 "events": [{"at": 6000, "add": {"id": "T1", "type": "tracking", "target": [100, 100], "vMin": 25, "vMax": 40}}]}
+                """);
+        return p;
+    }
+
+    @Test
+    void runMappingExitsZeroAndWritesReportsWhoseNumbersMatchTheRecord() throws Exception {
+        Path out = dir.resolve("reports");
+        Run r = run("run", TestScenarios.path("mapping").toString(), "--iterations", "1500", "--out", out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("M1     mapping      12 / 12  tasks  done at").contains("reports: " + out.resolve("report.html"));
+        for (String svg : List.of("map.svg", "timeline.svg")) {
+            DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(out.resolve(svg).toFile());
+        }
+        for (String png : List.of("map.png", "timeline.png")) {
+            assertThat(ImageIO.read(out.resolve(png).toFile())).as(png).isNotNull()
+                    .satisfies(img -> assertThat(img.getWidth()).isEqualTo(1400));
+        }
+        JsonNode summary = new ObjectMapper().readTree(out.resolve("summary.json").toFile());
+        assertThat(summary.get("allOk").asBoolean()).isTrue();
+        assertThat(summary.get("missions").get(0).get("done").asInt()).isEqualTo(12);
+        int tasksByUavs = 0;
+        for (JsonNode v : summary.get("vehicles")) {
+            tasksByUavs += v.get("tasks").asInt();
+        }
+        assertThat(tasksByUavs).isEqualTo(12);
+        long completed = Files.readAllLines(out.resolve("events.jsonl")).stream().filter(l -> l.contains("\"TaskCompleted\"")).count();
+        assertThat(completed).isEqualTo(12);
+        assertThat(PlanJson.read(Files.readString(out.resolve("plan-1.json"))).routes()).hasSize(3);
+        JsonNode geo = new ObjectMapper().readTree(out.resolve("plan.geojson").toFile());
+        assertThat(geo.get("type").asText()).isEqualTo("FeatureCollection");
+        assertThat(geo.get("features").size()).isGreaterThan(12);
+        assertThat(Files.readString(out.resolve("report.html"))).contains("<img src=\"map.svg\"").contains("M1");
+    }
+
+    @Test
+    void aMissionThatFailsExitsOne() throws Exception {
+        Run r = run("run", impossibleTracking().toString(), "--iterations", "100", "--no-reports");
+        assertThat(r.code()).as(r.out() + r.err()).isEqualTo(1);
+        assertThat(r.out()).contains("T1     tracking      0 / 1   tasks  FAILED");
+        Run plan = run("plan", impossibleTracking().toString(), "--iterations", "100");
+        assertThat(plan.code()).isEqualTo(1);
+        assertThat(plan.out()).contains("unassigned: T1.track (NO_CAPABLE_VEHICLE)");
+    }
+
+    @Test
+    void badInputExitsTwoWithoutAStackTrace() throws Exception {
+        Path bad = dir.resolve("bad.json");
+        Files.writeString(bad, "{\"name\": \"x\", \"spawnAt\": 5000, \"fleet\": [{\"id\": \"A\", \"type\": \"fastest\", \"position\": [0, 0]}],"
+                + " \"events\": []}");
+        for (String cmd : List.of("run", "plan", "pddl", "decompose")) {
+            Run r = cmd.equals("pddl") ? run(cmd, bad.toString(), "--out", dir.toString()) : run(cmd, bad.toString());
+            assertThat(r.code()).as(cmd).isEqualTo(2);
+            assertThat(r.err()).as(cmd).contains(bad + ": $.fleet[0].type: unknown UAV type \"fastest\" (known: slow, normal, fast)")
+                    .doesNotContain("\tat ");
+        }
+        assertThat(run("run", TestScenarios.path("mapping").toString(), "--budget", "soon").code()).isEqualTo(2);
+        assertThat(run("run", TestScenarios.path("mapping").toString(), "--planner", "magic").err())
+                .contains("--planner: unknown planner \"magic\" (known: auto, native, optic, lpg)");
+        assertThat(run("plan", TestScenarios.path("mapping").toString(), "--objective", "fastest").err())
+                .contains("--objective: unknown objective \"fastest\"");
+        assertThat(run("run", dir.resolve("missing.json").toString()).err()).contains("missing.json: $: no such file");
+    }
+
+    @Test
+    void opticNamedButMissingSaysNotInstalledInsteadOfFallingBack() {
+        Run r = run("plan", TestScenarios.path("tracking").toString(), "--optic", dir.resolve("optic-clp").toString());
+        assertThat(r.code()).isEqualTo(1);
+        assertThat(r.out()).contains("planner: auto: OPTIC " + dir.resolve("optic-clp") + " (from flag, not there)");
+        assertThat(r.err()).contains("no plan: not installed: " + dir.resolve("optic-clp"));
+    }
+
+    @Test
+    void planAndPddlCommands() throws Exception {
+        Run plan = run("plan", TestScenarios.path("tracking").toString(), "--planner", "native", "--iterations", "300");
+        assertThat(plan.code()).isZero();
+        assertThat(plan.out()).contains("task T1.track").contains("metric (makespan + move time):");
+        Run pddl = run("pddl", TestScenarios.path("measurement").toString(), "--out", dir.toString());
+        assertThat(pddl.code()).isZero();
+        assertThat(dir.resolve("domain.pddl")).exists();
+        assertThat(Files.readString(dir.resolve("problem-interrupting.pddl"))).contains("(:metric minimize (+ (total-time) (move-time)))");
+        assertThat(dir.resolve("problem-non-interrupting.pddl")).exists();
+    }
+
+    @Test
+    void benchPrintsTheTable() {
+        Run r = run("bench", "--instances", "grid-25,mapping", "--budget", "200ms", "--backends", "native",
+                "--scenarios", TestScenarios.root().resolve("scenarios").toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("| instance ").contains("| grid-25      |    25 |    3 | native  |").contains("| mapping ");
+    }
+
+    @Test
+    void everyCommandHasHelp() {
+        CommandLine cl = Main.commandLine(new PrintWriter(new StringWriter()), new PrintWriter(new StringWriter()));
+        assertThat(cl.getSubcommands().keySet()).contains("run", "plan", "pddl", "decompose", "bench");
+        for (String cmd : cl.getSubcommands().keySet()) {
+            if (cmd.equals("help")) {
+                continue;
+            }
+            Run r = run(cmd, "--help");
+            assertThat(r.code()).as(cmd).isZero();
+            assertThat(r.out()).as(cmd).contains("Usage: uavta " + cmd);
+        }
+        assertThat(run("--help").out()).contains("Usage: uavta");
+    }
+}
