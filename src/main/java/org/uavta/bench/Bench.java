@@ -26,6 +26,11 @@ public final class Bench {
         for (BenchInstance in : instances) {
             List<BenchRow> mine = new ArrayList<>();
             for (PlanningBackend b : backends) {
+                if (b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
+                    mine.add(new BenchRow(in.name(), in.problem().tasks().size(), in.problem().vehicles().size(), b.name(),
+                            "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, in.bestKnown().orElse(Double.NaN)));
+                    continue;
+                }
                 PlanningOutcome o = b.solve(in.problem(), limits);
                 BenchRow r;
                 if (o instanceof PlanningOutcome.Solved s) {

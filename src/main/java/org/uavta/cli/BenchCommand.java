@@ -14,6 +14,7 @@ import java.util.concurrent.Callable;
 import org.uavta.bench.Bench;
 import org.uavta.bench.BenchInstance;
 import org.uavta.bench.BenchInstances;
+import org.uavta.bench.PeerBackend;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.SolveLimits;
@@ -44,8 +45,9 @@ final class BenchCommand implements Callable<Integer> {
             description = "wall-clock budget per instance and backend (default: ${DEFAULT-VALUE})")
     Duration budget;
 
-    @Option(names = "--backends", split = ",", paramLabel = "NAME", defaultValue = "native,lpg,optic",
-            description = "backends to compare; lpg and optic only where installed (default: ${DEFAULT-VALUE})")
+    @Option(names = "--backends", split = ",", paramLabel = "NAME", defaultValue = "native,lpg,optic,jsprit,ortools",
+            description = "backends to compare: native, lpg and optic where installed, jsprit and ortools where built in"
+                    + " (UAVTA_PEERS=1 ./uavta, or mvn -Ppeers package) (default: ${DEFAULT-VALUE})")
     List<String> backends;
 
     @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
@@ -72,7 +74,18 @@ final class BenchCommand implements Callable<Integer> {
             return Main.EXIT_BAD_INPUT;
         }
         List<PlanningBackend> bs = new ArrayList<>();
+        java.util.Map<String, PeerBackend> peers = new java.util.LinkedHashMap<>();
+        java.util.ServiceLoader.load(PeerBackend.class).forEach(pb -> peers.put(pb.name(), pb));
         for (String b : backends) {
+            if (b.equals("jsprit") || b.equals("ortools") || peers.containsKey(b)) {
+                if (peers.containsKey(b)) {
+                    out.println("backend " + b + ": built in (profile peers)");
+                    bs.add(peers.get(b));
+                } else {
+                    out.println("skipped " + b + ": not in this build (UAVTA_PEERS=1 ./uavta bench, or mvn -Ppeers package)");
+                }
+                continue;
+            }
             BackendChoice c;
             try {
                 c = BackendChoice.parse(b);

@@ -1,0 +1,145 @@
+package org.uavta.bench.peers;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+
+import com.graphhopper.jsprit.core.algorithm.VehicleRoutingAlgorithm;
+import com.graphhopper.jsprit.core.algorithm.box.Jsprit;
+import com.graphhopper.jsprit.core.algorithm.termination.TimeTermination;
+import com.graphhopper.jsprit.core.problem.Location;
+import com.graphhopper.jsprit.core.problem.VehicleRoutingProblem;
+import com.graphhopper.jsprit.core.problem.cost.AbstractForwardVehicleRoutingTransportCosts;
+import com.graphhopper.jsprit.core.problem.driver.Driver;
+import com.graphhopper.jsprit.core.problem.job.Service;
+import com.graphhopper.jsprit.core.problem.solution.VehicleRoutingProblemSolution;
+import com.graphhopper.jsprit.core.problem.solution.route.VehicleRoute;
+import com.graphhopper.jsprit.core.problem.solution.route.activity.TimeWindow;
+import com.graphhopper.jsprit.core.problem.solution.route.activity.TourActivity;
+import com.graphhopper.jsprit.core.problem.vehicle.Vehicle;
+import com.graphhopper.jsprit.core.problem.vehicle.VehicleImpl;
+import com.graphhopper.jsprit.core.problem.vehicle.VehicleTypeImpl;
+import com.graphhopper.jsprit.core.util.Coordinate;
+import com.graphhopper.jsprit.core.util.Solutions;
+import org.uavta.bench.PeerBackend;
+import org.uavta.model.Point;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
+import org.uavta.planning.Sequences;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.Unassigned;
+
+/**
+ * jsprit 1.8 on visit problems: open routes, per-vehicle speeds through a transport-cost
+ * model, the thesis' metric as the objective function.
+ */
+public final class JspritBackend implements PeerBackend {
+
+    @Override
+    public String name() {
+        return "jsprit";
+    }
+
+    @Override
+    public boolean canExpress(PlanningProblem problem) {
+        return VisitsOnly.expressible(problem);
+    }
+
+    @Override
+    public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
+        long t0 = System.nanoTime();
+        Map<String, Double> speed = new HashMap<>();
+        VehicleRoutingProblem.Builder b = VehicleRoutingProblem.Builder.newInstance().setFleetSize(VehicleRoutingProblem.FleetSize.FINITE);
+        for (ProblemVehicle v : p.vehicles()) {
+            speed.put(v.id(), v.vOpt());
+            VehicleTypeImpl type = VehicleTypeImpl.Builder.newInstance("type-" + v.id()).setCostPerDistance(0).setCostPerTransportTime(1)
+                    .setCostPerServiceTime(0).setCostPerWaitingTime(0).build();
+            b.addVehicle(VehicleImpl.Builder.newInstance(v.id()).setStartLocation(loc("start-" + v.id(), v.start())).setReturnToDepot(false)
+                    .setType(type).setEarliestStart(v.availableFrom())
+                    .setLatestArrival(Double.isFinite(v.enduranceEnd()) ? v.enduranceEnd() : Double.MAX_VALUE).build());
+        }
+        for (ProblemTask t : p.tasks()) {
+            Service.Builder s = Service.Builder.newInstance(t.id()).setLocation(loc(t.id(), t.a())).setServiceTime(t.visitDuration());
+            double lo = Math.max(0, t.earliest());
+            double hi = t.hasDeadline() ? t.latest() - t.visitDuration() : Double.MAX_VALUE;
+            s.setTimeWindow(TimeWindow.newInstance(lo, hi));
+            b.addJob(s.build());
+        }
+        double fastest = p.vehicles().stream().mapToDouble(ProblemVehicle::vOpt).max().orElse(1);
+        b.setRoutingCost(new AbstractForwardVehicleRoutingTransportCosts() {
+            @Override
+            public double getDistance(Location from, Location to, double t, Vehicle v) {
+                return dist(from, to);
+            }
+
+            @Override
+            public double getTransportTime(Location from, Location to, double t, Driver d, Vehicle v) {
+                return dist(from, to) / (v == null ? fastest : speed.getOrDefault(v.getId(), fastest));
+            }
+
+            @Override
+            public double getTransportCost(Location from, Location to, double t, Driver d, Vehicle v) {
+                return getTransportTime(from, to, t, d, v);
+            }
+        });
+        VehicleRoutingProblem vrp = b.build();
+        Jsprit.Builder jb = Jsprit.Builder.newInstance(vrp).setRandom(new Random(limits.seed()))
+                .setProperty(Jsprit.Parameter.THREADS, Integer.toString(Math.max(1, limits.threads())))
+                .setObjectiveFunction(sol -> metric(sol, speed, fastest));
+        VehicleRoutingAlgorithm algo = jb.buildAlgorithm();
+        if (limits.maxIterations() != Long.MAX_VALUE) {
+            algo.setMaxIterations((int) Math.min(Integer.MAX_VALUE, limits.maxIterations()));
+        } else {
+            algo.setMaxIterations(Integer.MAX_VALUE);
+        }
+        TimeTermination time = new TimeTermination(limits.wallClock().toMillis());
+        algo.setPrematureAlgorithmTermination(time);
+        algo.addListener(time);
+        VehicleRoutingProblemSolution best = Solutions.bestOf(algo.searchSolutions());
+        Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
+        for (VehicleRoute r : best.getRoutes()) {
+            List<Sequences.Step> steps = new ArrayList<>();
+            for (TourActivity a : r.getActivities()) {
+                if (a instanceof TourActivity.JobActivity j) {
+                    steps.add(new Sequences.Step(j.getJob().getId(), false));
+                }
+            }
+            seq.put(r.getVehicle().getId(), steps);
+        }
+        List<Unassigned> left = best.getUnassignedJobs().stream()
+                .map(j -> new Unassigned(j.getId(), Unassigned.Reason.CONFLICT, "jsprit left it out")).toList();
+        Plan plan = Sequences.toPlan(p, seq, left);
+        Duration el = Duration.ofNanos(System.nanoTime() - t0);
+        return new PlanningOutcome.Solved(name(), el, plan, plan.thesisMetric(), false, el, el, 1);
+    }
+
+    private static Location loc(String id, Point p) {
+        return Location.Builder.newInstance().setId(id).setCoordinate(Coordinate.newInstance(p.x(), p.y())).build();
+    }
+
+    private static double dist(Location a, Location b) {
+        return Math.hypot(a.getCoordinate().getX() - b.getCoordinate().getX(), a.getCoordinate().getY() - b.getCoordinate().getY());
+    }
+
+    private static double metric(VehicleRoutingProblemSolution sol, Map<String, Double> speed, double fastest) {
+        double makespan = 0;
+        double move = 0;
+        for (VehicleRoute r : sol.getRoutes()) {
+            double v = speed.getOrDefault(r.getVehicle().getId(), fastest);
+            Location at = r.getStart().getLocation();
+            for (TourActivity a : r.getActivities()) {
+                move += dist(at, a.getLocation()) / v;
+                at = a.getLocation();
+                makespan = Math.max(makespan, a.getEndTime());
+            }
+        }
+        return makespan + move + 1e6 * sol.getUnassignedJobs().size();
+    }
+}

@@ -1,0 +1,68 @@
+package org.uavta.planning;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+import org.uavta.model.Point;
+
+/**
+ * Turns task sequences into a {@link Plan}: every task as early as its window, the vehicle's
+ * availability and the previous task allow, with the moves and waits between. For a fixed
+ * sequence that is optimal for the thesis' metric and for weighted completion, so other
+ * solvers (and hand-made plans) need only give the order.
+ */
+public final class Sequences {
+
+    /**
+     * One task of a sequence.
+     *
+     * @param taskId   the task
+     * @param reversed fly a reversible flight B to A
+     */
+    public record Step(String taskId, boolean reversed) {
+    }
+
+    private Sequences() {
+    }
+
+    /**
+     * The plan of these sequences.
+     *
+     * @param sequences  task order per vehicle id
+     * @param unassigned tasks left out, with their reason
+     * @throws IllegalArgumentException for an unknown vehicle or task
+     */
+    public static Plan toPlan(PlanningProblem p, Map<String, List<Step>> sequences, List<Unassigned> unassigned) {
+        Map<String, List<PlanElement>> routes = new LinkedHashMap<>();
+        for (Map.Entry<String, List<Step>> e : sequences.entrySet()) {
+            ProblemVehicle v = p.vehicle(e.getKey()).orElseThrow(() -> new IllegalArgumentException("no vehicle " + e.getKey()));
+            List<PlanElement> els = new ArrayList<>();
+            double t = v.availableFrom();
+            Point at = v.start();
+            for (Step s : e.getValue()) {
+                ProblemTask k = p.task(s.taskId()).orElseThrow(() -> new IllegalArgumentException("no task " + s.taskId()));
+                Point from = s.reversed() ? k.b() : k.a();
+                Point to = s.reversed() ? k.a() : k.b();
+                if (!at.equals(from)) {
+                    double d = p.travel().distance(at, from) / v.vOpt();
+                    els.add(new PlanElement.Move(at, from, t, d));
+                    t += d;
+                }
+                double start = Math.max(t, Math.max(0, k.earliest()));
+                if (start > t + 1e-9) {
+                    els.add(new PlanElement.Wait(from, t, start - t));
+                }
+                double d = k.duration(v);
+                els.add(new PlanElement.TaskStep(k.id(), from, to, start, d));
+                t = start + d;
+                at = to;
+            }
+            if (!els.isEmpty()) {
+                routes.put(v.id(), els);
+            }
+        }
+        return new Plan(p.timeline(), routes, unassigned);
+    }
+}
