@@ -75,7 +75,18 @@ final class BenchCommand implements Callable<Integer> {
         }
         List<PlanningBackend> bs = new ArrayList<>();
         java.util.Map<String, PeerBackend> peers = new java.util.LinkedHashMap<>();
-        java.util.ServiceLoader.load(PeerBackend.class).forEach(pb -> peers.put(pb.name(), pb));
+        for (var it = java.util.ServiceLoader.load(PeerBackend.class).iterator(); ; ) {
+            try {
+                if (!it.hasNext()) {
+                    break;
+                }
+                PeerBackend pb = it.next();
+                peers.put(pb.name(), pb);
+            } catch (java.util.ServiceConfigurationError e) {
+                // a peer named in META-INF/services whose classes are not in this build
+                err.println("bench: a peer solver is listed but not built in: " + e.getMessage());
+            }
+        }
         for (String b : backends) {
             if (b.equals("jsprit") || b.equals("ortools") || peers.containsKey(b)) {
                 if (peers.containsKey(b)) {

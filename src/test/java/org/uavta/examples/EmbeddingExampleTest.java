@@ -103,6 +103,9 @@ class EmbeddingExampleTest {
     void theExampleMapsTheField() {
         RunRecord r = mapOneField();
         assertThat(r.tasks()).isNotEmpty();
+        for (RunRecord.Replanning rp : r.replannings()) {
+            assertThat(org.uavta.planning.PlanValidator.validate(rp.problem(), rp.plan().orElseThrow())).isEmpty();
+        }
         assertThat(r.tasks().values()).allSatisfy(t -> assertThat(t.completedAt()).as(t.taskId()).isPresent());
         assertThat(r.tasks().values().stream().map(t -> t.doneBy().orElseThrow()).distinct()).containsExactlyInAnyOrder("A", "B");
     }

@@ -90,7 +90,11 @@ class ThesisScenariosIT {
     @Test
     void theSameSeedGivesTheSameRecordTwice() {
         for (String name : List.of("patrol", "replan")) {
-            assertThat(fingerprint(run(name, 3).record())).as(name).isEqualTo(fingerprint(run(name, 3).record()));
+            RunResult a = run(name, 3);
+            RunResult b = run(name, 3);
+            RunAssert.assertThat(a).everyPlanIsValid();
+            RunAssert.assertThat(b).everyPlanIsValid();
+            assertThat(fingerprint(a.record())).as(name).isEqualTo(fingerprint(b.record()));
         }
     }
 

@@ -104,11 +104,11 @@ class NativeBackendTest {
     void sameSeedAndBudgetGiveTheSamePlan() {
         PlanningProblem p = TestProblems.firstPlanning("measurement-36").interrupting();
         SolveLimits l = SolveLimits.iterations(500, 42);
-        String a = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l)).plan());
-        String b = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l)).plan());
+        String a = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)));
+        String b = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)));
         assertThat(a).isEqualTo(b);
-        String two1 = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l.withThreads(2))).plan());
-        String two2 = PlanJson.write(((PlanningOutcome.Solved) backend.solve(p, l.withThreads(2))).plan());
+        String two1 = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l.withThreads(2))));
+        String two2 = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l.withThreads(2))));
         assertThat(two1).isEqualTo(two2);
     }
 

@@ -58,8 +58,8 @@ class PlannerWrapperTest {
         target.toFile().setExecutable(true);
         PddlProblem pddl = ProblemBuilder.build(problem);
         NativeBackend nb = new NativeBackend();
-        Plan first = ((PlanningOutcome.Solved) nb.solve(problem, SolveLimits.iterations(0, 1))).plan();
-        Plan second = ((PlanningOutcome.Solved) nb.solve(problem, SolveLimits.iterations(500, 1))).plan();
+        Plan first = TestProblems.solvedAndValid(problem, nb.solve(problem, SolveLimits.iterations(0, 1)));
+        Plan second = TestProblems.solvedAndValid(problem, nb.solve(problem, SolveLimits.iterations(500, 1)));
         secondMetric = second.thesisMetric();
         List<String> t = new ArrayList<>(List.of("Number of literals: 24", "Initial heuristic = 9.000",
                 "b (8.000 | 6.666)b (7.000 | 9.333)(G)", "; LP calculated the cost", "",

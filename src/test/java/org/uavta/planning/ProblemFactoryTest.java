@@ -1,0 +1,95 @@
+package org.uavta.planning;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+
+import org.junit.jupiter.api.Test;
+import org.uavta.decompose.StandardDecomposer;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Area;
+import org.uavta.model.Constants;
+import org.uavta.model.MeasurementMission;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Sensor;
+import org.uavta.model.Timeline;
+import org.uavta.model.Vehicle;
+import org.uavta.planning.lns.NativeBackend;
+
+/** The estimation of a replanning (thesis 7.3) against a plan worked out by hand. */
+class ProblemFactoryTest {
+
+    private static final Sensor CAMERA = new Sensor(70, 70, 480, 640, 30);
+
+    /** One UAV at 10 m/s and three 10 s visits at (100, 0), (200, 0), (300, 0), plan from 0 s. */
+    private static OperationModel model() {
+        OperationModel m = new OperationModel(Constants.DEFAULT, StandardDecomposer.standard());
+        m.putVehicle(new Vehicle("V", Point.of(0, 0), 1000, 0, 10, 12, CAMERA));
+        m.addMission(new MeasurementMission("ME", Area.rectangle(100, 0, 300, 1), 100, 50, 10));
+        return m;
+    }
+
+    /** Move 10 s, visit 10 s, move 10 s, visit 10 s, move 10 s, visit 10 s: the visits run 10-20, 30-40, 50-60. */
+    private static Plan handPlan() {
+        Point a = Point.of(100, 0);
+        Point b = Point.of(200, 0);
+        Point c = Point.of(300, 0);
+        return new Plan(Timeline.SIMULATION, Map.of("V", List.of(
+                new PlanElement.Move(Point.of(0, 0), a, 0, 10), new PlanElement.TaskStep("ME.v1", a, a, 10, 10),
+                new PlanElement.Move(a, b, 20, 10), new PlanElement.TaskStep("ME.v2", b, b, 30, 10),
+                new PlanElement.Move(b, c, 40, 10), new PlanElement.TaskStep("ME.v3", c, c, 50, 10))), List.of());
+    }
+
+    @Test
+    void aVisitExecutingAtTheOffsetGoesBackOrCountsAsDone() {
+        OperationModel m = model();
+        assertThat(m.tasks()).extracting(t -> t.id()).containsExactly("ME.v1", "ME.v2", "ME.v3");
+        // the new plan starts at 35 s: v1 is done, v2 runs (30-40), v3 is ahead
+        ProblemPair pair = ProblemFactory.build(m, Optional.of(handPlan()), AbsoluteTime.ofSeconds(35), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(pair.doneByOffset()).containsExactly("ME.v1");
+        assertThat(pair.executingAtOffset()).containsExactly(Map.entry("ME.v2", "V"));
+        assertThat(pair.interrupting().tasks()).extracting(ProblemTask::id).containsExactly("ME.v2", "ME.v3");
+        assertThat(pair.nonInterrupting().tasks()).extracting(ProblemTask::id).containsExactly("ME.v3");
+        ProblemVehicle vi = pair.interrupting().vehicle("V").orElseThrow();
+        assertThat(vi.start()).isEqualTo(Point.of(200, 0));
+        assertThat(vi.availableFrom()).isZero();
+        ProblemVehicle vn = pair.nonInterrupting().vehicle("V").orElseThrow();
+        assertThat(vn.start()).isEqualTo(Point.of(200, 0));
+        assertThat(vn.availableFrom()).isCloseTo(5.0, within(1e-9));
+        // endurance 1000 s, 35 s ahead of now (0 s)
+        assertThat(vn.enduranceEnd()).isCloseTo(965.0, within(1e-9));
+        assertThat(pair.interrupting().timeline().offset()).isEqualTo(AbsoluteTime.ofSeconds(35));
+    }
+
+    @Test
+    void aMoveAtTheOffsetIsInterruptedWhereTheVehicleWillBe() {
+        ProblemPair pair = ProblemFactory.build(model(), Optional.of(handPlan()), AbsoluteTime.ofSeconds(25), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(pair.identical()).isTrue();
+        assertThat(pair.interrupting().vehicle("V").orElseThrow().start()).isEqualTo(Point.of(150, 0));
+    }
+
+    @Test
+    void thePlannerSolvesBothVariantsAndKeepsTheBetter() {
+        OperationModel m = model();
+        ProblemPair pair = ProblemFactory.build(m, Optional.of(handPlan()), AbsoluteTime.ofSeconds(35), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        try (Planner planner = new Planner(new NativeBackend())) {
+            Planner.Result r = planner.plan(7, pair, SolveLimits.iterations(200, 1));
+            Plan pi = TestProblems.solvedAndValid(pair.interrupting(), r.interrupting());
+            Plan pn = TestProblems.solvedAndValid(pair.nonInterrupting(), r.nonInterrupting());
+            // interrupting: redo v2 from (200, 0) at once (10 s) then move and visit v3 (20 s): 30 + 10 moves = 40
+            assertThat(pi.thesisMetric()).isCloseTo(40.0, within(1e-6));
+            // non-interrupting: free at 5 s at (200, 0), move 10 s, visit 10 s: 25 + 10 moves = 35
+            assertThat(pn.thesisMetric()).isCloseTo(35.0, within(1e-6));
+            assertThat(r.generation()).isEqualTo(7);
+            assertThat(r.chosen()).contains(Variant.NON_INTERRUPTING);
+            assertThat(r.plan()).contains(pn);
+        }
+    }
+}
