@@ -78,6 +78,33 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
     public record Sample(AbsoluteTime at, Point point) {
     }
 
+    /**
+     * When a task could be done, in absolute seconds.
+     *
+     * @param delayS    earliest start
+     * @param deadlineS latest end, {@code Double.POSITIVE_INFINITY} for none
+     */
+    public record Window(double delayS, double deadlineS) {
+    }
+
+    /** The window of every task, from the last applied replanning whose problem held it. */
+    public Map<String, Window> windows() {
+        Map<String, Window> w = new java.util.HashMap<>();
+        for (Replanning rp : replannings) {
+            if (!rp.applied()) {
+                continue;
+            }
+            for (org.uavta.planning.ProblemTask t : rp.problem().tasks()) {
+                var tl = rp.problem().timeline();
+                double a = tl.toAbsolute(org.uavta.model.PlanTime.ofSeconds(Math.max(0, t.earliest()))).millis() / 1000.0;
+                double b = t.hasDeadline() ? tl.toAbsolute(org.uavta.model.PlanTime.ofSeconds(t.latest())).millis() / 1000.0
+                        : Double.POSITIVE_INFINITY;
+                w.put(t.id(), new Window(a, b));
+            }
+        }
+        return w;
+    }
+
     /** The tasks of one mission. */
     public List<TaskRecord> tasksOf(String missionId) {
         return tasks.values().stream().filter(t -> t.missionId().equals(missionId)).toList();

@@ -9,10 +9,8 @@ import java.util.Optional;
 import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecord;
 import org.uavta.model.Mission;
-import org.uavta.model.PlanTime;
 import org.uavta.model.TrackingMission;
 import org.uavta.planning.PlanElement;
-import org.uavta.planning.ProblemTask;
 import org.uavta.scenario.FleetEntry;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
@@ -88,14 +86,16 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                 missions.put(a.mission().id(), a.mission());
             }
         }
-        Map<String, double[]> windows = windows(r);
+        Map<String, RunRecord.Window> windows = r.windows();
         List<String> dropped = r.events().stream().filter(e -> e instanceof RunEvent.TasksDropped)
                 .flatMap(e -> ((RunEvent.TasksDropped) e).taskIds().stream()).distinct().toList();
         List<MissionLine> ml = new ArrayList<>();
         for (Mission m : missions.values()) {
             List<RunRecord.TaskRecord> tasks = r.tasksOf(m.id()).stream().filter(t -> {
-                double[] w = windows.get(t.taskId());
-                return w == null || w[1] * 1000 <= r.end().millis() || t.completedAt().isPresent();
+                // a task counts when its window closed before the end of the run, or it has none
+                RunRecord.Window w = windows.get(t.taskId());
+                return w == null || w.deadlineS() * 1000 <= r.end().millis() || !Double.isFinite(w.deadlineS())
+                        || t.completedAt().isPresent();
             }).toList();
             int done = (int) tasks.stream().filter(t -> t.completedAt().isPresent()).count();
             long drops = dropped.stream().filter(d -> r.tasks().containsKey(d) && r.tasks().get(d).missionId().equals(m.id())).count();
@@ -132,19 +132,5 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                     rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.unassigned().size()));
         }
         return new RunSummary(s.name(), r.end().millis(), ml, vl, rl);
-    }
-
-    /** Absolute window [delay, deadline] in seconds of every task, from the last problem that held it. */
-    static Map<String, double[]> windows(RunRecord r) {
-        Map<String, double[]> w = new LinkedHashMap<>();
-        for (RunRecord.Replanning rp : r.replannings()) {
-            for (ProblemTask t : rp.problem().tasks()) {
-                double a = rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(Math.max(0, t.earliest()))).millis() / 1000.0;
-                double b = t.hasDeadline() ? rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(t.latest())).millis() / 1000.0
-                        : Double.NEGATIVE_INFINITY;
-                w.put(t.id(), new double[]{a, b});
-            }
-        }
-        return w;
     }
 }

@@ -7,9 +7,7 @@ import java.util.Map;
 import java.util.Optional;
 
 import org.uavta.control.RunRecord;
-import org.uavta.model.PlanTime;
 import org.uavta.planning.PlanValidator;
-import org.uavta.planning.ProblemTask;
 import org.uavta.planning.Violation;
 import org.uavta.report.RunSummary;
 
@@ -64,7 +62,7 @@ public final class RunAssert {
 
     /** Each completed task was done by the UAV the last plan gave it, inside its window (in simulated time). */
     public RunAssert everyTaskFlownAsPlanned() {
-        Map<String, double[]> windows = windows();
+        Map<String, RunRecord.Window> windows = run.record().windows();
         List<String> bad = new ArrayList<>();
         for (RunRecord.TaskRecord t : run.record().tasks().values()) {
             if (t.completedAt().isEmpty()) {
@@ -73,36 +71,20 @@ public final class RunAssert {
             if (!t.doneBy().equals(t.plannedFor())) {
                 bad.add(t.taskId() + " was done by " + t.doneBy().orElse("?") + ", planned for " + t.plannedFor().orElse("nobody"));
             }
-            double[] w = windows.get(t.taskId());
+            RunRecord.Window w = windows.get(t.taskId());
             double start = t.startedAt().orElseThrow().millis() / 1000.0;
             double end = t.completedAt().get().millis() / 1000.0;
-            if (w != null && start < w[0] - TIME_TOLERANCE_S) {
-                bad.add(String.format(Locale.ROOT, "%s started at %.1f s before its delay %.1f s", t.taskId(), start, w[0]));
+            if (w != null && start < w.delayS() - TIME_TOLERANCE_S) {
+                bad.add(String.format(Locale.ROOT, "%s started at %.1f s before its delay %.1f s", t.taskId(), start, w.delayS()));
             }
-            if (w != null && end > w[1] + TIME_TOLERANCE_S) {
-                bad.add(String.format(Locale.ROOT, "%s ended at %.1f s after its deadline %.1f s", t.taskId(), end, w[1]));
+            if (w != null && end > w.deadlineS() + TIME_TOLERANCE_S) {
+                bad.add(String.format(Locale.ROOT, "%s ended at %.1f s after its deadline %.1f s", t.taskId(), end, w.deadlineS()));
             }
         }
         if (!bad.isEmpty()) {
             throw fail("tasks not flown as planned:%n  %s", String.join("\n  ", bad));
         }
         return this;
-    }
-
-    private Map<String, double[]> windows() {
-        Map<String, double[]> w = new java.util.HashMap<>();
-        for (RunRecord.Replanning rp : run.record().replannings()) {
-            if (!rp.applied()) {
-                continue;
-            }
-            for (ProblemTask t : rp.problem().tasks()) {
-                double a = rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(Math.max(0, t.earliest()))).millis() / 1000.0;
-                double b = t.hasDeadline() ? rp.problem().timeline().toAbsolute(PlanTime.ofSeconds(t.latest())).millis() / 1000.0
-                        : Double.POSITIVE_INFINITY;
-                w.put(t.id(), new double[]{a, b});
-            }
-        }
-        return w;
     }
 
     /** Assertions on one task. */

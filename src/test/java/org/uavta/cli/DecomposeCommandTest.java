@@ -2,8 +2,6 @@ package org.uavta.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -13,19 +11,13 @@ import org.uavta.TestScenarios;
 
 class DecomposeCommandTest {
 
-    record Run(int code, String out, String err) {
-    }
-
-    static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.commandLine(new PrintWriter(out), new PrintWriter(err)).execute(args);
-        return new Run(code, out.toString(), err.toString());
+    private static CommandLineTest.Run run(String... args) {
+        return CommandLineTest.run(args);
     }
 
     @Test
     void printsTheTwelveMappingTasks() {
-        Run r = run("decompose", TestScenarios.path("mapping").toString());
+        CommandLineTest.Run r = run("decompose", TestScenarios.path("mapping").toString());
         assertThat(r.code()).isZero();
         assertThat(r.out()).contains("M1 (mapping, added at 6000 ms): 12 tasks");
         assertThat(r.out().lines().filter(l -> l.trim().startsWith("M1.s"))).hasSize(12);
@@ -33,7 +25,7 @@ class DecomposeCommandTest {
 
     @Test
     void printsJson() {
-        Run r = run("decompose", "--json", TestScenarios.path("measurement").toString());
+        CommandLineTest.Run r = run("decompose", "--json", TestScenarios.path("measurement").toString());
         assertThat(r.code()).isZero();
         assertThat(r.out().lines().filter(l -> l.contains("\"kind\" : \"visit\""))).hasSize(25);
     }
@@ -42,7 +34,7 @@ class DecomposeCommandTest {
     void badScenarioExitsTwoWithoutAStackTrace(@TempDir Path dir) throws Exception {
         Path p = dir.resolve("bad.json");
         Files.writeString(p, "{\"name\": \"bad\", \"spawnAt\": -1, \"fleet\": [], \"events\": 3}");
-        Run r = run("decompose", p.toString());
+        CommandLineTest.Run r = run("decompose", p.toString());
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err()).contains(p + ": $.spawnAt: value -1 out of range: must be >= 0")
                 .contains(p + ": $.fleet: the fleet needs at least one vehicle")
@@ -53,7 +45,7 @@ class DecomposeCommandTest {
 
     @Test
     void unknownFlagExitsTwo() {
-        Run r = run("decompose", "--frobnicate", TestScenarios.path("mapping").toString());
+        CommandLineTest.Run r = run("decompose", "--frobnicate", TestScenarios.path("mapping").toString());
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err()).contains("Unknown option: '--frobnicate'");
     }

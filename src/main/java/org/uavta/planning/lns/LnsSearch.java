@@ -172,7 +172,7 @@ final class LnsSearch {
             double other = s.makespanWithout(ri);
             double moveOthers = s.moveTime() - r.moveTime;
             double wOthers = in.wc ? s.weighted() - r.weighted : 0.0;
-            double cur = routeScore(r, other, moveOthers, wOthers);
+            double[] cur = {routeScore(r, other, moveOthers, wOthers)};
             // passes of first improvements that go on scanning after a change, at most three
             for (int pass = 0; pass < 3; pass++) {
                 boolean improved = false;
@@ -180,14 +180,7 @@ final class LnsSearch {
                     for (int j = i; j <= lastMovable(r); j++) {
                         scratch.copyFrom(r);
                         reverse(scratch, i, j);
-                        if (scratch.update(in)) {
-                            double sc = routeScore(scratch, other, moveOthers, wOthers);
-                            if (sc < cur - 1e-9) {
-                                r.copyFrom(scratch);
-                                cur = sc;
-                                improved = true;
-                            }
-                        }
+                        improved |= keepIfBetter(r, scratch, cur, other, moveOthers, wOthers);
                     }
                 }
                 for (int i = 0; i <= lastMovable(r); i++) {
@@ -200,14 +193,7 @@ final class LnsSearch {
                         int m = scratch.mode[i];
                         scratch.removeAt(i);
                         scratch.insert(j, t, m);
-                        if (scratch.update(in)) {
-                            double sc = routeScore(scratch, other, moveOthers, wOthers);
-                            if (sc < cur - 1e-9) {
-                                r.copyFrom(scratch);
-                                cur = sc;
-                                improved = true;
-                            }
-                        }
+                        improved |= keepIfBetter(r, scratch, cur, other, moveOthers, wOthers);
                     }
                 }
                 any |= improved;
@@ -217,6 +203,20 @@ final class LnsSearch {
             }
         }
         return any;
+    }
+
+    /** Takes the changed copy of a route if it is feasible and scores better than {@code cur[0]}. */
+    private boolean keepIfBetter(Route r, Route changed, double[] cur, double other, double moveOthers, double wOthers) {
+        if (!changed.update(in)) {
+            return false;
+        }
+        double sc = routeScore(changed, other, moveOthers, wOthers);
+        if (sc < cur[0] - 1e-9) {
+            r.copyFrom(changed);
+            cur[0] = sc;
+            return true;
+        }
+        return false;
     }
 
     /** Index of the last task local search may move: a final track task stays last. */
