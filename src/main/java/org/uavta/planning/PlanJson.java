@@ -2,7 +2,6 @@ package org.uavta.planning;
 
 import java.io.IOException;
 import java.util.ArrayList;
-import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -99,8 +98,7 @@ public final class PlanJson {
         Timeline tl = Timeline.startingAt(AbsoluteTime.ofMillis(require(root, "offsetMs", "$").asLong()));
         Map<String, List<PlanElement>> routes = new LinkedHashMap<>();
         JsonNode rs = require(root, "routes", "$");
-        for (Iterator<Map.Entry<String, JsonNode>> it = rs.fields(); it.hasNext(); ) {
-            Map.Entry<String, JsonNode> e = it.next();
+        for (Map.Entry<String, JsonNode> e : rs.properties()) {
             List<PlanElement> list = new ArrayList<>();
             int i = 0;
             for (JsonNode n : e.getValue()) {

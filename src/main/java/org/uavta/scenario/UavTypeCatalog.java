@@ -75,12 +75,11 @@ public final class UavTypeCatalog {
         Map<String, UavType> types = new LinkedHashMap<>();
         in.object(tree, "$").ifPresent(root -> {
             root.field("types", true).flatMap(t -> in.object(t, root.path("types"))).ifPresent(obj -> {
-                for (var it = tree.get("types").fields(); it.hasNext(); ) {
-                    var e = it.next();
-                    obj.has(e.getKey());
+                for (var e : tree.get("types").properties()) {
+                    obj.has(e.getKey()); // marks the type name as a known field
                     readType(in, e.getKey(), e.getValue(), obj.path(e.getKey())).ifPresent(u -> types.put(u.name(), u));
                 }
-                if (!tree.get("types").fields().hasNext()) {
+                if (tree.get("types").isEmpty()) {
                     in.report(obj.path(), "at least one UAV type is needed");
                 }
             });

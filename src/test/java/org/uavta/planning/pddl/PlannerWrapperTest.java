@@ -115,6 +115,31 @@ class PlannerWrapperTest {
     }
 
     @Test
+    void anActionTheDomainLacksIsUnreadableOutputNamingTheLine() throws IOException {
+        Path bin = fake("print-transcript.sh");
+        Files.write(dir.resolve("transcript.txt"), List.of("; Plan found with metric 12.000", "; Time 0.00",
+                "0.000: (teleport uav_1 s-uav_1 l1)  [1.000]", "", ";;;; Solution Found"));
+        PlanningOutcome o = run(bin, 4_000_000);
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.UnreadableOutput.class, u -> {
+            assertThat(u.line()).isEqualTo("0.000: (teleport uav_1 s-uav_1 l1)  [1.000]");
+            assertThat(u.why()).contains("unknown action \"teleport\"");
+        });
+    }
+
+    @Test
+    void aFinishedRunIsSolvedAndFinished() throws IOException {
+        Path bin = fake("print-transcript.sh");
+        List<String> t = new ArrayList<>(Files.readAllLines(dir.resolve("transcript.txt")));
+        t.add(";;;; Solution Found");
+        Files.write(dir.resolve("transcript.txt"), t);
+        PlanningOutcome o = run(bin, 4_000_000);
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> {
+            assertThat(s.finished()).isTrue();
+            TestProblems.assertValid(problem, s.plan());
+        });
+    }
+
+    @Test
     void aMissingBinaryIsNotInstalledNamingThePath() {
         Path missing = dir.resolve("no-such-optic");
         OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(missing, false, "flag")));
