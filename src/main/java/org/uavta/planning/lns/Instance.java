@@ -21,6 +21,11 @@ final class Instance {
     final int nT;
     final int nP;
     final Point[] points;
+    /** Straight-line travel: distances come from the coordinates (cheaper than a matrix that misses the cache). */
+    final boolean euclid;
+    final double[] px;
+    final double[] py;
+    /** Distances of another travel model, row by row; null for straight lines. */
     final double[] dist;
     final double[] vAvail;
     final double[] vEndCap;
@@ -96,12 +101,33 @@ final class Instance {
         }
         nP = pts.size();
         points = pts.toArray(new Point[0]);
-        dist = new double[nP * nP];
+        px = new double[nP];
+        py = new double[nP];
         for (int i = 0; i < nP; i++) {
-            for (int j = 0; j < nP; j++) {
-                dist[i * nP + j] = i == j ? 0.0 : p.travel().distance(points[i], points[j]);
+            px[i] = points[i].x();
+            py[i] = points[i].y();
+        }
+        euclid = p.travel() == org.uavta.planning.TravelModel.STRAIGHT_LINE;
+        if (euclid) {
+            dist = null;
+        } else {
+            dist = new double[nP * nP];
+            for (int i = 0; i < nP; i++) {
+                for (int j = 0; j < nP; j++) {
+                    dist[i * nP + j] = i == j ? 0.0 : p.travel().distance(points[i], points[j]);
+                }
             }
         }
+    }
+
+    /** Distance in metres between two places. */
+    double distance(int from, int to) {
+        if (euclid) {
+            double dx = px[from] - px[to];
+            double dy = py[from] - py[to];
+            return Math.sqrt(dx * dx + dy * dy);
+        }
+        return dist[from * nP + to];
     }
 
     /** How many nearest tasks each task keeps as neighbours. */
@@ -123,7 +149,7 @@ final class Instance {
                 int n = 0;
                 int pa = entry[a][0];
                 for (int b = 0; b < nT; b++) {
-                    double d = dist[pa * nP + entry[b][0]];
+                    double d = distance(pa, entry[b][0]);
                     if (n == k && d >= bd[k - 1]) {
                         continue;
                     }
@@ -153,7 +179,7 @@ final class Instance {
     }
 
     double travel(int v, int from, int to) {
-        return dist[from * nP + to] * vInvSpeed[v];
+        return distance(from, to) * vInvSpeed[v];
     }
 
     double duration(int v, int t) {

@@ -469,7 +469,7 @@ final class LnsSearch {
                 idx[v] = v;
             }
             int p = in.entry[u][0];
-            Arrays.sort(idx, (a, b) -> Double.compare(in.dist[p * in.nP + in.vStart[a]], in.dist[p * in.nP + in.vStart[b]]));
+            Arrays.sort(idx, (a, b) -> Double.compare(in.distance(p, in.vStart[a]), in.distance(p, in.vStart[b])));
             int k = Math.min(GRANULAR_STARTS, in.nV);
             int[] out = new int[k];
             for (int i = 0; i < k; i++) {

@@ -20,6 +20,9 @@ final class Route {
     double[] latestStart;
     double[] fa;
     double[] fb;
+    /** Entry and exit place of each task in its mode, kept by {@link #update}. */
+    int[] entryPt;
+    int[] exitPt;
     double endTime;
     double moveTime;
     double weighted;
@@ -34,6 +37,8 @@ final class Route {
         latestStart = new double[c];
         fa = new double[c + 1];
         fb = new double[c + 1];
+        entryPt = new int[c];
+        exitPt = new int[c];
     }
 
     Route copy() {
@@ -46,6 +51,8 @@ final class Route {
         System.arraycopy(latestStart, 0, r.latestStart, 0, n);
         System.arraycopy(fa, 0, r.fa, 0, n + 1);
         System.arraycopy(fb, 0, r.fb, 0, n + 1);
+        System.arraycopy(entryPt, 0, r.entryPt, 0, n);
+        System.arraycopy(exitPt, 0, r.exitPt, 0, n);
         r.endTime = endTime;
         r.moveTime = moveTime;
         r.weighted = weighted;
@@ -65,6 +72,8 @@ final class Route {
         System.arraycopy(o.latestStart, 0, latestStart, 0, n);
         System.arraycopy(o.fa, 0, fa, 0, n + 1);
         System.arraycopy(o.fb, 0, fb, 0, n + 1);
+        System.arraycopy(o.entryPt, 0, entryPt, 0, n);
+        System.arraycopy(o.exitPt, 0, exitPt, 0, n);
         endTime = o.endTime;
         moveTime = o.moveTime;
         weighted = o.weighted;
@@ -80,6 +89,8 @@ final class Route {
             latestStart = Arrays.copyOf(latestStart, c);
             fa = Arrays.copyOf(fa, c + 1);
             fb = Arrays.copyOf(fb, c + 1);
+            entryPt = Arrays.copyOf(entryPt, c);
+            exitPt = Arrays.copyOf(exitPt, c);
         }
     }
 
@@ -111,12 +122,14 @@ final class Route {
         return -1;
     }
 
+    /** Exit place of task {@code i} (valid after {@link #update}), the vehicle's start for -1. */
     int exitPoint(Instance in, int i) {
-        return i < 0 ? in.vStart[v] : in.exit[task[i]][mode[i]];
+        return i < 0 ? in.vStart[v] : exitPt[i];
     }
 
+    /** Entry place of task {@code i} (valid after {@link #update}). */
     int entryPoint(Instance in, int i) {
-        return in.entry[task[i]][mode[i]];
+        return entryPt[i];
     }
 
     /**
@@ -132,6 +145,8 @@ final class Route {
         for (int i = 0; i < n; i++) {
             int k = task[i];
             int e = in.entry[k][mode[i]];
+            entryPt[i] = e;
+            exitPt[i] = in.exit[k][mode[i]];
             double tr = in.travel(v, at, e);
             moves += tr;
             double s = Math.max(t + tr, in.earliest[k]);
