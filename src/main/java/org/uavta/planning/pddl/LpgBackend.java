@@ -74,7 +74,14 @@ public final class LpgBackend extends PddlBackend {
         } catch (IOException e) {
             return new PlanningOutcome.UnreadableOutput(name(), elapsed, file.get().toString(), e.getMessage());
         }
-        return readPlanFile(name(), problem, lines, run.exitStatus() == 0 && !run.timedOut(), elapsed, countSolutions(workDir));
+        PlanningOutcome o = readPlanFile(name(), problem, lines, run.exitStatus() == 0 && !run.timedOut(), elapsed, countSolutions(workDir));
+        if (o instanceof PlanningOutcome.Solved s) {
+            // LPG-td prints "Solution number: K" when it writes its K-th plan
+            java.util.function.Predicate<String> found = l -> l.trim().startsWith("Solution number:");
+            return new PlanningOutcome.Solved(s.backend(), s.elapsed(), s.plan(), s.metric(), s.finished(),
+                    run.firstLine(found).orElse(elapsed), run.lastLine(found).orElse(elapsed), s.plansFound());
+        }
+        return o;
     }
 
     /** Reads an LPG-td plan file: the {@code ; MetricValue} header and the action lines. */

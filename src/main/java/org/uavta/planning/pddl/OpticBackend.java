@@ -41,8 +41,15 @@ public final class OpticBackend extends PddlBackend {
     protected PlanningOutcome interpret(PddlProblem problem, PlannerProcess.Result run, Path workDir, Duration elapsed) {
         List<String> lines = new ArrayList<>(run.stdout());
         lines.addAll(run.stderrTail());
-        return decide(name(), problem, OpticTranscript.parse(lines), run.exitStatus(), run.timedOut(), run.stderrTail(),
+        PlanningOutcome o = decide(name(), problem, OpticTranscript.parse(lines), run.exitStatus(), run.timedOut(), run.stderrTail(),
                 lines, elapsed);
+        if (o instanceof PlanningOutcome.Solved s) {
+            // when the plans came, from the time stamps of the lines that announce them
+            java.util.function.Predicate<String> found = l -> l.trim().startsWith("; Plan found with metric");
+            return new PlanningOutcome.Solved(s.backend(), s.elapsed(), s.plan(), s.metric(), s.finished(),
+                    run.firstLine(found).orElse(elapsed), run.lastLine(found).orElse(elapsed), s.plansFound());
+        }
+        return o;
     }
 
     /** What an OPTIC run amounts to, before its plan is read against the problem. */

@@ -9,7 +9,6 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -38,14 +37,39 @@ public final class PlannerProcess {
      * @param timedOut   whether the deadline ended it
      * @param startError why it did not start, or null
      * @param stdout     every line it wrote to standard output
+     * @param stdoutAt   when each of those lines came, from the start
      * @param stderrTail the last lines it wrote to standard error
      * @param elapsed    wall-clock time from start to the end of the tree
      */
-    public record Result(int exitStatus, boolean timedOut, String startError, List<String> stdout, List<String> stderrTail,
-                         Duration elapsed) {
+    public record Result(int exitStatus, boolean timedOut, String startError, List<String> stdout, List<Duration> stdoutAt,
+                         List<String> stderrTail, Duration elapsed) {
         public Result {
             stdout = List.copyOf(stdout);
+            stdoutAt = List.copyOf(stdoutAt);
             stderrTail = List.copyOf(stderrTail);
+            if (stdout.size() != stdoutAt.size()) {
+                throw new IllegalArgumentException("a time is needed for every line of standard output");
+            }
+        }
+
+        /** When the first line for which {@code test} holds came, if one did. */
+        public java.util.Optional<Duration> firstLine(java.util.function.Predicate<String> test) {
+            for (int i = 0; i < stdout.size(); i++) {
+                if (test.test(stdout.get(i))) {
+                    return java.util.Optional.of(stdoutAt.get(i));
+                }
+            }
+            return java.util.Optional.empty();
+        }
+
+        /** When the last line for which {@code test} holds came, if one did. */
+        public java.util.Optional<Duration> lastLine(java.util.function.Predicate<String> test) {
+            for (int i = stdout.size() - 1; i >= 0; i--) {
+                if (test.test(stdout.get(i))) {
+                    return java.util.Optional.of(stdoutAt.get(i));
+                }
+            }
+            return java.util.Optional.empty();
         }
     }
 
@@ -65,11 +89,17 @@ public final class PlannerProcess {
         try {
             p = pb.start();
         } catch (IOException e) {
-            return new Result(-1, false, e.getMessage(), List.of(), List.of(), Duration.ofNanos(clock.getAsLong() - t0));
+            return new Result(-1, false, e.getMessage(), List.of(), List.of(), List.of(), Duration.ofNanos(clock.getAsLong() - t0));
         }
-        List<String> out = Collections.synchronizedList(new ArrayList<>());
+        List<String> out = new ArrayList<>();
+        List<Duration> outAt = new ArrayList<>();
         Deque<String> err = new ArrayDeque<>();
-        Thread outReader = drain(p.getInputStream(), line -> out.add(line), "uavta-planner-stdout");
+        Thread outReader = drain(p.getInputStream(), line -> {
+            synchronized (out) {
+                out.add(line);
+                outAt.add(Duration.ofNanos(clock.getAsLong() - t0));
+            }
+        }, "uavta-planner-stdout");
         Thread errReader = drain(p.getErrorStream(), line -> {
             synchronized (err) {
                 err.addLast(line);
@@ -113,10 +143,12 @@ public final class PlannerProcess {
             tail = List.copyOf(err);
         }
         List<String> stdout;
+        List<Duration> stdoutAt;
         synchronized (out) {
             stdout = List.copyOf(out);
+            stdoutAt = List.copyOf(outAt);
         }
-        return new Result(status, timedOut, null, stdout, tail, Duration.ofNanos(clock.getAsLong() - t0));
+        return new Result(status, timedOut, null, stdout, stdoutAt, tail, Duration.ofNanos(clock.getAsLong() - t0));
     }
 
     private static void track(ProcessHandle root, Map<Long, ProcessHandle> tree) {

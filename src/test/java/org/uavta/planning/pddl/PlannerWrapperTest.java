@@ -91,7 +91,12 @@ class PlannerWrapperTest {
 
     @Test
     void aSlowReplayIsStoppedAtTheDeadlineWithTheBestPlanSoFar() throws IOException {
-        assertBestPlanWithinDeadline(run(fake("replay-slowly.sh"), 4_000_000));
+        PlanningOutcome o = run(fake("replay-slowly.sh"), 4_000_000);
+        assertBestPlanWithinDeadline(o);
+        // lines come 20 ms apart: the time stamps of the two "Plan found" lines tell when each plan came
+        PlanningOutcome.Solved s = (PlanningOutcome.Solved) o;
+        assertThat(s.firstPlanAfter()).isLessThan(s.bestPlanAfter());
+        assertThat(s.bestPlanAfter()).isLessThan(DEADLINE);
     }
 
     @Test
