@@ -11,6 +11,7 @@ import org.uavta.planning.ProblemPair;
 import org.uavta.planning.pddl.PddlBackend;
 import org.uavta.scenario.Scenario;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
@@ -30,19 +31,21 @@ final class PddlCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", required = true, description = "folder to write into (created if needed)")
     Path out;
 
-    @Option(names = "--t-rep", paramLabel = "SECONDS", defaultValue = "15",
-            description = "the plan starts this long after the missions appear (default: ${DEFAULT-VALUE})")
-    double tRep;
+    @Mixin
+    TRepOption tRep;
 
     @Override
     public Integer call() {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        if (!tRep.valid(err)) {
+            return Main.EXIT_BAD_INPUT;
+        }
         Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
-        ProblemPair pair = FirstPlanning.of(s.get(), tRep, Objective.THESIS);
+        ProblemPair pair = FirstPlanning.of(s.get(), tRep.seconds, Objective.THESIS);
         try {
             Path a = PddlBackend.writeFiles(pair.interrupting(), out, "problem-interrupting.pddl");
             Path b = PddlBackend.writeFiles(pair.nonInterrupting(), out, "problem-non-interrupting.pddl");

@@ -31,9 +31,8 @@ final class PlanCommand implements Callable<Integer> {
     @Mixin
     PlannerOptionsMixin options;
 
-    @Option(names = "--t-rep", paramLabel = "SECONDS", defaultValue = "15",
-            description = "the plan starts this long after the missions appear (t_rep; default: ${DEFAULT-VALUE}, as in the thesis)")
-    double tRep;
+    @Mixin
+    TRepOption tRep;
 
     @Option(names = "--json", description = "print the plan as JSON")
     boolean json;
@@ -42,8 +41,7 @@ final class PlanCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!(tRep >= 0)) {
-            err.println("--t-rep: value " + tRep + " must be >= 0");
+        if (!tRep.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
@@ -52,7 +50,7 @@ final class PlanCommand implements Callable<Integer> {
         }
         PlannerOptions o = options.options;
         Backends.Selection sel = o.backend(spec.commandLine());
-        ProblemPair pair = FirstPlanning.of(s.get(), tRep, o.objective(spec.commandLine()));
+        ProblemPair pair = FirstPlanning.of(s.get(), tRep.seconds, o.objective(spec.commandLine()));
         try (Planner planner = new Planner(sel.backend())) {
             Planner.Result r = planner.plan(1, pair, o.limits());
             if (json) {

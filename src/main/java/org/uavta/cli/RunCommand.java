@@ -42,9 +42,8 @@ final class RunCommand implements Callable<Integer> {
     @Mixin
     PlannerOptionsMixin options;
 
-    @Option(names = "--t-rep", paramLabel = "SECONDS", defaultValue = "15",
-            description = "a new plan starts this long after its replanning starts (t_rep; default: ${DEFAULT-VALUE}, as in the thesis)")
-    double tRep;
+    @Mixin
+    TRepOption tRep;
 
     @Option(names = "--until", paramLabel = "TIME", converter = DurationConverter.class,
             description = "stop the simulation at this simulated time, e.g. 300s (default: the scenario's endAt)")
@@ -63,8 +62,7 @@ final class RunCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!(tRep >= 0) || !Double.isFinite(tRep)) {
-            err.println("--t-rep: value " + tRep + " must be >= 0");
+        if (!tRep.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         Optional<Scenario> loaded = ScenarioInput.load(scenarioFile, err);
@@ -75,7 +73,7 @@ final class RunCommand implements Callable<Integer> {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep, po.limits(), po.objective(spec.commandLine()), TravelModel.STRAIGHT_LINE,
+        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(spec.commandLine()), TravelModel.STRAIGHT_LINE,
                 !realtime, 40, 30, po.seed);
         boolean terminal = System.console() != null && o == spec.commandLine().getOut() && System.getenv("CI") == null
                 && spec.commandLine().getOut().checkError() == false && isSystemOut();
