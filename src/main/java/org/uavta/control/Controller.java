@@ -233,14 +233,10 @@ public final class Controller implements SimulationListener {
             reasons.add(grown.size() + " tasks of new patrol periods");
         }
         dropExpired(now);
-        if (pending != null && !pending.offset().isAfter(now)) {
-            if (config.waitForPlans() || pending.result().isDone()) {
-                apply(pending, pending.result().join(), now);
-                pending = null;
-            }
-        } else if (pending != null && !config.waitForPlans() && pending.result().isDone()) {
-            // real time: an early plan waits for its offset; nothing to do yet
-            LOG.trace("plan {} ready before its offset", pending.generation());
+        // a plan is applied at its offset; in real time a late one as soon as it is there
+        if (pending != null && !pending.offset().isAfter(now) && (config.waitForPlans() || pending.result().isDone())) {
+            apply(pending, pending.result().join(), now);
+            pending = null;
         }
         if (!reasons.isEmpty()) {
             replan(now, String.join("; ", reasons));
@@ -278,8 +274,8 @@ public final class Controller implements SimulationListener {
                 new HashSet<>(tracking.keySet()));
         recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
         LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
-        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, config.limits().withSeed(config.limits().seed() + gen), r -> {
-        });
+        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, config.limits().withSeed(config.limits().seed() + gen),
+                r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
         if (pending != null) {
             Pending old = pending;
             if (config.waitForPlans()) {
