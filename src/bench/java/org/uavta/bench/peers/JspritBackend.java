@@ -10,6 +10,13 @@ import java.util.Random;
 
 import com.graphhopper.jsprit.core.algorithm.VehicleRoutingAlgorithm;
 import com.graphhopper.jsprit.core.algorithm.box.Jsprit;
+import com.graphhopper.jsprit.core.algorithm.recreate.listener.InsertionStartsListener;
+import com.graphhopper.jsprit.core.algorithm.recreate.listener.JobInsertedListener;
+import com.graphhopper.jsprit.core.algorithm.state.StateManager;
+import com.graphhopper.jsprit.core.algorithm.state.StateUpdater;
+import com.graphhopper.jsprit.core.problem.constraint.ConstraintManager;
+import com.graphhopper.jsprit.core.problem.constraint.SoftActivityConstraint;
+import com.graphhopper.jsprit.core.problem.solution.route.activity.End;
 import com.graphhopper.jsprit.core.algorithm.termination.TimeTermination;
 import com.graphhopper.jsprit.core.problem.Location;
 import com.graphhopper.jsprit.core.problem.VehicleRoutingProblem;
@@ -38,7 +45,8 @@ import org.uavta.planning.Unassigned;
 
 /**
  * jsprit 1.8 on visit problems: open routes, per-vehicle speeds through a transport-cost
- * model, the thesis' metric as the objective function.
+ * model, the thesis' metric as the objective function, and a soft constraint that charges an
+ * insertion for pushing the latest route end, so that insertions see the makespan too.
  */
 public final class JspritBackend implements PeerBackend {
 
@@ -90,7 +98,25 @@ public final class JspritBackend implements PeerBackend {
             }
         });
         VehicleRoutingProblem vrp = b.build();
+        // jsprit's insertion costs see transport costs only; an insertion that pushes the latest route end
+        // (the makespan) further is charged that much more, as the thesis' metric would charge it
+        StateManager states = new StateManager(vrp);
+        Makespan makespan = new Makespan(speed, fastest);
+        states.addStateUpdater(makespan);
+        ConstraintManager constraints = new ConstraintManager(vrp, states);
+        constraints.addConstraint((SoftActivityConstraint) (ctx, prev, act, next, prevDeparture) -> {
+            double v = ctx.getNewVehicle() == null ? fastest : speed.getOrDefault(ctx.getNewVehicle().getId(), fastest);
+            double end = Math.max(prevDeparture + dist(prev.getLocation(), act.getLocation()) / v,
+                    act.getTheoreticalEarliestOperationStartTime()) + act.getOperationTime();
+            double routeEnd = end;
+            if (!(next instanceof End) && ctx.getRoute() != null) {
+                double shift = Math.max(0, end + dist(act.getLocation(), next.getLocation()) / v - next.getArrTime());
+                routeEnd = Makespan.end(ctx.getRoute(), v) + shift;
+            }
+            return Math.max(0, routeEnd - makespan.current);
+        });
         Jsprit.Builder jb = Jsprit.Builder.newInstance(vrp).setRandom(new Random(limits.seed()))
+                .setStateAndConstraintManager(states, constraints)
                 .setProperty(Jsprit.Parameter.THREADS, Integer.toString(Math.max(1, limits.threads())))
                 .setObjectiveFunction(sol -> metric(sol, speed, fastest));
         VehicleRoutingAlgorithm algo = jb.buildAlgorithm();
@@ -118,6 +144,45 @@ public final class JspritBackend implements PeerBackend {
         Plan plan = Sequences.toPlan(p, seq, left);
         Duration el = Duration.ofNanos(System.nanoTime() - t0);
         return new PlanningOutcome.Solved(name(), el, plan, plan.thesisMetric(), false, el, el, 1);
+    }
+
+    /** The latest route end of the solution being built, kept up to date as jobs are inserted. */
+    private static final class Makespan implements StateUpdater, InsertionStartsListener, JobInsertedListener {
+        private final Map<String, Double> speed;
+        private final double fastest;
+        double current;
+
+        Makespan(Map<String, Double> speed, double fastest) {
+            this.speed = speed;
+            this.fastest = fastest;
+        }
+
+        static double end(VehicleRoute r, double v) {
+            double t = r.getStart().getEndTime();
+            Location at = r.getStart().getLocation();
+            for (TourActivity a : r.getActivities()) {
+                t = Math.max(t + dist(at, a.getLocation()) / v, a.getTheoreticalEarliestOperationStartTime()) + a.getOperationTime();
+                at = a.getLocation();
+            }
+            return t;
+        }
+
+        private double endOf(VehicleRoute r) {
+            return r.isEmpty() ? 0 : end(r, speed.getOrDefault(r.getVehicle().getId(), fastest));
+        }
+
+        @Override
+        public void informInsertionStarts(java.util.Collection<VehicleRoute> routes, java.util.Collection<com.graphhopper.jsprit.core.problem.job.Job> unassigned) {
+            current = 0;
+            for (VehicleRoute r : routes) {
+                current = Math.max(current, endOf(r));
+            }
+        }
+
+        @Override
+        public void informJobInserted(com.graphhopper.jsprit.core.problem.job.Job job, VehicleRoute route, double costs, double time) {
+            current = Math.max(current, endOf(route));
+        }
     }
 
     private static Location loc(String id, Point p) {
