@@ -1,14 +1,12 @@
 package org.uavta.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
-import java.util.concurrent.Callable;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
@@ -23,20 +21,12 @@ import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
-import picocli.CommandLine.Spec;
 
 /** {@code uavta decompose SCENARIO}: each mission's elementary tasks. */
 @Command(name = "decompose", mixinStandardHelpOptions = true,
         description = {"Print the elementary tasks of every mission of a scenario, as decomposed when it is added.",
                 "Windows are in seconds of the simulation timeline (plan time 0 = 0 ms)."})
-final class DecomposeCommand implements Callable<Integer> {
-
-    @Spec
-    picocli.CommandLine.Model.CommandSpec spec;
-
-    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
-    Path scenarioFile;
+final class DecomposeCommand extends ScenarioCommand {
 
     @Option(names = "--json", description = "print JSON instead of a table")
     boolean json;
@@ -49,7 +39,7 @@ final class DecomposeCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
+        Optional<Scenario> s = scenario(null);
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }

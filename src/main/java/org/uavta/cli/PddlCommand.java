@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
-import java.util.concurrent.Callable;
 
 import org.uavta.planning.Objective;
 import org.uavta.planning.ProblemPair;
@@ -13,20 +12,12 @@ import org.uavta.scenario.Scenario;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
-import picocli.CommandLine.Spec;
 
 /** {@code uavta pddl SCENARIO --out DIR}: the PDDL files of the first replanning. */
 @Command(name = "pddl", mixinStandardHelpOptions = true,
         description = "Write the domain and both problems (interrupting, non-interrupting) of a scenario's first replanning,"
                 + " so that any PDDL planner can be run on them by hand.")
-final class PddlCommand implements Callable<Integer> {
-
-    @Spec
-    picocli.CommandLine.Model.CommandSpec spec;
-
-    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
-    Path scenarioFile;
+final class PddlCommand extends ScenarioCommand {
 
     @Option(names = "--out", paramLabel = "DIR", required = true, description = "folder to write into (created if needed)")
     Path out;
@@ -38,10 +29,7 @@ final class PddlCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!tRep.valid(err)) {
-            return Main.EXIT_BAD_INPUT;
-        }
-        Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
+        Optional<Scenario> s = scenario(tRep);
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }

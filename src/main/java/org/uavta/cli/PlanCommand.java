@@ -1,9 +1,7 @@
 package org.uavta.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.Optional;
-import java.util.concurrent.Callable;
 
 import org.uavta.planning.PlanJson;
 import org.uavta.planning.Planner;
@@ -13,20 +11,12 @@ import org.uavta.scenario.Scenario;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
-import picocli.CommandLine.Spec;
 
 /** {@code uavta plan SCENARIO}: plan once, without flying. */
 @Command(name = "plan", mixinStandardHelpOptions = true,
         description = {"Plan a scenario once, at the time its first missions appear, without flying; print the plan and its metric.",
                 "Exit 0 when every task is planned, 1 when a task is left out or no plan was found, 2 on bad input."})
-final class PlanCommand implements Callable<Integer> {
-
-    @Spec
-    picocli.CommandLine.Model.CommandSpec spec;
-
-    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
-    Path scenarioFile;
+final class PlanCommand extends ScenarioCommand {
 
     @Mixin
     PlannerOptionsMixin options;
@@ -41,10 +31,7 @@ final class PlanCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!tRep.valid(err)) {
-            return Main.EXIT_BAD_INPUT;
-        }
-        Optional<Scenario> s = ScenarioInput.load(scenarioFile, err);
+        Optional<Scenario> s = scenario(tRep);
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }

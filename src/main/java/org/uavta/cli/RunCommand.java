@@ -8,7 +8,6 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.Locale;
 import java.util.Optional;
-import java.util.concurrent.Callable;
 
 import org.uavta.control.ControllerConfig;
 import org.uavta.control.RunRecord;
@@ -23,21 +22,13 @@ import org.uavta.sim.FlightSimulator;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
-import picocli.CommandLine.Spec;
 
 /** {@code uavta run SCENARIO}: simulate a scenario to its end and write the reports. */
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = {"Simulate a scenario in the bundled 2D flight simulator to its end, replanning as missions come and go;",
                 "print a summary and write the reports (map, timeline, plans, events, summary, GeoJSON, HTML).",
                 "Exit 0 when every mission met its goal, 1 when one failed or a planning found no plan, 2 on bad input."})
-final class RunCommand implements Callable<Integer> {
-
-    @Spec
-    picocli.CommandLine.Model.CommandSpec spec;
-
-    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
-    Path scenarioFile;
+final class RunCommand extends ScenarioCommand {
 
     @Mixin
     PlannerOptionsMixin options;
@@ -62,10 +53,7 @@ final class RunCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!tRep.valid(err)) {
-            return Main.EXIT_BAD_INPUT;
-        }
-        Optional<Scenario> loaded = ScenarioInput.load(scenarioFile, err);
+        Optional<Scenario> loaded = scenario(tRep);
         if (loaded.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }

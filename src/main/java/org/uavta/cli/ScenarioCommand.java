@@ -1,0 +1,39 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+
+import org.uavta.scenario.Scenario;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** What the commands that take a scenario file share: the file argument, the writers, loading it. */
+abstract class ScenarioCommand implements Callable<Integer> {
+
+    @Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
+    Path scenarioFile;
+
+    PrintWriter out() {
+        return spec.commandLine().getOut();
+    }
+
+    PrintWriter err() {
+        return spec.commandLine().getErr();
+    }
+
+    /**
+     * The scenario, or empty after printing every problem of the file (and of {@code tRep},
+     * when the command has one).
+     */
+    Optional<Scenario> scenario(TRepOption tRep) {
+        if (tRep != null && !tRep.valid(err())) {
+            return Optional.empty();
+        }
+        return ScenarioInput.load(scenarioFile, err());
+    }
+}
