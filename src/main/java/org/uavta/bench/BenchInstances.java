@@ -67,11 +67,7 @@ public final class BenchInstances {
     }
 
     private static BenchInstance first(Path dir, String scenario, String name, double best) throws InvalidInputException {
-        Scenario s = scenario(dir, scenario);
-        AbsoluteTime t = ScenarioModels.firstEvent(s);
-        OperationModel m = ScenarioModels.at(s, t);
-        PlanningProblem p = ProblemFactory.build(m, Optional.empty(), t.plusSeconds(T_REP), Objective.THESIS,
-                TravelModel.STRAIGHT_LINE, name).interrupting();
+        PlanningProblem p = ScenarioModels.firstPlanning(scenario(dir, scenario), T_REP, Objective.THESIS, name).interrupting();
         return new BenchInstance(name, p, Double.isNaN(best) ? OptionalDouble.empty() : OptionalDouble.of(best));
     }
 
@@ -82,10 +78,7 @@ public final class BenchInstances {
      */
     private static BenchInstance replan(Path dir) throws InvalidInputException {
         Scenario s = scenario(dir, "replan");
-        AbsoluteTime t0 = ScenarioModels.firstEvent(s);
-        OperationModel m0 = ScenarioModels.at(s, t0);
-        PlanningProblem first = ProblemFactory.build(m0, Optional.empty(), t0.plusSeconds(T_REP), Objective.THESIS,
-                TravelModel.STRAIGHT_LINE, "replan-1").interrupting();
+        PlanningProblem first = ScenarioModels.firstPlanning(s, T_REP, Objective.THESIS, "replan-1").interrupting();
         Plan flown = ((PlanningOutcome.Solved) new NativeBackend().solve(first, SolveLimits.iterations(2000, 1))).plan();
         AbsoluteTime t1 = s.events().stream().filter(e -> e instanceof ScenarioEvent.AddMission a && a.mission().id().equals("T1"))
                 .map(ScenarioEvent::at).findFirst().orElseThrow();

@@ -9,6 +9,7 @@ import org.uavta.planning.Objective;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.pddl.PddlBackend;
 import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -33,7 +34,7 @@ final class PddlCommand extends ScenarioCommand {
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
-        ProblemPair pair = FirstPlanning.of(s.get(), tRep.seconds, Objective.THESIS);
+        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, Objective.THESIS, s.get().name() + "-1");
         try {
             Path a = PddlBackend.writeFiles(pair.interrupting(), out, "problem-interrupting.pddl");
             Path b = PddlBackend.writeFiles(pair.nonInterrupting(), out, "problem-non-interrupting.pddl");

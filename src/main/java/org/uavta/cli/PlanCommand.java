@@ -8,6 +8,7 @@ import org.uavta.planning.Planner;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.backends.Backends;
 import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -37,7 +38,7 @@ final class PlanCommand extends ScenarioCommand {
         }
         PlannerOptions o = options.options;
         Backends.Selection sel = o.backend(spec.commandLine());
-        ProblemPair pair = FirstPlanning.of(s.get(), tRep.seconds, o.objective(spec.commandLine()));
+        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, o.objective(spec.commandLine()), s.get().name() + "-1");
         try (Planner planner = new Planner(sel.backend())) {
             Planner.Result r = planner.plan(1, pair, o.limits());
             if (json) {

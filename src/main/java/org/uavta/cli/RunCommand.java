@@ -63,8 +63,8 @@ final class RunCommand extends ScenarioCommand {
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(spec.commandLine()), TravelModel.STRAIGHT_LINE,
                 !realtime, 40, 30, po.seed);
-        boolean terminal = System.console() != null && o == spec.commandLine().getOut() && System.getenv("CI") == null
-                && spec.commandLine().getOut().checkError() == false && isSystemOut();
+        // a live progress line only on a terminal this process writes to; plain lines otherwise
+        boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
         long[] lastLine = {-30_000};
         ScenarioPlayer.Progress progress = (now, done, total, replannings) -> {
             String line = String.format(Locale.ROOT, "t = %7.1f s   tasks %d / %d   replannings %d", now.millis() / 1000.0, done, total, replannings);
@@ -100,7 +100,4 @@ final class RunCommand extends ScenarioCommand {
         return summary.allOk() ? 0 : Main.EXIT_FAILED;
     }
 
-    private boolean isSystemOut() {
-        return Main.usesSystemOut(spec.commandLine());
-    }
 }

@@ -1,8 +1,14 @@
 package org.uavta.scenario;
 
+import java.util.Optional;
+
 import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.OperationModel;
+import org.uavta.planning.Objective;
+import org.uavta.planning.ProblemFactory;
+import org.uavta.planning.ProblemPair;
+import org.uavta.planning.TravelModel;
 
 /** Building an {@link OperationModel} from a scenario without simulating it. */
 public final class ScenarioModels {
@@ -32,6 +38,18 @@ public final class ScenarioModels {
             }
         }
         return model;
+    }
+
+    /**
+     * The two problems of a scenario's first planning, without flying: the model after the
+     * first operator action, the plan starting {@code tRepSeconds} later, vehicles where they spawn.
+     *
+     * @param name a name for the problems
+     */
+    public static ProblemPair firstPlanning(Scenario s, double tRepSeconds, Objective objective, String name) {
+        AbsoluteTime first = firstEvent(s);
+        return ProblemFactory.build(at(s, first), Optional.empty(), first.plusSeconds(tRepSeconds), objective,
+                TravelModel.STRAIGHT_LINE, name);
     }
 
     /** The time of the first operator action, or the spawn time if there is none. */

@@ -3,12 +3,8 @@ package org.uavta.planning;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
-import java.util.Optional;
 
 import org.uavta.TestScenarios;
-import org.uavta.model.AbsoluteTime;
-import org.uavta.model.OperationModel;
-import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioModels;
 
 /** Planning problems of the thesis scenarios, and the validator as an assertion. */
@@ -19,10 +15,7 @@ public final class TestProblems {
 
     /** The problems of the first planning of a scenario: after its first operator action, offset t_rep = 15 s later. */
     public static ProblemPair firstPlanning(String scenario) {
-        Scenario s = TestScenarios.load(scenario);
-        AbsoluteTime first = ScenarioModels.firstEvent(s);
-        OperationModel m = ScenarioModels.at(s, first);
-        return ProblemFactory.build(m, Optional.empty(), first.plusSeconds(15), Objective.THESIS, TravelModel.STRAIGHT_LINE, scenario);
+        return ScenarioModels.firstPlanning(TestScenarios.load(scenario), 15, Objective.THESIS, scenario);
     }
 
     /** Asserts the plan is valid for the problem, printing every violation otherwise. */
