@@ -41,6 +41,15 @@ final class Insertion {
      * @param wAll     total weighted completion of the solution
      */
     static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out) {
+        best(in, r, u, otherMax, moveAll, wAll, out, null, -1);
+    }
+
+    /**
+     * The same over the first {@code count} of {@code positions} only (granular insertion);
+     * all positions when {@code count < 0}. Positions a track task forbids are skipped.
+     */
+    static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
+                     int[] positions, int count) {
         out.clear();
         int v = r.v;
         if (!in.capable[v][u]) {
@@ -58,53 +67,65 @@ final class Insertion {
         } else if (rTrack) {
             lastPos = n - 1;
         }
+        if (count < 0) {
+            for (int p = firstPos; p <= lastPos; p++) {
+                at(in, r, u, p, otherMax, moveAll, wAll, out);
+            }
+        } else {
+            for (int k = 0; k < count; k++) {
+                int p = positions[k];
+                if (p >= firstPos && p <= lastPos) {
+                    at(in, r, u, p, otherMax, moveAll, wAll, out);
+                }
+            }
+        }
+    }
+
+    /** Tries {@code u} at position {@code p} of {@code r} in each of its modes; keeps it in {@code out} if better. */
+    private static void at(Instance in, Route r, int u, int p, double otherMax, double moveAll, double wAll, Insertion out) {
+        int v = r.v;
+        int n = r.n;
+        double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
+        int prevPt = r.exitPoint(in, p - 1);
+        int nextPt = p < n ? r.entryPoint(in, p) : -1;
+        double oldLink = p < n ? in.travel(v, prevPt, nextPt) : 0.0;
         double dur = in.duration(v, u);
-        double early = in.earliest[u];
-        double late = in.latest[u];
-        for (int p = firstPos; p <= lastPos; p++) {
-            double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
-            int prevPt = r.exitPoint(in, p - 1);
-            int nextPt = p < n ? r.entryPoint(in, p) : -1;
-            double oldLink = p < n ? in.travel(v, prevPt, nextPt) : 0.0;
-            for (int m = 0; m < in.modeCount[u]; m++) {
-                int en = in.entry[u][m];
-                int ex = in.exit[u][m];
-                double tIn = in.travel(v, prevPt, en);
-                double s = Math.max(prevEnd + tIn, early);
-                double e = s + dur;
-                if (e > late + Route.EPS) {
+        for (int m = 0; m < in.modeCount[u]; m++) {
+            int en = in.entry[u][m];
+            int ex = in.exit[u][m];
+            double tIn = in.travel(v, prevPt, en);
+            double s = Math.max(prevEnd + tIn, in.earliest[u]);
+            double e = s + dur;
+            if (e > in.latest[u] + Route.EPS) {
+                continue;
+            }
+            double newEnd;
+            double dMove;
+            double tOut = 0.0;
+            if (p == n) {
+                if (e > in.vEndCap[v] + Route.EPS) {
                     continue;
                 }
-                double newEnd;
-                double dMove;
-                if (p == n) {
-                    if (e > in.vEndCap[v] + Route.EPS) {
-                        continue;
-                    }
-                    newEnd = e;
-                    dMove = tIn;
-                } else {
-                    double tOut = in.travel(v, ex, nextPt);
-                    double arr = e + tOut;
-                    if (arr > r.latestStart[p] + Route.EPS) {
-                        continue;
-                    }
-                    newEnd = Math.max(arr + r.fa[p], r.fb[p]);
-                    dMove = tIn + tOut - oldLink;
+                newEnd = e;
+                dMove = tIn;
+            } else {
+                tOut = in.travel(v, ex, nextPt);
+                double arr = e + tOut;
+                if (arr > r.latestStart[p] + Route.EPS) {
+                    continue;
                 }
-                double dW = 0.0;
-                if (in.wc) {
-                    dW = in.priority[u] * e + suffixShift(in, r, p, e + (p < n ? in.travel(v, ex, nextPt) : 0.0));
-                }
-                double score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
-                if (score < out.score - 1e-12) {
-                    out.pos = p;
-                    out.mode = m;
-                    out.newEnd = newEnd;
-                    out.dMove = dMove;
-                    out.dWeighted = dW;
-                    out.score = score;
-                }
+                newEnd = Math.max(arr + r.fa[p], r.fb[p]);
+                dMove = tIn + tOut - oldLink;
+            }
+            double dW = in.wc ? in.priority[u] * e + suffixShift(in, r, p, e + tOut) : 0.0;
+            double score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
+            if (score < out.score - 1e-12) {
+                out.pos = p;
+                out.mode = m;
+                out.newEnd = newEnd;
+                out.dMove = dMove;
+                out.dWeighted = dW;
+                out.score = score;
             }
         }
     }

@@ -38,8 +38,8 @@ final class Instance {
     final double[] latest;
     final boolean[] track;
     final boolean[] flight;
-    final double[] flightLen;
-    final double[] fixedDur;
+    /** Duration of each task on each vehicle, {@code [v * nT + t]}: flights take their length at v_opt. */
+    private final double[] durations;
     final double[] priority;
     final boolean[][] capable;
 
@@ -71,8 +71,7 @@ final class Instance {
         latest = new double[nT];
         track = new boolean[nT];
         flight = new boolean[nT];
-        flightLen = new double[nT];
-        fixedDur = new double[nT];
+        durations = new double[nV * nT];
         priority = new double[nT];
         capable = new boolean[nV][nT];
         for (int t = 0; t < nT; t++) {
@@ -92,11 +91,10 @@ final class Instance {
             }
             earliest[t] = Math.max(0.0, pt.earliest());
             latest[t] = pt.latest();
-            flightLen[t] = flight[t] ? pt.a().distanceTo(pt.b()) : 0.0;
-            fixedDur[t] = flight[t] ? 0.0 : (track[t] ? PlanningProblem.TRACK_DURATION : pt.visitDuration());
             priority[t] = pt.priority();
             for (int v = 0; v < nV; v++) {
                 capable[v][t] = pt.capable(vs.get(v));
+                durations[v * nT + t] = pt.duration(vs.get(v));
             }
         }
         nP = pts.size();
@@ -183,6 +181,6 @@ final class Instance {
     }
 
     double duration(int v, int t) {
-        return flight[t] ? flightLen[t] * vInvSpeed[v] : fixedDur[t];
+        return durations[v * nT + t];
     }
 }

@@ -22,16 +22,44 @@ final class LnsSearch {
     private final SplittableRandom rng;
     private final LongSupplier clock;
     private final boolean[] excluded;
+    private final Cooperation cooperation;
+    private final int party;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
+        this(in, opt, seed, clock, excluded, null, 0);
+    }
+
+    /** A search that meets the other searches of {@code cooperation} as search number {@code party}. */
+    LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded,
+              Cooperation cooperation, int party) {
         this.in = in;
         this.opt = opt;
         this.rng = new SplittableRandom(seed);
         this.clock = clock;
         this.excluded = excluded;
+        this.cooperation = cooperation;
+        this.party = party;
     }
 
     Result run(long maxIterations, long stallIterations, long deadlineNanos) {
+        try {
+            return search(maxIterations, stallIterations, deadlineNanos);
+        } finally {
+            leave();
+        }
+    }
+
+    private boolean left;
+
+    /** Leaves the meetings of the other searches, once. */
+    private void leave() {
+        if (cooperation != null && !left) {
+            left = true;
+            cooperation.leave();
+        }
+    }
+
+    private Result search(long maxIterations, long stallIterations, long deadlineNanos) {
         long t0 = clock.getAsLong();
         Solution cur = new Solution(in);
         int[] all = new int[in.nT];
@@ -61,8 +89,9 @@ final class LnsSearch {
         // temperatures and noise are fractions of the cost; a cost grows with the number of
         // tasks while a single move changes it by about a task's share, so large instances cool
         double scale = Math.min(1.0, opt.scaleFrom() / (double) Math.max(1, c));
-        double tStart = opt.startTemperature() * base * scale;
-        double tEnd = opt.endTemperature() * base * scale;
+        double heat = polishing ? 1.0 : opt.unpolishedHeat();
+        double tStart = opt.startTemperature() * base * scale * heat;
+        double tEnd = opt.endTemperature() * base * scale * heat;
         double noise = opt.noise() * scale;
         long iter = 0;
         long sinceBest = 0;
@@ -104,7 +133,19 @@ final class LnsSearch {
                     sinceBest = 0;
                 }
             }
+            if (cooperation != null && cooperation.due(iter)) {
+                Cooperation.HandIn h = cooperation.meet(party, iter, best, bestCost, t0 + bestNanos);
+                if (h != null) {
+                    cur.copyFrom(h.solution());
+                    best.copyFrom(h.solution());
+                    curCost = h.cost();
+                    bestCost = h.cost();
+                    bestNanos = h.foundNanos() - t0;
+                    sinceBest = 0;
+                }
+            }
         }
+        leave();
         if (!polishing) {
             // large instances: the search leaves local search to the end, once, on the best,
             // as far as the deadline allows
@@ -201,6 +242,7 @@ final class LnsSearch {
                     break;
                 }
             }
+            s.reindex(ri);
         }
         return any;
     }
@@ -262,13 +304,14 @@ final class LnsSearch {
         int qMax = Math.min(planned, Math.max(qMin, Math.min(opt.maxRemoved(), byFraction)));
         int q = qMin + (qMax > qMin ? rng.nextInt(qMax - qMin + 1) : 0);
         boolean[] mark = new boolean[in.nT];
-        int op = rng.nextInt(5);
+        int op = rng.nextInt(6);
         switch (op) {
             case 0 -> randomRemoval(s, q, mark);
             case 1 -> radialRemoval(s, q, mark);
             case 2 -> worstRemoval(s, q, mark);
             case 3 -> stringRemoval(s, q, mark);
-            default -> routeRemoval(s, q, mark);
+            case 4 -> routeRemoval(s, q, mark);
+            default -> criticalRemoval(s, q, mark);
         }
         return applyRemoval(s, mark);
     }
@@ -290,6 +333,7 @@ final class LnsSearch {
             if (touched) {
                 r.update(in);
                 s.touched[r.v] = true;
+                s.reindex(r.v);
             }
         }
         return Arrays.copyOf(out, k);
@@ -340,7 +384,10 @@ final class LnsSearch {
     }
 
     private void worstRemoval(Solution s, int q, boolean[] mark) {
-        List<double[]> gains = new ArrayList<>();
+        // (gain, task) packed in one long so that a primitive sort orders by gain: the float's
+        // bits in the high half (flipped so that they sort as signed longs), the task below
+        long[] keyed = new long[in.nT];
+        int size = 0;
         for (Route r : s.routes) {
             for (int i = 0; i < r.n; i++) {
                 int prev = r.exitPoint(in, i - 1);
@@ -352,14 +399,18 @@ final class LnsSearch {
                     gain += in.travel(r.v, ex, nx) - in.travel(r.v, prev, nx);
                 }
                 gain += (r.start[i] - (i == 0 ? in.vAvail[r.v] : r.end[i - 1]));
-                gains.add(new double[]{gain, r.task[i]});
+                int bits = Float.floatToIntBits((float) -gain);
+                bits ^= (bits >> 31) & 0x7fffffff;
+                keyed[size++] = ((long) bits << 32) | r.task[i];
             }
         }
-        gains.sort((a, b) -> Double.compare(b[0], a[0]));
+        Arrays.sort(keyed, 0, size);
         int got = 0;
-        while (got < q && !gains.isEmpty()) {
-            int idx = (int) Math.floor(Math.pow(rng.nextDouble(), 3) * gains.size());
-            int t = (int) gains.remove(idx)[1];
+        while (got < q && size > 0) {
+            int idx = (int) Math.floor(Math.pow(rng.nextDouble(), 3) * size);
+            int t = (int) keyed[idx];
+            System.arraycopy(keyed, idx + 1, keyed, idx, size - idx - 1);
+            size--;
             if (!mark[t]) {
                 mark[t] = true;
                 got++;
@@ -390,6 +441,37 @@ final class LnsSearch {
                     mark[r.task[i]] = true;
                     got++;
                 }
+            }
+        }
+    }
+
+    /**
+     * Makespan removal: a string of the route that ends last, and the tasks near it in other
+     * routes, so that the recreation may spread the latest route's work.
+     */
+    private void criticalRemoval(Solution s, int q, boolean[] mark) {
+        int last = -1;
+        for (int i = 0; i < s.routes.length; i++) {
+            if (s.routes[i].n > 0 && (last < 0 || s.routes[i].endTime > s.routes[last].endTime)) {
+                last = i;
+            }
+        }
+        Route r = s.routes[last];
+        int len = 1 + rng.nextInt(Math.min(Math.max(1, Math.min(opt.maxStringLength(), q)), r.n));
+        int from = rng.nextInt(r.n - len + 1);
+        int got = 0;
+        for (int i = from; i < from + len; i++) {
+            mark[r.task[i]] = true;
+            got++;
+        }
+        int seed = r.task[from + rng.nextInt(len)];
+        for (int t : neighboursOf(seed)) {
+            if (got >= q) {
+                break;
+            }
+            if (s.routeOf[t] >= 0 && !mark[t]) {
+                mark[t] = true;
+                got++;
             }
         }
     }
@@ -480,6 +562,52 @@ final class LnsSearch {
         return nearestStarts[u];
     }
 
+    private final int[] positionBuffer = new int[2 * GRANULAR_NEIGHBOURS + 2];
+
+    /**
+     * Granular insertion, positions: for a large fleet, the places of route {@code r} next to
+     * {@code u}'s nearest planned neighbours, its end, and its start when the vehicle starts
+     * near {@code u}; written to {@link #positionBuffer}. Returns how many, or -1 for all.
+     */
+    private int positions(Solution s, int u, int r) {
+        if (in.nV <= GRANULAR_FLEET) {
+            return -1;
+        }
+        Route route = s.routes[r];
+        int[] buf = positionBuffer;
+        int c = 0;
+        buf[c++] = route.n;
+        if (route.n == 0) {
+            return c;
+        }
+        for (int v : nearestStarts(u)) {
+            if (v == r) {
+                buf[c++] = 0;
+            }
+        }
+        int[] nb = neighboursOf(u);
+        int seen = 0;
+        for (int i = 0; i < nb.length && seen < GRANULAR_NEIGHBOURS; i++) {
+            int w = nb[i];
+            int rw = s.routeOf[w];
+            if (w == u || rw < 0) {
+                continue;
+            }
+            seen++;
+            if (rw == r) {
+                int p = s.posOf[w];
+                buf[c++] = p;
+                buf[c++] = p + 1;
+            }
+        }
+        return c;
+    }
+
+    /** The best insertion of {@code u} into route {@code r}, over the positions granular insertion allows. */
+    private void bestInsertion(Solution s, int u, int r, double otherMax, double moveAll, double wAll, Insertion out) {
+        Insertion.best(in, s.routes[r], u, otherMax, moveAll, wAll, out, positionBuffer, positions(s, u, r));
+    }
+
     /**
      * Inserts the pending tasks: regret-k ({@code k >= 2}) or greedy in random order
      * ({@code k == 1}), costs perturbed by up to {@code noise} (a fraction).
@@ -518,7 +646,7 @@ final class LnsSearch {
                     continue;
                 }
                 double other = r == (int) top[2] ? top[1] : top[0];
-                Insertion.best(in, s.routes[r], u, other, moveAll, wAll, ins);
+                bestInsertion(s, u, r, other, moveAll, wAll, ins);
                 if (ins.feasible()) {
                     double sc = ins.score * (1.0 + noise * rng.nextDouble());
                     if (sc < bestScore) {
@@ -542,6 +670,7 @@ final class LnsSearch {
         route.update(in);
         s.routeOf[u] = r;
         s.touched[r] = true;
+        s.reindex(r);
     }
 
     /** [max end, second max end, index of the route with the max] over non-empty routes. */
@@ -580,7 +709,7 @@ final class LnsSearch {
                 cache[i][r] = new Insertion();
                 if (cand[i][r]) {
                     double other = r == (int) top[2] ? top[1] : top[0];
-                    Insertion.best(in, s.routes[r], pending[i], other, moveAll, wAll, cache[i][r]);
+                    bestInsertion(s, pending[i], r, other, moveAll, wAll, cache[i][r]);
                 }
             }
         }
@@ -658,7 +787,7 @@ final class LnsSearch {
             for (int i = 0; i < q; i++) {
                 if (!done[i] && cand[i][pickRoute]) {
                     double other = pickRoute == (int) top2[2] ? top2[1] : top2[0];
-                    Insertion.best(in, s.routes[pickRoute], pending[i], other, mv, wa, cache[i][pickRoute]);
+                    bestInsertion(s, pending[i], pickRoute, other, mv, wa, cache[i][pickRoute]);
                 }
             }
         }

@@ -10,6 +10,8 @@ final class Solution {
 
     final Route[] routes;
     final int[] routeOf;
+    /** Index of each planned task in its route, kept by {@link #reindex}. */
+    final int[] posOf;
     /** Routes changed since the last {@link #copyFrom}, for local search on just those. */
     final boolean[] touched;
     int unassignedCount;
@@ -21,13 +23,15 @@ final class Solution {
         }
         routeOf = new int[in.nT];
         Arrays.fill(routeOf, -1);
+        posOf = new int[in.nT];
         touched = new boolean[in.nV];
         Arrays.fill(touched, true);
     }
 
-    private Solution(Route[] routes, int[] routeOf, int unassignedCount) {
+    private Solution(Route[] routes, int[] routeOf, int[] posOf, int unassignedCount) {
         this.routes = routes;
         this.routeOf = routeOf;
+        this.posOf = posOf;
         this.touched = new boolean[routes.length];
         this.unassignedCount = unassignedCount;
     }
@@ -37,7 +41,7 @@ final class Solution {
         for (int i = 0; i < rs.length; i++) {
             rs[i] = routes[i].copy();
         }
-        return new Solution(rs, routeOf.clone(), unassignedCount);
+        return new Solution(rs, routeOf.clone(), posOf.clone(), unassignedCount);
     }
 
     void copyFrom(Solution o) {
@@ -45,8 +49,17 @@ final class Solution {
             routes[i].copyFrom(o.routes[i]);
         }
         System.arraycopy(o.routeOf, 0, routeOf, 0, routeOf.length);
+        System.arraycopy(o.posOf, 0, posOf, 0, posOf.length);
         Arrays.fill(touched, false);
         unassignedCount = o.unassignedCount;
+    }
+
+    /** Records the positions of route {@code r}'s tasks after a change of its order. */
+    void reindex(int r) {
+        Route route = routes[r];
+        for (int i = 0; i < route.n; i++) {
+            posOf[route.task[i]] = i;
+        }
     }
 
     double makespan() {
