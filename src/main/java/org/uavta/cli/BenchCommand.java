@@ -56,13 +56,21 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios", description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
     Path scenarios;
 
-    @Option(names = "--convergence", description = "also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s)")
+    @Option(names = "--convergence", description = "also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s per seed)")
     boolean convergence;
+
+    @Option(names = "--convergence-seeds", paramLabel = "N", defaultValue = "1",
+            description = "with --convergence: compare for the seeds seed, seed+1, ... seed+N-1 (default: ${DEFAULT-VALUE})")
+    int convergenceSeeds;
 
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        if (convergenceSeeds < 1) {
+            err.println("--convergence-seeds: must be at least 1, got " + convergenceSeeds);
+            return Main.EXIT_BAD_INPUT;
+        }
         List<BenchInstance> list;
         try {
             list = BenchInstances.load(scenarios, instances == null ? BenchInstances.NAMES : instances);
@@ -120,14 +128,14 @@ final class BenchCommand implements Callable<Integer> {
         if (convergence) {
             BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
             NativeBackend nb = new NativeBackend();
-            double m10 = ((PlanningOutcome.Solved) nb.solve(big.problem(), limits.withSeed(seed).withThreads(2)
-                    .withStall(Long.MAX_VALUE))).plan().thesisMetric();
-            SolveLimits ten = new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
-            SolveLimits sixty = new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
-            double a = ((PlanningOutcome.Solved) nb.solve(big.problem(), ten)).plan().thesisMetric();
-            double b = ((PlanningOutcome.Solved) nb.solve(big.problem(), sixty)).plan().thesisMetric();
-            out.printf(Locale.ROOT, "convergence gen-1000-50: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: 10 s is %.2f %% above 60 s%n",
-                    m10, budget.toMillis(), a, b, 100 * (a / b - 1));
+            for (long sd = seed; sd < seed + convergenceSeeds; sd++) {
+                double first = metric(nb, big, limits.withSeed(sd));
+                double a = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, 2));
+                double b = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, 2));
+                out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
+                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), a, b, 100 * (a / b - 1));
+                out.flush();
+            }
         }
         long peak = 0;
         for (MemoryPoolMXBean p : ManagementFactory.getMemoryPoolMXBeans()) {
@@ -138,5 +146,18 @@ final class BenchCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
         out.flush();
         return 0;
+    }
+
+    /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */
+    private static double metric(NativeBackend nb, BenchInstance big, SolveLimits limits) {
+        PlanningOutcome o = nb.solve(big.problem(), limits);
+        if (!(o instanceof PlanningOutcome.Solved s)) {
+            throw new IllegalStateException("the embedded planner did not solve " + big.name() + ": " + o);
+        }
+        var violations = org.uavta.planning.PlanValidator.validate(big.problem(), s.plan());
+        if (!violations.isEmpty()) {
+            throw new IllegalStateException("invalid plan for " + big.name() + ": " + violations.get(0));
+        }
+        return s.plan().thesisMetric();
     }
 }

@@ -134,6 +134,14 @@ class CommandLineTest {
     }
 
     @Test
+    void benchRefusesAConvergenceWithoutSeedsBeforeItRunsAnything() {
+        Run r = run("bench", "--instances", "grid-25", "--backends", "native", "--convergence", "--convergence-seeds", "0");
+        assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.err()).contains("--convergence-seeds").contains("0");
+        assertThat(r.out()).doesNotContain("| instance ");
+    }
+
+    @Test
     void everyCommandHasHelp() {
         CommandLine cl = Main.commandLine(new PrintWriter(new StringWriter()), new PrintWriter(new StringWriter()));
         assertThat(cl.getSubcommands().keySet()).contains("run", "plan", "pddl", "decompose", "bench");

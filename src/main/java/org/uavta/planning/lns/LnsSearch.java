@@ -71,6 +71,7 @@ final class LnsSearch {
         }
         recreate(cur, Arrays.copyOf(all, c), in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
         boolean polishing = c <= opt.polishUpTo();
+        ruins = polishing ? ALL_RUINS : LARGE_RUINS;
         if (polishing) {
             polish(cur);
         }
@@ -290,6 +291,16 @@ final class LnsSearch {
 
     // ---------------------------------------------------------------- ruin
 
+    /** Ruin operators: 0 random, 1 radial, 2 worst, 3 string, 4 route, 5 makespan; drawn uniformly from a list. */
+    private static final int[] ALL_RUINS = {0, 1, 2, 3, 4, 5};
+    /**
+     * Ruins of a search without local search during the search (large instances): no random or
+     * worst removal, makespan removal twice as often. Measured on the 1000-task instance
+     * (six seeds, 5 s: mean 4459 against 4566 with all six alike); on the grids all six do better.
+     */
+    private static final int[] LARGE_RUINS = {1, 3, 4, 5, 5};
+    private int[] ruins = ALL_RUINS;
+
     private int[] ruin(Solution s, int assignable) {
         int planned = 0;
         for (Route r : s.routes) {
@@ -304,7 +315,7 @@ final class LnsSearch {
         int qMax = Math.min(planned, Math.max(qMin, Math.min(opt.maxRemoved(), byFraction)));
         int q = qMin + (qMax > qMin ? rng.nextInt(qMax - qMin + 1) : 0);
         boolean[] mark = new boolean[in.nT];
-        int op = rng.nextInt(6);
+        int op = ruins[rng.nextInt(ruins.length)];
         switch (op) {
             case 0 -> randomRemoval(s, q, mark);
             case 1 -> radialRemoval(s, q, mark);
