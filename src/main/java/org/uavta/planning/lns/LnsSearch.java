@@ -1,8 +1,6 @@
 package org.uavta.planning.lns;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.LongSupplier;
 
@@ -150,7 +148,7 @@ final class LnsSearch {
         if (!polishing) {
             // large instances: the search leaves local search to the end, once, on the best,
             // as far as the deadline allows
-            java.util.Arrays.fill(best.touched, true);
+            Arrays.fill(best.touched, true);
             if (polish(best, deadlineNanos) && best.cost(in) < bestCost - 1e-9) {
                 bestCost = best.cost(in);
                 bestNanos = clock.getAsLong() - t0;
@@ -381,8 +379,11 @@ final class LnsSearch {
     }
 
     private void radialRemoval(Solution s, int q, boolean[] mark) {
-        int seed = randomPlanned(s);
-        int got = 0;
+        markNear(s, randomPlanned(s), 0, q, mark);
+    }
+
+    /** Marks the planned tasks nearest to {@code seed} until {@code got} reaches {@code q}. */
+    private void markNear(Solution s, int seed, int got, int q, boolean[] mark) {
         for (int t : neighboursOf(seed)) {
             if (got >= q) {
                 break;
@@ -475,16 +476,7 @@ final class LnsSearch {
             mark[r.task[i]] = true;
             got++;
         }
-        int seed = r.task[from + rng.nextInt(len)];
-        for (int t : neighboursOf(seed)) {
-            if (got >= q) {
-                break;
-            }
-            if (s.routeOf[t] >= 0 && !mark[t]) {
-                mark[t] = true;
-                got++;
-            }
-        }
+        markNear(s, r.task[from + rng.nextInt(len)], got, q, mark);
     }
 
     private void routeRemoval(Solution s, int q, boolean[] mark) {
@@ -527,10 +519,10 @@ final class LnsSearch {
      */
     private boolean[] candidates(Solution s, int u, boolean[] out) {
         if (in.nV <= GRANULAR_FLEET) {
-            java.util.Arrays.fill(out, true);
+            Arrays.fill(out, true);
             return out;
         }
-        java.util.Arrays.fill(out, false);
+        Arrays.fill(out, false);
         int[] nb = neighboursOf(u);
         int seen = 0;
         for (int i = 0; i < nb.length && seen < GRANULAR_NEIGHBOURS; i++) {
@@ -548,7 +540,7 @@ final class LnsSearch {
                 return out;
             }
         }
-        java.util.Arrays.fill(out, true);
+        Arrays.fill(out, true);
         return out;
     }
 
