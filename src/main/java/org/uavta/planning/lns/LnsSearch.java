@@ -20,44 +20,16 @@ final class LnsSearch {
     private final SplittableRandom rng;
     private final LongSupplier clock;
     private final boolean[] excluded;
-    private final Cooperation cooperation;
-    private final int party;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
-        this(in, opt, seed, clock, excluded, null, 0);
-    }
-
-    /** A search that meets the other searches of {@code cooperation} as search number {@code party}. */
-    LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded,
-              Cooperation cooperation, int party) {
         this.in = in;
         this.opt = opt;
         this.rng = new SplittableRandom(seed);
         this.clock = clock;
         this.excluded = excluded;
-        this.cooperation = cooperation;
-        this.party = party;
     }
 
     Result run(long maxIterations, long stallIterations, long deadlineNanos) {
-        try {
-            return search(maxIterations, stallIterations, deadlineNanos);
-        } finally {
-            leave();
-        }
-    }
-
-    private boolean left;
-
-    /** Leaves the meetings of the other searches, once. */
-    private void leave() {
-        if (cooperation != null && !left) {
-            left = true;
-            cooperation.leave();
-        }
-    }
-
-    private Result search(long maxIterations, long stallIterations, long deadlineNanos) {
         long t0 = clock.getAsLong();
         Solution cur = new Solution(in);
         int[] all = new int[in.nT];
@@ -86,9 +58,10 @@ final class LnsSearch {
         Solution cand = cur.copy();
         double base = Math.max(1e-9, cur.objective(in));
         // temperatures and noise are fractions of the cost; a cost grows with the number of
-        // tasks while a single move changes it by about a task's share, so large instances cool
+        // tasks while a single move changes it by about a task's share, so larger instances cool;
+        // above heatAbove tasks that rule alone cools too much (measured), hence the heat
         double scale = Math.min(1.0, opt.scaleFrom() / (double) Math.max(1, c));
-        double heat = polishing ? 1.0 : opt.unpolishedHeat();
+        double heat = c > opt.heatAbove() ? opt.heat() : 1.0;
         double tStart = opt.startTemperature() * base * scale * heat;
         double tEnd = opt.endTemperature() * base * scale * heat;
         double noise = opt.noise() * scale;
@@ -132,19 +105,7 @@ final class LnsSearch {
                     sinceBest = 0;
                 }
             }
-            if (cooperation != null && cooperation.due(iter)) {
-                Cooperation.HandIn h = cooperation.meet(party, iter, best, bestCost, t0 + bestNanos);
-                if (h != null) {
-                    cur.copyFrom(h.solution());
-                    best.copyFrom(h.solution());
-                    curCost = h.cost();
-                    bestCost = h.cost();
-                    bestNanos = h.foundNanos() - t0;
-                    sinceBest = 0;
-                }
-            }
         }
-        leave();
         if (!polishing) {
             // large instances: the search leaves local search to the end, once, on the best,
             // as far as the deadline allows
@@ -293,8 +254,9 @@ final class LnsSearch {
     private static final int[] ALL_RUINS = {0, 1, 2, 3, 4, 5};
     /**
      * Ruins of a search without local search during the search (large instances): no random or
-     * worst removal, makespan removal twice as often. Measured on the 1000-task instance
-     * (six seeds, 5 s: mean 4459 against 4566 with all six alike); on the grids all six do better.
+     * worst removal, makespan removal twice as often. Measured on the 1000-task instance (one
+     * thread, 5 s, six seeds: mean 4312 against 4336 with all six alike, and 4459 against 4566
+     * before the large instances were heated); on the grids all six do better.
      */
     private static final int[] LARGE_RUINS = {1, 3, 4, 5, 5};
     private int[] ruins = ALL_RUINS;

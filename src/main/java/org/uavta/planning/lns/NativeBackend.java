@@ -28,11 +28,9 @@ import org.uavta.planning.Unassigned;
 /**
  * The embedded planner ({@code --planner native}): pure Java, no external binary.
  *
- * <p>It runs {@link SolveLimits#threads()} searches (seeds {@code seed}, {@code seed + 1}, ...)
- * in parallel; they meet every {@link NativeOptions#meetEvery()} iterations, where a search
- * whose best is worse goes on from the best one, and the best is kept, the lowest seed on a
- * tie. The meetings fall on iteration counts, so with an iteration budget the result is the
- * same on every run and machine. Each search stops at
+ * <p>It runs {@link SolveLimits#threads()} independent searches (seeds {@code seed},
+ * {@code seed + 1}, ...) in parallel and keeps the best, the lowest seed on a tie; with an
+ * iteration budget the result is the same on every run and machine. Each search stops at
  * the first of its iteration budget, the wall-clock budget, or its stall limit. Tasks no
  * vehicle can do alone are reported unassigned with the reason and the rest is planned.
  */
@@ -83,11 +81,9 @@ public final class NativeBackend implements PlanningBackend {
             });
             try {
                 List<Future<LnsSearch.Result>> fs = new ArrayList<>();
-                Cooperation cooperation = options.meetEvery() > 0 ? new Cooperation(threads, options.meetEvery()) : null;
                 for (int i = 0; i < threads; i++) {
                     long seed = limits.seed() + i;
-                    int party = i;
-                    fs.add(pool.submit(() -> new LnsSearch(in, options, seed, clock, excluded, cooperation, party)
+                    fs.add(pool.submit(() -> new LnsSearch(in, options, seed, clock, excluded)
                             .run(limits.maxIterations(), limits.stallIterations(), deadline)));
                 }
                 for (Future<LnsSearch.Result> f : fs) {

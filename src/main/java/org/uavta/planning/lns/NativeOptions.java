@@ -15,19 +15,17 @@ package org.uavta.planning.lns;
  * @param scaleFrom               above this many tasks, temperatures and noise shrink as {@code scaleFrom / tasks}
  * @param polishUpTo              up to this many tasks candidates get local search during the search; above, only the
  *                                final best does
- * @param unpolishedHeat          factor on the temperatures of a search without local search during the search (its
- *                                candidates are rougher, their costs differ more)
- * @param meetEvery               with several threads, the searches meet every this many iterations and each goes on
- *                                from the best solution handed in if its own is worse; 0: they never meet
+ * @param heatAbove               above this many tasks the temperatures are multiplied by {@code heat}
+ * @param heat                    factor on the temperatures of instances above {@code heatAbove} tasks: {@code scaleFrom / tasks}
+ *                                alone cools them far too much (measured on the generated instances of 200 to 1000 tasks)
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
-                            double polishWithin, int scaleFrom, int polishUpTo, double unpolishedHeat,
-                            long meetEvery) {
+                            double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat) {
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            2.0, 1000);
+            100, 16.0);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -36,9 +34,8 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         if (!(maxRemovedFraction > 0 && maxRemovedFraction <= 1)) {
             throw new IllegalArgumentException("maxRemovedFraction (" + maxRemovedFraction + ") must lie in (0, 1]");
         }
-        if (!(unpolishedHeat > 0) || meetEvery < 0) {
-            throw new IllegalArgumentException("unpolishedHeat (" + unpolishedHeat + ") must be > 0 and meetEvery ("
-                    + meetEvery + ") >= 0");
+        if (!(heat > 0) || heatAbove < 0) {
+            throw new IllegalArgumentException("need heat (" + heat + ") > 0 and heatAbove (" + heatAbove + ") >= 0");
         }
         if (scaleFrom < 1) {
             throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");

@@ -113,37 +113,6 @@ class NativeBackendTest {
     }
 
     @Test
-    void searchesThatMeetStillGiveTheSamePlanForTheSameBudget() {
-        // 3000 iterations: the two searches meet three times (every 1000) and trade solutions
-        PlanningProblem p = org.uavta.bench.InstanceGenerator.generate("gen-200-10", 200, 10, 200);
-        SolveLimits l = SolveLimits.iterations(3000, 5).withThreads(2);
-        PlanningOutcome.Solved a = (PlanningOutcome.Solved) backend.solve(p, l);
-        PlanningOutcome.Solved b = (PlanningOutcome.Solved) backend.solve(p, l);
-        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, a))).isEqualTo(PlanJson.write(TestProblems.solvedAndValid(p, b)));
-        assertThat(a.plan().unassigned()).isEmpty();
-    }
-
-    @Test
-    void aSearchWhoseBestIsWorseGoesOnFromTheBestHandedIn() throws Exception {
-        Instance in = new Instance(TestProblems.firstPlanning("measurement-36").interrupting());
-        Solution good = new Solution(in);
-        Solution bad = new Solution(in);
-        Cooperation c = new Cooperation(2, 10);
-        assertThat(c.due(20)).isTrue();
-        assertThat(c.due(25)).isFalse();
-        java.util.concurrent.CompletableFuture<Cooperation.HandIn> other =
-                java.util.concurrent.CompletableFuture.supplyAsync(() -> c.meet(1, 10, good, 100.0, 7L));
-        Cooperation.HandIn mine = c.meet(0, 10, bad, 120.0, 9L);
-        assertThat(other.get()).as("the better search keeps its own").isNull();
-        assertThat(mine.cost()).isEqualTo(100.0);
-        assertThat(mine.foundNanos()).isEqualTo(7L);
-        assertThat(mine.solution()).isNotSameAs(good);
-        // once a search has left, the other one no longer waits for it
-        c.leave();
-        assertThat(c.meet(0, 20, bad, 90.0, 11L)).isNull();
-    }
-
-    @Test
     void impossibleTasksAreReportedWithTheirReasonAndTheRestIsPlanned() {
         PlanningProblem p = PlanningProblem.builder("impossible", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("V1", Point.of(0, 0), 0, 500, 10, 30, 35))
