@@ -539,15 +539,18 @@ final class LnsSearch {
             return -1;
         }
         Route route = s.routes[r];
-        int[] buf = positionBuffer;
-        int c = 0;
-        buf[c++] = route.n;
+        if (positionStamp.length < route.n + 1) {
+            positionStamp = new int[2 * route.n + 2];
+        }
+        // each position once: a position is taken when its stamp is not this call's
+        stamp++;
+        int c = addPosition(route.n, 0);
         if (route.n == 0) {
             return c;
         }
         for (int v : nearestStarts(u)) {
             if (v == r) {
-                buf[c++] = 0;
+                c = addPosition(0, c);
             }
         }
         int[] nb = neighboursOf(u);
@@ -561,11 +564,23 @@ final class LnsSearch {
             seen++;
             if (rw == r) {
                 int p = s.posOf[w];
-                buf[c++] = p;
-                buf[c++] = p + 1;
+                c = addPosition(p, c);
+                c = addPosition(p + 1, c);
             }
         }
         return c;
+    }
+
+    private int[] positionStamp = new int[0];
+    private int stamp;
+
+    private int addPosition(int p, int c) {
+        if (positionStamp[p] == stamp) {
+            return c;
+        }
+        positionStamp[p] = stamp;
+        positionBuffer[c] = p;
+        return c + 1;
     }
 
     /** The best insertion of {@code u} into route {@code r}, over the positions granular insertion allows. */
