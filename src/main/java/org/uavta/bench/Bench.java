@@ -26,28 +26,7 @@ public final class Bench {
         for (BenchInstance in : instances) {
             List<BenchRow> mine = new ArrayList<>();
             for (PlanningBackend b : backends) {
-                if (b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
-                    mine.add(new BenchRow(in.name(), in.problem().tasks().size(), in.problem().vehicles().size(), b.name(),
-                            "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, in.bestKnown().orElse(Double.NaN)));
-                    continue;
-                }
-                PlanningOutcome o = b.solve(in.problem(), limits);
-                BenchRow r;
-                if (o instanceof PlanningOutcome.Solved s) {
-                    int violations = PlanValidator.validate(in.problem(), s.plan()).size();
-                    r = new BenchRow(in.name(), in.problem().tasks().size(), in.problem().vehicles().size(), b.name(),
-                            s.finished() ? "solved" : "solved (limit)", s.firstPlanAfter().toNanos() / 1e9,
-                            s.bestPlanAfter().toNanos() / 1e9, s.plan().thesisMetric(), s.plan().unassigned().size(), violations,
-                            in.bestKnown().orElse(Double.NaN));
-                } else {
-                    String what = o.getClass().getSimpleName();
-                    if (o instanceof PlanningOutcome.Crashed c) {
-                        what = "crashed (" + c.exitStatus() + ")";
-                    }
-                    r = new BenchRow(in.name(), in.problem().tasks().size(), in.problem().vehicles().size(), b.name(), what,
-                            Double.NaN, Double.NaN, Double.NaN, 0, 0, in.bestKnown().orElse(Double.NaN));
-                }
-                mine.add(r);
+                mine.add(measure(in, b, limits));
             }
             double best = in.bestKnown().orElse(mine.stream().filter(r -> r.unassigned() == 0 && r.violations() == 0)
                     .mapToDouble(BenchRow::metric).filter(d -> !Double.isNaN(d)).min().orElse(Double.NaN));
@@ -60,6 +39,64 @@ public final class Bench {
             out.flush();
         }
         return rows;
+    }
+
+    /** One backend on one instance: solved, validated, timed; "cannot express" for a peer that cannot model it. */
+    private static BenchRow measure(BenchInstance in, PlanningBackend b, SolveLimits limits) {
+        int tasks = in.problem().tasks().size();
+        int vehicles = in.problem().vehicles().size();
+        double known = in.bestKnown().orElse(Double.NaN);
+        if (b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
+            return new BenchRow(in.name(), tasks, vehicles, b.name(), "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, known);
+        }
+        PlanningOutcome o = b.solve(in.problem(), limits);
+        if (o instanceof PlanningOutcome.Solved s) {
+            int violations = PlanValidator.validate(in.problem(), s.plan()).size();
+            return new BenchRow(in.name(), tasks, vehicles, b.name(), s.finished() ? "solved" : "solved (limit)",
+                    s.firstPlanAfter().toNanos() / 1e9, s.bestPlanAfter().toNanos() / 1e9, s.plan().thesisMetric(),
+                    s.plan().unassigned().size(), violations, known);
+        }
+        String what = o.getClass().getSimpleName();
+        if (o instanceof PlanningOutcome.Crashed c) {
+            what = "crashed (" + c.exitStatus() + ")";
+        }
+        return new BenchRow(in.name(), tasks, vehicles, b.name(), what, Double.NaN, Double.NaN, Double.NaN, 0, 0, known);
+    }
+
+    /**
+     * Solves every instance with every backend once per seed ({@code limits}' seed and the
+     * {@code seeds - 1} after it) and prints the spread: how many runs gave a complete valid
+     * plan, the mean, lowest and highest metric of those, and the mean and longest time to the
+     * final plan. Runs on the wall clock do not repeat; this is how far they vary.
+     */
+    public static void spread(List<BenchInstance> instances, List<PlanningBackend> backends, SolveLimits limits, int seeds,
+                              PrintWriter out) {
+        out.printf(Locale.ROOT, "| %-12s | %-7s | %5s | %10s | %10s | %10s | %9s | %9s |%n",
+                "instance", "backend", "valid", "mean", "min", "max", "final [s]", "max [s]");
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(14), "-".repeat(9), "-".repeat(7), "-".repeat(12),
+                "-".repeat(12), "-".repeat(12), "-".repeat(11), "-".repeat(11));
+        for (BenchInstance in : instances) {
+            for (PlanningBackend b : backends) {
+                java.util.DoubleSummaryStatistics metric = new java.util.DoubleSummaryStatistics();
+                java.util.DoubleSummaryStatistics time = new java.util.DoubleSummaryStatistics();
+                for (int k = 0; k < seeds; k++) {
+                    BenchRow r = measure(in, b, limits.withSeed(limits.seed() + k));
+                    if (!Double.isNaN(r.metric()) && r.unassigned() == 0 && r.violations() == 0) {
+                        metric.accept(r.metric());
+                        time.accept(r.finalPlanS());
+                    }
+                }
+                boolean any = metric.getCount() > 0;
+                out.printf(Locale.ROOT, "| %-12s | %-7s | %2d/%-2d | %10s | %10s | %10s | %9s | %9s |%n", in.name(), b.name(),
+                        metric.getCount(), seeds, any ? fmt(metric.getAverage()) : "-", any ? fmt(metric.getMin()) : "-",
+                        any ? fmt(metric.getMax()) : "-", any ? secs(time.getAverage()) : "-", any ? secs(time.getMax()) : "-");
+                out.flush();
+            }
+        }
+    }
+
+    private static String fmt(double metric) {
+        return String.format(Locale.ROOT, "%.2f", metric);
     }
 
     private static void header(PrintWriter out) {

@@ -56,6 +56,15 @@ final class BenchCommand implements Callable<Integer> {
     @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios", description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
     Path scenarios;
 
+    @Option(names = "--seeds", paramLabel = "N", defaultValue = "1",
+            description = "after the table, run every instance and backend for N seeds (seed, seed+1, ...) and print the spread"
+                    + " of the metric and of the time to the final plan (default: ${DEFAULT-VALUE}: no spread table)")
+    int seeds;
+
+    @Option(names = "--threads", paramLabel = "N", defaultValue = "2",
+            description = "parallel searches of the embedded planner (default: ${DEFAULT-VALUE})")
+    int threads;
+
     @Option(names = "--convergence", description = "also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s per seed)")
     boolean convergence;
 
@@ -67,9 +76,12 @@ final class BenchCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (convergenceSeeds < 1) {
-            err.println("--convergence-seeds: must be at least 1, got " + convergenceSeeds);
-            return Main.EXIT_BAD_INPUT;
+        for (var check : List.of(java.util.Map.entry("--convergence-seeds", convergenceSeeds), java.util.Map.entry("--seeds", seeds),
+                java.util.Map.entry("--threads", threads))) {
+            if (check.getValue() < 1) {
+                err.println(check.getKey() + ": must be at least 1, got " + check.getValue());
+                return Main.EXIT_BAD_INPUT;
+            }
         }
         List<BenchInstance> list;
         try {
@@ -113,25 +125,28 @@ final class BenchCommand implements Callable<Integer> {
                 return Main.EXIT_BAD_INPUT;
             }
             Backends.Selection sel = Backends.select(c, Backends.Paths.fromEnvironment());
-            boolean runs = c == BackendChoice.NATIVE || !(sel.backend().solve(list.get(0).problem(),
-                    SolveLimits.iterations(1, 1).withThreads(1)) instanceof PlanningOutcome.NotInstalled);
+            boolean runs = sel.installed();
             out.println((runs ? "backend " : "skipped ") + sel.how());
             if (runs) {
                 bs.add(sel.backend());
             }
         }
-        out.printf(Locale.ROOT, "machine: %d cores, Java %s, max heap %d MiB; budget %d ms per run, seed %d%n",
+        out.printf(Locale.ROOT, "machine: %d cores, Java %s, max heap %d MiB; budget %d ms per run, seed %d, %d native threads%n",
                 Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
-                Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed);
-        SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, 2);
+                Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed, threads);
+        SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads);
         Bench.run(list, bs, limits, out);
+        if (seeds > 1) {
+            out.printf(Locale.ROOT, "%nspread over seeds %d-%d (complete valid plans only):%n", seed, seed + seeds - 1);
+            Bench.spread(list, bs, limits, seeds, out);
+        }
         if (convergence) {
             BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
             NativeBackend nb = new NativeBackend();
             for (long sd = seed; sd < seed + convergenceSeeds; sd++) {
                 double first = metric(nb, big, limits.withSeed(sd));
-                double a = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, 2));
-                double b = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, 2));
+                double a = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
+                double b = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
                 out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
                         + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), a, b, 100 * (a / b - 1));
                 out.flush();

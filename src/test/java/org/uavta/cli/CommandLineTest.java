@@ -134,11 +134,23 @@ class CommandLineTest {
     }
 
     @Test
+    void benchPrintsTheSpreadOverSeeds() {
+        Run r = run("bench", "--instances", "grid-25", "--budget", "200ms", "--backends", "native", "--seeds", "3",
+                "--threads", "1", "--scenarios", TestScenarios.root().resolve("scenarios").toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("1 native threads").contains("spread over seeds 1-3")
+                .containsPattern("\\| grid-25 +\\| native +\\|  3/3 +\\| +\\d+\\.\\d\\d \\| +\\d+\\.\\d\\d \\| +\\d+\\.\\d\\d \\|");
+    }
+
+    @Test
     void benchRefusesAConvergenceWithoutSeedsBeforeItRunsAnything() {
         Run r = run("bench", "--instances", "grid-25", "--backends", "native", "--convergence", "--convergence-seeds", "0");
         assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(r.err()).contains("--convergence-seeds").contains("0");
         assertThat(r.out()).doesNotContain("| instance ");
+        Run t = run("bench", "--instances", "grid-25", "--backends", "native", "--threads", "0");
+        assertThat(t.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(t.err()).contains("--threads: must be at least 1, got 0");
     }
 
     @Test

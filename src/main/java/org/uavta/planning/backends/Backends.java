@@ -49,10 +49,12 @@ public final class Backends {
     /**
      * The backend chosen and a sentence on how.
      *
-     * @param backend the backend
-     * @param how     e.g. "auto: no OPTIC configured or on the PATH, using the embedded planner"
+     * @param backend   the backend
+     * @param how       e.g. "auto: no OPTIC configured or on the PATH, using the embedded planner"
+     * @param installed whether it can run here: always for the embedded planner, for a PDDL planner
+     *                  when its binary was found (solving a missing one says not installed)
      */
-    public record Selection(PlanningBackend backend, String how) {
+    public record Selection(PlanningBackend backend, String how, boolean installed) {
     }
 
     private Backends() {
@@ -65,24 +67,28 @@ public final class Backends {
      */
     public static Selection select(BackendChoice choice, Paths paths) {
         return switch (choice) {
-            case NATIVE -> new Selection(new NativeBackend(), "native: the embedded planner");
+            case NATIVE -> new Selection(new NativeBackend(), "native: the embedded planner", true);
             case OPTIC -> {
                 var loc = paths.optic();
-                yield new Selection(new OpticBackend(loc), "optic: " + describe(loc));
+                yield new Selection(new OpticBackend(loc), "optic: " + describe(loc), found(loc));
             }
             case LPG -> {
                 var loc = paths.lpg();
-                yield new Selection(new LpgBackend(loc), "lpg: " + describe(loc));
+                yield new Selection(new LpgBackend(loc), "lpg: " + describe(loc), found(loc));
             }
             case AUTO -> {
                 var loc = paths.optic();
                 if (loc.isPresent()) {
                     // a path the user named is used even if nothing is there: solving then says so
-                    yield new Selection(new OpticBackend(loc), "auto: OPTIC " + describe(loc));
+                    yield new Selection(new OpticBackend(loc), "auto: OPTIC " + describe(loc), found(loc));
                 }
-                yield new Selection(new NativeBackend(), "auto: no OPTIC configured or on the PATH, using the embedded planner");
+                yield new Selection(new NativeBackend(), "auto: no OPTIC configured or on the PATH, using the embedded planner", true);
             }
         };
+    }
+
+    private static boolean found(Optional<PlannerLocator.Location> loc) {
+        return loc.isPresent() && loc.get().found();
     }
 
     private static String describe(Optional<PlannerLocator.Location> loc) {

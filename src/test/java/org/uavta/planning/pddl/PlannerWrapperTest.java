@@ -170,4 +170,23 @@ class PlannerWrapperTest {
         assertThat(PlannerLocator.locate(null, null, "UAVTA_OPTIC", java.util.Map.of("PATH", dir.toString()), List.of(), "optic-clp"))
                 .hasValueSatisfying(l -> assertThat(l.how()).isEqualTo("PATH"));
     }
+
+    @Test
+    void aSelectionSaysWhetherThePlannerIsThere() throws IOException {
+        Path bin = dir.resolve("lpg");
+        Files.writeString(bin, "#!/bin/sh\n");
+        bin.toFile().setExecutable(true);
+        var env = java.util.Map.of("PATH", "/nowhere");
+        var there = org.uavta.planning.backends.Backends.select(org.uavta.planning.backends.BackendChoice.LPG,
+                new org.uavta.planning.backends.Backends.Paths(null, null, bin.toString(), null, null, env));
+        var missing = org.uavta.planning.backends.Backends.select(org.uavta.planning.backends.BackendChoice.OPTIC,
+                new org.uavta.planning.backends.Backends.Paths("/nowhere/optic", null, null, null, null, env));
+        var embedded = org.uavta.planning.backends.Backends.select(org.uavta.planning.backends.BackendChoice.AUTO,
+                new org.uavta.planning.backends.Backends.Paths(null, null, null, null, null, env));
+        assertThat(there.installed()).as(there.how()).isTrue();
+        assertThat(missing.installed()).as(missing.how()).isFalse();
+        assertThat(missing.how()).contains("/nowhere/optic").contains("not there");
+        assertThat(embedded.installed()).isTrue();
+        assertThat(embedded.backend().name()).isEqualTo("native");
+    }
 }
