@@ -41,8 +41,11 @@ public final class Bench {
         return rows;
     }
 
-    /** One backend on one instance: solved, validated, timed; "cannot express" for a peer that cannot model it. */
-    private static BenchRow measure(BenchInstance in, PlanningBackend b, SolveLimits limits) {
+    /**
+     * One backend on one instance: solved, validated, timed; "cannot express" for a peer that
+     * cannot model it. The row's ratio is to the best known metric, NaN when none is known.
+     */
+    public static BenchRow measure(BenchInstance in, PlanningBackend b, SolveLimits limits) {
         int tasks = in.problem().tasks().size();
         int vehicles = in.problem().vehicles().size();
         double known = in.bestKnown().orElse(Double.NaN);

@@ -14,9 +14,9 @@ import java.util.concurrent.Callable;
 import org.uavta.bench.Bench;
 import org.uavta.bench.BenchInstance;
 import org.uavta.bench.BenchInstances;
+import org.uavta.bench.BenchRow;
 import org.uavta.bench.PeerBackend;
 import org.uavta.planning.PlanningBackend;
-import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.backends.BackendChoice;
 import org.uavta.planning.backends.Backends;
@@ -165,14 +165,10 @@ final class BenchCommand implements Callable<Integer> {
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */
     private static double metric(NativeBackend nb, BenchInstance big, SolveLimits limits) {
-        PlanningOutcome o = nb.solve(big.problem(), limits);
-        if (!(o instanceof PlanningOutcome.Solved s)) {
-            throw new IllegalStateException("the embedded planner did not solve " + big.name() + ": " + o);
+        BenchRow r = Bench.measure(big, nb, limits);
+        if (Double.isNaN(r.metric()) || r.violations() > 0) {
+            throw new IllegalStateException("the embedded planner gave no valid plan for " + big.name() + ": " + r);
         }
-        var violations = org.uavta.planning.PlanValidator.validate(big.problem(), s.plan());
-        if (!violations.isEmpty()) {
-            throw new IllegalStateException("invalid plan for " + big.name() + ": " + violations.get(0));
-        }
-        return s.plan().thesisMetric();
+        return r.metric();
     }
 }

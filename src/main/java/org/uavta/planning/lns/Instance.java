@@ -131,15 +131,21 @@ final class Instance {
     /** How many nearest tasks each task keeps as neighbours. */
     static final int NEIGHBOURS = 64;
 
-    private int[][] neighbours;
+    private volatile int[][] neighbours;
 
     /**
      * The tasks nearest to {@code t} (by their first entry points), nearest first, itself
-     * included; at most {@link #NEIGHBOURS}. Computed once for all tasks, shared by threads.
+     * included; at most {@link #NEIGHBOURS}. Computed once for all tasks, shared by threads
+     * (after the first call a plain read, no lock).
      */
-    synchronized int[] neighbours(int t) {
+    int[] neighbours(int t) {
+        int[][] nb = neighbours;
+        return (nb != null ? nb : computeNeighbours())[t];
+    }
+
+    private synchronized int[][] computeNeighbours() {
         if (neighbours == null) {
-            neighbours = new int[nT][];
+            int[][] all = new int[nT][];
             int k = Math.min(NEIGHBOURS, nT);
             for (int a = 0; a < nT; a++) {
                 int[] best = new int[k];
@@ -160,10 +166,47 @@ final class Instance {
                     bd[i] = d;
                     best[i] = b;
                 }
-                neighbours[a] = best;
+                all[a] = best;
             }
+            neighbours = all;
         }
-        return neighbours[t];
+        return neighbours;
+    }
+
+    /** How many vehicles {@link #nearestStarts} gives. */
+    static final int NEAREST_STARTS = 3;
+
+    private volatile int[][] nearestStarts;
+
+    /**
+     * The vehicles that start nearest to task {@code t}'s first entry point, nearest first; at
+     * most {@link #NEAREST_STARTS}. Computed once for all tasks, shared by threads.
+     */
+    int[] nearestStarts(int t) {
+        int[][] ns = nearestStarts;
+        return (ns != null ? ns : computeNearestStarts())[t];
+    }
+
+    private synchronized int[][] computeNearestStarts() {
+        if (nearestStarts == null) {
+            int[][] all = new int[nT][];
+            int k = Math.min(NEAREST_STARTS, nV);
+            for (int u = 0; u < nT; u++) {
+                Integer[] idx = new Integer[nV];
+                for (int v = 0; v < nV; v++) {
+                    idx[v] = v;
+                }
+                int p = entry[u][0];
+                java.util.Arrays.sort(idx, (a, b) -> Double.compare(distance(p, vStart[a]), distance(p, vStart[b])));
+                int[] out = new int[k];
+                for (int i = 0; i < k; i++) {
+                    out[i] = idx[i];
+                }
+                all[u] = out;
+            }
+            nearestStarts = all;
+        }
+        return nearestStarts;
     }
 
     private static int indexOf(Point p, Map<Point, Integer> index, List<Point> pts) {

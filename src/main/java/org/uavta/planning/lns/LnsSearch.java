@@ -471,8 +471,6 @@ final class LnsSearch {
     /** Fleets larger than this get granular insertion: only routes near the task are tried. */
     private static final int GRANULAR_FLEET = 12;
     private static final int GRANULAR_NEIGHBOURS = 20;
-    private static final int GRANULAR_STARTS = 3;
-    private int[][] nearestStarts;
 
     /**
      * The routes worth trying for task {@code u}: for a large fleet, the routes of its nearest
@@ -485,16 +483,11 @@ final class LnsSearch {
             return out;
         }
         Arrays.fill(out, false);
-        int[] nb = neighboursOf(u);
-        int seen = 0;
-        for (int i = 0; i < nb.length && seen < GRANULAR_NEIGHBOURS; i++) {
-            int r = s.routeOf[nb[i]];
-            if (nb[i] != u && r >= 0) {
-                out[r] = true;
-                seen++;
-            }
+        int[] near = nearPlanned;
+        for (int i = 0, k = nearestPlanned(s, u, near); i < k; i++) {
+            out[s.routeOf[near[i]]] = true;
         }
-        for (int v : nearestStarts(u)) {
+        for (int v : in.nearestStarts(u)) {
             out[v] = true;
         }
         for (int v = 0; v < in.nV; v++) {
@@ -504,27 +497,6 @@ final class LnsSearch {
         }
         Arrays.fill(out, true);
         return out;
-    }
-
-    private int[] nearestStarts(int u) {
-        if (nearestStarts == null) {
-            nearestStarts = new int[in.nT][];
-        }
-        if (nearestStarts[u] == null) {
-            Integer[] idx = new Integer[in.nV];
-            for (int v = 0; v < in.nV; v++) {
-                idx[v] = v;
-            }
-            int p = in.entry[u][0];
-            Arrays.sort(idx, (a, b) -> Double.compare(in.distance(p, in.vStart[a]), in.distance(p, in.vStart[b])));
-            int k = Math.min(GRANULAR_STARTS, in.nV);
-            int[] out = new int[k];
-            for (int i = 0; i < k; i++) {
-                out[i] = idx[i];
-            }
-            nearestStarts[u] = out;
-        }
-        return nearestStarts[u];
     }
 
     private final int[] positionBuffer = new int[2 * GRANULAR_NEIGHBOURS + 2];
@@ -548,27 +520,38 @@ final class LnsSearch {
         if (route.n == 0) {
             return c;
         }
-        for (int v : nearestStarts(u)) {
+        for (int v : in.nearestStarts(u)) {
             if (v == r) {
                 c = addPosition(0, c);
             }
         }
-        int[] nb = neighboursOf(u);
-        int seen = 0;
-        for (int i = 0; i < nb.length && seen < GRANULAR_NEIGHBOURS; i++) {
-            int w = nb[i];
-            int rw = s.routeOf[w];
-            if (w == u || rw < 0) {
-                continue;
-            }
-            seen++;
-            if (rw == r) {
-                int p = s.posOf[w];
+        int[] near = nearPlanned;
+        for (int i = 0, k = nearestPlanned(s, u, near); i < k; i++) {
+            if (s.routeOf[near[i]] == r) {
+                int p = s.posOf[near[i]];
                 c = addPosition(p, c);
                 c = addPosition(p + 1, c);
             }
         }
         return c;
+    }
+
+    private final int[] nearPlanned = new int[GRANULAR_NEIGHBOURS];
+
+    /**
+     * Writes to {@code out} the planned tasks nearest to {@code u} (itself left out), at most
+     * {@link #GRANULAR_NEIGHBOURS}, nearest first; returns how many. Granular insertion tries
+     * their routes and the places next to them.
+     */
+    private int nearestPlanned(Solution s, int u, int[] out) {
+        int[] nb = neighboursOf(u);
+        int k = 0;
+        for (int i = 0; i < nb.length && k < GRANULAR_NEIGHBOURS; i++) {
+            if (nb[i] != u && s.routeOf[nb[i]] >= 0) {
+                out[k++] = nb[i];
+            }
+        }
+        return k;
     }
 
     private int[] positionStamp = new int[0];
