@@ -143,13 +143,19 @@ final class BenchCommand implements Callable<Integer> {
         if (convergence) {
             BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
             NativeBackend nb = new NativeBackend();
-            for (long sd = seed; sd < seed + convergenceSeeds; sd++) {
+            double[] gaps = new double[convergenceSeeds];
+            for (int i = 0; i < convergenceSeeds; i++) {
+                long sd = seed + i;
                 double first = metric(nb, big, limits.withSeed(sd));
                 double a = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
                 double b = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
+                gaps[i] = 100 * (a / b - 1);
                 out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
-                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), a, b, 100 * (a / b - 1));
+                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), a, b, gaps[i]);
                 out.flush();
+            }
+            if (convergenceSeeds > 1) {
+                out.println(convergenceSummary(gaps, TARGET_GAP_PERCENT));
             }
         }
         long peak = 0;
@@ -161,6 +167,27 @@ final class BenchCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
         out.flush();
         return 0;
+    }
+
+    /** The target: after 10 s within this many per cent of what the same search reaches in 60 s. */
+    static final double TARGET_GAP_PERCENT = 2.0;
+
+    /** One line over the seeds' 10 s / 60 s gaps (per cent): mean, range, and how many meet the target. */
+    static String convergenceSummary(double[] gaps, double target) {
+        double sum = 0;
+        double min = Double.POSITIVE_INFINITY;
+        double max = Double.NEGATIVE_INFINITY;
+        int within = 0;
+        for (double g : gaps) {
+            sum += g;
+            min = Math.min(min, g);
+            max = Math.max(max, g);
+            if (g <= target) {
+                within++;
+            }
+        }
+        return String.format(Locale.ROOT, "convergence over %d seeds: 10 s is %.2f %% above 60 s on average (%.2f to %.2f %%); "
+                + "%d of %d within %.0f %%", gaps.length, sum / gaps.length, min, max, within, gaps.length, target);
     }
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */
