@@ -3,6 +3,7 @@ package org.uavta.planning.lns;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.function.IntUnaryOperator;
 
 import org.uavta.model.Point;
 import org.uavta.planning.Objective;
@@ -42,6 +43,9 @@ final class Instance {
     private final double[] durations;
     final double[] priority;
     final boolean[][] capable;
+    /** See {@link #neighbours(int)} and {@link #nearestStarts(int)}. */
+    private final int[][] neighbours;
+    private final int[][] nearestStarts;
 
     Instance(PlanningProblem p) {
         this.problem = p;
@@ -116,6 +120,8 @@ final class Instance {
                 }
             }
         }
+        neighbours = nearestToEachTask(nT, b -> entry[b][0], NEIGHBOURS);
+        nearestStarts = nearestToEachTask(nV, v -> vStart[v], NEAREST_STARTS);
     }
 
     /** Distance in metres between two places. */
@@ -131,82 +137,58 @@ final class Instance {
     /** How many nearest tasks each task keeps as neighbours. */
     static final int NEIGHBOURS = 64;
 
-    private volatile int[][] neighbours;
-
     /**
      * The tasks nearest to {@code t} (by their first entry points), nearest first, itself
-     * included; at most {@link #NEIGHBOURS}. Computed once for all tasks, shared by threads
-     * (after the first call a plain read, no lock).
+     * included; at most {@link #NEIGHBOURS}. Computed with the instance, shared by threads.
      */
     int[] neighbours(int t) {
-        int[][] nb = neighbours;
-        return (nb != null ? nb : computeNeighbours())[t];
+        return neighbours[t];
     }
 
-    private synchronized int[][] computeNeighbours() {
-        if (neighbours == null) {
-            int[][] all = new int[nT][];
-            int k = Math.min(NEIGHBOURS, nT);
-            for (int a = 0; a < nT; a++) {
-                int[] best = new int[k];
-                double[] bd = new double[k];
-                int n = 0;
-                int pa = entry[a][0];
-                for (int b = 0; b < nT; b++) {
-                    double d = distance(pa, entry[b][0]);
-                    if (n == k && d >= bd[k - 1]) {
-                        continue;
-                    }
-                    int i = n < k ? n++ : k - 1;
-                    while (i > 0 && bd[i - 1] > d) {
-                        bd[i] = bd[i - 1];
-                        best[i] = best[i - 1];
-                        i--;
-                    }
-                    bd[i] = d;
-                    best[i] = b;
-                }
-                all[a] = best;
-            }
-            neighbours = all;
+    /** For each task, the {@code k} of {@code 0 .. count - 1} nearest to its first entry point (see {@link #nearest}). */
+    private int[][] nearestToEachTask(int count, IntUnaryOperator place, int k) {
+        int[][] all = new int[nT][];
+        for (int t = 0; t < nT; t++) {
+            all[t] = nearest(entry[t][0], count, place, k);
         }
-        return neighbours;
+        return all;
+    }
+
+    /**
+     * The {@code k} (at most {@code count}) of the indices {@code 0 .. count - 1} whose places
+     * ({@code place}) are nearest to {@code from}, nearest first, the lower index first on a tie.
+     */
+    private int[] nearest(int from, int count, IntUnaryOperator place, int k) {
+        k = Math.min(k, count);
+        int[] best = new int[k];
+        double[] bd = new double[k];
+        int n = 0;
+        for (int b = 0; b < count; b++) {
+            double d = distance(from, place.applyAsInt(b));
+            if (n == k && d >= bd[k - 1]) {
+                continue;
+            }
+            int i = n < k ? n++ : k - 1;
+            while (i > 0 && bd[i - 1] > d) {
+                bd[i] = bd[i - 1];
+                best[i] = best[i - 1];
+                i--;
+            }
+            bd[i] = d;
+            best[i] = b;
+        }
+        return best;
     }
 
     /** How many vehicles {@link #nearestStarts} gives. */
     static final int NEAREST_STARTS = 3;
 
-    private volatile int[][] nearestStarts;
-
     /**
      * The vehicles that start nearest to task {@code t}'s first entry point, nearest first; at
-     * most {@link #NEAREST_STARTS}. Computed once for all tasks, shared by threads.
+     * most {@link #NEAREST_STARTS}. Computed with the instance, shared by threads.
      */
     int[] nearestStarts(int t) {
-        int[][] ns = nearestStarts;
-        return (ns != null ? ns : computeNearestStarts())[t];
-    }
-
-    private synchronized int[][] computeNearestStarts() {
-        if (nearestStarts == null) {
-            int[][] all = new int[nT][];
-            int k = Math.min(NEAREST_STARTS, nV);
-            for (int u = 0; u < nT; u++) {
-                Integer[] idx = new Integer[nV];
-                for (int v = 0; v < nV; v++) {
-                    idx[v] = v;
-                }
-                int p = entry[u][0];
-                java.util.Arrays.sort(idx, (a, b) -> Double.compare(distance(p, vStart[a]), distance(p, vStart[b])));
-                int[] out = new int[k];
-                for (int i = 0; i < k; i++) {
-                    out[i] = idx[i];
-                }
-                all[u] = out;
-            }
-            nearestStarts = all;
-        }
-        return nearestStarts;
+        return nearestStarts[t];
     }
 
     private static int indexOf(Point p, Map<Point, Integer> index, List<Point> pts) {

@@ -84,7 +84,7 @@ final class LnsSearch {
                     (double) (now - t0) / budgetNanos);
             double temperature = tStart * Math.pow(tEnd / tStart, Math.min(1.0, progress));
             cand.copyFrom(cur);
-            int[] removed = ruin(cand, c);
+            int[] removed = ruin(cand);
             recreate(cand, withUnassigned(cand, removed), chooseRegret(), noise * rng.nextDouble());
             double candCost = cand.cost(in);
             if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && polish(cand)) {
@@ -261,7 +261,7 @@ final class LnsSearch {
     private static final int[] LARGE_RUINS = {1, 3, 4, 5, 5};
     private int[] ruins = ALL_RUINS;
 
-    private int[] ruin(Solution s, int assignable) {
+    private int[] ruin(Solution s) {
         int planned = 0;
         for (Route r : s.routes) {
             planned += r.n;
