@@ -19,7 +19,7 @@ public interface Simulator {
     /** Current time on the simulation's timeline. */
     AbsoluteTime now();
 
-    /** Current position of a vehicle. */
+    /** Current position of a vehicle; an {@link IllegalArgumentException} for a vehicle it does not know. */
     Point position(String vehicleId);
 
     /**
@@ -30,6 +30,10 @@ public interface Simulator {
      */
     void replaceFlightPlan(String vehicleId, AbsoluteTime from, List<WayPoint> wayPoints);
 
-    /** Appends way-points to the end of a vehicle's flight plan (the wait loop, auto-tracking). */
+    /**
+     * Appends way-points to the end of a vehicle's flight plan (the wait loop, auto-tracking);
+     * while a replacement is still due, to the end of the replacement.
+     * {@link org.uavta.testkit.SimulatorContract} checks an implementation against this port.
+     */
     void appendWayPoints(String vehicleId, List<WayPoint> wayPoints);
 }

@@ -71,6 +71,8 @@ public final class FlightSimulator implements Simulator {
         AbsoluteTime arrivedAt;
         AbsoluteTime holdStart;
         AbsoluteTime holdEnd;
+        /** Where the vehicle holds since its flight plan ran out (null while it has way-points). */
+        Point idleAt;
 
         Body(Vehicle v) {
             spec = v;
@@ -212,9 +214,14 @@ public final class FlightSimulator implements Simulator {
     private void move(String id, Body b, double dt, AbsoluteTime next, List<WayPointEvent> events) {
         WayPoint wp = b.plan.peekFirst();
         if (wp == null) {
-            hold(b, Point.of(b.x, b.y), dt);
+            // out of way-points: hold where the plan ran out (a fixed-wing circles that point)
+            if (b.idleAt == null) {
+                b.idleAt = Point.of(b.x, b.y);
+            }
+            hold(b, b.idleAt, dt);
             return;
         }
+        b.idleAt = null;
         if (b.arrivedAt == null) {
             flyTo(b, wp, dt);
             double d = Math.hypot(wp.point().x() - b.x, wp.point().y() - b.y);
