@@ -1,0 +1,153 @@
+package org.uavta.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+import org.uavta.planning.Objective;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanValidator;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemPair;
+import org.uavta.planning.Violation;
+import org.uavta.planning.pddl.OpticTranscript;
+import org.uavta.planning.pddl.PddlPlanReader;
+import org.uavta.planning.pddl.PddlProblem;
+import org.uavta.planning.pddl.ProblemBuilder;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioModels;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code uavta validate SCENARIO PLAN}: a hand-run PDDL planner's plan against the problem {@code uavta pddl} wrote. */
+@Command(name = "validate", mixinStandardHelpOptions = true,
+        description = {"Check the output of a PDDL planner run by hand on the files of `uavta pddl` (an OPTIC transcript,"
+                + " an LPG-td plan file, or plain plan lines) against the same problem, with the independent plan validator;"
+                + " print the plan's metric and every rule it breaks.",
+                "Exit 0 when the plan is valid, 1 when it breaks its problem, 2 on bad input (no plan in the file, a line"
+                        + " that cannot be read)."})
+final class ValidateCommand extends ScenarioCommand {
+
+    @Parameters(index = "1", paramLabel = "PLAN",
+            description = "the planner's output: OPTIC's transcript (its last plan counts), LPG-td's plan file, or action lines")
+    Path planFile;
+
+    @Option(names = "--problem", paramLabel = "VARIANT", defaultValue = "interrupting",
+            description = "the problem the plan solves: interrupting (problem-interrupting.pddl) or non-interrupting"
+                    + " (default: ${DEFAULT-VALUE})")
+    String problem;
+
+    @Mixin
+    TRepOption tRep;
+
+    private static final Pattern LPG_METRIC = Pattern.compile("^;\\s*MetricValue\\s+(-?[0-9.]+)\\s*$");
+
+    @Override
+    public Integer call() {
+        PrintWriter out = out();
+        PrintWriter err = err();
+        if (!problem.equals("interrupting") && !problem.equals("non-interrupting")) {
+            err.println("--problem: value '" + problem + "' is neither interrupting nor non-interrupting");
+            return Main.EXIT_BAD_INPUT;
+        }
+        Optional<Scenario> s = scenario(tRep);
+        if (s.isEmpty()) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(planFile, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            err.println(planFile + ": cannot read: " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
+        // the same problem as `uavta pddl` writes, so that the plan's names are the files' names
+        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, Objective.THESIS, s.get().name() + "-1");
+        PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
+        PddlProblem pddl = ProblemBuilder.build(p);
+
+        Extracted plan = extract(lines);
+        if (plan.actions().isEmpty()) {
+            OpticTranscript t = OpticTranscript.parse(lines);
+            String why = t.criticalError().map(l -> "OPTIC stopped on an error: " + l.trim())
+                    .or(() -> t.unsolvable().map(l -> "OPTIC found no plan: " + l.trim()))
+                    .orElse("neither an OPTIC plan ('; Plan found with metric' and its action lines) nor action lines such as"
+                            + " '0.000: (move uav_1 s-uav_1 l3)  [31.904]'");
+            err.println(planFile + ": no plan in it: " + why);
+            return Main.EXIT_BAD_INPUT;
+        }
+        PddlPlanReader.Reading r = PddlPlanReader.read(pddl, plan.actions());
+        if (r instanceof PddlPlanReader.Unreadable u) {
+            int at = lineNumber(lines, u.line());
+            err.println(planFile + (at > 0 ? ":" + at : "") + ": cannot read '" + u.line().trim() + "': " + u.why()
+                    + " (is it a plan of the problem `uavta pddl " + scenarioFile + "` writes?)");
+            return Main.EXIT_BAD_INPUT;
+        }
+        Plan read = ((PddlPlanReader.Read) r).plan();
+        List<Violation> violations = PlanValidator.validate(p, read);
+        out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles)%n", planFile, plan.what(),
+                problem, s.get().name(), p.tasks().size(), p.vehicles().size());
+        int planned = p.tasks().size() - read.unassigned().size();
+        out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
+                p.tasks().size(), plan.claimed().map(c -> String.format(Locale.ROOT, "; the planner said %.2f", c)).orElse(""));
+        if (violations.isEmpty()) {
+            out.println("valid");
+            out.flush();
+            return 0;
+        }
+        for (Violation v : violations) {
+            out.println("  " + v);
+        }
+        out.printf(Locale.ROOT, "invalid: %d violation(s)%n", violations.size());
+        out.flush();
+        return Main.EXIT_FAILED;
+    }
+
+    /** The action lines of a planner's output, what they are, and the metric the planner gave them if it did. */
+    record Extracted(List<String> actions, String what, Optional<Double> claimed) {
+    }
+
+    static Extracted extract(List<String> lines) {
+        OpticTranscript t = OpticTranscript.parse(lines);
+        if (t.best().isPresent()) {
+            OpticTranscript.Candidate best = t.best().get();
+            return new Extracted(best.actions(), "OPTIC's plan " + t.plans().size() + " of " + t.plans().size()
+                    + (t.finalSolution() ? " (its final solution)" : ""), Optional.of(best.metric()));
+        }
+        List<String> actions = new ArrayList<>();
+        Optional<Double> metric = Optional.empty();
+        if (lines.stream().noneMatch(PddlPlanReader::isAction)) {
+            return new Extracted(actions, "no plan", metric);
+        }
+        // every other line that is not a comment must be an action line: the reader names the first that is not
+        for (String l : lines) {
+            String trimmed = l.trim();
+            Matcher m = LPG_METRIC.matcher(trimmed);
+            if (m.matches()) {
+                metric = Optional.of(Double.parseDouble(m.group(1)));
+            } else if (!trimmed.isEmpty() && !trimmed.startsWith(";")) {
+                actions.add(trimmed);
+            }
+        }
+        return new Extracted(actions, actions.size() + " action lines", metric);
+    }
+
+    private static int lineNumber(List<String> lines, String line) {
+        for (int i = 0; i < lines.size(); i++) {
+            if (lines.get(i).trim().equals(line.trim())) {
+                return i + 1;
+            }
+        }
+        return 0;
+    }
+}

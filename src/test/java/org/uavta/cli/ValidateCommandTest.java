@@ -1,0 +1,119 @@
+package org.uavta.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.TestScenarios;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TestProblems;
+import org.uavta.planning.lns.NativeBackend;
+import org.uavta.planning.pddl.PddlPlanWriter;
+import org.uavta.planning.pddl.ProblemBuilder;
+
+/** {@code uavta validate}: plans written as PDDL plan lines, as OPTIC transcripts, broken ones and files without a plan. */
+class ValidateCommandTest {
+
+    @TempDir
+    Path dir;
+
+    private static final String MAPPING = TestScenarios.path("mapping").toString();
+
+    /** The embedded planner's plan of the mapping scenario's interrupting problem, as PDDL action lines. */
+    private static List<String> mappingPlanLines(double[] metric) {
+        PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting();
+        Plan plan = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(300, 1)));
+        metric[0] = plan.thesisMetric();
+        return PddlPlanWriter.write(ProblemBuilder.build(p), plan);
+    }
+
+    private Path write(String name, List<String> lines) throws Exception {
+        Path f = dir.resolve(name);
+        Files.write(f, lines);
+        return f;
+    }
+
+    @Test
+    void planLinesOfAValidPlanAreValidWithTheirMetric() throws Exception {
+        double[] metric = new double[1];
+        List<String> lines = new ArrayList<>(List.of("; MetricValue 1.0", ";", ""));
+        lines.addAll(mappingPlanLines(metric));
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("plan", lines).toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains(lines.size() - 3 + " action lines against the interrupting problem of mapping")
+                .contains(String.format(Locale.ROOT, "metric (makespan + move time): %.2f, 12 of 12 tasks planned; the planner said 1.00",
+                        metric[0]))
+                .endsWith("valid" + System.lineSeparator());
+    }
+
+    @Test
+    void anOpticTranscriptCountsItsLastPlan() throws Exception {
+        double[] metric = new double[1];
+        List<String> plan = mappingPlanLines(metric);
+        List<String> t = new ArrayList<>(List.of("Number of literals: 24", "; Plan found with metric 999.000", "; Time 0.00"));
+        t.add(plan.get(0).replace("0.000:", "0.500:")); // a first, worse plan that is cut short
+        t.add("");
+        t.add(String.format(Locale.ROOT, "; Plan found with metric %.3f", metric[0]));
+        t.addAll(plan);
+        t.add("");
+        t.add(";;;; Solution Found");
+        t.add(String.format(Locale.ROOT, "; Cost: %.3f", metric[0]));
+        t.addAll(plan);
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("optic.txt", t).toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("OPTIC's plan 2 of 2 (its final solution)").contains("valid");
+    }
+
+    @Test
+    void aPlanThatBreaksItsProblemListsTheViolationsAndExitsOne() throws Exception {
+        List<String> lines = new ArrayList<>(mappingPlanLines(new double[1]));
+        lines.remove(lines.size() - 1); // the last action: a task left undone
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("short", lines).toString());
+        assertThat(r.code()).isEqualTo(Main.EXIT_FAILED);
+        assertThat(r.out()).contains("COVERAGE").contains("invalid: ");
+    }
+
+    @Test
+    void theOtherProblemIsChosenByFlagAndABadValueIsRefused() throws Exception {
+        Path f = write("plan", mappingPlanLines(new double[1]));
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, f.toString(), "--problem", "non-interrupting");
+        // before the first plan nothing is executing, so both problems of the first planning are the same
+        assertThat(r.code()).as(r.out() + r.err()).isZero();
+        assertThat(r.out()).contains("against the non-interrupting problem");
+        CommandLineTest.Run bad = CommandLineTest.run("validate", MAPPING, f.toString(), "--problem", "both");
+        assertThat(bad.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(bad.err()).contains("--problem: value 'both' is neither interrupting nor non-interrupting");
+    }
+
+    @Test
+    void aLineThatIsNotAnActionIsNamedWithItsLineNumber() throws Exception {
+        List<String> lines = new ArrayList<>(mappingPlanLines(new double[1]));
+        lines.add(1, "0.000: (fly uav_1 nowhere)  [1.000]");
+        Path f = write("garbled", lines);
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, f.toString());
+        assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.err()).startsWith(f + ":2: cannot read '0.000: (fly uav_1 nowhere)  [1.000]': ");
+    }
+
+    @Test
+    void aFileWithoutAPlanSaysWhy() throws Exception {
+        Path unsolvable = write("unsolvable.txt", List.of("Number of literals: 24", ";; Problem Unsolvable", "Problem Unsolvable"));
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, unsolvable.toString());
+        assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.err()).contains(unsolvable + ": no plan in it: OPTIC found no plan: Problem Unsolvable");
+        Path empty = write("empty.txt", List.of("hello"));
+        assertThat(CommandLineTest.run("validate", MAPPING, empty.toString()).err()).contains("no plan in it: neither an OPTIC plan");
+        CommandLineTest.Run missing = CommandLineTest.run("validate", MAPPING, dir.resolve("nope").toString());
+        assertThat(missing.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(missing.err()).contains("nope: cannot read");
+    }
+}
