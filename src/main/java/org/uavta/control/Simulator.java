@@ -33,7 +33,7 @@ public interface Simulator {
     /**
      * Appends way-points to the end of a vehicle's flight plan (the wait loop, auto-tracking);
      * while a replacement is still due, to the end of the replacement.
-     * {@link org.uavta.testkit.SimulatorContract} checks an implementation against this port.
+     * The testkit's {@code SimulatorContract} checks an implementation against this port.
      */
     void appendWayPoints(String vehicleId, List<WayPoint> wayPoints);
 }
