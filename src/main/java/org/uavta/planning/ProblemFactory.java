@@ -27,7 +27,8 @@ import org.uavta.model.VisitTask;
  * new timeline that starts at {@code t_offset}.
  *
  * <p>A vehicle whose plan reaches a track task by {@code t_offset} is tracking and takes no
- * other task (thesis 2.1.3); it and its track task stay out of both problems.
+ * other task (thesis 2.1.3); it and its track task stay out of both problems, until the
+ * operator ends the tracking mission.
  */
 public final class ProblemFactory {
 
@@ -151,7 +152,9 @@ public final class ProblemFactory {
             boolean isTask = el instanceof PlanElement.TaskStep;
             String taskId = isTask ? ((PlanElement.TaskStep) el).taskId() : null;
             Optional<Task> task = taskId == null ? Optional.empty() : model.task(taskId);
-            if (task.isPresent() && task.get() instanceof TrackTask && el.start() <= tau + 1e-9) {
+            // a track task of a mission the operator has ended no longer binds its vehicle
+            boolean tracks = task.isPresent() && task.get() instanceof TrackTask && model.mission(task.get().missionId()).isPresent();
+            if (tracks && el.start() <= tau + 1e-9) {
                 e.trackingTask = taskId;
                 e.position = el.to();
                 return e;

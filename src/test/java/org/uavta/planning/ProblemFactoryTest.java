@@ -16,7 +16,9 @@ import org.uavta.model.MeasurementMission;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Sensor;
+import org.uavta.model.TaskState;
 import org.uavta.model.Timeline;
+import org.uavta.model.TrackingMission;
 import org.uavta.model.Vehicle;
 import org.uavta.planning.lns.NativeBackend;
 
@@ -72,6 +74,25 @@ class ProblemFactoryTest {
                 TravelModel.STRAIGHT_LINE, "t");
         assertThat(pair.identical()).isTrue();
         assertThat(pair.interrupting().vehicle("V").orElseThrow().start()).isEqualTo(Point.of(150, 0));
+    }
+
+    @Test
+    void aVehicleTrackingForAMissionIsLeftOutUntilTheOperatorEndsIt() {
+        OperationModel m = model();
+        m.addMission(new TrackingMission("T", Point.of(0, 100), 5, 10, Optional.empty()));
+        Plan plan = new Plan(Timeline.SIMULATION, Map.of("V", List.of(
+                new PlanElement.Move(Point.of(0, 0), Point.of(0, 100), 0, 10),
+                new PlanElement.TaskStep("T.track", Point.of(0, 100), Point.of(0, 100), 10, 0))), List.of());
+        m.setState("T.track", TaskState.COMPLETED); // the controller's mark: the target is reached, tracking runs
+        ProblemPair tracking = ProblemFactory.build(m, Optional.of(plan), AbsoluteTime.ofSeconds(20), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(tracking.interrupting().vehicles()).isEmpty();
+        m.removeMission("T");
+        ProblemPair freed = ProblemFactory.build(m, Optional.of(plan), AbsoluteTime.ofSeconds(20), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(freed.interrupting().vehicles()).extracting(ProblemVehicle::id).containsExactly("V");
+        assertThat(freed.interrupting().vehicle("V").orElseThrow().start()).isEqualTo(Point.of(0, 100));
+        assertThat(freed.interrupting().tasks()).extracting(ProblemTask::id).containsExactly("ME.v1", "ME.v2", "ME.v3");
     }
 
     @Test
