@@ -19,9 +19,9 @@ import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
 
 /**
- * The operator ends missions while the UAVs fly them: what is left of the mission is not
- * flown, the controller replans at once, and the other missions go on; a UAV that tracked
- * for an ended mission is free again.
+ * The operator ends missions while the UAVs fly them: what is left of the mission is dropped
+ * and in no later plan, the controller replans at once, and the other missions go on; a UAV
+ * that tracked for an ended mission is free again.
  */
 class OperatorEndsMissionsIT {
 
@@ -47,7 +47,7 @@ class OperatorEndsMissionsIT {
     }
 
     @Test
-    void aMappingEndedHalfWayIsNotFlownFurtherAndTheMeasurementGoesOn() throws Exception {
+    void aMappingEndedHalfWayHasItsRestDroppedFromEveryLaterPlanAndTheMeasurementGoesOn() throws Exception {
         RunResult run = run("""
                 {"name": "end-mapping", "spawnAt": 5000, "endAt": 400000,
                  "fleet": [{"id": "UAV_1", "type": "fast", "position": [500, -200]},
