@@ -68,7 +68,9 @@ class OperatorEndsMissionsIT {
         RunRecord.Replanning after = firstReplanningFrom(r, end);
         assertThat(after.reason()).contains("mission M1 ended");
         assertThat(after.problem().tasks()).map(ProblemTask::id).noneMatch(id -> id.startsWith("M1."));
-        assertThat(taskStepsOf(after)).isNotEmpty().noneMatch(id -> id.startsWith("M1."));
+        assertThat(taskStepsOf(after)).isNotEmpty();
+        assertThat(r.replannings()).filteredOn(rp -> !rp.requestedAt().isBefore(end)).isNotEmpty()
+                .allSatisfy(rp -> assertThat(taskStepsOf(rp)).as("plan %d", rp.generation()).noneMatch(id -> id.startsWith("M1.")));
         RunAssert.assertThat(run).mission("ME1").metItsGoal();
     }
 
