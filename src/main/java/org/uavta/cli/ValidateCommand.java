@@ -5,12 +5,10 @@ import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
+import java.util.OptionalDouble;
 
 import org.uavta.planning.Objective;
 import org.uavta.planning.Plan;
@@ -18,6 +16,7 @@ import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.Violation;
+import org.uavta.planning.pddl.LpgBackend;
 import org.uavta.planning.pddl.OpticTranscript;
 import org.uavta.planning.pddl.PddlPlanReader;
 import org.uavta.planning.pddl.PddlProblem;
@@ -49,8 +48,6 @@ final class ValidateCommand extends ScenarioCommand {
 
     @Mixin
     TRepOption tRep;
-
-    private static final Pattern LPG_METRIC = Pattern.compile("^;\\s*MetricValue\\s+(-?[0-9.]+)\\s*$");
 
     @Override
     public Integer call() {
@@ -99,7 +96,7 @@ final class ValidateCommand extends ScenarioCommand {
                 problem, s.get().name(), p.tasks().size(), p.vehicles().size());
         int planned = p.tasks().size() - read.unassigned().size();
         out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
-                p.tasks().size(), plan.claimed().map(c -> String.format(Locale.ROOT, "; the planner said %.2f", c)).orElse(""));
+                p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
         if (violations.isEmpty()) {
             out.println("valid");
             out.flush();
@@ -114,7 +111,7 @@ final class ValidateCommand extends ScenarioCommand {
     }
 
     /** The action lines of a planner's output, what they are, and the metric the planner gave them if it did. */
-    record Extracted(List<String> actions, String what, Optional<Double> claimed) {
+    record Extracted(List<String> actions, String what, OptionalDouble claimed) {
     }
 
     static Extracted extract(List<String> lines) {
@@ -122,24 +119,14 @@ final class ValidateCommand extends ScenarioCommand {
         if (t.best().isPresent()) {
             OpticTranscript.Candidate best = t.best().get();
             return new Extracted(best.actions(), "OPTIC's plan " + t.plans().size() + " of " + t.plans().size()
-                    + (t.finalSolution() ? " (its final solution)" : ""), Optional.of(best.metric()));
+                    + (t.finalSolution() ? " (its final solution)" : ""), OptionalDouble.of(best.metric()));
         }
-        List<String> actions = new ArrayList<>();
-        Optional<Double> metric = Optional.empty();
         if (lines.stream().noneMatch(PddlPlanReader::isAction)) {
-            return new Extracted(actions, "no plan", metric);
+            return new Extracted(List.of(), "no plan", OptionalDouble.empty());
         }
         // every other line that is not a comment must be an action line: the reader names the first that is not
-        for (String l : lines) {
-            String trimmed = l.trim();
-            Matcher m = LPG_METRIC.matcher(trimmed);
-            if (m.matches()) {
-                metric = Optional.of(Double.parseDouble(m.group(1)));
-            } else if (!trimmed.isEmpty() && !trimmed.startsWith(";")) {
-                actions.add(trimmed);
-            }
-        }
-        return new Extracted(actions, actions.size() + " action lines", metric);
+        LpgBackend.PlanFile file = LpgBackend.parsePlanFile(lines);
+        return new Extracted(file.actions(), file.actions().size() + " action lines", file.metric());
     }
 
     private static int lineNumber(List<String> lines, String line) {

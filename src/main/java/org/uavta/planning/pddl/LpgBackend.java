@@ -7,6 +7,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import java.util.OptionalDouble;
 import java.util.function.LongSupplier;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
@@ -84,10 +85,19 @@ public final class LpgBackend extends PddlBackend {
         return o;
     }
 
-    /** Reads an LPG-td plan file: the {@code ; MetricValue} header and the action lines. */
-    static PlanningOutcome readPlanFile(String backend, PddlProblem problem, List<String> lines, boolean finished,
-                                        Duration elapsed, int found) {
-        double metric = Double.NaN;
+    /**
+     * What an LPG-td plan file holds: every line that is neither empty nor a comment (the action
+     * lines, trimmed) and the metric of its {@code ; MetricValue} header, if it has one.
+     */
+    public record PlanFile(List<String> actions, OptionalDouble metric) {
+        public PlanFile {
+            actions = List.copyOf(actions);
+        }
+    }
+
+    /** Splits an LPG-td plan file into its action lines and its metric. */
+    public static PlanFile parsePlanFile(List<String> lines) {
+        OptionalDouble metric = OptionalDouble.empty();
         List<String> actions = new ArrayList<>();
         for (String l : lines) {
             String t = l.trim();
@@ -96,17 +106,24 @@ public final class LpgBackend extends PddlBackend {
             }
             Matcher m = METRIC.matcher(t);
             if (m.matches()) {
-                metric = Double.parseDouble(m.group(1));
+                metric = OptionalDouble.of(Double.parseDouble(m.group(1)));
             } else if (!t.startsWith(";")) {
                 actions.add(t);
             }
         }
-        PddlPlanReader.Reading r = PddlPlanReader.read(problem, actions);
+        return new PlanFile(actions, metric);
+    }
+
+    /** Reads an LPG-td plan file: the {@code ; MetricValue} header and the action lines. */
+    static PlanningOutcome readPlanFile(String backend, PddlProblem problem, List<String> lines, boolean finished,
+                                        Duration elapsed, int found) {
+        PlanFile file = parsePlanFile(lines);
+        PddlPlanReader.Reading r = PddlPlanReader.read(problem, file.actions());
         if (r instanceof PddlPlanReader.Unreadable u) {
             return new PlanningOutcome.UnreadableOutput(backend, elapsed, u.line(), u.why());
         }
         var plan = ((PddlPlanReader.Read) r).plan();
-        return new PlanningOutcome.Solved(backend, elapsed, plan, Double.isNaN(metric) ? plan.thesisMetric() : metric,
+        return new PlanningOutcome.Solved(backend, elapsed, plan, file.metric().orElse(plan.thesisMetric()),
                 finished, elapsed, elapsed, Math.max(1, found));
     }
 
