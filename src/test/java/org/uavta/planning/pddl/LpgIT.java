@@ -109,6 +109,6 @@ class LpgIT {
         Path plan = Files.exists(dir.resolve("plan")) ? dir.resolve("plan") : dir.resolve("plan_1.SOL");
         assertThat(plan).as("LPG-td's plan file; its log:\n%s", Files.readString(dir.resolve("lpg.log"))).exists();
         String out = cli("validate", scenario, plan.toString());
-        assertThat(out).contains("against the interrupting problem of tracking").contains("planned").endsWith("valid" + System.lineSeparator());
+        assertThat(out).contains("against the interrupting problem of tracking").contains("2 of 2 tasks planned").endsWith("valid" + System.lineSeparator());
     }
 }
