@@ -94,7 +94,7 @@ final class ValidateCommand extends ScenarioCommand {
         List<Violation> violations = PlanValidator.validate(p, read);
         out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles)%n", planFile, plan.what(),
                 problem, s.get().name(), p.tasks().size(), p.vehicles().size());
-        int planned = p.tasks().size() - read.unassigned().size();
+        long planned = p.tasks().stream().filter(t -> read.vehicleOf(t.id()).isPresent()).count();
         out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
                 p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
         if (violations.isEmpty()) {

@@ -79,7 +79,7 @@ class ValidateCommandTest {
         lines.remove(lines.size() - 1); // the last action: a task left undone
         CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("short", lines).toString());
         assertThat(r.code()).isEqualTo(Main.EXIT_FAILED);
-        assertThat(r.out()).contains("COVERAGE").contains("invalid: ");
+        assertThat(r.out()).contains("11 of 12 tasks planned").contains("COVERAGE").contains("invalid: ");
     }
 
     @Test
