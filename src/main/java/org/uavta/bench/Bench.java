@@ -2,6 +2,7 @@ package org.uavta.bench;
 
 import java.io.PrintWriter;
 import java.util.ArrayList;
+import java.util.DoubleSummaryStatistics;
 import java.util.List;
 import java.util.Locale;
 
@@ -80,8 +81,8 @@ public final class Bench {
                 "-".repeat(12), "-".repeat(12), "-".repeat(11), "-".repeat(11));
         for (BenchInstance in : instances) {
             for (PlanningBackend b : backends) {
-                java.util.DoubleSummaryStatistics metric = new java.util.DoubleSummaryStatistics();
-                java.util.DoubleSummaryStatistics time = new java.util.DoubleSummaryStatistics();
+                DoubleSummaryStatistics metric = new DoubleSummaryStatistics();
+                DoubleSummaryStatistics time = new DoubleSummaryStatistics();
                 for (int k = 0; k < seeds; k++) {
                     BenchRow r = measure(in, b, limits.withSeed(limits.seed() + k));
                     if (!Double.isNaN(r.metric()) && r.unassigned() == 0 && r.violations() == 0) {

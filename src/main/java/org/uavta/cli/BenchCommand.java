@@ -7,6 +7,8 @@ import java.lang.management.MemoryType;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.DoubleSummaryStatistics;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -76,12 +78,9 @@ final class BenchCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        for (var check : List.of(java.util.Map.entry("--convergence-seeds", convergenceSeeds), java.util.Map.entry("--seeds", seeds),
-                java.util.Map.entry("--threads", threads))) {
-            if (check.getValue() < 1) {
-                err.println(check.getKey() + ": must be at least 1, got " + check.getValue());
-                return Main.EXIT_BAD_INPUT;
-            }
+        if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
+                || !atLeastOne("--threads", threads, err)) {
+            return Main.EXIT_BAD_INPUT;
         }
         List<BenchInstance> list;
         try {
@@ -174,20 +173,19 @@ final class BenchCommand implements Callable<Integer> {
 
     /** One line over the seeds' 10 s / 60 s gaps (per cent): mean, range, and how many meet the target. */
     static String convergenceSummary(double[] gaps, double target) {
-        double sum = 0;
-        double min = Double.POSITIVE_INFINITY;
-        double max = Double.NEGATIVE_INFINITY;
-        int within = 0;
-        for (double g : gaps) {
-            sum += g;
-            min = Math.min(min, g);
-            max = Math.max(max, g);
-            if (g <= target) {
-                within++;
-            }
-        }
+        DoubleSummaryStatistics st = Arrays.stream(gaps).summaryStatistics();
+        long within = Arrays.stream(gaps).filter(g -> g <= target).count();
         return String.format(Locale.ROOT, "convergence over %d seeds: 10 s is %.2f %% above 60 s on average (%.2f to %.2f %%); "
-                + "%d of %d within %.0f %%", gaps.length, sum / gaps.length, min, max, within, gaps.length, target);
+                + "%d of %d within %.0f %%", gaps.length, st.getAverage(), st.getMin(), st.getMax(), within, gaps.length, target);
+    }
+
+    /** Whether a count option is at least 1; prints the problem otherwise. */
+    private static boolean atLeastOne(String option, int value, PrintWriter err) {
+        if (value < 1) {
+            err.println(option + ": must be at least 1, got " + value);
+            return false;
+        }
+        return true;
     }
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */

@@ -5,11 +5,9 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
 
-import org.uavta.planning.Objective;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.pddl.PddlBackend;
 import org.uavta.scenario.Scenario;
-import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -34,7 +32,7 @@ final class PddlCommand extends ScenarioCommand {
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
-        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, Objective.THESIS, s.get().name() + "-1");
+        ProblemPair pair = firstPlanningForPddl(s.get(), tRep);
         try {
             Path a = PddlBackend.writeFiles(pair.interrupting(), out, "problem-interrupting.pddl");
             Path b = PddlBackend.writeFiles(pair.nonInterrupting(), out, "problem-non-interrupting.pddl");

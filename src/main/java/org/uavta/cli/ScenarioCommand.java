@@ -5,7 +5,10 @@ import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 
+import org.uavta.planning.Objective;
+import org.uavta.planning.ProblemPair;
 import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
@@ -24,6 +27,14 @@ abstract class ScenarioCommand implements Callable<Integer> {
 
     PrintWriter err() {
         return spec.commandLine().getErr();
+    }
+
+    /**
+     * The two problems of the scenario's first planning as {@code uavta pddl} writes them (the
+     * thesis metric, named after the scenario): {@code uavta validate} reads plans against them.
+     */
+    static ProblemPair firstPlanningForPddl(Scenario s, TRepOption tRep) {
+        return ScenarioModels.firstPlanning(s, tRep.seconds, Objective.THESIS, s.name() + "-1");
     }
 
     /**

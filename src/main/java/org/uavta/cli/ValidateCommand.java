@@ -10,7 +10,6 @@ import java.util.Locale;
 import java.util.Optional;
 import java.util.OptionalDouble;
 
-import org.uavta.planning.Objective;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningProblem;
@@ -22,7 +21,6 @@ import org.uavta.planning.pddl.PddlPlanReader;
 import org.uavta.planning.pddl.PddlProblem;
 import org.uavta.planning.pddl.ProblemBuilder;
 import org.uavta.scenario.Scenario;
-import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -69,15 +67,15 @@ final class ValidateCommand extends ScenarioCommand {
             return Main.EXIT_BAD_INPUT;
         }
         // the same problem as `uavta pddl` writes, so that the plan's names are the files' names
-        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, Objective.THESIS, s.get().name() + "-1");
+        ProblemPair pair = firstPlanningForPddl(s.get(), tRep);
         PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
         PddlProblem pddl = ProblemBuilder.build(p);
 
-        Extracted plan = extract(lines);
+        OpticTranscript transcript = OpticTranscript.parse(lines);
+        Extracted plan = extract(transcript, lines);
         if (plan.actions().isEmpty()) {
-            OpticTranscript t = OpticTranscript.parse(lines);
-            String why = t.criticalError().map(l -> "OPTIC stopped on an error: " + l.trim())
-                    .or(() -> t.unsolvable().map(l -> "OPTIC found no plan: " + l.trim()))
+            String why = transcript.criticalError().map(l -> "OPTIC stopped on an error: " + l.trim())
+                    .or(() -> transcript.unsolvable().map(l -> "OPTIC found no plan: " + l.trim()))
                     .orElse("neither an OPTIC plan ('; Plan found with metric' and its action lines) nor action lines such as"
                             + " '0.000: (move uav_1 s-uav_1 l3)  [31.904]'");
             err.println(planFile + ": no plan in it: " + why);
@@ -114,8 +112,8 @@ final class ValidateCommand extends ScenarioCommand {
     record Extracted(List<String> actions, String what, OptionalDouble claimed) {
     }
 
-    static Extracted extract(List<String> lines) {
-        OpticTranscript t = OpticTranscript.parse(lines);
+    /** The plan of {@code lines}: OPTIC's last one when {@code t}, their reading as a transcript, has one, else the action lines. */
+    static Extracted extract(OpticTranscript t, List<String> lines) {
         if (t.best().isPresent()) {
             OpticTranscript.Candidate best = t.best().get();
             return new Extracted(best.actions(), "OPTIC's plan " + t.plans().size() + " of " + t.plans().size()

@@ -483,9 +483,8 @@ final class LnsSearch {
             return out;
         }
         Arrays.fill(out, false);
-        int[] near = nearPlanned;
-        for (int i = 0, k = nearestPlanned(s, u, near); i < k; i++) {
-            out[s.routeOf[near[i]]] = true;
+        for (int i = 0, k = nearestPlanned(s, u); i < k; i++) {
+            out[s.routeOf[nearPlanned[i]]] = true;
         }
         for (int v : in.nearestStarts(u)) {
             out[v] = true;
@@ -525,10 +524,9 @@ final class LnsSearch {
                 c = addPosition(0, c);
             }
         }
-        int[] near = nearPlanned;
-        for (int i = 0, k = nearestPlanned(s, u, near); i < k; i++) {
-            if (s.routeOf[near[i]] == r) {
-                int p = s.posOf[near[i]];
+        for (int i = 0, k = nearestPlanned(s, u); i < k; i++) {
+            if (s.routeOf[nearPlanned[i]] == r) {
+                int p = s.posOf[nearPlanned[i]];
                 c = addPosition(p, c);
                 c = addPosition(p + 1, c);
             }
@@ -539,16 +537,16 @@ final class LnsSearch {
     private final int[] nearPlanned = new int[GRANULAR_NEIGHBOURS];
 
     /**
-     * Writes to {@code out} the planned tasks nearest to {@code u} (itself left out), at most
-     * {@link #GRANULAR_NEIGHBOURS}, nearest first; returns how many. Granular insertion tries
-     * their routes and the places next to them.
+     * Writes to {@link #nearPlanned} the planned tasks nearest to {@code u} (itself left out), at
+     * most {@link #GRANULAR_NEIGHBOURS}, nearest first; returns how many. Granular insertion
+     * tries their routes and the places next to them.
      */
-    private int nearestPlanned(Solution s, int u, int[] out) {
+    private int nearestPlanned(Solution s, int u) {
         int[] nb = neighboursOf(u);
         int k = 0;
         for (int i = 0; i < nb.length && k < GRANULAR_NEIGHBOURS; i++) {
             if (nb[i] != u && s.routeOf[nb[i]] >= 0) {
-                out[k++] = nb[i];
+                nearPlanned[k++] = nb[i];
             }
         }
         return k;

@@ -2,20 +2,14 @@ package org.uavta.planning.pddl;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.TimeUnit;
 
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
-import org.uavta.cli.Main;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.Plan;
@@ -31,9 +25,10 @@ import org.uavta.planning.TestProblems;
  * End to end with the real LPG-td 1.4 ({@code pddl/install-lpg.sh}; CI installs it): our
  * domain and problems, its process, its plan files, our validator.
  */
-class LpgIT {
+public class LpgIT {
 
-    static Optional<PlannerLocator.Location> lpg() {
+    /** Where LPG-td is ({@code UAVTA_LPG} or {@code .tools/lpg/lpg}); a failure in CI, a skip elsewhere, when it is not there. */
+    public static Optional<PlannerLocator.Location> lpg() {
         String env = System.getenv("UAVTA_LPG");
         Path p = env != null ? Path.of(env) : TestScenarios.root().resolve(".tools/lpg/lpg");
         if (!Files.isExecutable(p)) {
@@ -81,34 +76,5 @@ class LpgIT {
             assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Crashed.class, c -> assertThat(c.exitStatus()).isEqualTo(139));
         }
         assertThat(ProcessHandle.current().descendants().filter(PlannerProcess::running).toList()).isEmpty();
-    }
-
-    private static String cli(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.commandLine(new PrintWriter(out), new PrintWriter(err)).execute(args);
-        assertThat(code).as("uavta %s: %s%s", String.join(" ", args), out, err).isZero();
-        return out.toString();
-    }
-
-    @Test
-    void aPlanOfLpgRunByHandOnTheFilesOfUavtaPddlIsValidatedByUavtaValidate(@TempDir Path dir) throws Exception {
-        // what a user does: write the files, run the planner through the thesis' ulimit wrapper, check its plan
-        String scenario = TestScenarios.path("tracking").toString();
-        cli("pddl", scenario, "--out", dir.toString());
-        Path binary = lpg().orElseThrow().path();
-        Process p = new ProcessBuilder(List.of("bash", TestScenarios.root().resolve("pddl/solve.sh").toString(), "20", "4000000",
-                binary.toString(), "-o", "domain.pddl", "-f", "problem-interrupting.pddl", "-n", "1", "-seed", "1", "-out", "plan"))
-                .directory(dir.toFile()).redirectErrorStream(true).redirectOutput(dir.resolve("lpg.log").toFile()).start();
-        try {
-            assertThat(p.waitFor(30, TimeUnit.SECONDS)).as("LPG-td ended within 30 s").isTrue();
-        } finally {
-            p.descendants().forEach(ProcessHandle::destroyForcibly);
-            p.destroyForcibly();
-        }
-        Path plan = Files.exists(dir.resolve("plan")) ? dir.resolve("plan") : dir.resolve("plan_1.SOL");
-        assertThat(plan).as("LPG-td's plan file; its log:\n%s", Files.readString(dir.resolve("lpg.log"))).exists();
-        String out = cli("validate", scenario, plan.toString());
-        assertThat(out).contains("against the interrupting problem of tracking").contains("2 of 2 tasks planned").endsWith("valid" + System.lineSeparator());
     }
 }
