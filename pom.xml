@@ -128,6 +128,12 @@
                 <configuration><sources><source>src/bench/java</source></sources></configuration>
               </execution>
               <execution>
+                <id>peer-tests</id>
+                <phase>generate-test-sources</phase>
+                <goals><goal>add-test-source</goal></goals>
+                <configuration><sources><source>src/bench/test/java</source></sources></configuration>
+              </execution>
+              <execution>
                 <id>peer-resources</id>
                 <phase>generate-resources</phase>
                 <goals><goal>add-resource</goal></goals>

@@ -111,7 +111,8 @@ public final class Bench {
     }
 
     private static void row(PrintWriter out, BenchRow r, boolean known) {
-        String ratio = Double.isNaN(r.metric()) || Double.isNaN(r.bestKnown()) ? "-"
+        // no ratio for a plan that leaves tasks out or breaks a rule: it is not comparable
+        String ratio = Double.isNaN(r.metric()) || Double.isNaN(r.bestKnown()) || r.unassigned() > 0 || r.violations() > 0 ? "-"
                 : String.format(Locale.ROOT, "%.4f%s", r.ratio(), known ? "" : "*");
         String metric = Double.isNaN(r.metric()) ? "-" : String.format(Locale.ROOT, "%.2f", r.metric());
         if (r.unassigned() > 0) {

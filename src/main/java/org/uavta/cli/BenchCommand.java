@@ -32,7 +32,8 @@ import picocli.CommandLine.Spec;
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = {"Solve named instances with every backend that can run here, side by side, and print a table:",
                 "time to the first and to the final plan, the metric (makespan + move time), and its ratio to the best known",
-                "(* marks a ratio to the best of this run where none is known). Every plan is checked by the validator."})
+                "(* marks a ratio to the best of this run where none is known). Every plan is checked by the validator;",
+                "the exit code is 1 when it rejects one (marked INVALID in the table)."})
 final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -134,7 +135,7 @@ final class BenchCommand implements Callable<Integer> {
                 Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
                 Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed, threads);
         SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads);
-        Bench.run(list, bs, limits, out);
+        List<BenchRow> rows = Bench.run(list, bs, limits, out);
         if (seeds > 1) {
             out.printf(Locale.ROOT, "%nspread over seeds %d-%d (complete valid plans only):%n", seed, seed + seeds - 1);
             Bench.spread(list, bs, limits, seeds, out);
@@ -165,6 +166,12 @@ final class BenchCommand implements Callable<Integer> {
         }
         out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
         out.flush();
+        List<String> invalid = rows.stream().filter(r -> r.violations() > 0).map(r -> r.backend() + " on " + r.instance()).toList();
+        if (!invalid.isEmpty()) {
+            err.println("the validator rejected " + invalid.size() + " plan(s) of the table: " + String.join(", ", invalid)
+                    + " (marked INVALID)");
+            return Main.EXIT_FAILED;
+        }
         return 0;
     }
 

@@ -17,6 +17,7 @@ import com.google.ortools.constraintsolver.RoutingSearchParameters;
 import com.google.ortools.constraintsolver.main;
 import org.uavta.bench.PeerBackend;
 import org.uavta.model.Point;
+import org.uavta.planning.Objective;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
@@ -24,16 +25,43 @@ import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.Sequences;
 import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TaskKind;
+import org.uavta.planning.Unassigned;
 
 /**
- * OR-Tools routing on visit problems: open routes (a dummy end node), a time dimension with
- * per-vehicle transit (travel at the vehicle's speed plus the service time), windows as cumul
- * ranges, arc cost = travel time and global span cost = makespan, so the objective is the
- * thesis' metric; guided local search within the wall-clock budget. Times in milliseconds.
+ * OR-Tools routing on the whole planning problem, in its own modelling:
+ * <ul>
+ *   <li>one node per task and direction (a reversible flight has two, in a disjunction of which
+ *       exactly one is done), so that the route's arcs run from a task's exit to the next task's
+ *       entry;</li>
+ *   <li>vehicles grouped by cruise speed: each group has its own travel-time matrices, and a
+ *       flight with a deadline (its duration depends on the speed) gets one node per group, each
+ *       allowed only to that group's vehicles;</li>
+ *   <li>track tasks allowed only to capable vehicles and followed by nothing (their next node is a
+ *       route end);</li>
+ *   <li>open routes (a dummy end node), a time dimension (service plus travel, waiting allowed)
+ *       whose cumul is the task's start, windows as cumul ranges, the vehicle's availability
+ *       and endurance on the route's start and end;</li>
+ *   <li>every task optional at a prohibitive cost (a first solution exists even when the
+ *       construction cannot fit every window; tasks still left out are reported unassigned);</li>
+ *   <li>objective: arc cost = travel time and a global span cost on the time dimension, i.e.
+ *       the thesis' metric (makespan + move time); first solution by parallel cheapest
+ *       insertion (measured here: far better than path cheapest arc once there are windows,
+ *       e.g. 2387 against 6810 on gen-200-10 in 1 s), then guided local search within the
+ *       budget.</li>
+ * </ul>
+ * "First" is when the first solution without a left-out task came, "final" the last improvement.
+ * Times are integer milliseconds, rounded up where feasibility depends on them (travel,
+ * durations, earliest starts) and down for deadlines, so that a plan OR-Tools finds is
+ * feasible in continuous time; the plan itself is rebuilt from the task order by
+ * {@link Sequences#toPlan}. Only the thesis' objective can be expressed (weighted completion
+ * is not a span or arc cost).
  */
 public final class OrToolsBackend implements PeerBackend {
 
     private static volatile boolean loaded;
+    /** Cost of leaving a task out, in milliseconds: about three years. */
+    private static final long LEFT_OUT_PENALTY = 100_000_000_000L;
 
     @Override
     public String name() {
@@ -42,7 +70,7 @@ public final class OrToolsBackend implements PeerBackend {
 
     @Override
     public boolean canExpress(PlanningProblem problem) {
-        return VisitsOnly.expressible(problem);
+        return !problem.tasks().isEmpty() && problem.objective().name().equals(Objective.THESIS.name());
     }
 
     private static synchronized void load() {
@@ -52,96 +80,229 @@ public final class OrToolsBackend implements PeerBackend {
         }
     }
 
+    /** One routing node: task {@code task} in one direction, for one speed group or for all ({@code group < 0}). */
+    private record Node(int task, boolean reversed, Point entry, Point exit, int group) {
+    }
+
     @Override
     public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
-        long t0 = System.nanoTime();
         load();
+        long t0 = System.nanoTime();
         List<ProblemTask> tasks = p.tasks();
         List<ProblemVehicle> vs = p.vehicles();
-        int n = tasks.size();
         int nv = vs.size();
+        // speed groups: travel times and flight durations depend on vOpt only
+        List<Double> speeds = new ArrayList<>();
+        int[] groupOf = new int[nv];
+        for (int k = 0; k < nv; k++) {
+            double s = vs.get(k).vOpt();
+            int g = speeds.indexOf(s);
+            if (g < 0) {
+                g = speeds.size();
+                speeds.add(s);
+            }
+            groupOf[k] = g;
+        }
+        int ng = speeds.size();
+        List<Node> nodes = new ArrayList<>();
+        List<long[]> alternatives = new ArrayList<>();
+        for (int t = 0; t < tasks.size(); t++) {
+            ProblemTask task = tasks.get(t);
+            boolean perGroup = task.kind() == TaskKind.FLIGHT && task.hasDeadline() && ng > 1;
+            int first = nodes.size();
+            for (int dir = 0; dir < (task.kind() == TaskKind.FLIGHT && task.reversible() ? 2 : 1); dir++) {
+                boolean rev = dir == 1;
+                Point en = rev ? task.b() : task.a();
+                Point ex = rev ? task.a() : task.b();
+                for (int g = perGroup ? 0 : -1; g < (perGroup ? ng : 0); g++) {
+                    nodes.add(new Node(t, rev, en, ex, g));
+                }
+            }
+            long[] d = new long[nodes.size() - first];
+            for (int i = 0; i < d.length; i++) {
+                d[i] = first + i;
+            }
+            alternatives.add(d);
+        }
+        int n = nodes.size();
         int end = n + nv;
-        Point[] pts = new Point[n + nv];
+        int size = n + nv + 1;
+        Point[] exitPt = new Point[size];
+        Point[] entryPt = new Point[size];
         for (int i = 0; i < n; i++) {
-            pts[i] = tasks.get(i).a();
+            exitPt[i] = nodes.get(i).exit();
+            entryPt[i] = nodes.get(i).entry();
         }
         for (int k = 0; k < nv; k++) {
-            pts[n + k] = vs.get(k).start();
-        }
-        int[] starts = new int[nv];
-        int[] ends = new int[nv];
-        for (int k = 0; k < nv; k++) {
-            starts[k] = n + k;
-            ends[k] = end;
-        }
-        RoutingIndexManager manager = new RoutingIndexManager(n + nv + 1, nv, starts, ends);
-        RoutingModel routing = new RoutingModel(manager);
-        int[] timeCb = new int[nv];
-        long horizon = 0;
-        for (ProblemTask t : tasks) {
-            horizon += (long) (t.visitDuration() * 1000);
+            exitPt[n + k] = vs.get(k).start();
+            entryPt[n + k] = vs.get(k).start();
         }
         double maxDist = 0;
-        for (Point a : pts) {
-            for (Point b : pts) {
-                maxDist = Math.max(maxDist, a.distanceTo(b));
+        for (int i = 0; i < end; i++) {
+            for (int j = 0; j < end; j++) {
+                maxDist = Math.max(maxDist, p.travel().distance(exitPt[i], entryPt[j]));
             }
         }
-        double slowest = vs.stream().mapToDouble(ProblemVehicle::vOpt).min().orElse(1);
-        horizon += (long) ((n + 1) * maxDist / slowest * 1000) + 3_600_000L;
-        for (int k = 0; k < nv; k++) {
-            double speed = vs.get(k).vOpt();
-            int cost = routing.registerTransitCallback((long i, long j) -> {
-                int a = manager.indexToNode(i);
-                int b = manager.indexToNode(j);
-                return a == end || b == end ? 0 : Math.round(pts[a].distanceTo(pts[b]) / speed * 1000);
-            });
-            routing.setArcCostEvaluatorOfVehicle(cost, k);
-            timeCb[k] = routing.registerTransitCallback((long i, long j) -> {
-                int a = manager.indexToNode(i);
-                int b = manager.indexToNode(j);
-                long service = a < n ? Math.round(tasks.get(a).visitDuration() * 1000) : 0;
-                return service + (a == end || b == end ? 0 : Math.round(pts[a].distanceTo(pts[b]) / speed * 1000));
-            });
+        double slowest = speeds.stream().mapToDouble(Double::doubleValue).min().orElse(1);
+        long horizon = 3_600_000L + (long) Math.ceil((n + 1) * maxDist / slowest * 1000);
+        for (ProblemTask t : tasks) {
+            horizon += ms(t.kind() == TaskKind.FLIGHT ? t.a().distanceTo(t.b()) / slowest : t.duration(vs.get(0)));
+            if (t.hasDeadline()) {
+                horizon = Math.max(horizon, ms(t.latest()) + 1);
+            }
         }
-        routing.addDimensionWithVehicleTransits(timeCb, horizon, horizon, false, "Time");
+        for (ProblemVehicle v : vs) {
+            horizon = Math.max(horizon, ms(v.availableFrom()) + 1);
+        }
+        int[] startIdx = new int[nv];
+        int[] endIdx = new int[nv];
+        for (int k = 0; k < nv; k++) {
+            startIdx[k] = n + k;
+            endIdx[k] = end;
+        }
+        RoutingIndexManager manager = new RoutingIndexManager(size, nv, startIdx, endIdx);
+        RoutingModel routing = new RoutingModel(manager);
+        int[] costCb = new int[ng];
+        int[] timeCb = new int[ng];
+        for (int g = 0; g < ng; g++) {
+            double speed = speeds.get(g);
+            ProblemVehicle rep = vs.get(indexOfGroup(groupOf, g));
+            long[][] cost = new long[size][size];
+            long[][] time = new long[size][size];
+            for (int i = 0; i < size; i++) {
+                long service = i < n ? ms(tasks.get(nodes.get(i).task()).duration(rep)) : 0;
+                for (int j = 0; j < size; j++) {
+                    if (i == end || j == end || j >= n) {
+                        time[i][j] = i == end ? 0 : service;
+                        continue;
+                    }
+                    double tr = p.travel().distance(exitPt[i], entryPt[j]) / speed;
+                    cost[i][j] = Math.round(tr * 1000);
+                    time[i][j] = service + ms(tr);
+                }
+            }
+            costCb[g] = routing.registerTransitMatrix(cost);
+            timeCb[g] = routing.registerTransitMatrix(time);
+        }
+        int[] vehicleTime = new int[nv];
+        for (int k = 0; k < nv; k++) {
+            routing.setArcCostEvaluatorOfVehicle(costCb[groupOf[k]], k);
+            vehicleTime[k] = timeCb[groupOf[k]];
+        }
+        routing.addDimensionWithVehicleTransits(vehicleTime, horizon, horizon, false, "Time");
         RoutingDimension time = routing.getMutableDimension("Time");
         time.setGlobalSpanCostCoefficient(1);
         for (int i = 0; i < n; i++) {
-            ProblemTask t = tasks.get(i);
-            long lo = Math.round(Math.max(0, t.earliest()) * 1000);
-            long hi = t.hasDeadline() ? Math.round((t.latest() - t.visitDuration()) * 1000) : horizon;
-            time.cumulVar(manager.nodeToIndex(i)).setRange(lo, Math.max(lo, hi));
-        }
-        for (int k = 0; k < nv; k++) {
-            long avail = Math.round(vs.get(k).availableFrom() * 1000);
-            time.cumulVar(routing.start(k)).setRange(avail, avail);
-            if (Double.isFinite(vs.get(k).enduranceEnd())) {
-                time.cumulVar(routing.end(k)).setMax(Math.min(horizon, Math.round(vs.get(k).enduranceEnd() * 1000)));
+            Node node = nodes.get(i);
+            ProblemTask t = tasks.get(node.task());
+            long index = manager.nodeToIndex(i);
+            List<Long> barred = new ArrayList<>();
+            double longest = 0;
+            for (int k = 0; k < nv; k++) {
+                ProblemVehicle v = vs.get(k);
+                if (!t.capable(v) || (node.group() >= 0 && groupOf[k] != node.group())) {
+                    barred.add((long) k);
+                } else {
+                    longest = Math.max(longest, t.duration(v));
+                }
+            }
+            if (!barred.isEmpty()) {
+                routing.vehicleVar(index).removeValues(barred.stream().mapToLong(Long::longValue).toArray());
+            }
+            long lo = ms(Math.max(0, t.earliest()));
+            long hi = t.hasDeadline() ? (long) Math.floor((t.latest() - longest) * 1000) : horizon;
+            time.cumulVar(index).setRange(Math.min(lo, horizon), Math.max(Math.min(lo, horizon), Math.min(hi, horizon)));
+            if (t.kind() == TaskKind.TRACK) {
+                // nothing after a track task: its successor is a route end (or itself, when left out)
+                long[] others = new long[(int) routing.size() - 1];
+                for (long j = 0, c = 0; j < routing.size(); j++) {
+                    if (j != index) {
+                        others[(int) c++] = j;
+                    }
+                }
+                routing.nextVar(index).removeValues(others);
             }
         }
-        long ms = limits.wallClock().toMillis();
+        for (long[] d : alternatives) {
+            long[] idx = new long[d.length];
+            for (int i = 0; i < d.length; i++) {
+                idx[i] = manager.nodeToIndex((int) d[i]);
+            }
+            // every task optional at a cost far above any plan's: a first solution exists even
+            // when the construction heuristic cannot fit every window, and the search puts
+            // left-out tasks back; those it cannot are reported unassigned
+            routing.addDisjunction(idx, LEFT_OUT_PENALTY);
+        }
+        for (int k = 0; k < nv; k++) {
+            ProblemVehicle v = vs.get(k);
+            long avail = ms(v.availableFrom());
+            time.cumulVar(routing.start(k)).setRange(avail, avail);
+            if (Double.isFinite(v.enduranceEnd())) {
+                time.cumulVar(routing.end(k)).setMax(Math.min(horizon, (long) Math.floor(v.enduranceEnd() * 1000)));
+            }
+        }
+        long budget = limits.wallClock().toMillis();
         RoutingSearchParameters params = main.defaultRoutingSearchParameters().toBuilder()
-                .setFirstSolutionStrategy(FirstSolutionStrategy.Value.PATH_CHEAPEST_ARC)
+                .setFirstSolutionStrategy(FirstSolutionStrategy.Value.PARALLEL_CHEAPEST_INSERTION)
                 .setLocalSearchMetaheuristic(LocalSearchMetaheuristic.Value.GUIDED_LOCAL_SEARCH)
-                .setTimeLimit(com.google.protobuf.Duration.newBuilder().setSeconds(ms / 1000).setNanos((int) (ms % 1000) * 1_000_000))
+                .setTimeLimit(com.google.protobuf.Duration.newBuilder().setSeconds(budget / 1000)
+                        .setNanos((int) (budget % 1000) * 1_000_000))
                 .build();
+        // when the first solution without a left-out task came, and the last improvement
+        long[] firstAndBest = {-1, -1};
+        long[] bestCost = {Long.MAX_VALUE};
+        routing.addAtSolutionCallback(() -> {
+            long c = routing.costVar().value();
+            if (c < LEFT_OUT_PENALTY && firstAndBest[0] < 0) {
+                firstAndBest[0] = System.nanoTime() - t0;
+            }
+            if (c < bestCost[0]) {
+                bestCost[0] = c;
+                firstAndBest[1] = System.nanoTime() - t0;
+            }
+        });
         Assignment sol = routing.solveWithParameters(params);
         Duration el = Duration.ofNanos(System.nanoTime() - t0);
         if (sol == null) {
             return new PlanningOutcome.TimedOut(name(), el);
         }
         Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
+        boolean[] planned = new boolean[tasks.size()];
         for (int k = 0; k < nv; k++) {
             List<Sequences.Step> steps = new ArrayList<>();
             long idx = sol.value(routing.nextVar(routing.start(k)));
             while (!routing.isEnd(idx)) {
-                steps.add(new Sequences.Step(tasks.get(manager.indexToNode(idx)).id(), false));
+                Node node = nodes.get(manager.indexToNode(idx));
+                steps.add(new Sequences.Step(tasks.get(node.task()).id(), node.reversed()));
+                planned[node.task()] = true;
                 idx = sol.value(routing.nextVar(idx));
             }
             seq.put(vs.get(k).id(), steps);
         }
-        Plan plan = Sequences.toPlan(p, seq, List.of());
-        return new PlanningOutcome.Solved(name(), el, plan, plan.thesisMetric(), false, el, el, 1);
+        List<Unassigned> left = new ArrayList<>();
+        for (int t = 0; t < tasks.size(); t++) {
+            if (!planned[t]) {
+                left.add(new Unassigned(tasks.get(t).id(), Unassigned.Reason.CONFLICT, "OR-Tools left it out"));
+            }
+        }
+        Plan plan = Sequences.toPlan(p, seq, left);
+        // without a complete solution, the times are the end of the run
+        Duration first = firstAndBest[0] < 0 ? el : Duration.ofNanos(firstAndBest[0]);
+        Duration best = firstAndBest[0] < 0 ? el : Duration.ofNanos(firstAndBest[1]);
+        return new PlanningOutcome.Solved(name(), el, plan, plan.cost(p), false, first, best, 1);
+    }
+
+    /** Milliseconds, rounded up: a feasible integer schedule stays feasible in continuous time. */
+    private static long ms(double seconds) {
+        return (long) Math.ceil(seconds * 1000 - 1e-6);
+    }
+
+    private static int indexOfGroup(int[] groupOf, int g) {
+        for (int k = 0; k < groupOf.length; k++) {
+            if (groupOf[k] == g) {
+                return k;
+            }
+        }
+        throw new IllegalStateException("empty speed group " + g);
     }
 }

@@ -3,7 +3,7 @@ package org.uavta.bench.peers;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.TaskKind;
 
-/** What both peers can express: visits with windows, vehicles with speeds, start times and endurance. */
+/** What jsprit can express: visits with windows, vehicles with speeds, start times and endurance. */
 final class VisitsOnly {
 
     private VisitsOnly() {

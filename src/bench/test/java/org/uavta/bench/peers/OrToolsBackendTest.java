@@ -1,0 +1,92 @@
+package org.uavta.bench.peers;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.time.Duration;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.uavta.model.Point;
+import org.uavta.model.Timeline;
+import org.uavta.planning.Objective;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanElement;
+import org.uavta.planning.PlanValidator;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TaskKind;
+import org.uavta.planning.Unassigned;
+
+/** OR-Tools' modelling of the planning problem: each hard rule on an instance that needs it. */
+class OrToolsBackendTest {
+
+    private static final double INF = Double.POSITIVE_INFINITY;
+    private static final ProblemVehicle SLOW = new ProblemVehicle("slow", Point.of(0, 0), 0, INF, 0, 7, 10);
+    private static final ProblemVehicle FAST = new ProblemVehicle("fast", Point.of(2000, 0), 0, INF, 10, 30, 35);
+
+    private static Plan solve(PlanningProblem p) {
+        OrToolsBackend b = new OrToolsBackend();
+        assertThat(b.canExpress(p)).isTrue();
+        PlanningOutcome o = b.solve(p, new SolveLimits(Duration.ofMillis(300), Long.MAX_VALUE, Long.MAX_VALUE, 1, 1));
+        assertThat(o).isInstanceOf(PlanningOutcome.Solved.class);
+        Plan plan = ((PlanningOutcome.Solved) o).plan();
+        assertThat(PlanValidator.validate(p, plan)).isEmpty();
+        return plan;
+    }
+
+    private static List<String> taskOrder(Plan plan, String vehicle) {
+        return plan.routes().getOrDefault(vehicle, List.of()).stream()
+                .filter(e -> e instanceof PlanElement.TaskStep).map(e -> ((PlanElement.TaskStep) e).taskId()).toList();
+    }
+
+    @Test
+    void aTrackTaskEndsTheRouteEvenWhenItIsNearest() {
+        // the track's place is nearer the start than the visit's; only the slow UAV's speeds cover the target
+        PlanningProblem p = PlanningProblem.builder("track", Timeline.SIMULATION).objective(Objective.THESIS)
+                .vehicle(SLOW).vehicle(FAST)
+                .task(new ProblemTask("T", "M1", TaskKind.TRACK, Point.of(5, 0), Point.of(5, 0), false, 0, 0, INF, 0, 8, 1))
+                .task(new ProblemTask("V", "M2", TaskKind.VISIT, Point.of(60, 0), Point.of(60, 0), false, 10, 0, INF, 0, 0, 1))
+                .build();
+        assertThat(taskOrder(solve(p), "slow")).containsExactly("V", "T");
+    }
+
+    @Test
+    void aFlightWithADeadlineGoesToTheSpeedThatMeetsItTheShortWayRound() {
+        // 500 m take the slow UAV 71 s and the fast one 17 s; its start is 100 m from B and 600 m from A
+        PlanningProblem p = PlanningProblem.builder("flight", Timeline.SIMULATION).objective(Objective.THESIS)
+                .vehicle(SLOW).vehicle(FAST)
+                .task(new ProblemTask("F", "M1", TaskKind.FLIGHT, Point.of(2600, 0), Point.of(2100, 0), true, 0, 0, 25, 0, 0, 1))
+                .task(new ProblemTask("V", "M2", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .build();
+        Plan plan = solve(p);
+        assertThat(taskOrder(plan, "fast")).containsExactly("F");
+        PlanElement.TaskStep f = (PlanElement.TaskStep) plan.routes().get("fast").stream()
+                .filter(e -> e instanceof PlanElement.TaskStep).findFirst().orElseThrow();
+        assertThat(f.from()).isEqualTo(Point.of(2100, 0));
+        assertThat(taskOrder(plan, "slow")).containsExactly("V");
+    }
+
+    @Test
+    void aTaskNoVehicleCanReachInTimeIsReportedAndTheRestPlanned() {
+        PlanningProblem p = PlanningProblem.builder("late", Timeline.SIMULATION).objective(Objective.THESIS)
+                .vehicle(SLOW)
+                .task(new ProblemTask("FAR", "M1", TaskKind.VISIT, Point.of(5000, 0), Point.of(5000, 0), false, 5, 0, 60, 0, 0, 1))
+                .task(new ProblemTask("NEAR", "M2", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .build();
+        Plan plan = solve(p);
+        assertThat(plan.unassigned()).extracting(Unassigned::taskId).containsExactly("FAR");
+        assertThat(taskOrder(plan, "slow")).containsExactly("NEAR");
+    }
+
+    @Test
+    void weightedCompletionIsNotExpressible() {
+        PlanningProblem p = PlanningProblem.builder("wc", Timeline.SIMULATION).objective(Objective.WEIGHTED_COMPLETION)
+                .vehicle(SLOW)
+                .task(new ProblemTask("V", "M1", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .build();
+        assertThat(new OrToolsBackend().canExpress(p)).isFalse();
+    }
+}
