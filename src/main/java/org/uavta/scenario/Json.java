@@ -34,6 +34,14 @@ final class Json {
         }
     }
 
+    /**
+     * Jackson's message without its own location, and with "[Source: ...; line: L, column: C]"
+     * inside it (the start of an unclosed array or object) shortened to "line: L, column: C".
+     */
+    static String parserMessage(JsonProcessingException e) {
+        return e.getOriginalMessage().replaceAll("\\[Source: [^;\\]]*; (line: \\d+, column: \\d+)\\]", "$1");
+    }
+
     static Tree readTree(Path file) {
         String name = file.toString();
         try {
@@ -48,7 +56,7 @@ final class Json {
         } catch (JsonProcessingException e) {
             JsonLocation loc = e.getLocation();
             String where = loc == null ? "" : " (line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ")";
-            return new Tree(null, List.of(new InputProblem(name, "$", "not valid JSON" + where + ": " + e.getOriginalMessage())));
+            return new Tree(null, List.of(new InputProblem(name, "$", "not valid JSON" + where + ": " + parserMessage(e))));
         } catch (IOException e) {
             return new Tree(null, List.of(new InputProblem(name, "$", "cannot read the file: " + e.getMessage())));
         }

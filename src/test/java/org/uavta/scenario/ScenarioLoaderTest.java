@@ -84,6 +84,16 @@ class ScenarioLoaderTest {
     }
 
     @Test
+    void anUnclosedArrayNamesWhereItOpensWithoutTheParsersInternals() throws IOException {
+        Path p = write("u.json", "{\"name\": \"u\", \"fleet\": [");
+        List<String> msgs = problems(ScenarioLoader.load(p));
+        assertThat(msgs).hasSize(1);
+        assertThat(msgs.get(0)).startsWith(p + ": $: not valid JSON (line 1, column ")
+                .contains("expected close marker for Array (start marker at line: 1, column: 24)")
+                .doesNotContain("Source");
+    }
+
+    @Test
     void aMissingFileIsAProblemNotAnException() {
         List<String> msgs = problems(ScenarioLoader.load(dir.resolve("nope.json")));
         assertThat(msgs).containsExactly(dir.resolve("nope.json") + ": $: no such file");

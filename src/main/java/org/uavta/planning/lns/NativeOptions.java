@@ -18,14 +18,20 @@ package org.uavta.planning.lns;
  * @param heatAbove               above this many tasks the temperatures are multiplied by {@code heat}
  * @param heat                    factor on the temperatures of instances above {@code heatAbove} tasks: {@code scaleFrom / tasks}
  *                                alone cools them far too much (measured on the generated instances of 200 to 1000 tasks)
+ * @param intensifyFrom           for instances without local search during the search (above {@code polishUpTo}
+ *                                tasks): from this fraction of the budget on, ruins remove at most
+ *                                {@code intensifyMaxRemoved} tasks and recreation is greedy, about twice the
+ *                                iterations per second of regret recreation; above 1 never
+ * @param intensifyMaxRemoved     most tasks a ruin removes in that phase
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
-                            double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat) {
+                            double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
+                            double intensifyFrom, int intensifyMaxRemoved) {
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            100, 16.0);
+            100, 16.0, 0.5, 15);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -37,6 +43,10 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         if (!(heat > 0) || heatAbove < 0) {
             throw new IllegalArgumentException("need heat (" + heat + ") > 0 and heatAbove (" + heatAbove + ") >= 0");
         }
+        if (!(intensifyFrom >= 0) || intensifyMaxRemoved < minRemoved) {
+            throw new IllegalArgumentException("need intensifyFrom (" + intensifyFrom + ") >= 0 and intensifyMaxRemoved ("
+                    + intensifyMaxRemoved + ") >= minRemoved (" + minRemoved + ")");
+        }
         if (scaleFrom < 1) {
             throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");
         }
@@ -44,5 +54,11 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
             throw new IllegalArgumentException("bad options: maxStringLength " + maxStringLength + ", noise " + noise
                     + ", temperatures " + startTemperature + " -> " + endTemperature);
         }
+    }
+
+    /** The same options with another intensification phase (see {@link #intensifyFrom()}). */
+    public NativeOptions withIntensify(double from, int cap) {
+        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
+                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat, from, cap);
     }
 }

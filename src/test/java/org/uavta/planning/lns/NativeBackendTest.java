@@ -1,6 +1,7 @@
 package org.uavta.planning.lns;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
 import java.util.ArrayList;
@@ -9,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.uavta.bench.InstanceGenerator;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.Objective;
@@ -110,6 +112,27 @@ class NativeBackendTest {
         String two1 = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l.withThreads(2))));
         String two2 = PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l.withThreads(2))));
         assertThat(two1).isEqualTo(two2);
+    }
+
+    @Test
+    void largeInstancesIntensifyWithSmallGreedyRepairsAndStillRepeat() {
+        // above polishUpTo tasks; under an iteration budget the phase starts at its fraction of the iterations
+        PlanningProblem p = InstanceGenerator.generate("gen-300-12", 300, 12, 300);
+        SolveLimits l = SolveLimits.iterations(400, 3);
+        NativeBackend always = new NativeBackend(NativeOptions.DEFAULT.withIntensify(0.0, 6), System::nanoTime);
+        NativeBackend never = new NativeBackend(NativeOptions.DEFAULT.withIntensify(2.0, 6), System::nanoTime);
+        String a = PlanJson.write(TestProblems.solvedAndValid(p, always.solve(p, l)));
+        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, always.solve(p, l)))).isEqualTo(a);
+        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, never.solve(p, l)))).isNotEqualTo(a);
+        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)))).isNotEqualTo(a);
+    }
+
+    @Test
+    void optionsRefuseAnIntensificationThatCannotRun() {
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withIntensify(0.5, 1)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("intensifyMaxRemoved (1) >= minRemoved (2)");
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withIntensify(Double.NaN, 15)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("intensifyFrom (NaN)");
     }
 
     @Test
