@@ -86,7 +86,7 @@ final class LnsSearch {
             double temperature = tStart * Math.pow(tEnd / tStart, Math.min(1.0, progress));
             cand.copyFrom(cur);
             // large instances, late in the budget: small ruins and greedy recreation, cheap
-            // enough for about twice the iterations when the search is close to a descent
+            // enough for about four times the iterations when the search is close to a descent
             boolean intensify = !polishing && progress >= opt.intensifyFrom();
             ruinCap = intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved();
             int[] removed = ruin(cand);

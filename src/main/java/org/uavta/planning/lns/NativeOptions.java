@@ -20,7 +20,7 @@ package org.uavta.planning.lns;
  *                                alone cools them far too much (measured on the generated instances of 200 to 1000 tasks)
  * @param intensifyFrom           for instances without local search during the search (above {@code polishUpTo}
  *                                tasks): from this fraction of the budget on, ruins remove at most
- *                                {@code intensifyMaxRemoved} tasks and recreation is greedy, about twice the
+ *                                {@code intensifyMaxRemoved} tasks and recreation is greedy, about four times the
  *                                iterations per second of regret recreation; above 1 never
  * @param intensifyMaxRemoved     most tasks a ruin removes in that phase
  */
