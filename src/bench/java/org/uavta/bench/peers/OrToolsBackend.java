@@ -209,9 +209,14 @@ public final class OrToolsBackend implements PeerBackend {
             if (!barred.isEmpty()) {
                 routing.vehicleVar(index).removeValues(barred.stream().mapToLong(Long::longValue).toArray());
             }
-            long lo = ms(Math.max(0, t.earliest()));
-            long hi = t.hasDeadline() ? (long) Math.floor((t.latest() - longest) * 1000) : horizon;
-            time.cumulVar(index).setRange(Math.min(lo, horizon), Math.max(Math.min(lo, horizon), Math.min(hi, horizon)));
+            long lo = Math.min(ms(Math.max(0, t.earliest())), horizon);
+            long hi = t.hasDeadline() ? Math.min((long) Math.floor((t.latest() - longest) * 1000), horizon) : horizon;
+            if (hi < lo) {
+                // the window is shorter than the task: this node can never be done
+                routing.activeVar(index).setMax(0);
+            } else {
+                time.cumulVar(index).setRange(lo, hi);
+            }
             if (t.kind() == TaskKind.TRACK) {
                 // nothing after a track task: its successor is a route end (or itself, when left out)
                 long[] others = new long[(int) routing.size() - 1];

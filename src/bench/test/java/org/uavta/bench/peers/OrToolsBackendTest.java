@@ -75,9 +75,11 @@ class OrToolsBackendTest {
                 .vehicle(SLOW)
                 .task(new ProblemTask("FAR", "M1", TaskKind.VISIT, Point.of(5000, 0), Point.of(5000, 0), false, 5, 0, 60, 0, 0, 1))
                 .task(new ProblemTask("NEAR", "M2", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                // a window shorter than the visit, at the vehicle's start
+                .task(new ProblemTask("SHORT", "M3", TaskKind.VISIT, Point.of(0, 0), Point.of(0, 0), false, 5, 0, 3, 0, 0, 1))
                 .build();
         Plan plan = solve(p);
-        assertThat(plan.unassigned()).extracting(Unassigned::taskId).containsExactly("FAR");
+        assertThat(plan.unassigned()).extracting(Unassigned::taskId).containsExactlyInAnyOrder("FAR", "SHORT");
         assertThat(taskOrder(plan, "slow")).containsExactly("NEAR");
     }
 
