@@ -93,6 +93,7 @@ public final class OrToolsBackend implements PeerBackend {
         int nv = vs.size();
         // speed groups: travel times and flight durations depend on vOpt only
         List<Double> speeds = new ArrayList<>();
+        List<ProblemVehicle> firstOfGroup = new ArrayList<>();
         int[] groupOf = new int[nv];
         for (int k = 0; k < nv; k++) {
             double s = vs.get(k).vOpt();
@@ -100,6 +101,7 @@ public final class OrToolsBackend implements PeerBackend {
             if (g < 0) {
                 g = speeds.size();
                 speeds.add(s);
+                firstOfGroup.add(vs.get(k));
             }
             groupOf[k] = g;
         }
@@ -166,7 +168,7 @@ public final class OrToolsBackend implements PeerBackend {
         int[] timeCb = new int[ng];
         for (int g = 0; g < ng; g++) {
             double speed = speeds.get(g);
-            ProblemVehicle rep = vs.get(indexOfGroup(groupOf, g));
+            ProblemVehicle rep = firstOfGroup.get(g);
             long[][] cost = new long[size][size];
             long[][] time = new long[size][size];
             for (int i = 0; i < size; i++) {
@@ -219,13 +221,8 @@ public final class OrToolsBackend implements PeerBackend {
             }
             if (t.kind() == TaskKind.TRACK) {
                 // nothing after a track task: its successor is a route end (or itself, when left out)
-                long[] others = new long[(int) routing.size() - 1];
-                for (long j = 0, c = 0; j < routing.size(); j++) {
-                    if (j != index) {
-                        others[(int) c++] = j;
-                    }
-                }
-                routing.nextVar(index).removeValues(others);
+                routing.nextVar(index).removeInterval(0, index - 1);
+                routing.nextVar(index).removeInterval(index + 1, routing.size() - 1);
             }
         }
         for (long[] d : alternatives) {
@@ -300,14 +297,5 @@ public final class OrToolsBackend implements PeerBackend {
     /** Milliseconds, rounded up: a feasible integer schedule stays feasible in continuous time. */
     private static long ms(double seconds) {
         return (long) Math.ceil(seconds * 1000 - 1e-6);
-    }
-
-    private static int indexOfGroup(int[] groupOf, int g) {
-        for (int k = 0; k < groupOf.length; k++) {
-            if (groupOf[k] == g) {
-                return k;
-            }
-        }
-        throw new IllegalStateException("empty speed group " + g);
     }
 }

@@ -27,7 +27,6 @@ final class LnsSearch {
         this.rng = new SplittableRandom(seed);
         this.clock = clock;
         this.excluded = excluded;
-        this.ruinCap = opt.maxRemoved();
     }
 
     Result run(long maxIterations, long stallIterations, long deadlineNanos) {
@@ -88,8 +87,7 @@ final class LnsSearch {
             // large instances, late in the budget: small ruins and greedy recreation, cheap
             // enough for about four times the iterations when the search is close to a descent
             boolean intensify = !polishing && progress >= opt.intensifyFrom();
-            ruinCap = intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved();
-            int[] removed = ruin(cand);
+            int[] removed = ruin(cand, intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved());
             recreate(cand, withUnassigned(cand, removed), intensify ? 1 : chooseRegret(), noise * rng.nextDouble());
             double candCost = cand.cost(in);
             if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && polish(cand)) {
@@ -265,10 +263,9 @@ final class LnsSearch {
      */
     private static final int[] LARGE_RUINS = {1, 3, 4, 5, 5};
     private int[] ruins = ALL_RUINS;
-    /** Most tasks the next ruin removes: {@link NativeOptions#maxRemoved()}, or less while intensifying. */
-    private int ruinCap;
 
-    private int[] ruin(Solution s) {
+    /** Removes between {@link NativeOptions#minRemoved()} and {@code maxRemoved} tasks by one of {@link #ruins}. */
+    private int[] ruin(Solution s, int maxRemoved) {
         int planned = 0;
         for (Route r : s.routes) {
             planned += r.n;
@@ -279,7 +276,7 @@ final class LnsSearch {
         int qMin = Math.min(planned, opt.minRemoved());
         // small instances may lose every task at once; large ones a fraction, capped
         int byFraction = Math.max((int) Math.round(opt.maxRemovedFraction() * planned), Math.min(planned, 10));
-        int qMax = Math.min(planned, Math.max(qMin, Math.min(ruinCap, byFraction)));
+        int qMax = Math.min(planned, Math.max(qMin, Math.min(maxRemoved, byFraction)));
         int q = qMin + (qMax > qMin ? rng.nextInt(qMax - qMin + 1) : 0);
         boolean[] mark = new boolean[in.nT];
         int op = ruins[rng.nextInt(ruins.length)];
