@@ -2,7 +2,6 @@ package org.uavta.planning.pddl;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
@@ -56,17 +55,17 @@ public final class PlannerLocator {
                 return Optional.of(new Location(d, true, "default"));
             }
         }
-        String path = env.getOrDefault("PATH", "");
-        List<Path> dirs = new ArrayList<>();
-        for (String dir : path.split(java.io.File.pathSeparator)) {
+        return onPath(binaryName, env).map(c -> new Location(c, true, "PATH"));
+    }
+
+    /** The first executable file called {@code name} in the directories of {@code env}'s PATH. */
+    public static Optional<Path> onPath(String name, Map<String, String> env) {
+        for (String dir : env.getOrDefault("PATH", "").split(java.io.File.pathSeparator)) {
             if (!dir.isBlank()) {
-                dirs.add(Path.of(dir));
-            }
-        }
-        for (Path dir : dirs) {
-            Path candidate = dir.resolve(binaryName);
-            if (Files.isRegularFile(candidate) && Files.isExecutable(candidate)) {
-                return Optional.of(new Location(candidate, true, "PATH"));
+                Path candidate = Path.of(dir).resolve(name);
+                if (Files.isRegularFile(candidate) && Files.isExecutable(candidate)) {
+                    return Optional.of(candidate);
+                }
             }
         }
         return Optional.empty();

@@ -22,13 +22,20 @@ import org.slf4j.LoggerFactory;
  * Runs an external planner under supervision: started from an argument list, both streams
  * drained concurrently, a wall-clock deadline, and at the deadline (or when the planner ends
  * and leaves children behind) the whole process tree ended: SIGTERM to every process of the
- * tree, then SIGKILL to whatever still lives after the grace period. Descendants are tracked
- * while the planner runs, so a child that outlives its parent is ended too.
+ * tree, then SIGKILL to whatever still lives after the grace period.
+ *
+ * <p>Where {@code setsid} is installed (util-linux; every Linux has it) the planner runs as the
+ * leader of a process group of its own, and the signals go to the whole group at once, so a
+ * child forked just before the signal cannot escape it. Descendants are also tracked while the
+ * planner runs, so a child that left the group, or outlived its parent where there is no
+ * {@code setsid}, is ended too.
  */
 public final class PlannerProcess {
 
     private static final Logger LOG = LoggerFactory.getLogger(PlannerProcess.class);
     private static final int STDERR_TAIL = 40;
+    /** {@code setsid}, if installed: the planner then leads a process group of its own. */
+    private static final java.util.Optional<Path> SETSID = PlannerLocator.onPath("setsid", System.getenv());
 
     /**
      * What a run gave.
@@ -84,7 +91,10 @@ public final class PlannerProcess {
      */
     public static Result run(List<String> command, Path workDir, Duration deadline, Duration grace, LongSupplier clock) {
         long t0 = clock.getAsLong();
-        ProcessBuilder pb = new ProcessBuilder(command).directory(workDir.toFile());
+        List<String> full = new ArrayList<>();
+        SETSID.ifPresent(s -> full.add(s.toString()));
+        full.addAll(command);
+        ProcessBuilder pb = new ProcessBuilder(full).directory(workDir.toFile());
         Process p;
         try {
             p = pb.start();
@@ -129,8 +139,9 @@ public final class PlannerProcess {
         }
         track(p.toHandle(), tree);
         endTree(p.toHandle(), tree, grace);
-        join(outReader);
-        join(errReader);
+        long joinUntil = System.nanoTime() + 500_000_000L;
+        join(outReader, joinUntil);
+        join(errReader, joinUntil);
         int status;
         try {
             status = p.waitFor();
@@ -156,17 +167,25 @@ public final class PlannerProcess {
         root.descendants().forEach(h -> tree.putIfAbsent(h.pid(), h));
     }
 
-    /** Ends the process and every process of its tree seen so far. */
+    /**
+     * Ends the process, its process group (where it has one of its own) and every process of
+     * its tree seen so far.
+     */
     private static void endTree(ProcessHandle root, Map<Long, ProcessHandle> tree, Duration grace) {
+        long group = root.pid();
+        boolean ownGroup = SETSID.isPresent();
         track(root, tree);
+        if (ownGroup) {
+            signalGroup(group, "TERM");
+        }
         List<ProcessHandle> alive = tree.values().stream().filter(PlannerProcess::running).toList();
-        if (alive.isEmpty()) {
+        if (alive.isEmpty() && !(ownGroup && groupRunning(group))) {
             return;
         }
         LOG.debug("ending planner process tree {}", alive.stream().map(ProcessHandle::pid).toList());
         alive.forEach(ProcessHandle::destroy);
         long until = System.nanoTime() + grace.toNanos();
-        while (System.nanoTime() < until && tree.values().stream().anyMatch(PlannerProcess::running)) {
+        while (System.nanoTime() < until && (anyRunning(tree) || ownGroup && groupRunning(group))) {
             root.descendants().forEach(h -> tree.putIfAbsent(h.pid(), h));
             try {
                 Thread.sleep(20);
@@ -175,19 +194,60 @@ public final class PlannerProcess {
                 break;
             }
         }
+        if (ownGroup) {
+            signalGroup(group, "KILL");
+        }
         for (ProcessHandle h : tree.values()) {
             if (running(h)) {
                 h.destroyForcibly();
             }
         }
         long hard = System.nanoTime() + 1_000_000_000L;
-        while (System.nanoTime() < hard && tree.values().stream().anyMatch(PlannerProcess::running)) {
+        while (System.nanoTime() < hard && (anyRunning(tree) || ownGroup && groupRunning(group))) {
             try {
                 Thread.sleep(10);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 return;
             }
+        }
+    }
+
+    private static boolean anyRunning(Map<Long, ProcessHandle> tree) {
+        return tree.values().stream().anyMatch(PlannerProcess::running);
+    }
+
+    /**
+     * Sends a signal to every process of a process group at once, through the shell's
+     * {@code kill} (Java can signal single processes only). A group that no longer exists is
+     * not an error.
+     */
+    private static void signalGroup(long group, String signal) {
+        try {
+            Process k = new ProcessBuilder("bash", "-c", "kill -s " + signal + " -- -" + group + " 2>/dev/null; exit 0")
+                    .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+            if (!k.waitFor(2, java.util.concurrent.TimeUnit.SECONDS)) {
+                k.destroyForcibly();
+                LOG.warn("kill -s {} -- -{} did not return within 2 s", signal, group);
+            }
+        } catch (IOException e) {
+            LOG.warn("cannot signal process group {}: {}", group, e.getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** Whether a process of the group still runs (not a zombie), from {@code /proc}; false where there is none. */
+    private static boolean groupRunning(long group) {
+        Path proc = Path.of("/proc");
+        if (!java.nio.file.Files.isDirectory(proc)) {
+            return false;
+        }
+        try (java.util.stream.Stream<Path> s = java.nio.file.Files.list(proc)) {
+            return s.filter(d -> d.getFileName().toString().chars().allMatch(Character::isDigit))
+                    .anyMatch(d -> stat(d.resolve("stat")).filter(f -> !f[0].equals("Z") && f[2].equals(Long.toString(group))).isPresent());
+        } catch (IOException | RuntimeException e) {
+            return false;
         }
     }
 
@@ -199,13 +259,21 @@ public final class PlannerProcess {
         if (!h.isAlive()) {
             return false;
         }
-        Path stat = Path.of("/proc", Long.toString(h.pid()), "stat");
+        return stat(Path.of("/proc", Long.toString(h.pid()), "stat")).map(f -> !f[0].equals("Z")).orElseGet(h::isAlive);
+    }
+
+    /**
+     * The fields of a {@code /proc/PID/stat} after the command name (state, ppid, pgrp, ...),
+     * or empty when it cannot be read (the process is gone, or there is no {@code /proc}).
+     */
+    private static java.util.Optional<String[]> stat(Path stat) {
         try {
             String s = java.nio.file.Files.readString(stat);
             int close = s.lastIndexOf(')');
-            return close < 0 || close + 2 >= s.length() || s.charAt(close + 2) != 'Z';
+            String[] f = close < 0 || close + 2 >= s.length() ? new String[0] : s.substring(close + 2).split(" ", 4);
+            return f.length >= 3 ? java.util.Optional.of(f) : java.util.Optional.empty();
         } catch (IOException | RuntimeException e) {
-            return h.isAlive();
+            return java.util.Optional.empty();
         }
     }
 
@@ -225,9 +293,13 @@ public final class PlannerProcess {
         return t;
     }
 
-    private static void join(Thread t) {
+    /** Waits for a reader thread until {@code untilNanos} (both readers share one wait). */
+    private static void join(Thread t, long untilNanos) {
         try {
-            t.join(500);
+            long left = untilNanos - System.nanoTime();
+            if (left > 0) {
+                t.join(Math.max(1, left / 1_000_000));
+            }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }

@@ -23,8 +23,9 @@ import org.uavta.planning.lns.NativeBackend;
 
 /**
  * The OPTIC backend against fake planners (test resources) that replay a transcript slowly,
- * ignore SIGTERM, fork a child, or run out of memory: the deadline holds within a second,
- * no process is left behind, and the best plan so far comes back.
+ * ignore SIGTERM, fork a child, fork children all the time, or run out of memory: the deadline
+ * holds (within the grace period and a second for a loaded machine), no process is left behind,
+ * and the best plan so far comes back.
  */
 class PlannerWrapperTest {
 
@@ -80,7 +81,7 @@ class PlannerWrapperTest {
     }
 
     private void assertBestPlanWithinDeadline(PlanningOutcome o) {
-        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(Duration.ofSeconds(1)));
+        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(GRACE).plus(Duration.ofSeconds(1)));
         assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> {
             assertThat(s.finished()).isFalse();
             assertThat(s.plansFound()).isEqualTo(2);
@@ -107,6 +108,15 @@ class PlannerWrapperTest {
     @Test
     void aChildThatWouldOutliveThePlannerIsEndedToo() throws IOException {
         assertBestPlanWithinDeadline(run(fake("fork-child.sh"), 4_000_000));
+    }
+
+    @Test
+    void childrenForkedUpToTheLastMomentAreEndedWithThePlanner() throws IOException {
+        // a child forked between a look at the tree and the signal to its parent escaped tree
+        // tracking: one to three of about seventy "sleep 30" survived, and holding the pipes
+        // they kept the readers waiting a second; the process group ends them all
+        assertBestPlanWithinDeadline(run(fake("fork-storm.sh"), 4_000_000));
+        assertThat(Files.readAllLines(dir.resolve("pids"))).hasSizeGreaterThan(10);
     }
 
     @Test
