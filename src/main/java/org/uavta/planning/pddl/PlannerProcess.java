@@ -175,11 +175,13 @@ public final class PlannerProcess {
         long group = root.pid();
         boolean ownGroup = SETSID.isPresent();
         track(root, tree);
-        if (ownGroup) {
+        // a group with no running process cannot fork one: nothing to signal then
+        boolean groupAlive = ownGroup && groupRunning(group);
+        if (groupAlive) {
             signalGroup(group, "TERM");
         }
         List<ProcessHandle> alive = tree.values().stream().filter(PlannerProcess::running).toList();
-        if (alive.isEmpty() && !(ownGroup && groupRunning(group))) {
+        if (alive.isEmpty() && !groupAlive) {
             return;
         }
         LOG.debug("ending planner process tree {}", alive.stream().map(ProcessHandle::pid).toList());

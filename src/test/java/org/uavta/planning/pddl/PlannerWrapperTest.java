@@ -120,6 +120,14 @@ class PlannerWrapperTest {
     }
 
     @Test
+    void aChildLeftBehindByAPlannerThatEndsAtOnceIsEnded() throws IOException {
+        PlanningOutcome o = run(fake("exit-leaving-child.sh"), 4_000_000);
+        assertThat(o.elapsed()).isLessThan(DEADLINE);
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> TestProblems.assertValid(problem, s.plan()));
+        assertThat(Files.readAllLines(dir.resolve("pids"))).hasSize(1);
+    }
+
+    @Test
     void runningOutOfMemoryIsACrashWithTheTailOfStderr() throws IOException {
         PlanningOutcome o = run(fake("eat-memory.sh"), 200_000);
         assertThat(o.elapsed()).isLessThan(DEADLINE.plus(Duration.ofSeconds(1)));
