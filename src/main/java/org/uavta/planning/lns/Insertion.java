@@ -88,7 +88,7 @@ final class Insertion {
         double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
         int prevPt = r.exitPoint(in, p - 1);
         int nextPt = p < n ? r.entryPoint(in, p) : -1;
-        double oldLink = p < n ? in.travel(v, prevPt, nextPt) : 0.0;
+        double oldLink = p < n ? r.linkIn[p] : 0.0;
         double dur = in.duration(v, u);
         for (int m = 0; m < in.modeCount[u]; m++) {
             int en = in.entry[u][m];
@@ -143,7 +143,7 @@ final class Insertion {
             }
             delta += in.priority[k] * shift;
             double e = s + in.duration(r.v, k);
-            a = i + 1 < r.n ? e + in.travel(r.v, in.exit[k][r.mode[i]], in.entry[r.task[i + 1]][r.mode[i + 1]]) : e;
+            a = i + 1 < r.n ? e + r.linkIn[i + 1] : e;
         }
         return delta;
     }

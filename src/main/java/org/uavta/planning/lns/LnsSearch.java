@@ -368,13 +368,9 @@ final class LnsSearch {
         int size = 0;
         for (Route r : s.routes) {
             for (int i = 0; i < r.n; i++) {
-                int prev = r.exitPoint(in, i - 1);
-                int en = r.entryPoint(in, i);
-                int ex = r.exitPoint(in, i);
-                double gain = in.travel(r.v, prev, en);
+                double gain = r.linkIn[i];
                 if (i + 1 < r.n) {
-                    int nx = r.entryPoint(in, i + 1);
-                    gain += in.travel(r.v, ex, nx) - in.travel(r.v, prev, nx);
+                    gain += r.linkIn[i + 1] - in.travel(r.v, r.exitPoint(in, i - 1), r.entryPoint(in, i + 1));
                 }
                 gain += (r.start[i] - (i == 0 ? in.vAvail[r.v] : r.end[i - 1]));
                 int bits = Float.floatToIntBits((float) -gain);
@@ -487,7 +483,7 @@ final class LnsSearch {
             return out;
         }
         Arrays.fill(out, false);
-        for (int i = 0, k = nearestPlanned(s, u); i < k; i++) {
+        for (int i = 0, k = near(s, u); i < k; i++) {
             out[s.routeOf[nearPlanned[i]]] = true;
         }
         for (int v : in.nearestStarts(u)) {
@@ -528,7 +524,7 @@ final class LnsSearch {
                 c = addPosition(0, c);
             }
         }
-        for (int i = 0, k = nearestPlanned(s, u); i < k; i++) {
+        for (int i = 0, k = near(s, u); i < k; i++) {
             if (s.routeOf[nearPlanned[i]] == r) {
                 int p = s.posOf[nearPlanned[i]];
                 c = addPosition(p, c);
@@ -539,6 +535,21 @@ final class LnsSearch {
     }
 
     private final int[] nearPlanned = new int[GRANULAR_NEIGHBOURS];
+    /** The task whose nearest planned tasks {@link #nearPlanned} holds, -1 when it must be computed again. */
+    private int nearFor = -1;
+    private int nearCount;
+
+    /**
+     * {@link #nearestPlanned}, computed once for all the routes tried for {@code u}: the
+     * recreation sets {@link #nearFor} to -1 whenever the planned tasks may have changed.
+     */
+    private int near(Solution s, int u) {
+        if (nearFor != u) {
+            nearCount = nearestPlanned(s, u);
+            nearFor = u;
+        }
+        return nearCount;
+    }
 
     /**
      * Writes to {@link #nearPlanned} the planned tasks nearest to {@code u} (itself left out), at
@@ -600,6 +611,7 @@ final class LnsSearch {
         Insertion bestIns = new Insertion();
         boolean[] cand = new boolean[in.nV];
         for (int u : order) {
+            nearFor = -1;
             double moveAll = s.moveTime();
             double wAll = in.wc ? s.weighted() : 0.0;
             int bestR = -1;
@@ -669,6 +681,7 @@ final class LnsSearch {
         double wAll = in.wc ? s.weighted() : 0.0;
         boolean[][] cand = new boolean[q][nV];
         for (int i = 0; i < q; i++) {
+            nearFor = -1;
             candidates(s, pending[i], cand[i]);
             for (int r = 0; r < nV; r++) {
                 cache[i][r] = new Insertion();
@@ -751,6 +764,7 @@ final class LnsSearch {
             double wa = in.wc ? s.weighted() : 0.0;
             for (int i = 0; i < q; i++) {
                 if (!done[i] && cand[i][pickRoute]) {
+                    nearFor = -1;
                     double other = pickRoute == (int) top2[2] ? top2[1] : top2[0];
                     bestInsertion(s, pending[i], pickRoute, other, mv, wa, cache[i][pickRoute]);
                 }

@@ -23,6 +23,8 @@ final class Route {
     /** Entry and exit place of each task in its mode, kept by {@link #update}. */
     int[] entryPt;
     int[] exitPt;
+    /** Travel time to each task from the one before it (the vehicle's start for the first), kept by {@link #update}. */
+    double[] linkIn;
     double endTime;
     double moveTime;
     double weighted;
@@ -39,6 +41,7 @@ final class Route {
         fb = new double[c + 1];
         entryPt = new int[c];
         exitPt = new int[c];
+        linkIn = new double[c];
     }
 
     Route copy() {
@@ -53,6 +56,7 @@ final class Route {
         System.arraycopy(fb, 0, r.fb, 0, n + 1);
         System.arraycopy(entryPt, 0, r.entryPt, 0, n);
         System.arraycopy(exitPt, 0, r.exitPt, 0, n);
+        System.arraycopy(linkIn, 0, r.linkIn, 0, n);
         r.endTime = endTime;
         r.moveTime = moveTime;
         r.weighted = weighted;
@@ -74,6 +78,7 @@ final class Route {
         System.arraycopy(o.fb, 0, fb, 0, n + 1);
         System.arraycopy(o.entryPt, 0, entryPt, 0, n);
         System.arraycopy(o.exitPt, 0, exitPt, 0, n);
+        System.arraycopy(o.linkIn, 0, linkIn, 0, n);
         endTime = o.endTime;
         moveTime = o.moveTime;
         weighted = o.weighted;
@@ -91,6 +96,7 @@ final class Route {
             fb = Arrays.copyOf(fb, c + 1);
             entryPt = Arrays.copyOf(entryPt, c);
             exitPt = Arrays.copyOf(exitPt, c);
+            linkIn = Arrays.copyOf(linkIn, c);
         }
     }
 
@@ -148,6 +154,7 @@ final class Route {
             entryPt[i] = e;
             exitPt[i] = in.exit[k][mode[i]];
             double tr = in.travel(v, at, e);
+            linkIn[i] = tr;
             moves += tr;
             double s = Math.max(t + tr, in.earliest[k]);
             double f = s + in.duration(v, k);
@@ -172,7 +179,7 @@ final class Route {
         for (int i = n - 1; i >= 0; i--) {
             int k = task[i];
             double dur = in.duration(v, k);
-            double link = i == n - 1 ? 0.0 : in.travel(v, in.exit[k][mode[i]], in.entry[task[i + 1]][mode[i + 1]]);
+            double link = i == n - 1 ? 0.0 : linkIn[i + 1];
             double d = dur + link;
             fa[i] = d + fa[i + 1];
             fb[i] = Math.max(in.earliest[k] + d + fa[i + 1], fb[i + 1]);
