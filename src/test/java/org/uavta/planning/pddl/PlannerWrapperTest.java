@@ -23,7 +23,8 @@ import org.uavta.planning.lns.NativeBackend;
 
 /**
  * The OPTIC backend against fake planners (test resources) that replay a transcript slowly,
- * ignore SIGTERM, fork a child, fork children all the time, or run out of memory: the deadline
+ * ignore SIGTERM, fork a child, fork children all the time, end at once leaving a child behind, or
+ * run out of memory: the deadline
  * holds (within the grace period and a second for a loaded machine), no process is left behind,
  * and the best plan so far comes back.
  */
