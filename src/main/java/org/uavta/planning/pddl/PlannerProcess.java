@@ -36,6 +36,26 @@ public final class PlannerProcess {
     private static final int STDERR_TAIL = 40;
     /** {@code setsid}, if installed: the planner then leads a process group of its own. */
     private static final java.util.Optional<Path> SETSID = PlannerLocator.onPath("setsid", System.getenv());
+    /**
+     * The planners running now. In a group of its own a planner no longer gets the terminal's
+     * SIGINT with the JVM, so when the JVM ends (Ctrl-C, SIGTERM, System.exit) a shutdown hook
+     * kills them and their groups.
+     */
+    private static final java.util.Set<ProcessHandle> RUNNING = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    static {
+        Runtime.getRuntime().addShutdownHook(new Thread(PlannerProcess::killRunning, "uavta-planner-cleanup"));
+    }
+
+    private static void killRunning() {
+        for (ProcessHandle h : RUNNING) {
+            if (SETSID.isPresent()) {
+                signalGroup(h.pid(), "KILL");
+            }
+            h.descendants().forEach(ProcessHandle::destroyForcibly);
+            h.destroyForcibly();
+        }
+    }
 
     /**
      * What a run gave.
@@ -101,6 +121,15 @@ public final class PlannerProcess {
         } catch (IOException e) {
             return new Result(-1, false, e.getMessage(), List.of(), List.of(), List.of(), Duration.ofNanos(clock.getAsLong() - t0));
         }
+        RUNNING.add(p.toHandle());
+        try {
+            return supervise(p, deadline, grace, clock, t0);
+        } finally {
+            RUNNING.remove(p.toHandle());
+        }
+    }
+
+    private static Result supervise(Process p, Duration deadline, Duration grace, LongSupplier clock, long t0) {
         List<String> out = new ArrayList<>();
         List<Duration> outAt = new ArrayList<>();
         Deque<String> err = new ArrayDeque<>();

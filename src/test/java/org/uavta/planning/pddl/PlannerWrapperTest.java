@@ -129,6 +129,39 @@ class PlannerWrapperTest {
     }
 
     @Test
+    void whenTheJvmEndsThePlannerItRunsEndsWithIt() throws Exception {
+        // in a group of its own the planner no longer gets the terminal's SIGINT with the JVM;
+        // the child of fork-child.sh ignores SIGTERM, so only the shutdown hook's SIGKILL ends it
+        Path script = fake("fork-child.sh");
+        Path javaBin = Path.of(System.getProperty("java.home"), "bin", "java");
+        Process jvm = new ProcessBuilder(javaBin.toString(), "-cp", System.getProperty("java.class.path"),
+                ShutdownProbe.class.getName(), script.toString(), dir.toString())
+                .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        Path pids = dir.resolve("pids");
+        long child = -1;
+        try {
+            for (int i = 0; i < 200 && child < 0; i++) {
+                List<String> lines = Files.exists(pids) ? Files.readAllLines(pids) : List.of();
+                child = lines.isEmpty() || lines.get(0).isBlank() ? -1 : Long.parseLong(lines.get(0).trim());
+                Thread.sleep(50);
+            }
+            assertThat(child).as("the fake planner's child started").isPositive();
+            jvm.destroy();
+            assertThat(jvm.waitFor(10, java.util.concurrent.TimeUnit.SECONDS)).as("the JVM ended").isTrue();
+            long pid = child;
+            for (int i = 0; i < 100 && ProcessHandle.of(pid).filter(PlannerProcess::running).isPresent(); i++) {
+                Thread.sleep(20);
+            }
+            assertThat(ProcessHandle.of(pid).filter(PlannerProcess::running)).as("the planner's child").isEmpty();
+        } finally {
+            jvm.destroyForcibly();
+            if (child > 0) {
+                ProcessHandle.of(child).ifPresent(ProcessHandle::destroyForcibly);
+            }
+        }
+    }
+
+    @Test
     void runningOutOfMemoryIsACrashWithTheTailOfStderr() throws IOException {
         PlanningOutcome o = run(fake("eat-memory.sh"), 200_000);
         assertThat(o.elapsed()).isLessThan(DEADLINE.plus(Duration.ofSeconds(1)));
