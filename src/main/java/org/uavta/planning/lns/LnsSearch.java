@@ -475,15 +475,16 @@ final class LnsSearch {
     /**
      * The routes worth trying for task {@code u}: for a large fleet, the routes of its nearest
      * planned neighbours and of the vehicles that start nearest to it; all routes when that
-     * leaves no capable one, or for a small fleet.
+     * leaves no capable one, or for a small fleet. {@code near}: how many of {@link #nearPlanned}
+     * {@link #nearestPlanned} wrote for {@code u}.
      */
-    private boolean[] candidates(Solution s, int u, boolean[] out) {
+    private boolean[] candidates(Solution s, int u, int near, boolean[] out) {
         if (in.nV <= GRANULAR_FLEET) {
             Arrays.fill(out, true);
             return out;
         }
         Arrays.fill(out, false);
-        for (int i = 0, k = near(s, u); i < k; i++) {
+        for (int i = 0; i < near; i++) {
             out[s.routeOf[nearPlanned[i]]] = true;
         }
         for (int v : in.nearestStarts(u)) {
@@ -505,7 +506,7 @@ final class LnsSearch {
      * {@code u}'s nearest planned neighbours, its end, and its start when the vehicle starts
      * near {@code u}; written to {@link #positionBuffer}. Returns how many, or -1 for all.
      */
-    private int positions(Solution s, int u, int r) {
+    private int positions(Solution s, int u, int near, int r) {
         if (in.nV <= GRANULAR_FLEET) {
             return -1;
         }
@@ -524,7 +525,7 @@ final class LnsSearch {
                 c = addPosition(0, c);
             }
         }
-        for (int i = 0, k = near(s, u); i < k; i++) {
+        for (int i = 0; i < near; i++) {
             if (s.routeOf[nearPlanned[i]] == r) {
                 int p = s.posOf[nearPlanned[i]];
                 c = addPosition(p, c);
@@ -535,28 +536,17 @@ final class LnsSearch {
     }
 
     private final int[] nearPlanned = new int[GRANULAR_NEIGHBOURS];
-    /** The task whose nearest planned tasks {@link #nearPlanned} holds, -1 when it must be computed again. */
-    private int nearFor = -1;
-    private int nearCount;
-
-    /**
-     * {@link #nearestPlanned}, computed once for all the routes tried for {@code u}: the
-     * recreation sets {@link #nearFor} to -1 whenever the planned tasks may have changed.
-     */
-    private int near(Solution s, int u) {
-        if (nearFor != u) {
-            nearCount = nearestPlanned(s, u);
-            nearFor = u;
-        }
-        return nearCount;
-    }
 
     /**
      * Writes to {@link #nearPlanned} the planned tasks nearest to {@code u} (itself left out), at
-     * most {@link #GRANULAR_NEIGHBOURS}, nearest first; returns how many. Granular insertion
-     * tries their routes and the places next to them.
+     * most {@link #GRANULAR_NEIGHBOURS}, nearest first; returns how many (none for a small fleet,
+     * which has no granular insertion). Granular insertion tries their routes and the places next
+     * to them; the recreation finds them once for all the routes it tries for {@code u}.
      */
     private int nearestPlanned(Solution s, int u) {
+        if (in.nV <= GRANULAR_FLEET) {
+            return 0;
+        }
         int[] nb = neighboursOf(u);
         int k = 0;
         for (int i = 0; i < nb.length && k < GRANULAR_NEIGHBOURS; i++) {
@@ -579,9 +569,12 @@ final class LnsSearch {
         return c + 1;
     }
 
-    /** The best insertion of {@code u} into route {@code r}, over the positions granular insertion allows. */
-    private void bestInsertion(Solution s, int u, int r, double otherMax, double moveAll, double wAll, Insertion out) {
-        Insertion.best(in, s.routes[r], u, otherMax, moveAll, wAll, out, positionBuffer, positions(s, u, r));
+    /**
+     * The best insertion of {@code u} into route {@code r}, over the positions granular insertion
+     * allows ({@code near} as for {@link #candidates}).
+     */
+    private void bestInsertion(Solution s, int u, int near, int r, double otherMax, double moveAll, double wAll, Insertion out) {
+        Insertion.best(in, s.routes[r], u, otherMax, moveAll, wAll, out, positionBuffer, positions(s, u, near, r));
     }
 
     /**
@@ -611,19 +604,19 @@ final class LnsSearch {
         Insertion bestIns = new Insertion();
         boolean[] cand = new boolean[in.nV];
         for (int u : order) {
-            nearFor = -1;
+            int near = nearestPlanned(s, u);
             double moveAll = s.moveTime();
             double wAll = in.wc ? s.weighted() : 0.0;
             int bestR = -1;
             double bestScore = Double.POSITIVE_INFINITY;
             double[] top = top2(s);
-            candidates(s, u, cand);
+            candidates(s, u, near, cand);
             for (int r = 0; r < in.nV; r++) {
                 if (!cand[r]) {
                     continue;
                 }
                 double other = r == (int) top[2] ? top[1] : top[0];
-                bestInsertion(s, u, r, other, moveAll, wAll, ins);
+                bestInsertion(s, u, near, r, other, moveAll, wAll, ins);
                 if (ins.feasible()) {
                     double sc = ins.score * (1.0 + noise * rng.nextDouble());
                     if (sc < bestScore) {
@@ -681,13 +674,13 @@ final class LnsSearch {
         double wAll = in.wc ? s.weighted() : 0.0;
         boolean[][] cand = new boolean[q][nV];
         for (int i = 0; i < q; i++) {
-            nearFor = -1;
-            candidates(s, pending[i], cand[i]);
+            int near = nearestPlanned(s, pending[i]);
+            candidates(s, pending[i], near, cand[i]);
             for (int r = 0; r < nV; r++) {
                 cache[i][r] = new Insertion();
                 if (cand[i][r]) {
                     double other = r == (int) top[2] ? top[1] : top[0];
-                    bestInsertion(s, pending[i], r, other, moveAll, wAll, cache[i][r]);
+                    bestInsertion(s, pending[i], near, r, other, moveAll, wAll, cache[i][r]);
                 }
             }
         }
@@ -764,9 +757,8 @@ final class LnsSearch {
             double wa = in.wc ? s.weighted() : 0.0;
             for (int i = 0; i < q; i++) {
                 if (!done[i] && cand[i][pickRoute]) {
-                    nearFor = -1;
                     double other = pickRoute == (int) top2[2] ? top2[1] : top2[0];
-                    bestInsertion(s, pending[i], pickRoute, other, mv, wa, cache[i][pickRoute]);
+                    bestInsertion(s, pending[i], nearestPlanned(s, pending[i]), pickRoute, other, mv, wa, cache[i][pickRoute]);
                 }
             }
         }

@@ -166,7 +166,6 @@ public final class PlannerProcess {
             Thread.currentThread().interrupt();
             timedOut = true;
         }
-        track(p.toHandle(), tree);
         endTree(p.toHandle(), tree, grace);
         long joinUntil = System.nanoTime() + 500_000_000L;
         join(outReader, joinUntil);
@@ -203,49 +202,39 @@ public final class PlannerProcess {
     private static void endTree(ProcessHandle root, Map<Long, ProcessHandle> tree, Duration grace) {
         long group = root.pid();
         boolean ownGroup = SETSID.isPresent();
+        java.util.function.BooleanSupplier anyLeft = () -> tree.values().stream().anyMatch(PlannerProcess::running)
+                || ownGroup && groupRunning(group);
         track(root, tree);
         // a group with no running process cannot fork one: nothing to signal then
-        boolean groupAlive = ownGroup && groupRunning(group);
-        if (groupAlive) {
+        if (!anyLeft.getAsBoolean()) {
+            return;
+        }
+        if (ownGroup) {
             signalGroup(group, "TERM");
         }
         List<ProcessHandle> alive = tree.values().stream().filter(PlannerProcess::running).toList();
-        if (alive.isEmpty() && !groupAlive) {
-            return;
-        }
         LOG.debug("ending planner process tree {}", alive.stream().map(ProcessHandle::pid).toList());
         alive.forEach(ProcessHandle::destroy);
-        long until = System.nanoTime() + grace.toNanos();
-        while (System.nanoTime() < until && (anyRunning(tree) || ownGroup && groupRunning(group))) {
-            root.descendants().forEach(h -> tree.putIfAbsent(h.pid(), h));
-            try {
-                Thread.sleep(20);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                break;
-            }
-        }
+        waitWhile(anyLeft, grace, () -> track(root, tree));
         if (ownGroup) {
             signalGroup(group, "KILL");
         }
-        for (ProcessHandle h : tree.values()) {
-            if (running(h)) {
-                h.destroyForcibly();
-            }
-        }
-        long hard = System.nanoTime() + 1_000_000_000L;
-        while (System.nanoTime() < hard && (anyRunning(tree) || ownGroup && groupRunning(group))) {
+        tree.values().stream().filter(PlannerProcess::running).forEach(ProcessHandle::destroyForcibly);
+        waitWhile(anyLeft, Duration.ofSeconds(1), () -> { });
+    }
+
+    /** Polls every 20 ms, doing {@code each} first, while {@code condition} holds and {@code limit} has not passed. */
+    private static void waitWhile(java.util.function.BooleanSupplier condition, Duration limit, Runnable each) {
+        long until = System.nanoTime() + limit.toNanos();
+        while (System.nanoTime() < until && condition.getAsBoolean()) {
+            each.run();
             try {
-                Thread.sleep(10);
+                Thread.sleep(20);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
                 return;
             }
         }
-    }
-
-    private static boolean anyRunning(Map<Long, ProcessHandle> tree) {
-        return tree.values().stream().anyMatch(PlannerProcess::running);
     }
 
     /**
