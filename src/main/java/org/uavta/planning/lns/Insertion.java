@@ -13,6 +13,8 @@ final class Insertion {
     double dWeighted;
     /** Objective of the whole solution after the insertion (against the makespan of the other routes then). */
     double score = Double.POSITIVE_INFINITY;
+    /** With a {@link SoftMakespan}: the new end's term of its sum. */
+    double endTerm;
 
     boolean feasible() {
         return pos >= 0;
@@ -31,6 +33,7 @@ final class Insertion {
         dMove = o.dMove;
         dWeighted = o.dWeighted;
         score = o.score;
+        endTerm = o.endTerm;
     }
 
     /**
@@ -50,6 +53,12 @@ final class Insertion {
      */
     static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
                      int[] positions, int count) {
+        best(in, r, u, otherMax, moveAll, wAll, out, positions, count, null);
+    }
+
+    /** The same, scored against the smoothed makespan {@code sm} when it is not null. */
+    static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
+                     int[] positions, int count, SoftMakespan sm) {
         out.clear();
         int v = r.v;
         if (!in.capable[v][u]) {
@@ -67,22 +76,25 @@ final class Insertion {
         } else if (rTrack) {
             lastPos = n - 1;
         }
+        double old = sm == null ? 0.0 : sm.own(r);
+        double softNow = sm == null ? 0.0 : sm.with(old, old);
         if (count < 0) {
             for (int p = firstPos; p <= lastPos; p++) {
-                at(in, r, u, p, otherMax, moveAll, wAll, out);
+                at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow);
             }
         } else {
             for (int k = 0; k < count; k++) {
                 int p = positions[k];
                 if (p >= firstPos && p <= lastPos) {
-                    at(in, r, u, p, otherMax, moveAll, wAll, out);
+                    at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow);
                 }
             }
         }
     }
 
     /** Tries {@code u} at position {@code p} of {@code r} in each of its modes; keeps it in {@code out} if better. */
-    private static void at(Instance in, Route r, int u, int p, double otherMax, double moveAll, double wAll, Insertion out) {
+    private static void at(Instance in, Route r, int u, int p, double otherMax, double moveAll, double wAll, Insertion out,
+                           SoftMakespan sm, double old, double softNow) {
         int v = r.v;
         int n = r.n;
         double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
@@ -118,8 +130,20 @@ final class Insertion {
                 dMove = tIn + tOut - oldLink;
             }
             double dW = in.wc ? in.priority[u] * e + suffixShift(in, r, p, e + tOut) : 0.0;
-            double score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
+            double score;
+            double term = 0.0;
+            if (sm == null) {
+                score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
+            } else {
+                // the smoothed makespan grows with the route's end: the current one bounds it from below
+                if (newEnd >= r.endTime && in.objective.cost(softNow, moveAll + dMove, wAll + dW) >= out.score - 1e-12) {
+                    continue;
+                }
+                term = sm.term(newEnd);
+                score = in.objective.cost(sm.with(old, term), moveAll + dMove, wAll + dW);
+            }
             if (score < out.score - 1e-12) {
+                out.endTerm = term;
                 out.pos = p;
                 out.mode = m;
                 out.newEnd = newEnd;

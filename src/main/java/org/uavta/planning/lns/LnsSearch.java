@@ -20,6 +20,8 @@ final class LnsSearch {
     private final SplittableRandom rng;
     private final LongSupplier clock;
     private final boolean[] excluded;
+    /** The smoothed makespan the search weighs candidates by, or null for the objective itself (see {@link NativeOptions#smoothMakespan()}). */
+    private SoftMakespan sm;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
         this.in = in;
@@ -45,10 +47,13 @@ final class LnsSearch {
         if (polishing) {
             polish(cur);
         }
+        double firstMakespan = cur.makespan();
+        sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
+                ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
         long firstNanos = clock.getAsLong() - t0;
         Solution best = cur.copy();
-        double curCost = cur.cost(in);
-        double bestCost = curCost;
+        double curCost = searchCost(cur);
+        double bestCost = cur.cost(in);
         long bestNanos = firstNanos;
         int improvements = 1;
         int assignedCount = c;
@@ -89,9 +94,9 @@ final class LnsSearch {
             boolean intensify = !polishing && progress >= opt.intensifyFrom();
             int[] removed = ruin(cand, intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved());
             recreate(cand, withUnassigned(cand, removed), intensify ? 1 : chooseRegret(), noise * rng.nextDouble());
-            double candCost = cand.cost(in);
+            double candCost = searchCost(cand);
             if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && polish(cand)) {
-                candCost = cand.cost(in);
+                candCost = searchCost(cand);
             }
             iter++;
             sinceBest++;
@@ -100,9 +105,10 @@ final class LnsSearch {
                 cur = cand;
                 cand = swap;
                 curCost = candCost;
-                if (curCost < bestCost - 1e-9) {
+                double trueCost = sm != null ? cur.cost(in) : curCost;
+                if (trueCost < bestCost - 1e-9) {
                     best.copyFrom(cur);
-                    bestCost = curCost;
+                    bestCost = trueCost;
                     bestNanos = clock.getAsLong() - t0;
                     improvements++;
                     sinceBest = 0;
@@ -120,6 +126,15 @@ final class LnsSearch {
             }
         }
         return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
+    }
+
+    /** Cost the search accepts by: with {@link #sm}, the objective of the smoothed makespan. */
+    private double searchCost(Solution s) {
+        if (sm == null) {
+            return s.cost(in);
+        }
+        return in.objective.cost(sm.of(s).value(), s.moveTime(), in.wc ? s.weighted() : 0.0)
+                + Solution.UNASSIGNED_PENALTY * s.unassignedCount;
     }
 
     private int chooseRegret() {
@@ -574,7 +589,7 @@ final class LnsSearch {
      * allows ({@code near} as for {@link #candidates}).
      */
     private void bestInsertion(Solution s, int u, int near, int r, double otherMax, double moveAll, double wAll, Insertion out) {
-        Insertion.best(in, s.routes[r], u, otherMax, moveAll, wAll, out, positionBuffer, positions(s, u, near, r));
+        Insertion.best(in, s.routes[r], u, otherMax, moveAll, wAll, out, positionBuffer, positions(s, u, near, r), sm);
     }
 
     /**
@@ -584,6 +599,9 @@ final class LnsSearch {
     void recreate(Solution s, int[] pending, int k, double noise) {
         if (pending.length == 0) {
             return;
+        }
+        if (sm != null) {
+            sm.of(s);
         }
         if (k <= 1) {
             greedy(s, pending, noise);
@@ -636,8 +654,12 @@ final class LnsSearch {
 
     private void apply(Solution s, int r, int u, Insertion ins) {
         Route route = s.routes[r];
+        double old = sm == null ? 0.0 : sm.own(route);
         route.insert(ins.pos, u, ins.mode);
         route.update(in);
+        if (sm != null) {
+            sm.changed(old, route);
+        }
         s.routeOf[u] = r;
         s.touched[r] = true;
         s.reindex(r);
@@ -685,9 +707,15 @@ final class LnsSearch {
             }
         }
         double[] scores = new double[nV];
+        double[] ownTerm = sm == null ? null : new double[nV];
         int left = q;
         while (left > 0) {
             top = top2(s);
+            if (sm != null) {
+                for (int r = 0; r < nV; r++) {
+                    ownTerm[r] = sm.own(s.routes[r]);
+                }
+            }
             moveAll = s.moveTime();
             wAll = in.wc ? s.weighted() : 0.0;
             int pick = -1;
@@ -706,8 +734,13 @@ final class LnsSearch {
                     if (!c.feasible()) {
                         continue;
                     }
-                    double other = r == (int) top[2] ? top[1] : top[0];
-                    double sc = in.objective.cost(Math.max(other, c.newEnd), moveAll + c.dMove, wAll + c.dWeighted);
+                    double sc;
+                    if (sm == null) {
+                        double other = r == (int) top[2] ? top[1] : top[0];
+                        sc = in.objective.cost(Math.max(other, c.newEnd), moveAll + c.dMove, wAll + c.dWeighted);
+                    } else {
+                        sc = in.objective.cost(sm.with(ownTerm[r], c.endTerm), moveAll + c.dMove, wAll + c.dWeighted);
+                    }
                     if (noise > 0) {
                         sc *= 1.0 + noise * rng.nextDouble();
                     }

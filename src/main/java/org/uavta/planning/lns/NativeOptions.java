@@ -23,15 +23,19 @@ package org.uavta.planning.lns;
  *                                {@code intensifyMaxRemoved} tasks and recreation is greedy, about four times the
  *                                iterations per second of regret recreation; above 1 never
  * @param intensifyMaxRemoved     most tasks a ruin removes in that phase
+ * @param smoothMakespan          for instances without local search during the search: the search weighs a
+ *                                candidate by a log-sum-exp of the route ends instead of their maximum, smoothed
+ *                                over this fraction of the first solution's makespan (the plans it returns are
+ *                                still judged by the objective itself); 0 never
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
                             double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
-                            double intensifyFrom, int intensifyMaxRemoved) {
+                            double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan) {
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            100, 16.0, 0.5, 15);
+            100, 16.0, 0.5, 15, 0.03);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -47,6 +51,9 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
             throw new IllegalArgumentException("need intensifyFrom (" + intensifyFrom + ") >= 0 and intensifyMaxRemoved ("
                     + intensifyMaxRemoved + ") >= minRemoved (" + minRemoved + ")");
         }
+        if (!(smoothMakespan >= 0) || Double.isInfinite(smoothMakespan)) {
+            throw new IllegalArgumentException("smoothMakespan (" + smoothMakespan + ") must be finite and >= 0");
+        }
         if (scaleFrom < 1) {
             throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");
         }
@@ -59,6 +66,14 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
     /** The same options with another intensification phase (see {@link #intensifyFrom()}). */
     public NativeOptions withIntensify(double from, int cap) {
         return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
-                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat, from, cap);
+                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat, from, cap,
+                smoothMakespan);
+    }
+
+    /** The same options with another smoothing of the makespan (see {@link #smoothMakespan()}). */
+    public NativeOptions withSmoothMakespan(double fraction) {
+        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
+                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat,
+                intensifyFrom, intensifyMaxRemoved, fraction);
     }
 }

@@ -128,6 +128,31 @@ class NativeBackendTest {
     }
 
     @Test
+    void largeInstancesWeighCandidatesByASmoothedMakespanButReportTheObjectiveItself() {
+        // above polishUpTo tasks the search accepts by the log-sum-exp of the route ends; the plan
+        // it returns and the metric it reports are the thesis metric of that plan
+        PlanningProblem p = InstanceGenerator.generate("gen-300-12", 300, 12, 300);
+        SolveLimits l = SolveLimits.iterations(400, 3);
+        NativeBackend hard = new NativeBackend(NativeOptions.DEFAULT.withSmoothMakespan(0.0), System::nanoTime);
+        PlanningOutcome smoothed = backend.solve(p, l);
+        Plan a = TestProblems.solvedAndValid(p, smoothed);
+        assertThat(((PlanningOutcome.Solved) smoothed).metric()).isCloseTo(a.thesisMetric(), within(1e-6));
+        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)))).isEqualTo(PlanJson.write(a));
+        PlanningOutcome plain = hard.solve(p, l);
+        Plan b = TestProblems.solvedAndValid(p, plain);
+        assertThat(((PlanningOutcome.Solved) plain).metric()).isCloseTo(b.thesisMetric(), within(1e-6));
+        assertThat(PlanJson.write(b)).isNotEqualTo(PlanJson.write(a));
+    }
+
+    @Test
+    void optionsRefuseASmoothingThatIsNotAFraction() {
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withSmoothMakespan(-0.1)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("smoothMakespan (-0.1)");
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withSmoothMakespan(Double.NaN)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("smoothMakespan (NaN)");
+    }
+
+    @Test
     void optionsRefuseAnIntensificationThatCannotRun() {
         assertThatThrownBy(() -> NativeOptions.DEFAULT.withIntensify(0.5, 1)).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("intensifyMaxRemoved (1) >= minRemoved (2)");
