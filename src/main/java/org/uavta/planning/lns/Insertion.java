@@ -44,19 +44,14 @@ final class Insertion {
      * @param wAll     total weighted completion of the solution
      */
     static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out) {
-        best(in, r, u, otherMax, moveAll, wAll, out, null, -1);
+        best(in, r, u, otherMax, moveAll, wAll, out, null, -1, null);
     }
 
     /**
      * The same over the first {@code count} of {@code positions} only (granular insertion);
-     * all positions when {@code count < 0}. Positions a track task forbids are skipped.
+     * all positions when {@code count < 0}. Positions a track task forbids are skipped. Scored
+     * against the smoothed makespan {@code sm} when it is not null, else against {@code otherMax}.
      */
-    static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
-                     int[] positions, int count) {
-        best(in, r, u, otherMax, moveAll, wAll, out, positions, count, null);
-    }
-
-    /** The same, scored against the smoothed makespan {@code sm} when it is not null. */
     static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
                      int[] positions, int count, SoftMakespan sm) {
         out.clear();
@@ -77,7 +72,7 @@ final class Insertion {
             lastPos = n - 1;
         }
         double old = sm == null ? 0.0 : sm.own(r);
-        double softNow = sm == null ? 0.0 : sm.with(old, old);
+        double softNow = sm == null ? 0.0 : sm.value();
         if (count < 0) {
             for (int p = firstPos; p <= lastPos; p++) {
                 at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow);

@@ -130,11 +130,7 @@ final class LnsSearch {
 
     /** Cost the search accepts by: with {@link #sm}, the objective of the smoothed makespan. */
     private double searchCost(Solution s) {
-        if (sm == null) {
-            return s.cost(in);
-        }
-        return in.objective.cost(sm.of(s).value(), s.moveTime(), in.wc ? s.weighted() : 0.0)
-                + Solution.UNASSIGNED_PENALTY * s.unassignedCount;
+        return sm == null ? s.cost(in) : s.cost(in, sm.of(s).value());
     }
 
     private int chooseRegret() {

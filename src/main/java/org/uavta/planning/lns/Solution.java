@@ -101,11 +101,20 @@ final class Solution {
 
     /** The objective's value of the planned part. */
     double objective(Instance in) {
-        return in.objective.cost(makespan(), moveTime(), in.wc ? weighted() : 0.0);
+        return objective(in, makespan());
+    }
+
+    private double objective(Instance in, double makespan) {
+        return in.objective.cost(makespan, moveTime(), in.wc ? weighted() : 0.0);
     }
 
     /** Objective plus the penalty for tasks left out. */
     double cost(Instance in) {
-        return objective(in) + UNASSIGNED_PENALTY * unassignedCount;
+        return cost(in, makespan());
+    }
+
+    /** The same with {@code makespan} in place of the latest route end (the search's smoothed one). */
+    double cost(Instance in, double makespan) {
+        return objective(in, makespan) + UNASSIGNED_PENALTY * unassignedCount;
     }
 }

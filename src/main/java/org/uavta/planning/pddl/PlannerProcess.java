@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayDeque;
@@ -13,7 +14,15 @@ import java.util.Deque;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.TimeUnit;
+import java.util.function.BooleanSupplier;
+import java.util.function.Consumer;
 import java.util.function.LongSupplier;
+import java.util.function.Predicate;
+import java.util.stream.Stream;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -35,13 +44,13 @@ public final class PlannerProcess {
     private static final Logger LOG = LoggerFactory.getLogger(PlannerProcess.class);
     private static final int STDERR_TAIL = 40;
     /** {@code setsid}, if installed: the planner then leads a process group of its own. */
-    private static final java.util.Optional<Path> SETSID = PlannerLocator.onPath("setsid", System.getenv());
+    private static final Optional<Path> SETSID = PlannerLocator.onPath("setsid", System.getenv());
     /**
      * The planners running now. In a group of its own a planner no longer gets the terminal's
      * SIGINT with the JVM, so when the JVM ends (Ctrl-C, SIGTERM, System.exit) a shutdown hook
      * kills them and their groups.
      */
-    private static final java.util.Set<ProcessHandle> RUNNING = java.util.concurrent.ConcurrentHashMap.newKeySet();
+    private static final Set<ProcessHandle> RUNNING = ConcurrentHashMap.newKeySet();
 
     static {
         Runtime.getRuntime().addShutdownHook(new Thread(PlannerProcess::killRunning, "uavta-planner-cleanup"));
@@ -80,23 +89,23 @@ public final class PlannerProcess {
         }
 
         /** When the first line for which {@code test} holds came, if one did. */
-        public java.util.Optional<Duration> firstLine(java.util.function.Predicate<String> test) {
+        public Optional<Duration> firstLine(Predicate<String> test) {
             for (int i = 0; i < stdout.size(); i++) {
                 if (test.test(stdout.get(i))) {
-                    return java.util.Optional.of(stdoutAt.get(i));
+                    return Optional.of(stdoutAt.get(i));
                 }
             }
-            return java.util.Optional.empty();
+            return Optional.empty();
         }
 
         /** When the last line for which {@code test} holds came, if one did. */
-        public java.util.Optional<Duration> lastLine(java.util.function.Predicate<String> test) {
+        public Optional<Duration> lastLine(Predicate<String> test) {
             for (int i = stdout.size() - 1; i >= 0; i--) {
                 if (test.test(stdout.get(i))) {
-                    return java.util.Optional.of(stdoutAt.get(i));
+                    return Optional.of(stdoutAt.get(i));
                 }
             }
-            return java.util.Optional.empty();
+            return Optional.empty();
         }
     }
 
@@ -158,7 +167,7 @@ public final class PlannerProcess {
                     timedOut = p.isAlive();
                     break;
                 }
-                if (p.waitFor(Math.min(left, 50_000_000L), java.util.concurrent.TimeUnit.NANOSECONDS)) {
+                if (p.waitFor(Math.min(left, 50_000_000L), TimeUnit.NANOSECONDS)) {
                     break;
                 }
             }
@@ -202,7 +211,7 @@ public final class PlannerProcess {
     private static void endTree(ProcessHandle root, Map<Long, ProcessHandle> tree, Duration grace) {
         long group = root.pid();
         boolean ownGroup = SETSID.isPresent();
-        java.util.function.BooleanSupplier anyLeft = () -> tree.values().stream().anyMatch(PlannerProcess::running)
+        BooleanSupplier anyLeft = () -> tree.values().stream().anyMatch(PlannerProcess::running)
                 || ownGroup && groupRunning(group);
         track(root, tree);
         // a group with no running process cannot fork one: nothing to signal then
@@ -224,7 +233,7 @@ public final class PlannerProcess {
     }
 
     /** Polls every 20 ms, doing {@code each} first, while {@code condition} holds and {@code limit} has not passed. */
-    private static void waitWhile(java.util.function.BooleanSupplier condition, Duration limit, Runnable each) {
+    private static void waitWhile(BooleanSupplier condition, Duration limit, Runnable each) {
         long until = System.nanoTime() + limit.toNanos();
         while (System.nanoTime() < until && condition.getAsBoolean()) {
             each.run();
@@ -246,7 +255,7 @@ public final class PlannerProcess {
         try {
             Process k = new ProcessBuilder("bash", "-c", "kill -s " + signal + " -- -" + group + " 2>/dev/null; exit 0")
                     .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
-            if (!k.waitFor(2, java.util.concurrent.TimeUnit.SECONDS)) {
+            if (!k.waitFor(2, TimeUnit.SECONDS)) {
                 k.destroyForcibly();
                 LOG.warn("kill -s {} -- -{} did not return within 2 s", signal, group);
             }
@@ -260,10 +269,10 @@ public final class PlannerProcess {
     /** Whether a process of the group still runs (not a zombie), from {@code /proc}; false where there is none. */
     private static boolean groupRunning(long group) {
         Path proc = Path.of("/proc");
-        if (!java.nio.file.Files.isDirectory(proc)) {
+        if (!Files.isDirectory(proc)) {
             return false;
         }
-        try (java.util.stream.Stream<Path> s = java.nio.file.Files.list(proc)) {
+        try (Stream<Path> s = Files.list(proc)) {
             return s.filter(d -> d.getFileName().toString().chars().allMatch(Character::isDigit))
                     .anyMatch(d -> stat(d.resolve("stat")).filter(f -> !f[0].equals("Z") && f[2].equals(Long.toString(group))).isPresent());
         } catch (IOException | RuntimeException e) {
@@ -286,18 +295,18 @@ public final class PlannerProcess {
      * The fields of a {@code /proc/PID/stat} after the command name (state, ppid, pgrp, ...),
      * or empty when it cannot be read (the process is gone, or there is no {@code /proc}).
      */
-    private static java.util.Optional<String[]> stat(Path stat) {
+    private static Optional<String[]> stat(Path stat) {
         try {
-            String s = java.nio.file.Files.readString(stat);
+            String s = Files.readString(stat);
             int close = s.lastIndexOf(')');
             String[] f = close < 0 || close + 2 >= s.length() ? new String[0] : s.substring(close + 2).split(" ", 4);
-            return f.length >= 3 ? java.util.Optional.of(f) : java.util.Optional.empty();
+            return f.length >= 3 ? Optional.of(f) : Optional.empty();
         } catch (IOException | RuntimeException e) {
-            return java.util.Optional.empty();
+            return Optional.empty();
         }
     }
 
-    private static Thread drain(InputStream in, java.util.function.Consumer<String> sink, String name) {
+    private static Thread drain(InputStream in, Consumer<String> sink, String name) {
         Thread t = new Thread(() -> {
             try (BufferedReader r = new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8))) {
                 String line;
