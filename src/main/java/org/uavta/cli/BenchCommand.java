@@ -7,8 +7,6 @@ import java.lang.management.MemoryType;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
-import java.util.Arrays;
-import java.util.DoubleSummaryStatistics;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -17,6 +15,7 @@ import org.uavta.bench.Bench;
 import org.uavta.bench.BenchInstance;
 import org.uavta.bench.BenchInstances;
 import org.uavta.bench.BenchRow;
+import org.uavta.bench.Convergence;
 import org.uavta.bench.PeerBackend;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.planning.SolveLimits;
@@ -68,7 +67,8 @@ final class BenchCommand implements Callable<Integer> {
             description = "parallel searches of the embedded planner (default: ${DEFAULT-VALUE})")
     int threads;
 
-    @Option(names = "--convergence", description = "also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s per seed)")
+    @Option(names = "--convergence", description = {"also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s per seed): per seed, and with",
+            "several seeds each 10 s result against the mean of the 60 s ones"})
     boolean convergence;
 
     @Option(names = "--convergence-seeds", paramLabel = "N", defaultValue = "1",
@@ -143,19 +143,20 @@ final class BenchCommand implements Callable<Integer> {
         if (convergence) {
             BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
             NativeBackend nb = new NativeBackend();
-            double[] gaps = new double[convergenceSeeds];
+            double[] tenS = new double[convergenceSeeds];
+            double[] sixtyS = new double[convergenceSeeds];
             for (int i = 0; i < convergenceSeeds; i++) {
                 long sd = seed + i;
                 double first = metric(nb, big, limits.withSeed(sd));
-                double a = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                double b = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                gaps[i] = 100 * (a / b - 1);
+                tenS[i] = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
+                sixtyS[i] = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
                 out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
-                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), a, b, gaps[i]);
+                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), tenS[i], sixtyS[i],
+                        100 * (tenS[i] / sixtyS[i] - 1));
                 out.flush();
             }
             if (convergenceSeeds > 1) {
-                out.println(convergenceSummary(gaps, TARGET_GAP_PERCENT));
+                new Convergence(tenS, sixtyS).summary("10 s", "60 s", TARGET_GAP_PERCENT).forEach(out::println);
             }
         }
         long peak = 0;
@@ -177,14 +178,6 @@ final class BenchCommand implements Callable<Integer> {
 
     /** The target: after 10 s within this many per cent of what the same search reaches in 60 s. */
     static final double TARGET_GAP_PERCENT = 2.0;
-
-    /** One line over the seeds' 10 s / 60 s gaps (per cent): mean, range, and how many meet the target. */
-    static String convergenceSummary(double[] gaps, double target) {
-        DoubleSummaryStatistics st = Arrays.stream(gaps).summaryStatistics();
-        long within = Arrays.stream(gaps).filter(g -> g <= target).count();
-        return String.format(Locale.ROOT, "convergence over %d seeds: 10 s is %.2f %% above 60 s on average (%.2f to %.2f %%); "
-                + "%d of %d within %.0f %%", gaps.length, st.getAverage(), st.getMin(), st.getMax(), within, gaps.length, target);
-    }
 
     /** Whether a count option is at least 1; prints the problem otherwise. */
     private static boolean atLeastOne(String option, int value, PrintWriter err) {

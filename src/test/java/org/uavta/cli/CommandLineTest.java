@@ -143,15 +143,6 @@ class CommandLineTest {
     }
 
     @Test
-    void convergenceSummaryCountsTheSeedsWithinTheTarget() {
-        // the six seeds the second session measured
-        String line = BenchCommand.convergenceSummary(new double[]{1.12, 1.15, 0.87, 1.76, 1.85, 2.37}, 2.0);
-        assertThat(line).isEqualTo("convergence over 6 seeds: 10 s is 1.52 % above 60 s on average (0.87 to 2.37 %); "
-                + "5 of 6 within 2 %");
-        assertThat(BenchCommand.convergenceSummary(new double[]{2.0, -0.25}, 2.0)).endsWith("2 of 2 within 2 %");
-    }
-
-    @Test
     void benchRefusesAConvergenceWithoutSeedsBeforeItRunsAnything() {
         Run r = run("bench", "--instances", "grid-25", "--backends", "native", "--convergence", "--convergence-seeds", "0");
         assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);

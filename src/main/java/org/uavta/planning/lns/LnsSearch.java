@@ -22,6 +22,8 @@ final class LnsSearch {
     private final boolean[] excluded;
     /** The smoothed makespan the search weighs candidates by, or null for the objective itself (see {@link NativeOptions#smoothMakespan()}). */
     private SoftMakespan sm;
+    /** Tail exchange for new best candidates of large instances, or null (see {@link NativeOptions#tailNeighbours()}). */
+    private TailExchange tails;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
         this.in = in;
@@ -50,6 +52,7 @@ final class LnsSearch {
         double firstMakespan = cur.makespan();
         sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
                 ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
+        tails = !polishing && opt.tailNeighbours() > 0 && !in.wc ? new TailExchange(in, clock, opt.tailNeighbours()) : null;
         long firstNanos = clock.getAsLong() - t0;
         Solution best = cur.copy();
         double curCost = searchCost(cur);
@@ -96,6 +99,12 @@ final class LnsSearch {
             recreate(cand, withUnassigned(cand, removed), intensify ? 1 : chooseRegret(), noise * rng.nextDouble());
             double candCost = searchCost(cand);
             if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && polish(cand)) {
+                candCost = searchCost(cand);
+            }
+            if (tails != null && cand.cost(in) < bestCost - 1e-9) {
+                // a new best: make it a local optimum of the tail exchange, from the routes this
+                // iteration changed, before the search goes on from it (measured: see the README)
+                tails.descend(cand, deadlineNanos);
                 candCost = searchCost(cand);
             }
             iter++;

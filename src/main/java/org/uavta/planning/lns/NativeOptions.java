@@ -27,15 +27,18 @@ package org.uavta.planning.lns;
  *                                candidate by a log-sum-exp of the route ends instead of their maximum, smoothed
  *                                over this fraction of the first solution's makespan (the plans it returns are
  *                                still judged by the objective itself); 0 never
+ * @param tailNeighbours          for instances without local search during the search: each candidate better than the
+ *                                best so far is first improved by exchanging route tails (2-opt*), cutting after a task
+ *                                and joining it to one of its this many nearest tasks in another route; 0 never
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
                             double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
-                            double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan) {
+                            double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours) {
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            100, 16.0, 0.5, 15, 0.03);
+            100, 16.0, 0.5, 15, 0.03, 24);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -54,6 +57,9 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         if (!(smoothMakespan >= 0) || Double.isInfinite(smoothMakespan)) {
             throw new IllegalArgumentException("smoothMakespan (" + smoothMakespan + ") must be finite and >= 0");
         }
+        if (tailNeighbours < 0 || tailNeighbours > Instance.NEIGHBOURS) {
+            throw new IllegalArgumentException("tailNeighbours (" + tailNeighbours + ") must lie in 0.." + Instance.NEIGHBOURS);
+        }
         if (scaleFrom < 1) {
             throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");
         }
@@ -67,13 +73,20 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
     public NativeOptions withIntensify(double from, int cap) {
         return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
                 endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat, from, cap,
-                smoothMakespan);
+                smoothMakespan, tailNeighbours);
     }
 
     /** The same options with another smoothing of the makespan (see {@link #smoothMakespan()}). */
     public NativeOptions withSmoothMakespan(double fraction) {
         return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
                 endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat,
-                intensifyFrom, intensifyMaxRemoved, fraction);
+                intensifyFrom, intensifyMaxRemoved, fraction, tailNeighbours);
+    }
+
+    /** The same options with another tail exchange for new best candidates (see {@link #tailNeighbours()}). */
+    public NativeOptions withTailExchange(int neighbours) {
+        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
+                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat,
+                intensifyFrom, intensifyMaxRemoved, smoothMakespan, neighbours);
     }
 }

@@ -100,6 +100,14 @@ final class Route {
         }
     }
 
+    /** Replaces the tasks by {@code len} of {@code tasks} and {@code modes} from {@code off}; call {@link #update} next. */
+    void set(int[] tasks, int[] modes, int off, int len) {
+        ensure(len);
+        System.arraycopy(tasks, off, task, 0, len);
+        System.arraycopy(modes, off, mode, 0, len);
+        n = len;
+    }
+
     boolean endsWithTrack(Instance in) {
         return n > 0 && in.track[task[n - 1]];
     }

@@ -145,6 +145,29 @@ class NativeBackendTest {
     }
 
     @Test
+    void largeInstancesMakeEachNewBestALocalOptimumOfTheTailExchange() {
+        // above polishUpTo tasks a candidate better than the best so far gets the 2-opt* descent first:
+        // other plans than without it, each valid, the same ones twice under an iteration budget
+        PlanningProblem p = InstanceGenerator.generate("gen-300-12", 300, 12, 300);
+        SolveLimits l = SolveLimits.iterations(400, 3);
+        PlanningOutcome with = backend.solve(p, l);
+        Plan a = TestProblems.solvedAndValid(p, with);
+        assertThat(((PlanningOutcome.Solved) with).metric()).isCloseTo(a.thesisMetric(), within(1e-6));
+        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)))).isEqualTo(PlanJson.write(a));
+        NativeBackend without = new NativeBackend(NativeOptions.DEFAULT.withTailExchange(0), System::nanoTime);
+        Plan b = TestProblems.solvedAndValid(p, without.solve(p, l));
+        assertThat(PlanJson.write(b)).isNotEqualTo(PlanJson.write(a));
+    }
+
+    @Test
+    void optionsRefuseATailExchangeBeyondTheNeighboursKept() {
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withTailExchange(-1)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("tailNeighbours (-1) must lie in 0..64");
+        assertThatThrownBy(() -> NativeOptions.DEFAULT.withTailExchange(65)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("tailNeighbours (65)");
+    }
+
+    @Test
     void optionsRefuseASmoothingThatIsNotAFraction() {
         assertThatThrownBy(() -> NativeOptions.DEFAULT.withSmoothMakespan(-0.1)).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("smoothMakespan (-0.1)");
