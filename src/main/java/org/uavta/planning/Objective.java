@@ -50,7 +50,9 @@ public interface Objective {
     String name();
 
     /**
-     * The cost of a plan.
+     * The cost of a plan. It must not decrease when any of its arguments grows: the embedded
+     * planner bounds candidates from below by it (a route's end and the move time only grow
+     * where it prunes).
      *
      * @param makespan           end of the last task or move of any vehicle, seconds
      * @param moveTime           sum of the durations of all moves, seconds

@@ -78,6 +78,7 @@ final class TailExchange {
         int[] near = in.neighbours(u);
         double moveAll = s.moveTime();
         double cur = s.cost(in);
+        double penalty = Solution.UNASSIGNED_PENALTY * s.unassignedCount;
         int tried = 0;
         for (int w : near) {
             if (tried >= neighbours) {
@@ -107,7 +108,7 @@ final class TailExchange {
             double move = moveAll - a.moveTime - b.moveTime + moveA + moveB;
             double other = makespanWithout(s, ra, rb);
             double lbEnd = Math.max(other, Math.max(a.end[i], p > 0 ? b.end[p - 1] : 0.0));
-            if (in.objective.cost(lbEnd, move, 0.0) >= cur - 1e-9) {
+            if (in.objective.cost(lbEnd, move, 0.0) + penalty >= cur - 1e-9) {
                 continue;
             }
             double endA = simulate(va, a.end[i], a.exitPt[i], b, p);
@@ -123,8 +124,7 @@ final class TailExchange {
             } else {
                 endB = p > 0 ? b.end[p - 1] : 0.0;
             }
-            double cost = in.objective.cost(Math.max(other, Math.max(endA, endB)), move, 0.0)
-                    + Solution.UNASSIGNED_PENALTY * s.unassignedCount;
+            double cost = in.objective.cost(Math.max(other, Math.max(endA, endB)), move, 0.0) + penalty;
             if (cost < cur - 1e-9 && apply(s, ra, i, rb, p)) {
                 return true;
             }
