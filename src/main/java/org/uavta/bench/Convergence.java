@@ -41,18 +41,23 @@ public record Convergence(double[] shortRuns, double[] longRuns) {
         return longRuns.clone();
     }
 
+    /** How many per cent {@code shortRun} lies above {@code longRun}. */
+    public static double gapPercent(double shortRun, double longRun) {
+        return 100 * (shortRun / longRun - 1);
+    }
+
     /** Per-cent gap of each seed's short run over its own long run. */
     public double[] pairedGaps() {
         double[] g = new double[shortRuns.length];
         for (int i = 0; i < g.length; i++) {
-            g[i] = 100 * (shortRuns[i] / longRuns[i] - 1);
+            g[i] = gapPercent(shortRuns[i], longRuns[i]);
         }
         return g;
     }
 
     /** Per-cent gap of the mean short result over the mean long result. */
     public double meanGap() {
-        return 100 * (mean(shortRuns) / mean(longRuns) - 1);
+        return gapPercent(mean(shortRuns), mean(longRuns));
     }
 
     /**
@@ -114,7 +119,7 @@ public record Convergence(double[] shortRuns, double[] longRuns) {
                 String.format(Locale.ROOT, "  against the search: mean %s %.2f %% above mean %s (95 %% interval %.2f to %.2f %%); "
                                 + "%d of %d runs of %s within %.0f %% of the %s mean (worst %.2f %%)",
                         shortLabel, meanGap(), longLabel, meanGap() - meanGapHalfWidth(), meanGap() + meanGapHalfWidth(),
-                        withinOfLongMean(target), n, shortLabel, target, longLabel, 100 * (worstShort / mean(longRuns) - 1)));
+                        withinOfLongMean(target), n, shortLabel, target, longLabel, gapPercent(worstShort, mean(longRuns))));
     }
 
     private static double mean(double[] x) {

@@ -152,7 +152,7 @@ final class BenchCommand implements Callable<Integer> {
                 sixtyS[i] = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
                 out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
                         + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), tenS[i], sixtyS[i],
-                        100 * (tenS[i] / sixtyS[i] - 1));
+                        Convergence.gapPercent(tenS[i], sixtyS[i]));
                 out.flush();
             }
             if (convergenceSeeds > 1) {

@@ -37,20 +37,14 @@ final class Insertion {
     }
 
     /**
-     * Finds the best position and mode of task {@code u} in route {@code r}.
+     * Finds the best position and mode of task {@code u} in route {@code r}, over the first
+     * {@code count} of {@code positions} only (granular insertion), or all positions when
+     * {@code count < 0}. Positions a track task forbids are skipped. Scored against the smoothed
+     * makespan {@code sm} when it is not null, else against {@code otherMax}.
      *
      * @param otherMax makespan of the other routes
      * @param moveAll  total move time of the solution
      * @param wAll     total weighted completion of the solution
-     */
-    static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out) {
-        best(in, r, u, otherMax, moveAll, wAll, out, null, -1, null);
-    }
-
-    /**
-     * The same over the first {@code count} of {@code positions} only (granular insertion);
-     * all positions when {@code count < 0}. Positions a track task forbids are skipped. Scored
-     * against the smoothed makespan {@code sm} when it is not null, else against {@code otherMax}.
      */
     static void best(Instance in, Route r, int u, double otherMax, double moveAll, double wAll, Insertion out,
                      int[] positions, int count, SoftMakespan sm) {

@@ -74,9 +74,14 @@ final class Solution {
 
     /** Largest end time of the non-empty routes other than {@code skip}. */
     double makespanWithout(int skip) {
+        return makespanWithout(skip, skip);
+    }
+
+    /** Largest end time of the non-empty routes other than {@code skip} and {@code skip2}. */
+    double makespanWithout(int skip, int skip2) {
         double m = 0;
         for (int i = 0; i < routes.length; i++) {
-            if (i != skip && routes[i].n > 0) {
+            if (i != skip && i != skip2 && routes[i].n > 0) {
                 m = Math.max(m, routes[i].endTime);
             }
         }

@@ -106,7 +106,7 @@ final class TailExchange {
                         + (a.moveTime - prefix[ra][i + 2]) / ratioAB;
             }
             double move = moveAll - a.moveTime - b.moveTime + moveA + moveB;
-            double other = makespanWithout(s, ra, rb);
+            double other = s.makespanWithout(ra, rb);
             double lbEnd = Math.max(other, Math.max(a.end[i], p > 0 ? b.end[p - 1] : 0.0));
             if (in.objective.cost(lbEnd, move, 0.0) + penalty >= cur - 1e-9) {
                 continue;
@@ -217,15 +217,5 @@ final class TailExchange {
             out[k + 1] = out[k] + r.linkIn[k];
         }
         return out;
-    }
-
-    private static double makespanWithout(Solution s, int x, int y) {
-        double m = 0;
-        for (int r = 0; r < s.routes.length; r++) {
-            if (r != x && r != y && s.routes[r].n > 0) {
-                m = Math.max(m, s.routes[r].endTime);
-            }
-        }
-        return m;
     }
 }
