@@ -67,15 +67,18 @@ final class Insertion {
         }
         double old = sm == null ? 0.0 : sm.own(r);
         double softNow = sm == null ? 0.0 : sm.value();
+        // the smoothed makespan is convex in this route's end, with slope old / sum at its
+        // current end: the tangent there bounds it from below for every new end
+        double share = sm == null || r.n == 0 ? 0.0 : old / sm.sum;
         if (count < 0) {
             for (int p = firstPos; p <= lastPos; p++) {
-                at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow);
+                at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow, share);
             }
         } else {
             for (int k = 0; k < count; k++) {
                 int p = positions[k];
                 if (p >= firstPos && p <= lastPos) {
-                    at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow);
+                    at(in, r, u, p, otherMax, moveAll, wAll, out, sm, old, softNow, share);
                 }
             }
         }
@@ -83,7 +86,7 @@ final class Insertion {
 
     /** Tries {@code u} at position {@code p} of {@code r} in each of its modes; keeps it in {@code out} if better. */
     private static void at(Instance in, Route r, int u, int p, double otherMax, double moveAll, double wAll, Insertion out,
-                           SoftMakespan sm, double old, double softNow) {
+                           SoftMakespan sm, double old, double softNow, double share) {
         int v = r.v;
         int n = r.n;
         double prevEnd = p == 0 ? in.vAvail[v] : r.end[p - 1];
@@ -124,8 +127,10 @@ final class Insertion {
             if (sm == null) {
                 score = in.objective.cost(Math.max(otherMax, newEnd), moveAll + dMove, wAll + dW);
             } else {
-                // the smoothed makespan grows with the route's end: the current one bounds it from below
-                if (newEnd >= r.endTime && in.objective.cost(softNow, moveAll + dMove, wAll + dW) >= out.score - 1e-12) {
+                // a lower bound first (the tangent, less a margin for rounding), which spares
+                // most candidates the exponential and the logarithm
+                double bound = softNow + share * (newEnd - r.endTime);
+                if (in.objective.cost(bound - 1e-9 * Math.abs(bound), moveAll + dMove, wAll + dW) >= out.score - 1e-12) {
                     continue;
                 }
                 term = sm.term(newEnd);

@@ -64,6 +64,8 @@ final class LnsSearch {
             return new Result(best, bestCost, firstNanos, bestNanos, 0, improvements, false);
         }
         Solution cand = cur.copy();
+        // the routes in which cand may differ from cur (copied at the start of each iteration)
+        boolean[] differ = new boolean[in.nV];
         double base = Math.max(1e-9, cur.objective(in));
         // temperatures and noise are fractions of the cost; a cost grows with the number of
         // tasks while a single move changes it by about a task's share, so larger instances cool;
@@ -78,7 +80,8 @@ final class LnsSearch {
         boolean stalled = false;
         long budgetNanos = Math.max(1, deadlineNanos - t0);
         // without local search during the search, a twentieth of the budget is kept for it at the end
-        long loopDeadline = polishing ? deadlineNanos : deadlineNanos - budgetNanos / 20;
+        // (at most 50 ms: it takes a few milliseconds on 1000 tasks)
+        long loopDeadline = polishing ? deadlineNanos : deadlineNanos - Math.min(budgetNanos / 20, FINAL_POLISH_NANOS);
         while (iter < maxIterations) {
             long now = clock.getAsLong();
             if (now >= loopDeadline) {
@@ -91,7 +94,7 @@ final class LnsSearch {
             double progress = Math.max(maxIterations == Long.MAX_VALUE ? 0.0 : (double) iter / maxIterations,
                     (double) (now - t0) / budgetNanos);
             double temperature = tStart * Math.pow(tEnd / tStart, Math.min(1.0, progress));
-            cand.copyFrom(cur);
+            cand.copyFrom(cur, differ);
             // large instances, late in the budget: small ruins and greedy recreation, cheap
             // enough for about four times the iterations when the search is close to a descent
             boolean intensify = !polishing && progress >= opt.intensifyFrom();
@@ -109,6 +112,8 @@ final class LnsSearch {
             }
             iter++;
             sinceBest++;
+            // cur and cand differ in the routes this iteration changed, whichever of them is kept
+            System.arraycopy(cand.touched, 0, differ, 0, differ.length);
             if (candCost < curCost - 1e-9 || rng.nextDouble() < Math.exp(-(candCost - curCost) / temperature)) {
                 Solution swap = cur;
                 cur = cand;
@@ -136,6 +141,9 @@ final class LnsSearch {
         }
         return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
     }
+
+    /** Most of the budget kept for the final local search of a large instance. */
+    private static final long FINAL_POLISH_NANOS = 50_000_000L;
 
     /** Cost the search accepts by: with {@link #sm}, the objective of the smoothed makespan. */
     private double searchCost(Solution s) {
@@ -314,19 +322,28 @@ final class LnsSearch {
     private int[] applyRemoval(Solution s, boolean[] mark) {
         int[] out = new int[in.nT];
         int k = 0;
+        boolean[] hit = new boolean[in.nV];
+        for (int t = 0; t < in.nT; t++) {
+            if (mark[t] && s.routeOf[t] >= 0) {
+                hit[s.routeOf[t]] = true;
+            }
+        }
         for (Route r : s.routes) {
-            boolean touched = false;
+            if (!hit[r.v]) {
+                continue;
+            }
+            int first = -1;
             for (int i = r.n - 1; i >= 0; i--) {
                 int t = r.task[i];
                 if (mark[t]) {
                     r.removeAt(i);
                     s.routeOf[t] = -1;
                     out[k++] = t;
-                    touched = true;
+                    first = i;
                 }
             }
-            if (touched) {
-                r.update(in);
+            if (first >= 0) {
+                r.update(in, first);
                 s.touched[r.v] = true;
                 s.reindex(r.v);
             }
@@ -661,7 +678,7 @@ final class LnsSearch {
         Route route = s.routes[r];
         double old = sm == null ? 0.0 : sm.own(route);
         route.insert(ins.pos, u, ins.mode);
-        route.update(in);
+        route.update(in, ins.pos);
         if (sm != null) {
             sm.changed(old, route);
         }
@@ -700,16 +717,22 @@ final class LnsSearch {
         double moveAll = s.moveTime();
         double wAll = in.wc ? s.weighted() : 0.0;
         boolean[][] cand = new boolean[q][nV];
+        // the candidate routes of each task as a list, which the scan of each pick runs through
+        int[][] candList = new int[q][];
+        int[] buffer = new int[nV];
         for (int i = 0; i < q; i++) {
             int near = nearestPlanned(s, pending[i]);
             candidates(s, pending[i], near, cand[i]);
+            int nc = 0;
             for (int r = 0; r < nV; r++) {
                 cache[i][r] = new Insertion();
                 if (cand[i][r]) {
+                    buffer[nc++] = r;
                     double other = r == (int) top[2] ? top[1] : top[0];
                     bestInsertion(s, pending[i], near, r, other, moveAll, wAll, cache[i][r]);
                 }
             }
+            candList[i] = Arrays.copyOf(buffer, nc);
         }
         double[] scores = new double[nV];
         double[] ownTerm = sm == null ? null : new double[nV];
@@ -734,7 +757,7 @@ final class LnsSearch {
                 int feasible = 0;
                 int bestR = -1;
                 double bs = Double.POSITIVE_INFINITY;
-                for (int r = 0; r < nV; r++) {
+                for (int r : candList[i]) {
                     Insertion c = cache[i][r];
                     if (!c.feasible()) {
                         continue;

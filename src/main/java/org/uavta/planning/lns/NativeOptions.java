@@ -38,7 +38,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
 
     /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            100, 16.0, 0.5, 15, 0.03, 24);
+            100, 16.0, 0.35, 15, 0.03, 24);
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {

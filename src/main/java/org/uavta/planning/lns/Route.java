@@ -151,12 +151,31 @@ final class Route {
      * endurance is broken), which the search never lets happen for a route it keeps.
      */
     boolean update(Instance in) {
+        return update(in, 0);
+    }
+
+    /**
+     * The same when only the tasks from index {@code from} on changed (inserted, removed or
+     * reordered) since the last update: the schedule before {@code from} is kept, its travel
+     * times not recomputed. Gives exactly what {@link #update(Instance)} gives (the sums run
+     * over the same terms in the same order).
+     */
+    boolean update(Instance in, int from) {
+        from = Math.max(0, Math.min(from, n));
         double t = in.vAvail[v];
         int at = in.vStart[v];
         double moves = 0;
         double wsum = 0;
         boolean ok = true;
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < from; i++) {
+            moves += linkIn[i];
+            wsum += in.priority[task[i]] * end[i];
+        }
+        if (from > 0) {
+            t = end[from - 1];
+            at = exitPt[from - 1];
+        }
+        for (int i = from; i < n; i++) {
             int k = task[i];
             int e = in.entry[k][mode[i]];
             entryPt[i] = e;

@@ -54,6 +54,22 @@ final class Solution {
         unassignedCount = o.unassignedCount;
     }
 
+    /**
+     * The same as {@link #copyFrom(Solution)} when this solution differs from {@code o} in the
+     * routes marked in {@code differ} only: just those are copied.
+     */
+    void copyFrom(Solution o, boolean[] differ) {
+        for (int i = 0; i < routes.length; i++) {
+            if (differ[i]) {
+                routes[i].copyFrom(o.routes[i]);
+            }
+        }
+        System.arraycopy(o.routeOf, 0, routeOf, 0, routeOf.length);
+        System.arraycopy(o.posOf, 0, posOf, 0, posOf.length);
+        Arrays.fill(touched, false);
+        unassignedCount = o.unassignedCount;
+    }
+
     /** Records the positions of route {@code r}'s tasks after a change of its order. */
     void reindex(int r) {
         Route route = routes[r];
