@@ -79,8 +79,8 @@ final class LnsSearch {
         long sinceBest = 0;
         boolean stalled = false;
         long budgetNanos = Math.max(1, deadlineNanos - t0);
-        // without local search during the search, a twentieth of the budget is kept for it at the end
-        // (at most 50 ms: it takes a few milliseconds on 1000 tasks)
+        // without local search during the search, a twentieth of the budget is kept for it at the
+        // end, at most FINAL_POLISH_NANOS
         long loopDeadline = polishing ? deadlineNanos : deadlineNanos - Math.min(budgetNanos / 20, FINAL_POLISH_NANOS);
         while (iter < maxIterations) {
             long now = clock.getAsLong();
@@ -142,8 +142,11 @@ final class LnsSearch {
         return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
     }
 
-    /** Most of the budget kept for the final local search of a large instance. */
-    private static final long FINAL_POLISH_NANOS = 50_000_000L;
+    /**
+     * Most of the budget kept for the final local search of a large instance: it took 70-80 ms on
+     * the best of gen-1000-50 (50 routes of about 20 tasks), and stops between routes at the deadline.
+     */
+    private static final long FINAL_POLISH_NANOS = 200_000_000L;
 
     /** Cost the search accepts by: with {@link #sm}, the objective of the smoothed makespan. */
     private double searchCost(Solution s) {

@@ -156,9 +156,10 @@ final class Route {
 
     /**
      * The same when only the tasks from index {@code from} on changed (inserted, removed or
-     * reordered) since the last update: the schedule before {@code from} is kept, its travel
-     * times not recomputed. Gives exactly what {@link #update(Instance)} gives (the sums run
-     * over the same terms in the same order).
+     * reordered) since the last update: the schedule before {@code from} is kept and its travel
+     * times are not recomputed, and its windows are taken as checked by that update. The
+     * schedule is exactly the one {@link #update(Instance)} gives (the sums run over the same
+     * terms in the same order), and so is the result when the route was feasible before.
      */
     boolean update(Instance in, int from) {
         from = Math.max(0, Math.min(from, n));

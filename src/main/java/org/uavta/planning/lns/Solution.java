@@ -45,22 +45,16 @@ final class Solution {
     }
 
     void copyFrom(Solution o) {
-        for (int i = 0; i < routes.length; i++) {
-            routes[i].copyFrom(o.routes[i]);
-        }
-        System.arraycopy(o.routeOf, 0, routeOf, 0, routeOf.length);
-        System.arraycopy(o.posOf, 0, posOf, 0, posOf.length);
-        Arrays.fill(touched, false);
-        unassignedCount = o.unassignedCount;
+        copyFrom(o, null);
     }
 
     /**
      * The same as {@link #copyFrom(Solution)} when this solution differs from {@code o} in the
-     * routes marked in {@code differ} only: just those are copied.
+     * routes marked in {@code differ} only: just those are copied (all of them for null).
      */
     void copyFrom(Solution o, boolean[] differ) {
         for (int i = 0; i < routes.length; i++) {
-            if (differ[i]) {
+            if (differ == null || differ[i]) {
                 routes[i].copyFrom(o.routes[i]);
             }
         }
