@@ -215,7 +215,7 @@ final class LnsSearch {
                     for (int j = i; j <= lastMovable(r); j++) {
                         scratch.copyFrom(r);
                         reverse(scratch, i, j);
-                        improved |= keepIfBetter(r, scratch, cur, other, moveOthers, wOthers);
+                        improved |= keepIfBetter(r, scratch, i, cur, other, moveOthers, wOthers);
                     }
                 }
                 for (int i = 0; i <= lastMovable(r); i++) {
@@ -228,7 +228,7 @@ final class LnsSearch {
                         int m = scratch.mode[i];
                         scratch.removeAt(i);
                         scratch.insert(j, t, m);
-                        improved |= keepIfBetter(r, scratch, cur, other, moveOthers, wOthers);
+                        improved |= keepIfBetter(r, scratch, Math.min(i, j), cur, other, moveOthers, wOthers);
                     }
                 }
                 any |= improved;
@@ -241,9 +241,13 @@ final class LnsSearch {
         return any;
     }
 
-    /** Takes the changed copy of a route if it is feasible and scores better than {@code cur[0]}. */
-    private boolean keepIfBetter(Route r, Route changed, double[] cur, double other, double moveOthers, double wOthers) {
-        if (!changed.update(in)) {
+    /**
+     * Takes the changed copy of a route, whose tasks before {@code from} are those of {@code r},
+     * if it is feasible and scores better than {@code cur[0]}.
+     */
+    private boolean keepIfBetter(Route r, Route changed, int from, double[] cur, double other, double moveOthers,
+                                 double wOthers) {
+        if (!changed.update(in, from)) {
             return false;
         }
         double sc = routeScore(changed, other, moveOthers, wOthers);

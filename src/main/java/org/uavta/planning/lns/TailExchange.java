@@ -162,7 +162,7 @@ final class TailExchange {
         Route oldB = b.copy();
         int lenA = i + 1 + (b.n - p);
         int lenB = p + (a.n - i - 1);
-        ensure(Math.max(lenA, lenB) + a.n + b.n);
+        ensure(lenA + lenB);
         // A': a[0..i] then b[p..]; B' (written after A' in the buffer): b[0..p-1] then a[i+1..]
         int k = 0;
         for (int x = 0; x <= i; x++, k++) {
@@ -183,7 +183,8 @@ final class TailExchange {
         }
         a.set(bufTask, bufMode, 0, lenA);
         b.set(bufTask, bufMode, lenA, lenB);
-        if (!a.update(in) || !b.update(in)) {
+        // each keeps its prefix: a its first i + 1 tasks, b its first p
+        if (!a.update(in, i + 1) || !b.update(in, p)) {
             a.copyFrom(oldA);
             b.copyFrom(oldB);
             return false;
