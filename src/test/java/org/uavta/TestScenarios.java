@@ -30,13 +30,20 @@ public final class TestScenarios {
         return path("mapping").getParent().getParent();
     }
 
-    /** The shared planner fixtures, {@code ../shared/fixtures/} beside the project. */
+    /**
+     * The recorded planner transcripts and reference data, {@code src/test/resources/fixtures/}
+     * (on the test class path as {@code /fixtures}).
+     */
     public static Path fixtures() {
-        Path f = root().getParent().resolve("shared").resolve("fixtures");
-        if (!Files.isDirectory(f)) {
-            throw new IllegalStateException("no planner fixtures at " + f);
+        java.net.URL url = TestScenarios.class.getResource("/fixtures/README.md");
+        if (url == null) {
+            throw new IllegalStateException("no fixtures/README.md on the test class path");
         }
-        return f;
+        try {
+            return Path.of(url.toURI()).getParent();
+        } catch (java.net.URISyntaxException e) {
+            throw new IllegalStateException("fixtures at " + url + " are not a file", e);
+        }
     }
 
     /** The scenario {@code scenarios/NAME.json}; fails the test if it does not load. */

@@ -6,7 +6,10 @@ import java.util.Optional;
 import org.uavta.planning.PlanJson;
 import org.uavta.planning.Planner;
 import org.uavta.planning.ProblemPair;
+import org.uavta.planning.Variant;
 import org.uavta.planning.backends.Backends;
+import org.uavta.planning.pddl.PddlPlanWriter;
+import org.uavta.planning.pddl.ProblemBuilder;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
@@ -28,6 +31,11 @@ final class PlanCommand extends ScenarioCommand {
     @Option(names = "--json", description = "print the plan as JSON")
     boolean json;
 
+    @Option(names = "--pddl", description = {"print the plan as PDDL plan lines (START: (ACTION ARGS)  [DURATION]) of the problem"
+            + " `uavta pddl` writes for the same scenario and --t-rep, to check it with VAL or any PDDL tool;"
+            + " a first comment line names the problem file"})
+    boolean pddl;
+
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
@@ -43,6 +51,14 @@ final class PlanCommand extends ScenarioCommand {
             Planner.Result r = planner.plan(1, pair, o.limits());
             if (json) {
                 r.plan().ifPresent(p -> out.println(PlanJson.write(p)));
+            } else if (pddl) {
+                r.plan().ifPresent(p -> {
+                    Variant v = r.chosen().orElseThrow();
+                    out.println("; " + s.get().name() + ": plan of " + (v == Variant.INTERRUPTING ? "problem-interrupting.pddl"
+                            : "problem-non-interrupting.pddl") + " (uavta pddl), by " + sel.backend().name()
+                            + String.format(java.util.Locale.ROOT, ", metric %.3f", p.thesisMetric()));
+                    PddlPlanWriter.write(ProblemBuilder.build(r.chosenProblem().orElseThrow()), p).forEach(out::println);
+                });
             } else {
                 out.println("planner: " + sel.how());
                 out.printf("problem: %s, plan time 0 = %d ms: %d vehicles, %d tasks%n", s.get().name(),

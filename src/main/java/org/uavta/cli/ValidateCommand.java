@@ -16,6 +16,7 @@ import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.Violation;
 import org.uavta.planning.pddl.LpgBackend;
+import org.uavta.planning.pddl.OpticBackend;
 import org.uavta.planning.pddl.OpticTranscript;
 import org.uavta.planning.pddl.PddlPlanReader;
 import org.uavta.planning.pddl.PddlProblem;
@@ -72,7 +73,7 @@ final class ValidateCommand extends ScenarioCommand {
         PddlProblem pddl = ProblemBuilder.build(p);
 
         OpticTranscript transcript = OpticTranscript.parse(lines);
-        Extracted plan = extract(transcript, lines);
+        Extracted plan = extract(transcript, OpticBackend.whole(pddl), lines);
         if (plan.actions().isEmpty()) {
             String why = transcript.criticalError().map(l -> "OPTIC stopped on an error: " + l.trim())
                     .or(() -> transcript.unsolvable().map(l -> "OPTIC found no plan: " + l.trim()))
@@ -112,12 +113,24 @@ final class ValidateCommand extends ScenarioCommand {
     record Extracted(List<String> actions, String what, OptionalDouble claimed) {
     }
 
-    /** The plan of {@code lines}: OPTIC's last one when {@code t}, their reading as a transcript, has one, else the action lines. */
-    static Extracted extract(OpticTranscript t, List<String> lines) {
-        if (t.best().isPresent()) {
-            OpticTranscript.Candidate best = t.best().get();
-            return new Extracted(best.actions(), "OPTIC's plan " + t.plans().size() + " of " + t.plans().size()
+    /**
+     * The plan of {@code lines}: OPTIC's last one when {@code t}, their reading as a transcript,
+     * has one (a trailing block when {@code whole} accepts it, as {@link OpticBackend} does),
+     * else the action lines.
+     */
+    static Extracted extract(OpticTranscript t, java.util.function.Predicate<OpticTranscript.Candidate> whole, List<String> lines) {
+        Optional<OpticTranscript.Candidate> found = t.best(whole);
+        if (found.isPresent()) {
+            OpticTranscript.Candidate best = found.get();
+            int n = t.plansFound(whole);
+            return new Extracted(best.actions(), "OPTIC's plan " + n + " of " + n
                     + (t.finalSolution() ? " (its final solution)" : ""), OptionalDouble.of(best.metric()));
+        }
+        if (t.trailing().isPresent() && t.plans().isEmpty()) {
+            // OPTIC's only plan is cut or incomplete: read its lines so that the reader or validator says why
+            OpticTranscript.Candidate cut = t.trailing().get();
+            return new Extracted(cut.actions(), "OPTIC's unfinished plan 1 (the transcript ends inside it)",
+                    OptionalDouble.of(cut.metric()));
         }
         if (lines.stream().noneMatch(PddlPlanReader::isAction)) {
             return new Extracted(List.of(), "no plan", OptionalDouble.empty());

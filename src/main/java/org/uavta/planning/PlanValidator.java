@@ -18,6 +18,17 @@ public final class PlanValidator {
     public static final double DURATION_TOLERANCE = 0.01;
     /** Tolerance on times (windows, order), seconds. */
     public static final double TIME_TOLERANCE = 0.01;
+    /**
+     * How far past a deadline (a task's window or a vehicle's endurance) a plan may end,
+     * seconds. PDDL temporal planners separate a timed literal from an action that depends on
+     * it by an epsilon (OPTIC: 0.001 s) and round durations to their printed precision, so a
+     * window exactly as long as its task can never be met by them; the PDDL problem writer
+     * closes every window this much later, and the validator accepts what that allows. The
+     * embedded planner plans on the true windows. 0.05 s is fifty of OPTIC's epsilons, five
+     * times the smallest slack with which OPTIC planned the thesis' search (four strips that
+     * must start together), and small against the 15 s of t_rep.
+     */
+    public static final double WINDOW_SLACK = 0.05;
     /** Tolerance on places, metres. */
     public static final double PLACE_TOLERANCE = 1e-3;
 
@@ -80,7 +91,7 @@ public final class PlanValidator {
                 out.add(new Violation(Violation.Rule.BEFORE_AVAILABLE, v.id(), null,
                         String.format(Locale.ROOT, "%s starts at %.3f s; the vehicle is available from %.3f s", what, e.start(), v.availableFrom())));
             }
-            if (acts && e.end() > v.enduranceEnd() + TIME_TOLERANCE) {
+            if (acts && e.end() > v.enduranceEnd() + WINDOW_SLACK) {
                 out.add(new Violation(Violation.Rule.ENDURANCE, v.id(), null,
                         String.format(Locale.ROOT, "%s ends at %.3f s; the endurance runs out at %.3f s", what, e.end(), v.enduranceEnd())));
             }
@@ -115,7 +126,7 @@ public final class PlanValidator {
             out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
                     String.format(Locale.ROOT, "%s starts at %.3f s before its delay %.3f s", what, s.start(), t.earliest())));
         }
-        if (s.end() > t.latest() + TIME_TOLERANCE) {
+        if (s.end() > t.latest() + WINDOW_SLACK) {
             out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
                     String.format(Locale.ROOT, "%s ends at %.3f s after its deadline %.3f s", what, s.end(), t.latest())));
         }

@@ -109,11 +109,37 @@ class ValidateCommandTest {
         Path unsolvable = write("unsolvable.txt", List.of("Number of literals: 24", ";; Problem Unsolvable", "Problem Unsolvable"));
         CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, unsolvable.toString());
         assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(r.err()).contains(unsolvable + ": no plan in it: OPTIC found no plan: Problem Unsolvable");
+        assertThat(r.err()).contains(unsolvable + ": no plan in it: OPTIC found no plan: ;; Problem Unsolvable");
         Path empty = write("empty.txt", List.of("hello"));
         assertThat(CommandLineTest.run("validate", MAPPING, empty.toString()).err()).contains("no plan in it: neither an OPTIC plan");
         CommandLineTest.Run missing = CommandLineTest.run("validate", MAPPING, dir.resolve("nope").toString());
         assertThat(missing.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(missing.err()).contains("nope: cannot read");
+    }
+
+    @Test
+    void planPrintsPddlLinesThatReadBackIntoAValidPlanWithTheSameMetric() throws Exception {
+        for (String scenario : List.of("mapping", "search", "patrol")) {
+            CommandLineTest.Run r = CommandLineTest.run("plan", TestScenarios.path(scenario).toString(), "--pddl", "--planner", "native",
+                    "--iterations", "300", "--threads", "1");
+            assertThat(r.code()).as(r.err()).isZero();
+            List<String> lines = r.out().lines().toList();
+            assertThat(lines.get(0)).startsWith("; " + scenario + ": plan of problem-interrupting.pddl (uavta pddl), by native, metric ");
+            double printed = Double.parseDouble(lines.get(0).substring(lines.get(0).lastIndexOf(' ') + 1));
+            List<String> actions = lines.subList(1, lines.size());
+            assertThat(actions).allMatch(org.uavta.planning.pddl.PddlPlanReader::isAction);
+            TRepOption tRep = new TRepOption();
+            tRep.seconds = 15;
+            PlanningProblem p = ScenarioCommand.firstPlanningForPddl(TestScenarios.load(scenario), tRep).interrupting();
+            var read = org.uavta.planning.pddl.PddlPlanReader.read(ProblemBuilder.build(p), actions);
+            assertThat(read).isInstanceOf(org.uavta.planning.pddl.PddlPlanReader.Read.class);
+            Plan plan = ((org.uavta.planning.pddl.PddlPlanReader.Read) read).plan();
+            TestProblems.assertValid(p, plan);
+            assertThat(plan.thesisMetric()).as(scenario).isCloseTo(printed, org.assertj.core.api.Assertions.within(0.01));
+            // and `uavta validate` says the same of the file
+            CommandLineTest.Run v = CommandLineTest.run("validate", TestScenarios.path(scenario).toString(),
+                    write(scenario + ".plan", lines).toString());
+            assertThat(v.code()).as(v.out() + v.err()).isZero();
+        }
     }
 }

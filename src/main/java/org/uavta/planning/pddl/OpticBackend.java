@@ -6,7 +6,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.function.LongSupplier;
+import java.util.function.Predicate;
 
+import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.SolveLimits;
 
@@ -77,10 +79,23 @@ public final class OpticBackend extends PddlBackend {
         }
     }
 
-    /** The verdict of a transcript: the text decides, the exit status only where the text is silent. */
+    /**
+     * The verdict of a transcript whose trailing plan block is not checked (it never counts):
+     * {@link #classify(OpticTranscript, Predicate, int, boolean, List)}.
+     */
     public static Verdict classify(OpticTranscript t, int exit, boolean timedOut, List<String> allLines) {
-        if (t.best().isPresent()) {
-            return new HasPlan(t.best().get(), t.plans().size(), t.finalSolution() && !timedOut);
+        return classify(t, c -> false, exit, timedOut, allLines);
+    }
+
+    /**
+     * The verdict of a transcript: the text decides, the exit status only where the text is
+     * silent. A trailing plan block counts when {@code whole} accepts it ({@link #whole}).
+     */
+    public static Verdict classify(OpticTranscript t, Predicate<OpticTranscript.Candidate> whole, int exit, boolean timedOut,
+                                   List<String> allLines) {
+        Optional<OpticTranscript.Candidate> best = t.best(whole);
+        if (best.isPresent()) {
+            return new HasPlan(best.get(), t.plansFound(whole), t.finalSolution() && !timedOut);
         }
         if (t.criticalError().isPresent()) {
             return new NoPlan(NoPlan.Kind.CRASHED, exit, tail(allLines, t.criticalError().get()));
@@ -94,9 +109,19 @@ public final class OpticBackend extends PddlBackend {
         return new NoPlan(NoPlan.Kind.CRASHED, exit, tail(allLines, null));
     }
 
+    /**
+     * Whether a plan block is whole for {@code problem}: every line is an action of it and the
+     * plan it makes passes the plan validator (so it plans every task). A block cut in the
+     * middle of a line, or one that stops before its last tasks, is not.
+     */
+    public static Predicate<OpticTranscript.Candidate> whole(PddlProblem problem) {
+        return c -> PddlPlanReader.read(problem, c.actions()) instanceof PddlPlanReader.Read r
+                && PlanValidator.validate(problem.source(), r.plan()).isEmpty();
+    }
+
     static PlanningOutcome decide(String backend, PddlProblem problem, OpticTranscript t, int exit, boolean timedOut,
                                   List<String> stderrTail, List<String> allLines, Duration elapsed) {
-        Verdict v = classify(t, exit, timedOut, allLines);
+        Verdict v = classify(t, whole(problem), exit, timedOut, allLines);
         if (v instanceof HasPlan h) {
             PddlPlanReader.Reading r = PddlPlanReader.read(problem, h.plan().actions());
             if (r instanceof PddlPlanReader.Unreadable u) {

@@ -3,6 +3,7 @@ package org.uavta.planning.pddl;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import java.util.function.Predicate;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -14,12 +15,16 @@ import java.util.regex.Pattern;
  * which is not a failure.
  *
  * @param plans          every complete plan, in the order found
+ * @param trailing       a plan block that runs to the end of the transcript, with nothing after it: OPTIC
+ *                       may have been killed after it printed the plan's last line, or in the middle of
+ *                       it; whether it is whole is for its reader to decide against the problem
+ *                       ({@link #best(Predicate)})
  * @param finalSolution  whether the closing block came (the search ended by itself)
  * @param unsolvable     the line saying no plan exists, when there is no plan
  * @param criticalError  the line of a critical error in the input (a syntax error), if any
  */
-public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Optional<String> unsolvable,
-                              Optional<String> criticalError) {
+public record OpticTranscript(List<Candidate> plans, Optional<Candidate> trailing, boolean finalSolution,
+                              Optional<String> unsolvable, Optional<String> criticalError) {
 
     /** One plan: its metric and its action lines. */
     public record Candidate(double metric, List<String> actions) {
@@ -31,18 +36,38 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
     private static final Pattern FOUND = Pattern.compile("^; Plan found with metric\\s+(-?[0-9.]+(?:e[-+]?\\d+)?)\\s*$");
     private static final Pattern COST = Pattern.compile("^; Cost:\\s+(-?[0-9.]+(?:e[-+]?\\d+)?)\\s*$");
 
+    /** How an action line begins: its start time and the colon, or a part of it. */
+    private static final Pattern CUT_ACTION = Pattern.compile("^\\d+(?:\\.\\d*)?(?:\\s*:|$)");
+
     public OpticTranscript {
         plans = List.copyOf(plans);
     }
 
-    /** The best (last) plan, if any. */
+    /** The best (last) complete plan, if any. */
     public Optional<Candidate> best() {
         return plans.isEmpty() ? Optional.empty() : Optional.of(plans.get(plans.size() - 1));
     }
 
     /**
-     * Reads a transcript. A plan counts only when something follows its last action line: a
-     * run killed in the middle of printing a plan leaves that plan out.
+     * The best plan when the trailing block counts if {@code whole} accepts it (every line an
+     * action of the problem, and the plan valid against it): the trailing block, else
+     * {@link #best()}.
+     */
+    public Optional<Candidate> best(Predicate<Candidate> whole) {
+        return trailing.filter(whole).or(this::best);
+    }
+
+    /** How many plans the transcript holds when the trailing block counts if {@code whole} accepts it. */
+    public int plansFound(Predicate<Candidate> whole) {
+        return plans.size() + (trailing.filter(whole).isPresent() ? 1 : 0);
+    }
+
+    /**
+     * Reads a transcript. A plan is complete when a line that closes it follows its last
+     * action line (a blank line, a comment, OPTIC's progress marks). A plan block at the very
+     * end, or closed only by a last line begun as an action and cut in the middle,
+     * becomes {@link #trailing()}: OPTIC killed by its CPU limit while it searched silently
+     * leaves its best plan there.
      */
     public static OpticTranscript parse(List<String> lines) {
         List<Candidate> plans = new ArrayList<>();
@@ -51,6 +76,7 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
         String critical = null;
         Double metric = null;
         List<String> actions = null;
+        Candidate trailing = null;
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i);
             String trimmed = line.trim();
@@ -66,7 +92,13 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
                     }
                     continue;
                 }
-                plans.add(new Candidate(metric, actions));
+                // the transcript's last line, begun as an action line and cut before its end
+                boolean cutLine = i == lines.size() - 1 && CUT_ACTION.matcher(trimmed).lookingAt();
+                if (cutLine && !actions.isEmpty()) {
+                    trailing = new Candidate(metric, actions);
+                } else {
+                    plans.add(new Candidate(metric, actions));
+                }
                 actions = null;
             }
             Matcher f = FOUND.matcher(trimmed);
@@ -81,7 +113,9 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
                 actions = new ArrayList<>();
                 continue;
             }
-            if (trimmed.contains("deemed unsolvable") || trimmed.equals("Problem Unsolvable")) {
+            // "the problem has been deemed unsolvable", "Problem Unsolvable", ";; Problem unsolvable!"
+            String lower = trimmed.toLowerCase(java.util.Locale.ROOT);
+            if (lower.contains("deemed unsolvable") || lower.matches("^(;+\\s*)?problem unsolvable!?$")) {
                 unsolvable = unsolvable == null ? trimmed : unsolvable;
             }
             if (trimmed.matches(".*: line: \\d+: Error:.*") && (critical == null || !critical.contains(": Error:"))) {
@@ -91,9 +125,13 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
             }
         }
         // a plan whose action lines run to the end of the transcript may have been cut off
-        // while it was printed; keep it only if it is the final solution's repetition
-        if (actions != null && !actions.isEmpty() && finalSolution && metric != null) {
-            plans.add(new Candidate(metric, actions));
+        // while it was printed: it is the final solution's repetition, or a trailing block
+        if (actions != null && !actions.isEmpty() && metric != null) {
+            if (finalSolution) {
+                plans.add(new Candidate(metric, actions));
+            } else {
+                trailing = new Candidate(metric, actions);
+            }
         }
         if (finalSolution && plans.size() >= 2) {
             // the closing block repeats the best plan: drop the repetition
@@ -103,7 +141,8 @@ public record OpticTranscript(List<Candidate> plans, boolean finalSolution, Opti
                 plans.remove(plans.size() - 1);
             }
         }
-        return new OpticTranscript(plans, finalSolution, plans.isEmpty() ? Optional.ofNullable(unsolvable) : Optional.empty(),
-                Optional.ofNullable(critical));
+        boolean none = plans.isEmpty() && trailing == null;
+        return new OpticTranscript(plans, Optional.ofNullable(trailing), finalSolution,
+                none ? Optional.ofNullable(unsolvable) : Optional.empty(), Optional.ofNullable(critical));
     }
 }

@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.Optional;
 
 import org.uavta.model.Point;
+import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
@@ -24,7 +25,12 @@ import org.uavta.planning.Unassigned;
  * <li>A vehicle busy until T gets {@code (at T (available v))}; its endurance ends with
  * {@code (at E (not (has-endurance v)))}, which every action needs over all.</li>
  * <li>A task's delay D is {@code (at D (t-flight ...))}, its deadline E
- * {@code (at E (not (t-flight ...)))}; a reversible flight is written in both directions.</li>
+ * {@code (at E+s (not (t-flight ...)))}; a reversible flight is written in both directions.</li>
+ * <li>Every deadline, of a task or of a vehicle's endurance, is written
+ * {@link PlanValidator#WINDOW_SLACK} s later than it is (s above): a PDDL planner separates a
+ * timed literal from the action that needs it by an epsilon, so a window exactly as long as
+ * its task (the strips of a search, which must start together) could never be met. The
+ * validator accepts plans that use no more than that slack.</li>
  * <li>The goal is every task completed; the metric {@code minimize (+ (total-time) (move-time))}.</li>
  * </ul>
  * Tasks whose deadline has passed before the plan starts cannot be written (a timed literal at
@@ -104,7 +110,7 @@ public final class ProblemBuilder {
             }
             sb.append(" (has-endurance ").append(n).append(')');
             if (Double.isFinite(v.enduranceEnd())) {
-                sb.append(" (at ").append(num(Math.max(0.001, v.enduranceEnd()))).append(" (not (has-endurance ").append(n).append(")))");
+                sb.append(" (at ").append(num(Math.max(0.001, v.enduranceEnd()) + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
             }
             sb.append(" (= (speed ").append(n).append(") ").append(num(v.vOpt())).append(')');
             sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin())).append(')');
@@ -135,7 +141,7 @@ public final class ProblemBuilder {
             for (String f : facts) {
                 sb.append(' ').append(t.earliest() > 0 ? "(at " + num(t.earliest()) + " " + f + ")" : f);
                 if (t.hasDeadline()) {
-                    sb.append(" (at ").append(num(t.latest())).append(" (not ").append(f).append("))");
+                    sb.append(" (at ").append(num(t.latest() + PlanValidator.WINDOW_SLACK)).append(" (not ").append(f).append("))");
                 }
             }
             sb.append('\n');

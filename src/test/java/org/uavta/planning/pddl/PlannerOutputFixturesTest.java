@@ -10,7 +10,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.uavta.TestScenarios;
 
-/** Every transcript in ../shared/fixtures/ read to the right outcome and plan. */
+/** Every transcript in src/test/resources/fixtures/ read to the right outcome and plan. */
 class PlannerOutputFixturesTest {
 
     private static List<String> lines(String file) throws IOException {

@@ -68,14 +68,14 @@ class ProblemBuilderTest {
                 .build();
         PddlProblem pddl = ProblemBuilder.build(p);
         String t = pddl.text();
-        assertThat(t).contains("(available uav_1) (has-endurance uav_1) (at 900.000 (not (has-endurance uav_1)))")
+        assertThat(t).contains("(available uav_1) (has-endurance uav_1) (at 900.050 (not (has-endurance uav_1)))")
                 .contains("(at 12.500 (available uav_2)) (has-endurance uav_2) (= (speed uav_2) 15.000)")
-                .contains("(at 35.000 (t-flight p1-k1-s1 l1 l2)) (at 85.000 (not (t-flight p1-k1-s1 l1 l2)))"
-                        + " (at 35.000 (t-flight p1-k1-s1 l2 l1)) (at 85.000 (not (t-flight p1-k1-s1 l2 l1)))")
-                .contains("(at 49.000 (t-flight s1-s1 l3 l4)) (at 75.500 (not (t-flight s1-s1 l3 l4)))")
+                .contains("(at 35.000 (t-flight p1-k1-s1 l1 l2)) (at 85.050 (not (t-flight p1-k1-s1 l1 l2)))"
+                        + " (at 35.000 (t-flight p1-k1-s1 l2 l1)) (at 85.050 (not (t-flight p1-k1-s1 l2 l1)))")
+                .contains("(at 49.000 (t-flight s1-s1 l3 l4)) (at 75.550 (not (t-flight s1-s1 l3 l4)))")
                 .doesNotContain("(t-flight s1-s1 l4 l3)")
                 .contains("(= (target-min-speed t1-track) 12.000) (= (target-max-speed t1-track) 18.000) (t-track t1-track l5)"
-                        + " (at 19.000 (not (t-track t1-track l5)))")
+                        + " (at 19.050 (not (t-track t1-track l5)))")
                 .contains("(:goal (and (completed p1-k1-s1) (completed s1-s1) (completed t1-track)))")
                 .contains("(:metric minimize (+ (total-time) (move-time)))");
         assertThat(pddl.left()).extracting(Unassigned::taskId).containsExactly("old");
