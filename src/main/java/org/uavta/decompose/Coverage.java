@@ -28,4 +28,20 @@ record Coverage(double width, double height) {
         double width = s.swathWidth(rez);
         return new Coverage(width, s.heightForSwath(width));
     }
+
+    /**
+     * The strips of an area at this coverage's width, refused before they are made when there
+     * would be more than the operation allows for one mission.
+     *
+     * @throws MissionTooLargeException if the area needs more strips than {@code maxTasksPerMission}
+     */
+    static java.util.List<Strip> strips(String missionId, org.uavta.model.Area area, double rez, Coverage cov, DecompositionContext ctx) {
+        double count = StripPlanner.stripCount(area, cov.width());
+        if (count > ctx.constants().maxTasksPerMission()) {
+            throw org.uavta.model.MissionTooLargeException.perMission(missionId, "rez", (long) Math.min(Long.MAX_VALUE, count),
+                    ctx.constants(), String.format(java.util.Locale.ROOT, "strips %.3g m wide for rez %s over an area of %.3g m2",
+                            cov.width(), rez, Geometry.polygon(area).getArea()));
+        }
+        return StripPlanner.strips(area, cov.width());
+    }
 }

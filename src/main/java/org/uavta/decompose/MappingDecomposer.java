@@ -6,6 +6,7 @@ import java.util.List;
 import org.uavta.model.DecompositionContext;
 import org.uavta.model.FlightTask;
 import org.uavta.model.MappingMission;
+import org.uavta.model.MissionTooLargeException;
 import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TimeWindow;
@@ -26,9 +27,15 @@ public final class MappingDecomposer implements Decomposer<MappingMission> {
     @Override
     public List<Task> decompose(MappingMission m, DecompositionContext ctx) {
         Coverage cov = Coverage.of(m.id(), m.rez(), ctx);
+        List<Strip> strips = Coverage.strips(m.id(), m.area(), m.rez(), cov, ctx);
+        double total = strips.stream().mapToDouble(s -> Math.max(1, Math.floor(s.length() / ctx.constants().flightLength()))).sum();
+        if (total > ctx.constants().maxTasksPerMission()) {
+            throw MissionTooLargeException.perMission(m.id(), "area", (long) Math.min(Long.MAX_VALUE, total), ctx.constants(),
+                    strips.size() + " strips cut into flights of " + ctx.constants().flightLength() + " m");
+        }
         List<Task> out = new ArrayList<>();
         int stripNo = 0;
-        for (Strip s : StripPlanner.strips(m.area(), cov.width())) {
+        for (Strip s : strips) {
             stripNo++;
             int parts = Math.max(1, (int) Math.floor(s.length() / ctx.constants().flightLength()));
             for (int p = 0; p < parts; p++) {

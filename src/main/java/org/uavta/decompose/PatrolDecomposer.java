@@ -2,9 +2,11 @@ package org.uavta.decompose;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.DecompositionContext;
+import org.uavta.model.MissionTooLargeException;
 import org.uavta.model.FlightTask;
 import org.uavta.model.PatrolMission;
 import org.uavta.model.Task;
@@ -15,7 +17,8 @@ import org.uavta.model.TimeWindow;
  * Patrol (thesis 7.1.3): a reversible flight for each pair of consecutive way-points in each
  * period, with the period's start and end as delay and deadline. Periods start at the time
  * the mission was added, every {@code t_period} seconds; those that start before
- * {@code t_limit = now + PLAN_AHEAD_LIMIT} exist. Task ids are {@code <mission>.k<period>.s<segment>},
+ * {@code t_limit = now + PLAN_AHEAD_LIMIT} exist; those that ended before now are not made again.
+ * Task ids are {@code <mission>.k<period>.s<segment>},
  * the period counted from 0 and the segment from 1.
  */
 public final class PatrolDecomposer implements Decomposer<PatrolMission> {
@@ -28,8 +31,17 @@ public final class PatrolDecomposer implements Decomposer<PatrolMission> {
     @Override
     public List<Task> decompose(PatrolMission m, DecompositionContext ctx) {
         AbsoluteTime limit = ctx.now().plusSeconds(ctx.constants().planAheadLimit());
+        // periods that ended before now are in the model already, or were given up: start at the current one
+        long first = Math.max(0, periodAt(m, ctx.addedAt(), ctx.now()));
+        double periods = Math.ceil(limit.secondsSince(ctx.addedAt()) / m.period()) - first;
+        double count = periods * m.segments();
+        if (count > ctx.constants().maxTasksPerMission()) {
+            throw MissionTooLargeException.perMission(m.id(), "period", (long) Math.min(Long.MAX_VALUE, count), ctx.constants(),
+                    String.format(Locale.ROOT, "%d segments in each of %.0f periods of %s s within planAheadLimit %s s",
+                            m.segments(), periods, m.period(), ctx.constants().planAheadLimit()));
+        }
         List<Task> out = new ArrayList<>();
-        for (int k = 0; ; k++) {
+        for (long k = first; ; k++) {
             AbsoluteTime start = ctx.addedAt().plusSeconds(k * m.period());
             if (!start.isBefore(limit)) {
                 break;

@@ -31,7 +31,7 @@ public final class SearchDecomposer implements Decomposer<SearchMission> {
         PlanTime delay = ctx.timeline().toPlan(m.start());
         List<Task> out = new ArrayList<>();
         int stripNo = 0;
-        for (Strip s : StripPlanner.strips(m.area(), cov.width())) {
+        for (Strip s : Coverage.strips(m.id(), m.area(), m.rez(), cov, ctx)) {
             stripNo++;
             TimeWindow w = new TimeWindow(delay, delay.plus(s.length() / slowest));
             out.add(new FlightTask(m.id() + ".s" + stripNo, m.id(), s.a(), s.b(), cov.height(), false,

@@ -29,6 +29,24 @@ public final class StripPlanner {
     }
 
     /**
+     * How many strips {@link #strips} makes for {@code area} and {@code width}, without making
+     * them (a double: a width far too small for the area gives more than an int holds).
+     */
+    public static double stripCount(Area area, double width) {
+        Polygon poly = Geometry.polygon(area);
+        double[] u = sweepDirection(poly);
+        double[] n = {-u[1], u[0]};
+        double nMin = Double.POSITIVE_INFINITY;
+        double nMax = Double.NEGATIVE_INFINITY;
+        for (Coordinate c : poly.getCoordinates()) {
+            double pn = c.x * n[0] + c.y * n[1];
+            nMin = Math.min(nMin, pn);
+            nMax = Math.max(nMax, pn);
+        }
+        return Math.max(1, Math.ceil((nMax - nMin) / width - 1e-9));
+    }
+
+    /**
      * The strips covering {@code area} with swaths {@code width} metres wide, ordered by
      * offset across the sweep direction, then along it.
      *

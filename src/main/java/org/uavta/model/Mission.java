@@ -22,4 +22,21 @@ public sealed interface Mission permits MappingMission, SearchMission, TrackingM
         }
         return this instanceof SearchMission ? 5.0 : 1.0;
     }
+
+    /** The points that place the mission: its area's vertices, its route, or its target. */
+    default java.util.List<Point> geometry() {
+        if (this instanceof MappingMission m) {
+            return m.area().vertices();
+        }
+        if (this instanceof SearchMission m) {
+            return m.area().vertices();
+        }
+        if (this instanceof MeasurementMission m) {
+            return m.area().vertices();
+        }
+        if (this instanceof PatrolMission m) {
+            return m.route();
+        }
+        return java.util.List.of(((TrackingMission) this).target());
+    }
 }

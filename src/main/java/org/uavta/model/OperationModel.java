@@ -78,7 +78,7 @@ public final class OperationModel {
         now = t;
         List<Task> added = new ArrayList<>();
         for (MissionEntry e : missions.values()) {
-            added.addAll(addTasks(e));
+            added.addAll(addTasks(e, false));
         }
         return added;
     }
@@ -123,6 +123,7 @@ public final class OperationModel {
      * Adds a mission at the current time with a priority and decomposes it.
      *
      * @return its tasks
+     * @throws MissionTooLargeException if it would make more tasks than the constants allow (nothing is added)
      * @throws IllegalArgumentException if a mission with that id exists or it cannot be decomposed
      */
     public synchronized List<Task> addMission(Mission mission, double priority) {
@@ -131,12 +132,16 @@ public final class OperationModel {
             throw new IllegalArgumentException("mission " + mission.id() + " exists already");
         }
         MissionEntry entry = new MissionEntry(mission, now, priority);
-        List<Task> added = addTasks(entry);
+        List<Task> added = addTasks(entry, true);
         missions.put(mission.id(), entry);
         return added;
     }
 
-    private List<Task> addTasks(MissionEntry e) {
+    /**
+     * Decomposes a mission and adds its new tasks; with {@code limited}, refuses (before
+     * adding any) when the operation would then hold more than {@code maxTasksPerOperation}.
+     */
+    private List<Task> addTasks(MissionEntry e, boolean limited) {
         List<Task> fresh = new ArrayList<>();
         DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants);
         for (Task t : decomposer.decompose(e.mission(), ctx)) {
@@ -147,6 +152,12 @@ public final class OperationModel {
             if (!tasks.containsKey(t.id()) && !retired.contains(t.id())) {
                 fresh.add(t.rebase(timeline));
             }
+        }
+        long open = tasks.values().stream().filter(Task::isOpen).count();
+        if (limited && open + fresh.size() > constants.maxTasksPerOperation()) {
+            throw new MissionTooLargeException(e.mission().id(), "", open + fresh.size(), constants.maxTasksPerOperation(),
+                    "mission " + e.mission().id() + " adds " + fresh.size() + " tasks to the " + open + " open ones; at most "
+                            + constants.maxTasksPerOperation() + " are allowed in an operation (constants.maxTasksPerOperation)");
         }
         for (Task t : fresh) {
             tasks.put(t.id(), t);

@@ -20,6 +20,7 @@ import org.uavta.model.MappingMission;
 import org.uavta.model.MeasurementMission;
 import org.uavta.model.Mission;
 import org.uavta.model.PatrolMission;
+import org.uavta.model.MissionTooLargeException;
 import org.uavta.model.Point;
 import org.uavta.model.SearchMission;
 import org.uavta.model.TrackingMission;
@@ -77,8 +78,9 @@ public final class ScenarioLoader {
         Optional<Long> endAt = root.integer("endAt", false, 0);
         List<FleetEntry> fleet = root.field("fleet", true)
                 .map(n -> fleet(in, n, root.path("fleet"), catalog, world)).orElse(List.of());
+        Map<String, String> missionPaths = new HashMap<>();
         List<ScenarioEvent> events = root.field("events", true)
-                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L))).orElse(List.of());
+                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths)).orElse(List.of());
         root.done();
         if (endAt.isPresent() && spawnAt.isPresent() && endAt.get() <= spawnAt.get()) {
             in.report(root.path("endAt"), "value " + endAt.get() + " must lie after spawnAt (" + spawnAt.get() + ")");
@@ -86,8 +88,45 @@ public final class ScenarioLoader {
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
         }
-        return new LoadResult.Loaded<>(new Scenario(name.orElseThrow(), description, world, constants,
-                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis)));
+        for (ScenarioEvent e : events) {
+            if (e instanceof ScenarioEvent.AddMission a) {
+                for (Point q : a.mission().geometry()) {
+                    if (Math.abs(q.x()) > WorldBounds.LOCAL_FRAME_LIMIT || Math.abs(q.y()) > WorldBounds.LOCAL_FRAME_LIMIT) {
+                        in.report(missionPaths.get(a.mission().id()), "mission " + a.mission().id() + " has the point " + q
+                                + String.format(java.util.Locale.ROOT, ", more than %.0f km from the origin of the local frame",
+                                WorldBounds.LOCAL_FRAME_LIMIT / 1000));
+                        break;
+                    }
+                }
+            }
+        }
+        if (in.hasProblems()) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
+        Scenario scenario = new Scenario(name.orElseThrow(), description, world, constants,
+                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis));
+        sizeCheck(in, scenario, missionPaths);
+        if (in.hasProblems()) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
+        return new LoadResult.Loaded<>(scenario);
+    }
+
+    /**
+     * Decomposes every mission of the scenario as the operation would (the fleet where it
+     * spawns, the operator's actions in order), so that a mission too large for the limits,
+     * or one that cannot be decomposed, is refused at load time with its JSON path. The
+     * decomposers refuse before they build, so this takes a moment even for absurd input.
+     */
+    private static void sizeCheck(JsonInput in, Scenario s, Map<String, String> missionPaths) {
+        try {
+            ScenarioModels.at(s, s.events().isEmpty() ? s.spawnAt() : s.events().get(s.events().size() - 1).at());
+        } catch (MissionTooLargeException e) {
+            String path = missionPaths.getOrDefault(e.missionId(), "$.events");
+            in.report(e.field().isEmpty() ? path : path + "." + e.field(), e.getMessage());
+        } catch (IllegalArgumentException e) {
+            in.report("$.events", e.getMessage());
+        }
     }
 
     private static UavTypeCatalog catalog(JsonInput in, JsonInput.Obj root, Path folder) {
@@ -133,8 +172,20 @@ public final class ScenarioLoader {
         return in.object(n, path).flatMap(o -> {
             double fl = o.number("flightLength", false, v -> v > 0, "> 0 m").orElse(Constants.DEFAULT.flightLength());
             double pa = o.number("planAheadLimit", false, v -> v > 0, "> 0 s").orElse(Constants.DEFAULT.planAheadLimit());
+            long perMission = o.integer("maxTasksPerMission", false, 1).orElse((long) Constants.MAX_TASKS_PER_MISSION);
+            long perOperation = o.integer("maxTasksPerOperation", false, 1).orElse((long) Constants.MAX_TASKS_PER_OPERATION);
             o.done();
-            return Optional.of(new Constants(fl, pa));
+            if (perMission > 1_000_000 || perOperation > 1_000_000) {
+                in.report(path, "maxTasksPerMission and maxTasksPerOperation must be at most 1000000, got " + perMission + " and "
+                        + perOperation);
+                return Optional.empty();
+            }
+            try {
+                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation));
+            } catch (IllegalArgumentException e) {
+                in.report(path, e.getMessage());
+                return Optional.empty();
+            }
         });
     }
 
@@ -181,7 +232,7 @@ public final class ScenarioLoader {
         return out;
     }
 
-    private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt) {
+    private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths) {
         List<ScenarioEvent> out = new ArrayList<>();
         Map<String, Long> addedAt = new HashMap<>();
         Map<String, Integer> autoIds = new HashMap<>();
@@ -223,6 +274,7 @@ public final class ScenarioLoader {
                             in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
                         } else if (at.isPresent()) {
                             addedAt.put(mission.id(), at.get());
+                            missionPaths.put(mission.id(), o.path("add"));
                             out.add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
                                     priority.orElse(mission.defaultPriority())));
                         }

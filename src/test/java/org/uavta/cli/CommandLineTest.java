@@ -167,4 +167,22 @@ class CommandLineTest {
         }
         assertThat(run("--help").out()).contains("Usage: uavta");
     }
+
+    @Test
+    void aMissionTooLargeToDecomposeExitsTwoWithOneLine() throws Exception {
+        Path p = dir.resolve("fine.json");
+        Files.writeString(p, """
+                {"name": "fine", "spawnAt": 5000,
+                 "fleet": [{"id": "UAV_1", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 6000, "add": {"type": "measurement", "area": [0, 0, 100, 100], "spacing": 0.001,
+                             "height": 50, "duration": 5}}]}
+                """);
+        for (String command : List.of("plan", "run", "decompose", "pddl")) {
+            Run r = command.equals("pddl") ? run(command, p.toString(), "--out", dir.resolve("pddl").toString()) : run(command, p.toString());
+            assertThat(r.code()).as(command).isEqualTo(Main.EXIT_BAD_INPUT);
+            assertThat(r.err().lines()).as(command).hasSize(2).last().isEqualTo("1 problem in " + p);
+            assertThat(r.err().lines()).as(command).first().asString()
+                    .startsWith(p + ": $.events[0].add.spacing: mission ME1 would make 10000000000 tasks");
+        }
+    }
 }
