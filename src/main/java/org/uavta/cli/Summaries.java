@@ -27,8 +27,9 @@ final class Summaries {
         for (RunSummary.ReplanningLine l : s.replannings()) {
             o.printf(Locale.ROOT, "  #%-3d at %6.1f s  %-7s kept %-16s interrupting %8s  non-interrupting %8s  %5d ms  %s%s%n",
                     l.generation(), l.atMs() / 1000.0, l.backend(), l.variant(), cost(l.costInterrupting()),
-                    cost(l.costNonInterrupting()), l.planningMs(), l.applied() ? "applied" : "superseded",
-                    l.unassigned() > 0 ? ", " + l.unassigned() + " tasks left out" : "");
+                    cost(l.costNonInterrupting()), l.planningMs(),
+                    l.applied() ? "applied" : l.superseded() ? "superseded, cancelled" : "no plan",
+                    l.unassigned() > 0 ? ", " + l.unassigned() + (l.unassigned() == 1 ? " task" : " tasks") + " left out" : "");
         }
     }
 

@@ -24,6 +24,7 @@ import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
 import org.uavta.model.VisitTask;
+import org.uavta.planning.Cancellation;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.Planner;
@@ -47,7 +48,7 @@ public final class Controller implements SimulationListener {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
     private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
-                           CompletableFuture<Planner.Result> result) {
+                           Cancellation cancellation, CompletableFuture<Planner.Result> result) {
     }
 
     private final OperationModel model;
@@ -218,6 +219,25 @@ public final class Controller implements SimulationListener {
         reasons.add("mission " + missionId + " ended");
     }
 
+    /**
+     * Ends the operation's planning: a replanning still under way is cancelled and recorded as
+     * superseded, and this returns once its search has stopped and its planner processes are
+     * gone. Call it when the run ends.
+     */
+    public void stop() {
+        if (pending != null) {
+            Pending p = pending;
+            pending = null;
+            p.cancellation().cancel();
+            try {
+                p.result().join();
+            } catch (java.util.concurrent.CompletionException e) {
+                LOG.warn("replanning {} failed while it was cancelled", p.generation(), e.getCause());
+            }
+            superseded(p);
+        }
+    }
+
     // ------------------------------------------------------------------ time
 
     /**
@@ -274,28 +294,41 @@ public final class Controller implements SimulationListener {
                 new HashSet<>(tracking.keySet()));
         recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
         LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
-        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, config.limits().withSeed(config.limits().seed() + gen),
-                r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
         if (pending != null) {
+            // superseded: its search stops and its planner processes end now, before the new one runs
             Pending old = pending;
+            old.cancellation().cancel();
             if (config.waitForPlans()) {
-                // virtual time: record the superseded replanning now, so that runs repeat exactly
-                record(old, old.result().join(), false);
+                // virtual time: wait for it to stop, so that runs repeat exactly
+                old.result().join();
+                superseded(old);
             } else {
-                old.result().thenAccept(r -> record(old, r, false));
+                old.result().whenComplete((r, e) -> superseded(old));
             }
+            pending = null;
         }
-        pending = new Pending(gen, now, offset, reason, pair, f);
+        Cancellation cancel = Cancellation.create();
+        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair,
+                config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel),
+                r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
+        pending = new Pending(gen, now, offset, reason, pair, cancel, f);
+    }
+
+    /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
+    private void superseded(Pending p) {
+        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
+                Optional.empty(), Double.NaN, Double.NaN, java.time.Duration.ZERO, p.pair().interrupting(), Optional.empty(), false, true,
+                List.of()));
+        recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "a newer replanning started; this one was cancelled"));
     }
 
     private void record(Pending p, Planner.Result r, boolean applied) {
         recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
                 r.chosen(), r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
-                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), applied,
+                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), applied, false,
                 r.plan().map(Plan::unassigned).orElse(List.of())));
         if (!applied) {
-            recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(),
-                    r.plan().isEmpty() ? "no plan was found" : "a newer replanning started"));
+            recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "no plan was found"));
         }
     }
 

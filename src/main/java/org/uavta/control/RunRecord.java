@@ -46,13 +46,15 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
      * @param planningTime      how long planning took
      * @param problem           the problem of the kept plan (the interrupting one if none was kept)
      * @param plan              the kept plan
-     * @param applied           whether it was applied (false when a newer replanning started first)
+     * @param applied           whether it was applied
+     * @param superseded        whether a newer replanning started before it was applied, so that it was
+     *                          cancelled (its search stopped, its planner processes ended) and nothing of it kept
      * @param unassigned        tasks the kept plan leaves out
      */
     public record Replanning(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend,
                              Optional<Variant> chosen, double costInterrupting, double costNonInterrupting,
                              Duration planningTime, PlanningProblem problem, Optional<Plan> plan, boolean applied,
-                             List<Unassigned> unassigned) {
+                             boolean superseded, List<Unassigned> unassigned) {
     }
 
     /**

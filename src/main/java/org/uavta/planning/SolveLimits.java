@@ -13,11 +13,19 @@ import java.util.Objects;
  * @param stallIterations stop when this many iterations in a row bring no improvement ({@code Long.MAX_VALUE} for never)
  * @param seed          seed of every random choice
  * @param threads       how many threads a backend may use (independent searches; 1 for one)
+ * @param cancellation  a stop that may be requested before any limit is reached
  */
-public record SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads) {
+public record SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads,
+                          Cancellation cancellation) {
+
+    /** The limits, with no cancellation. */
+    public SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads) {
+        this(wallClock, maxIterations, stallIterations, seed, threads, Cancellation.NEVER);
+    }
 
     public SolveLimits {
         Objects.requireNonNull(wallClock, "wallClock");
+        Objects.requireNonNull(cancellation, "cancellation");
         if (wallClock.isNegative() || wallClock.isZero()) {
             throw new IllegalArgumentException("wallClock (" + wallClock + ") must be positive");
         }
@@ -42,16 +50,21 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
 
     /** The same limits with another seed. */
     public SolveLimits withSeed(long s) {
-        return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads);
+        return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads, cancellation);
     }
 
     /** The same limits with another thread count. */
     public SolveLimits withThreads(int n) {
-        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, n);
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, n, cancellation);
     }
 
     /** The same limits with a stall limit. */
     public SolveLimits withStall(long n) {
-        return new SolveLimits(wallClock, maxIterations, n, seed, threads);
+        return new SolveLimits(wallClock, maxIterations, n, seed, threads, cancellation);
+    }
+
+    /** The same limits, stopped early when {@code c} is cancelled. */
+    public SolveLimits withCancellation(Cancellation c) {
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, threads, c);
     }
 }

@@ -150,7 +150,8 @@ public final class ReportWriter {
                     .put("backend", l.backend()).put("variant", l.variant());
             putCost(n, "costInterrupting", l.costInterrupting());
             putCost(n, "costNonInterrupting", l.costNonInterrupting());
-            n.put("planningMs", l.planningMs()).put("applied", l.applied()).put("unassigned", l.unassigned());
+            n.put("planningMs", l.planningMs()).put("applied", l.applied()).put("superseded", l.superseded())
+                    .put("unassigned", l.unassigned());
         }
         return root;
     }
@@ -271,7 +272,7 @@ public final class ReportWriter {
             b.append(String.format(Locale.ROOT, "<tr><td>%d</td><td>%.1f</td><td>%.1f</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
                             + "<td>%d</td><td>%s</td></tr>%n", l.generation(), l.atMs() / 1000.0, l.offsetMs() / 1000.0, esc(l.reason()),
                     l.backend(), l.variant(), cost(l.costInterrupting()), cost(l.costNonInterrupting()), l.planningMs(),
-                    l.applied() ? "yes" : "no (superseded)"));
+                    l.applied() ? "yes" : l.superseded() ? "no (superseded)" : "no (no plan)"));
         }
         b.append("</table>\n<h2>Map</h2>\n<img src=\"map.svg\" alt=\"map of the run\">\n<h2>Timeline</h2>\n"
                 + "<img src=\"timeline.svg\" alt=\"timeline of the run\">\n<p>Files: <a href=\"summary.json\">summary.json</a>, "

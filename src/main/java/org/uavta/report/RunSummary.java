@@ -66,16 +66,18 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
      * @param costNonInterrupting cost of the non-interrupting plan (NaN if none)
      * @param planningMs        planning time
      * @param applied           whether applied
+     * @param superseded        whether a newer replanning cancelled it
      * @param unassigned        tasks left out
      */
     public record ReplanningLine(long generation, long atMs, long offsetMs, String reason, String backend, String variant,
                                  double costInterrupting, double costNonInterrupting, long planningMs, boolean applied,
-                                 int unassigned) {
+                                 boolean superseded, int unassigned) {
     }
 
-    /** Whether every mission met its goal and every planning found a plan. */
+    /** Whether every mission met its goal and every planning that was not superseded found a plan. */
     public boolean allOk() {
-        return missions.stream().allMatch(MissionLine::ok) && replannings.stream().noneMatch(r -> r.variant().equals("none"));
+        return missions.stream().allMatch(MissionLine::ok)
+                && replannings.stream().noneMatch(r -> r.variant().equals("none") && !r.superseded());
     }
 
     /** The summary of a run of a scenario. */
@@ -129,7 +131,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         for (RunRecord.Replanning rp : r.replannings()) {
             rl.add(new ReplanningLine(rp.generation(), rp.requestedAt().millis(), rp.offset().millis(), rp.reason(), rp.backend(),
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
-                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.unassigned().size()));
+                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size()));
         }
         return new RunSummary(s.name(), r.end().millis(), ml, vl, rl);
     }

@@ -89,56 +89,65 @@ public final class ScenarioPlayer {
             controller.attach(sim);
             sim.setListener(controller);
             s.fleet().forEach(f -> sim.register(f.vehicle()));
-            Deque<ScenarioEvent> events = new ArrayDeque<>(s.events());
-            boolean spawned = false;
-            long wall0 = System.nanoTime();
-            long lastSample = -o.sampleMillis();
-            while (sim.now().isBefore(end)) {
-                AbsoluteTime now = sim.now();
-                if (!spawned && !now.isBefore(s.spawnAt())) {
-                    s.fleet().forEach(f -> sim.spawn(f.id()));
-                    spawned = true;
+            try {
+                loop(s, o, sim, recorder, model, controller, end);
+            } finally {
+                controller.stop();
+            }
+            return recorder.snapshot(sim.now());
+        }
+    }
+
+    private static void loop(Scenario s, Options o, FlightSimulator sim, RunRecorder recorder, OperationModel model,
+                             Controller controller, AbsoluteTime end) {
+        Deque<ScenarioEvent> events = new ArrayDeque<>(s.events());
+        boolean spawned = false;
+        long wall0 = System.nanoTime();
+        long lastSample = -o.sampleMillis();
+        while (sim.now().isBefore(end)) {
+            AbsoluteTime now = sim.now();
+            if (!spawned && !now.isBefore(s.spawnAt())) {
+                s.fleet().forEach(f -> sim.spawn(f.id()));
+                spawned = true;
+            }
+            while (!events.isEmpty() && !events.peekFirst().at().isAfter(now)) {
+                ScenarioEvent e = events.pollFirst();
+                if (e instanceof ScenarioEvent.AddMission a) {
+                    controller.addMission(a.mission(), a.priority());
+                } else if (e instanceof ScenarioEvent.EndMission m) {
+                    controller.endMission(m.missionId());
                 }
-                while (!events.isEmpty() && !events.peekFirst().at().isAfter(now)) {
-                    ScenarioEvent e = events.pollFirst();
-                    if (e instanceof ScenarioEvent.AddMission a) {
-                        controller.addMission(a.mission(), a.priority());
-                    } else if (e instanceof ScenarioEvent.EndMission m) {
-                        controller.endMission(m.missionId());
+            }
+            controller.tick(now);
+            if (now.millis() - lastSample >= o.sampleMillis()) {
+                lastSample = now.millis();
+                if (spawned) {
+                    for (String v : sim.vehicles()) {
+                        recorder.sample(v, now, sim.position(v));
                     }
                 }
-                controller.tick(now);
-                if (now.millis() - lastSample >= o.sampleMillis()) {
-                    lastSample = now.millis();
-                    if (spawned) {
-                        for (String v : sim.vehicles()) {
-                            recorder.sample(v, now, sim.position(v));
-                        }
-                    }
-                    int total = model.tasks().size();
-                    int done = total - model.openTasks().size();
-                    o.progress().update(now, done, total, recorder.replanningCount());
-                }
-                if (events.isEmpty() && !controller.busy() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
-                        && !model.missions().isEmpty()) {
-                    LOG.info("everything done at {}", now);
-                    break;
-                }
-                sim.step();
-                if (o.realtime()) {
-                    long due = wall0 + sim.now().millis() * 1_000_000L;
-                    long wait = due - System.nanoTime();
-                    if (wait > 0) {
-                        try {
-                            Thread.sleep(wait / 1_000_000L, (int) (wait % 1_000_000L));
-                        } catch (InterruptedException ex) {
-                            Thread.currentThread().interrupt();
-                            break;
-                        }
+                int total = model.tasks().size();
+                int done = total - model.openTasks().size();
+                o.progress().update(now, done, total, recorder.replanningCount());
+            }
+            if (events.isEmpty() && !controller.busy() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
+                    && !model.missions().isEmpty()) {
+                LOG.info("everything done at {}", now);
+                break;
+            }
+            sim.step();
+            if (o.realtime()) {
+                long due = wall0 + sim.now().millis() * 1_000_000L;
+                long wait = due - System.nanoTime();
+                if (wait > 0) {
+                    try {
+                        Thread.sleep(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                    } catch (InterruptedException ex) {
+                        Thread.currentThread().interrupt();
+                        break;
                     }
                 }
             }
-            return recorder.snapshot(sim.now());
         }
     }
 }

@@ -32,12 +32,18 @@ public final class RunAssert {
         return new AssertionError(String.format(Locale.ROOT, fmt, args));
     }
 
-    /** Every plan of every replanning passes the independent validator against its problem. */
+    /**
+     * Every replanning that was not superseded found a plan, and every plan passes the
+     * independent validator against its problem.
+     */
     public RunAssert everyPlanIsValid() {
         if (run.record().replannings().isEmpty()) {
             throw fail("no replanning happened in %s", run.scenario().name());
         }
         for (RunRecord.Replanning rp : run.record().replannings()) {
+            if (rp.superseded()) {
+                continue;
+            }
             if (rp.plan().isEmpty()) {
                 throw fail("replanning %d at %s found no plan", rp.generation(), rp.requestedAt());
             }

@@ -28,6 +28,7 @@ public final class ScenarioRuns {
     private final Scenario scenario;
     private long seed = 1;
     private long iterations = 1500;
+    private Duration budget = Duration.ofMinutes(10);
     private double tRep = 15;
     private Objective objective = Objective.THESIS;
     private PlanningBackend backend = new NativeBackend();
@@ -70,6 +71,15 @@ public final class ScenarioRuns {
         return this;
     }
 
+    /**
+     * The wall-clock cap of each planning (default 10 minutes: the iteration budget decides);
+     * for backends without iterations, such as a PDDL planner.
+     */
+    public ScenarioRuns budget(Duration d) {
+        this.budget = Objects.requireNonNull(d, "budget");
+        return this;
+    }
+
     /** t_rep in seconds (default 15, as in the thesis). */
     public ScenarioRuns tRep(double seconds) {
         this.tRep = seconds;
@@ -96,7 +106,8 @@ public final class ScenarioRuns {
 
     /** Plays the scenario. */
     public RunResult run() {
-        ControllerConfig cc = new ControllerConfig(tRep, SolveLimits.iterations(iterations, seed), objective, TravelModel.STRAIGHT_LINE,
+        SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
+        ControllerConfig cc = new ControllerConfig(tRep, limits, objective, TravelModel.STRAIGHT_LINE,
                 true, 40, 30, seed);
         ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
                 ScenarioPlayer.Progress.NONE);

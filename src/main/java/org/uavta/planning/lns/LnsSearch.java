@@ -34,6 +34,11 @@ final class LnsSearch {
     }
 
     Result run(long maxIterations, long stallIterations, long deadlineNanos) {
+        return run(maxIterations, stallIterations, deadlineNanos, org.uavta.planning.Cancellation.NEVER);
+    }
+
+    /** The search, stopped early (with its best plan so far) when {@code cancel} is requested. */
+    Result run(long maxIterations, long stallIterations, long deadlineNanos, org.uavta.planning.Cancellation cancel) {
         long t0 = clock.getAsLong();
         Solution cur = new Solution(in);
         int[] all = new int[in.nT];
@@ -84,7 +89,7 @@ final class LnsSearch {
         long loopDeadline = polishing ? deadlineNanos : deadlineNanos - Math.min(budgetNanos / 20, FINAL_POLISH_NANOS);
         while (iter < maxIterations) {
             long now = clock.getAsLong();
-            if (now >= loopDeadline) {
+            if (now >= loopDeadline || cancel.isCancelled()) {
                 break;
             }
             if (sinceBest >= stallIterations) {

@@ -95,7 +95,8 @@ public abstract class PddlBackend implements PlanningBackend {
                     binary.get().path().toString()));
             cmd.addAll(arguments(domain, prob, limits));
             LOG.debug("{}: running {}", problem.name(), cmd);
-            PlannerProcess.Result run = PlannerProcess.run(cmd, dir, limits.wallClock(), grace, clock);
+            PlannerProcess.Result run = PlannerProcess.run(cmd, dir, limits.wallClock(), grace, clock,
+                    limits.cancellation()::isCancelled);
             if (run.startError() != null) {
                 return new PlanningOutcome.Crashed(name(), run.elapsed(), -1, List.of(run.startError()));
             }

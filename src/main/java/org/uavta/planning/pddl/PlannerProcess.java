@@ -119,6 +119,15 @@ public final class PlannerProcess {
      * @param clock monotonic nanoseconds
      */
     public static Result run(List<String> command, Path workDir, Duration deadline, Duration grace, LongSupplier clock) {
+        return run(command, workDir, deadline, grace, clock, () -> false);
+    }
+
+    /**
+     * The same, also ending the process group as at the deadline as soon as {@code cancelled}
+     * holds (it is asked every 50 ms): the work is no longer wanted.
+     */
+    public static Result run(List<String> command, Path workDir, Duration deadline, Duration grace, LongSupplier clock,
+                             BooleanSupplier cancelled) {
         long t0 = clock.getAsLong();
         List<String> full = new ArrayList<>();
         SETSID.ifPresent(s -> full.add(s.toString()));
@@ -132,13 +141,14 @@ public final class PlannerProcess {
         }
         RUNNING.add(p.toHandle());
         try {
-            return supervise(p, deadline, grace, clock, t0);
+            return supervise(p, deadline, grace, clock, t0, cancelled);
         } finally {
             RUNNING.remove(p.toHandle());
         }
     }
 
-    private static Result supervise(Process p, Duration deadline, Duration grace, LongSupplier clock, long t0) {
+    private static Result supervise(Process p, Duration deadline, Duration grace, LongSupplier clock, long t0,
+                                    BooleanSupplier cancelled) {
         List<String> out = new ArrayList<>();
         List<Duration> outAt = new ArrayList<>();
         Deque<String> err = new ArrayDeque<>();
@@ -163,7 +173,7 @@ public final class PlannerProcess {
             while (true) {
                 track(p.toHandle(), tree);
                 long left = deadlineNanos - clock.getAsLong();
-                if (left <= 0) {
+                if (left <= 0 || cancelled.getAsBoolean()) {
                     timedOut = p.isAlive();
                     break;
                 }

@@ -241,4 +241,71 @@ class PlannerWrapperTest {
         assertThat(embedded.installed()).isTrue();
         assertThat(embedded.backend().name()).isEqualTo("native");
     }
+
+    @Test
+    void aCancelledRunEndsItsProcessGroupAtOnce() throws Exception {
+        OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(fake("replay-slowly.sh"), true, "test")), 4_000_000,
+                GRACE, System::nanoTime);
+        org.uavta.planning.Cancellation cancel = org.uavta.planning.Cancellation.create();
+        java.util.concurrent.CompletableFuture<PlanningOutcome> f = java.util.concurrent.CompletableFuture.supplyAsync(
+                () -> b.solve(problem, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, 1, 1, cancel)));
+        Thread.sleep(600);
+        long t0 = System.nanoTime();
+        cancel.cancel();
+        PlanningOutcome o = f.get(10, java.util.concurrent.TimeUnit.SECONDS);
+        assertThat(Duration.ofNanos(System.nanoTime() - t0)).isLessThan(GRACE.plus(Duration.ofSeconds(1)));
+        assertThat(o.elapsed()).isLessThan(Duration.ofSeconds(5));
+    }
+
+    @Test
+    void aSupersededReplanningIsCancelledBeforeTheNextOneRuns() throws Exception {
+        // the patrol scenario: replanning 1 when P1 is added, replanning 2 a tick later for a new
+        // period; the run stops at 20 s, before plan 2 starts, so that no later planning runs
+        OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(fake("replay-slowly.sh"), true, "test")), 4_000_000,
+                GRACE, System::nanoTime);
+        java.util.concurrent.atomic.AtomicInteger most = new java.util.concurrent.atomic.AtomicInteger();
+        java.util.concurrent.atomic.AtomicBoolean watching = new java.util.concurrent.atomic.AtomicBoolean(true);
+        Thread watcher = new Thread(() -> {
+            while (watching.get()) {
+                // each planning runs its planner in a process group of its own (the first plannings'
+                // two problems are the same, so one each): count the groups
+                int n = (int) ProcessHandle.current().descendants().filter(PlannerProcess::running)
+                        .filter(h -> h.info().commandLine().orElse("").contains("replay-slowly.sh"))
+                        .map(PlannerWrapperTest::processGroup).filter(g -> g > 0).distinct().count();
+                most.accumulateAndGet(n, Math::max);
+                try {
+                    Thread.sleep(10);
+                } catch (InterruptedException e) {
+                    return;
+                }
+            }
+        });
+        watcher.start();
+        org.uavta.testkit.RunResult r;
+        try {
+            r = org.uavta.testkit.ScenarioRuns.of(org.uavta.TestScenarios.path("patrol")).backend(b).budget(Duration.ofSeconds(2))
+                    .until(Duration.ofSeconds(20)).run();
+        } finally {
+            watching.set(false);
+            watcher.join();
+        }
+        var first = r.record().replannings().get(0);
+        assertThat(first.superseded()).isTrue();
+        assertThat(first.applied()).isFalse();
+        assertThat(r.record().replannings()).hasSize(2);
+        // the run ended while replanning 2 was under way: it was cancelled too, and nothing is left (see nothingIsLeftBehind)
+        assertThat(r.record().replannings().get(1).superseded()).isTrue();
+        assertThat(most.get()).as("planner processes running at once").isEqualTo(1);
+    }
+
+    /** The process group of a process, from /proc (0 when it is gone). */
+    private static long processGroup(ProcessHandle h) {
+        try {
+            String stat = Files.readString(Path.of("/proc", Long.toString(h.pid()), "stat"));
+            String[] after = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+            return Long.parseLong(after[2]);
+        } catch (IOException | RuntimeException e) {
+            return 0;
+        }
+    }
 }
