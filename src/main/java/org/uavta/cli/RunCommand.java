@@ -58,6 +58,20 @@ final class RunCommand extends ScenarioCommand {
             return Main.EXIT_BAD_INPUT;
         }
         Scenario s = loaded.get();
+        Path dir = out != null ? out : Path.of("runs", s.name() + "-"
+                + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
+        if (!noReports) {
+            // before flying: a folder that cannot take the reports is bad input, found at once
+            try {
+                int removed = ReportWriter.prepare(dir);
+                if (removed > 0) {
+                    o.println("reports: removed the " + removed + " files of an earlier run from " + dir);
+                }
+            } catch (IOException e) {
+                err.println(dir + ": cannot write the reports there: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+        }
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
@@ -86,8 +100,6 @@ final class RunCommand extends ScenarioCommand {
         RunSummary summary = RunSummary.of(s, record);
         Summaries.print(o, summary);
         if (!noReports) {
-            Path dir = out != null ? out : Path.of("runs", s.name() + "-"
-                    + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
             try {
                 ReportWriter.write(dir, s, record, summary);
                 o.println("reports: " + dir.resolve("report.html"));

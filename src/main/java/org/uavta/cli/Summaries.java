@@ -15,9 +15,10 @@ final class Summaries {
         o.printf(Locale.ROOT, "%s: run ended at %.1f s%n", s.scenario(), s.endMs() / 1000.0);
         o.println("missions:");
         for (RunSummary.MissionLine m : s.missions()) {
-            o.printf(Locale.ROOT, "  %-6s %-11s %3d / %-3d tasks  %s%n", m.id(), m.kind(), m.done(), m.tasks(),
-                    m.ok() ? "done" + m.completedMs().map(x -> String.format(Locale.ROOT, " at %.1f s", x / 1000.0)).orElse("")
-                            : "FAILED: " + m.note());
+            String how = m.endedMs().isPresent() ? (m.ok() ? "ENDED: " : "ENDED, FAILED: ") + m.note()
+                    : m.ok() ? "done" + m.completedMs().map(x -> String.format(Locale.ROOT, " at %.1f s", x / 1000.0)).orElse("")
+                    : "FAILED: " + m.note();
+            o.printf(Locale.ROOT, "  %-6s %-11s %3d / %-3d tasks  %s%n", m.id(), m.kind(), m.done(), m.tasks(), how);
         }
         o.println("UAVs:");
         for (RunSummary.VehicleLine v : s.vehicles()) {

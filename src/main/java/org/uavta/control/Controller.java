@@ -62,6 +62,8 @@ public final class Controller implements SimulationListener {
     private final Map<String, List<WayPoint>> remaining = new HashMap<>();
     private final Map<String, String> tracking = new HashMap<>();
     private final Map<String, Point> trackTarget = new HashMap<>();
+    /** The vehicle executing each task that is executing. */
+    private final Map<String, String> executingBy = new HashMap<>();
     private Optional<Plan> current = Optional.empty();
     private long generation;
     private Pending pending;
@@ -162,6 +164,7 @@ public final class Controller implements SimulationListener {
     private void start(String taskId, String vehicle, AbsoluteTime at) {
         if (model.task(taskId).filter(Task::isOpen).isPresent()) {
             model.setState(taskId, TaskState.EXECUTING);
+            executingBy.put(taskId, vehicle);
             recorder.started(taskId, at);
             recorder.event(new RunEvent.TaskStarted(at, taskId, vehicle));
         }
@@ -173,8 +176,12 @@ public final class Controller implements SimulationListener {
             return;
         }
         model.setState(taskId, TaskState.COMPLETED);
-        recorder.completed(taskId, vehicle, at);
-        recorder.event(new RunEvent.TaskCompleted(at, taskId, vehicle));
+        executingBy.remove(taskId);
+        Optional<AbsoluteTime> deadline = deadline(t.get());
+        boolean late = deadline.isPresent() && at.secondsSince(deadline.get()) > RunRecord.LATE_TOLERANCE_S;
+        recorder.completed(taskId, vehicle, at, late ? TaskOutcome.DONE_LATE : TaskOutcome.DONE, late
+                ? String.format(java.util.Locale.ROOT, "done %.1f s after its deadline", at.secondsSince(deadline.get())) : "");
+        recorder.event(new RunEvent.TaskCompleted(at, taskId, vehicle, late));
         if (t.get() instanceof TrackTask k) {
             tracking.put(vehicle, k.missionId());
             trackTarget.put(vehicle, k.at());
@@ -183,6 +190,15 @@ public final class Controller implements SimulationListener {
             remaining.put(vehicle, new ArrayList<>());
             sim.replaceFlightPlan(vehicle, at, List.of());
         }
+    }
+
+    /** When a task's window closes, if it has a deadline. */
+    private static Optional<AbsoluteTime> deadline(Task t) {
+        return t.window().hasDeadline() ? Optional.of(t.timeline().toAbsolute(t.window().deadline())) : Optional.empty();
+    }
+
+    private void created(List<Task> tasks) {
+        tasks.forEach(t -> recorder.task(t.id(), t.missionId(), deadline(t)));
     }
 
     // ------------------------------------------------------------------ operator side
@@ -197,7 +213,7 @@ public final class Controller implements SimulationListener {
         AbsoluteTime now = sim.now();
         model.advanceTo(now);
         List<Task> tasks = model.addMission(m, priority);
-        tasks.forEach(t -> recorder.task(t.id(), t.missionId()));
+        created(tasks);
         recorder.event(new RunEvent.MissionAdded(now, m.id(), m.kind(), tasks.size()));
         reasons.add("mission " + m.id() + " added");
     }
@@ -206,7 +222,11 @@ public final class Controller implements SimulationListener {
     public void endMission(String missionId) {
         AbsoluteTime now = sim.now();
         List<Task> dropped = model.removeMission(missionId);
-        recorder.event(new RunEvent.MissionEnded(now, missionId, dropped.size()));
+        for (Task t : dropped) {
+            executingBy.remove(t.id());
+            recorder.ended(t.id(), TaskOutcome.DROPPED, now, "mission " + missionId + " ended by the operator");
+        }
+        recorder.event(new RunEvent.MissionEnded(now, missionId, dropped.stream().map(Task::id).toList()));
         for (String v : new ArrayList<>(tracking.keySet())) {
             if (tracking.get(v).equals(missionId)) {
                 tracking.remove(v);
@@ -238,6 +258,32 @@ public final class Controller implements SimulationListener {
         }
     }
 
+    /**
+     * Ends the run: {@link #stop()}, then every task not ended yet is recorded as left out,
+     * with the reason the last applied plan gave, or why no plan did it.
+     */
+    public void finish() {
+        stop();
+        AbsoluteTime now = sim.now();
+        Map<String, String> reasons = new LinkedHashMap<>();
+        for (String id : recorder.unended()) {
+            Optional<Unassigned> u = current.flatMap(pl -> pl.unassigned().stream().filter(x -> x.taskId().equals(id)).findFirst());
+            String why;
+            if (u.isPresent()) {
+                why = "left out by the last plan: " + u.get().reason() + (u.get().detail().isEmpty() ? "" : " (" + u.get().detail() + ")");
+            } else if (current.flatMap(pl -> pl.vehicleOf(id)).isPresent()) {
+                why = "planned for " + current.get().vehicleOf(id).get() + "; the run ended first";
+            } else {
+                why = "the run ended before a plan held it";
+            }
+            reasons.put(id, why);
+            recorder.ended(id, TaskOutcome.LEFT_OUT, now, why);
+        }
+        if (!reasons.isEmpty()) {
+            recorder.event(new RunEvent.TasksLeftOut(now, reasons));
+        }
+    }
+
     // ------------------------------------------------------------------ time
 
     /**
@@ -249,7 +295,7 @@ public final class Controller implements SimulationListener {
     public void tick(AbsoluteTime now) {
         List<Task> grown = model.advanceTo(now);
         if (!grown.isEmpty()) {
-            grown.forEach(t -> recorder.task(t.id(), t.missionId()));
+            created(grown);
             reasons.add(grown.size() + " tasks of new patrol periods");
         }
         dropExpired(now);
@@ -264,19 +310,49 @@ public final class Controller implements SimulationListener {
         }
     }
 
+    /**
+     * Records as missed every open task whose window has closed (by more than
+     * {@link RunRecord#LATE_TOLERANCE_S}), unless a vehicle is still flying it: that one ends
+     * done late, or missed if it is abandoned.
+     */
     private void dropExpired(AbsoluteTime now) {
         List<String> expired = new ArrayList<>();
         for (Task t : model.openTasks()) {
-            if (t.state() == TaskState.PENDING && t.window().hasDeadline()
-                    && t.timeline().toAbsolute(t.window().deadline()).isBefore(now)) {
-                expired.add(t.id());
+            Optional<AbsoluteTime> d = deadline(t);
+            if (d.isEmpty() || now.secondsSince(d.get()) <= RunRecord.LATE_TOLERANCE_S) {
+                continue;
             }
+            if (t.state() == TaskState.EXECUTING && stillFlown(t.id())) {
+                continue;
+            }
+            expired.add(t.id());
         }
-        if (!expired.isEmpty()) {
-            model.dropTasks(expired);
-            recorder.event(new RunEvent.TasksDropped(now, expired, "their deadline passed before a vehicle did them"));
-            LOG.info("gave up {} tasks whose deadline passed: {}", expired.size(), expired);
+        Map<String, List<String>> byReason = new LinkedHashMap<>();
+        for (String id : expired) {
+            Optional<String> v = current.flatMap(pl -> pl.vehicleOf(id));
+            Optional<Unassigned> u = current.flatMap(pl -> pl.unassigned().stream().filter(x -> x.taskId().equals(id)).findFirst());
+            String why = v.map(x -> "its window closed before " + x + ", which the plan gave it to, did it")
+                    .or(() -> u.map(x -> "its window closed; the plan left it out: " + x.reason()))
+                    .orElse("its window closed before a plan gave it to a vehicle");
+            byReason.computeIfAbsent(why, k -> new ArrayList<>()).add(id);
         }
+        byReason.forEach((why, ids) -> missed(now, ids, why));
+    }
+
+    private void missed(AbsoluteTime now, List<String> ids, String why) {
+        model.dropTasks(ids);
+        for (String id : ids) {
+            executingBy.remove(id);
+            recorder.ended(id, TaskOutcome.MISSED, now, why);
+        }
+        recorder.event(new RunEvent.TasksMissed(now, ids, why));
+        LOG.info("{} tasks missed: {} ({})", ids.size(), ids, why);
+    }
+
+    /** Whether the vehicle executing a task still has the way-point that ends it. */
+    private boolean stillFlown(String taskId) {
+        String v = executingBy.get(taskId);
+        return v != null && remaining.getOrDefault(v, List.of()).stream().anyMatch(w -> w.endsTask().filter(taskId::equals).isPresent());
     }
 
     private void refreshVehicles(AbsoluteTime now) {
@@ -349,11 +425,22 @@ public final class Controller implements SimulationListener {
                 planned.add(s.taskId());
                 recorder.planned(s.taskId(), route.getKey());
                 if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
+                    // interrupted: it starts again as the new plan says
                     model.setState(s.taskId(), TaskState.PENDING);
+                    executingBy.remove(s.taskId());
                 }
             }
         }
-        Map<String, String> keepExecuting = variant == Variant.NON_INTERRUPTING ? p.pair().executingAtOffset() : Map.of();
+        Map<String, String> keepExecuting = new HashMap<>(variant == Variant.NON_INTERRUPTING ? p.pair().executingAtOffset() : Map.of());
+        // a task its vehicle is flying that the plan does not give anyone (the plan took it as done
+        // by its start, or left it out): the vehicle finishes it; a plan never takes a started
+        // task from its vehicle only to leave it out
+        executingBy.forEach((task, v) -> {
+            if (!planned.contains(task) && stillFlown(task)) {
+                keepExecuting.putIfAbsent(task, v);
+            }
+        });
+        abandon(now, plan, planned, keepExecuting);
         for (String v : registered.keySet()) {
             if (tracking.containsKey(v)) {
                 continue;
@@ -389,6 +476,33 @@ public final class Controller implements SimulationListener {
                 && !planned.contains(t.id()) && !leftOut.contains(t.id()) && !keepExecuting.containsKey(t.id()));
         if (missing) {
             reasons.add("tasks the plan assumed done are not done yet");
+        }
+    }
+
+    /**
+     * A task a vehicle is executing that the applied plan neither plans again nor lets it
+     * finish is abandoned: said in the events, open again, or missed if its window has closed.
+     */
+    private void abandon(AbsoluteTime now, Plan plan, Set<String> planned, Map<String, String> keepExecuting) {
+        List<String> closed = new ArrayList<>();
+        for (Task t : model.openTasks()) {
+            if (t.state() != TaskState.EXECUTING || planned.contains(t.id()) || keepExecuting.containsKey(t.id())) {
+                continue;
+            }
+            String why = plan.unassigned().stream().filter(u -> u.taskId().equals(t.id())).findFirst()
+                    .map(u -> "the new plan leaves it out: " + u.reason() + (u.detail().isEmpty() ? "" : " (" + u.detail() + ")"))
+                    .orElse("the new plan does not hold it: its window closes before the plan starts");
+            String v = executingBy.getOrDefault(t.id(), "?");
+            recorder.event(new RunEvent.TaskAbandoned(now, t.id(), v, why));
+            LOG.warn("task {} abandoned by {}: {}", t.id(), v, why);
+            model.setState(t.id(), TaskState.PENDING);
+            executingBy.remove(t.id());
+            if (deadline(t).filter(d -> now.secondsSince(d) > RunRecord.LATE_TOLERANCE_S).isPresent()) {
+                closed.add(t.id());
+            }
+        }
+        if (!closed.isEmpty()) {
+            missed(now, closed, "abandoned after its window closed");
         }
     }
 

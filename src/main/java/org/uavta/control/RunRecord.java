@@ -21,15 +21,25 @@ import org.uavta.planning.Variant;
  * @param trajectories by vehicle id: samples of the flown path
  * @param events       every event, in time order
  * @param end          when the run stopped
+ * @param modelStates  the operation model's state of every task when the run stopped (empty when not taken)
  */
 public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> tasks,
-                        Map<String, List<Sample>> trajectories, List<RunEvent> events, AbsoluteTime end) {
+                        Map<String, List<Sample>> trajectories, List<RunEvent> events, AbsoluteTime end,
+                        Map<String, org.uavta.model.TaskState> modelStates) {
+
+    /**
+     * How late, in seconds, a completion may come after its deadline and still count as in
+     * time: the simulator reports a way-point on the step it is reached (0.1 s steps, a
+     * capture radius), so the same plan completes a little after its planned end.
+     */
+    public static final double LATE_TOLERANCE_S = 0.5;
 
     public RunRecord {
         replannings = List.copyOf(replannings);
         tasks = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(tasks));
         trajectories = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(trajectories));
         events = List.copyOf(events);
+        modelStates = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(modelStates));
     }
 
     /**
@@ -62,13 +72,42 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
      *
      * @param taskId      the task
      * @param missionId   its mission
+     * @param deadline    when its window closes, if it has a deadline
      * @param plannedFor  the vehicle the last applied plan gave it to
      * @param startedAt   when a vehicle began it
      * @param completedAt when it was completed
      * @param doneBy      the vehicle that completed it
+     * @param outcome     how it ended, once it has
+     * @param endedAt     when it ended
+     * @param reason      why it ended so, for every outcome but {@link TaskOutcome#DONE} ("" then)
      */
-    public record TaskRecord(String taskId, String missionId, Optional<String> plannedFor, Optional<AbsoluteTime> startedAt,
-                             Optional<AbsoluteTime> completedAt, Optional<String> doneBy) {
+    public record TaskRecord(String taskId, String missionId, Optional<AbsoluteTime> deadline, Optional<String> plannedFor,
+                             Optional<AbsoluteTime> startedAt, Optional<AbsoluteTime> completedAt, Optional<String> doneBy,
+                             Optional<TaskOutcome> outcome, Optional<AbsoluteTime> endedAt, String reason) {
+
+        /** A task just created. */
+        public static TaskRecord created(String taskId, String missionId, Optional<AbsoluteTime> deadline) {
+            return new TaskRecord(taskId, missionId, deadline, Optional.empty(), Optional.empty(), Optional.empty(),
+                    Optional.empty(), Optional.empty(), Optional.empty(), "");
+        }
+
+        TaskRecord planned(String vehicleId) {
+            return new TaskRecord(taskId, missionId, deadline, Optional.of(vehicleId), startedAt, completedAt, doneBy, outcome, endedAt, reason);
+        }
+
+        TaskRecord started(AbsoluteTime at) {
+            return new TaskRecord(taskId, missionId, deadline, plannedFor, Optional.of(at), completedAt, doneBy, outcome, endedAt, reason);
+        }
+
+        TaskRecord completed(String vehicleId, AbsoluteTime at, TaskOutcome how, String why) {
+            return new TaskRecord(taskId, missionId, deadline, plannedFor, startedAt.or(() -> Optional.of(at)), Optional.of(at),
+                    Optional.of(vehicleId), Optional.of(how), Optional.of(at), why);
+        }
+
+        TaskRecord ended(TaskOutcome how, AbsoluteTime at, String why) {
+            return new TaskRecord(taskId, missionId, deadline, plannedFor, startedAt, completedAt, doneBy, Optional.of(how),
+                    Optional.of(at), why);
+        }
     }
 
     /**

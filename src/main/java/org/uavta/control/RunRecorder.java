@@ -40,27 +40,49 @@ public final class RunRecorder {
     }
 
     /** Makes sure a task has a record. */
-    public synchronized void task(String taskId, String missionId) {
-        tasks.putIfAbsent(taskId, new RunRecord.TaskRecord(taskId, missionId, Optional.empty(), Optional.empty(),
-                Optional.empty(), Optional.empty()));
+    public synchronized void task(String taskId, String missionId, Optional<AbsoluteTime> deadline) {
+        tasks.putIfAbsent(taskId, RunRecord.TaskRecord.created(taskId, missionId, deadline));
     }
 
     /** The vehicle a plan gives the task to. */
     public synchronized void planned(String taskId, String vehicleId) {
-        tasks.computeIfPresent(taskId, (k, t) -> new RunRecord.TaskRecord(k, t.missionId(), Optional.of(vehicleId),
-                t.startedAt(), t.completedAt(), t.doneBy()));
+        tasks.computeIfPresent(taskId, (k, t) -> t.planned(vehicleId));
     }
 
     /** A vehicle began the task. */
     public synchronized void started(String taskId, AbsoluteTime at) {
-        tasks.computeIfPresent(taskId, (k, t) -> new RunRecord.TaskRecord(k, t.missionId(), t.plannedFor(), Optional.of(at),
-                t.completedAt(), t.doneBy()));
+        tasks.computeIfPresent(taskId, (k, t) -> t.started(at));
     }
 
-    /** A vehicle completed the task. */
-    public synchronized void completed(String taskId, String vehicleId, AbsoluteTime at) {
-        tasks.computeIfPresent(taskId, (k, t) -> new RunRecord.TaskRecord(k, t.missionId(), t.plannedFor(),
-                t.startedAt().or(() -> Optional.of(at)), Optional.of(at), Optional.of(vehicleId)));
+    /**
+     * A vehicle completed the task, in time or late.
+     *
+     * @throws IllegalStateException if the task has ended already
+     */
+    public synchronized void completed(String taskId, String vehicleId, AbsoluteTime at, TaskOutcome how, String why) {
+        tasks.computeIfPresent(taskId, (k, t) -> once(t).completed(vehicleId, at, how, why));
+    }
+
+    /**
+     * The task ended without being done: missed, dropped, or left out at the end of the run.
+     *
+     * @throws IllegalStateException if the task has ended already
+     */
+    public synchronized void ended(String taskId, TaskOutcome how, AbsoluteTime at, String why) {
+        tasks.computeIfPresent(taskId, (k, t) -> once(t).ended(how, at, why));
+    }
+
+    /** The tasks that have not ended yet. */
+    public synchronized List<String> unended() {
+        return tasks.values().stream().filter(t -> t.outcome().isEmpty()).map(RunRecord.TaskRecord::taskId).toList();
+    }
+
+    private static RunRecord.TaskRecord once(RunRecord.TaskRecord t) {
+        if (t.outcome().isPresent()) {
+            throw new IllegalStateException("task " + t.taskId() + " ended already (" + t.outcome().get() + " at " + t.endedAt().orElseThrow()
+                    + ")");
+        }
+        return t;
     }
 
     /** A trajectory sample. */
@@ -68,12 +90,23 @@ public final class RunRecorder {
         trajectories.computeIfAbsent(vehicleId, k -> new ArrayList<>()).add(new RunRecord.Sample(at, p));
     }
 
-    /** The record so far. */
+    /** The record so far, without the model's states. */
     public synchronized RunRecord snapshot(AbsoluteTime end) {
+        return snapshot(end, Map.of());
+    }
+
+    /** The record so far, with the operation model's state of every task. */
+    public synchronized RunRecord snapshot(AbsoluteTime end, org.uavta.model.OperationModel model) {
+        Map<String, org.uavta.model.TaskState> states = new LinkedHashMap<>();
+        model.tasks().forEach(t -> states.put(t.id(), t.state()));
+        return snapshot(end, states);
+    }
+
+    private RunRecord snapshot(AbsoluteTime end, Map<String, org.uavta.model.TaskState> states) {
         Map<String, List<RunRecord.Sample>> tr = new LinkedHashMap<>();
         trajectories.forEach((k, v) -> tr.put(k, List.copyOf(v)));
         List<RunEvent> ev = new ArrayList<>(events);
         ev.sort(java.util.Comparator.comparing(RunEvent::at));
-        return new RunRecord(replannings, tasks, tr, ev, end);
+        return new RunRecord(replannings, tasks, tr, ev, end, states);
     }
 }

@@ -34,7 +34,7 @@ public final class OperationModel {
     private final Map<String, Vehicle> vehicles = new LinkedHashMap<>();
     private final Map<String, MissionEntry> missions = new LinkedHashMap<>();
     private final Map<String, Task> tasks = new LinkedHashMap<>();
-    private final java.util.Set<String> retired = new java.util.HashSet<>();
+    private final java.util.Set<String> ended = new java.util.HashSet<>();
     private AbsoluteTime now = AbsoluteTime.ZERO;
     private Timeline timeline = Timeline.SIMULATION;
 
@@ -149,7 +149,7 @@ public final class OperationModel {
                 throw new IllegalStateException("decomposer gave task " + t.id() + " of mission " + t.missionId()
                         + " for mission " + e.mission().id());
             }
-            if (!tasks.containsKey(t.id()) && !retired.contains(t.id())) {
+            if (!tasks.containsKey(t.id())) {
                 fresh.add(t.rebase(timeline));
             }
         }
@@ -166,8 +166,8 @@ public final class OperationModel {
     }
 
     /**
-     * Ends a mission: it and its open tasks are dropped; its completed tasks are kept for the
-     * record.
+     * Ends a mission: it leaves the operation and its open tasks become
+     * {@link TaskState#DROPPED}; all its tasks stay in the model for the record.
      *
      * @return the open tasks dropped
      * @throws IllegalArgumentException if no such mission exists
@@ -176,15 +176,21 @@ public final class OperationModel {
         if (missions.remove(missionId) == null) {
             throw new IllegalArgumentException("no mission " + missionId);
         }
+        ended.add(missionId);
         List<Task> dropped = new ArrayList<>();
-        tasks.values().removeIf(t -> {
-            boolean drop = t.missionId().equals(missionId) && t.isOpen();
-            if (drop) {
+        tasks.replaceAll((id, t) -> {
+            if (t.missionId().equals(missionId) && t.isOpen()) {
                 dropped.add(t);
+                return t.withState(TaskState.DROPPED);
             }
-            return drop;
+            return t;
         });
         return dropped;
+    }
+
+    /** Whether the operator ended the mission. */
+    public synchronized boolean wasEnded(String missionId) {
+        return ended.contains(missionId);
     }
 
     /** The missions, in the order they were added. */
@@ -207,7 +213,7 @@ public final class OperationModel {
         return tasks.values().stream().filter(t -> t.missionId().equals(missionId)).toList();
     }
 
-    /** Tasks not yet completed. */
+    /** Tasks that may still be done (pending or executing). */
     public synchronized List<Task> openTasks() {
         return tasks.values().stream().filter(Task::isOpen).toList();
     }
@@ -218,14 +224,18 @@ public final class OperationModel {
     }
 
     /**
-     * Sets the state of a task.
+     * Sets the state of a task that is still open.
      *
      * @throws IllegalArgumentException if no such task exists
+     * @throws IllegalStateException    if the task has ended already (completed, missed, dropped)
      */
     public synchronized Task setState(String taskId, TaskState state) {
         Task t = tasks.get(taskId);
         if (t == null) {
             throw new IllegalArgumentException("no task " + taskId);
+        }
+        if (!t.isOpen()) {
+            throw new IllegalStateException("task " + taskId + " has ended already (" + t.state() + "); it cannot become " + state);
         }
         Task updated = t.withState(state);
         tasks.put(taskId, updated);
@@ -233,18 +243,17 @@ public final class OperationModel {
     }
 
     /**
-     * Gives up open tasks (their window has passed): they leave the model for good; a
-     * mission that decomposes again does not bring them back.
+     * Gives up open tasks whose window has closed: they become {@link TaskState#MISSED}, stay
+     * in the model for the record, and a mission that decomposes again does not bring them back.
      *
-     * @return the tasks removed
+     * @return the tasks given up (those that were open)
      */
     public synchronized List<Task> dropTasks(Collection<String> taskIds) {
         List<Task> out = new ArrayList<>();
         for (String id : taskIds) {
             Task t = tasks.get(id);
             if (t != null && t.isOpen()) {
-                tasks.remove(id);
-                retired.add(id);
+                tasks.put(id, t.withState(TaskState.MISSED));
                 out.add(t);
             }
         }

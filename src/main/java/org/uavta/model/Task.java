@@ -30,8 +30,8 @@ public sealed interface Task permits FlightTask, VisitTask, TrackTask {
     /** The same task with its window moved to {@code newTimeline} (same instants). */
     Task rebase(Timeline newTimeline);
 
-    /** Whether it is not yet completed. */
+    /** Whether it may still be done: pending or executing. */
     default boolean isOpen() {
-        return state() != TaskState.COMPLETED;
+        return state().isOpen();
     }
 }

@@ -104,7 +104,13 @@ public final class Planner implements AutoCloseable {
         return r;
     }
 
-    /** The better variant: fewer tasks left out, then the lower cost; interrupting on a tie. */
+    /**
+     * The better variant. A task a vehicle is executing at the offset counts as done in the
+     * non-interrupting plan (its vehicle finishes it), so an interrupting plan that does not
+     * plan it again would take a started task from its vehicle only to leave it out: the
+     * non-interrupting plan is kept then, whatever else the two plans do. Otherwise fewer tasks
+     * left out, then the lower cost; interrupting on a tie.
+     */
     static Optional<Variant> choose(ProblemPair pair, PlanningOutcome intr, PlanningOutcome non) {
         boolean a = intr instanceof PlanningOutcome.Solved;
         boolean b = non instanceof PlanningOutcome.Solved;
@@ -116,6 +122,9 @@ public final class Planner implements AutoCloseable {
         }
         Plan pi = ((PlanningOutcome.Solved) intr).plan();
         Plan pn = ((PlanningOutcome.Solved) non).plan();
+        if (pair.executingAtOffset().keySet().stream().anyMatch(t -> pi.vehicleOf(t).isEmpty())) {
+            return Optional.of(Variant.NON_INTERRUPTING);
+        }
         if (pi.unassigned().size() != pn.unassigned().size()) {
             return Optional.of(pi.unassigned().size() < pn.unassigned().size() ? Variant.INTERRUPTING : Variant.NON_INTERRUPTING);
         }

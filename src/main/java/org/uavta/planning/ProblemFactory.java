@@ -26,6 +26,9 @@ import org.uavta.model.VisitTask;
  * it will be doing, which tasks will be done by then, and moves every task window onto the
  * new timeline that starts at {@code t_offset}.
  *
+ * <p>Only open tasks enter the problems, and of those only the ones whose window is still open
+ * at {@code t_offset}: completed, missed and dropped tasks never do.
+ *
  * <p>A vehicle whose plan reaches a track task by {@code t_offset} is tracking and takes no
  * other task (thesis 2.1.3); it and its track task stay out of both problems, until the
  * operator ends the tracking mission.
@@ -89,7 +92,11 @@ public final class ProblemFactory {
             }
         }
         for (Task t : model.openTasks()) {
-            if (done.contains(t.id()) || trackingTasks.contains(t.id()) || t.state() == TaskState.COMPLETED) {
+            if (done.contains(t.id()) || trackingTasks.contains(t.id())) {
+                continue;
+            }
+            if (t.window().hasDeadline() && t.timeline().toAbsolute(t.window().deadline()).isBefore(offset)) {
+                // no plan that starts at the offset can do it: it is missed, or done by the current plan before then
                 continue;
             }
             double priority = model.mission(t.missionId()).map(OperationModel.MissionEntry::priority).orElse(1.0);

@@ -116,6 +116,40 @@ public final class ReportWriter {
         return out;
     }
 
+    /** Names of the files {@link #write} writes. */
+    private static final java.util.regex.Pattern REPORT_FILE = java.util.regex.Pattern.compile(
+            "map\\.(svg|png)|timeline\\.(svg|png)|plan-\\d+\\.json|events\\.jsonl|summary\\.json|plan\\.geojson|report\\.html");
+
+    /**
+     * Makes {@code dir} ready for a run's reports: it is created if missing, and the reports of
+     * an earlier run in it are removed, so that a folder never mixes two runs.
+     *
+     * @return how many files of an earlier run were removed
+     * @throws IOException if the folder holds anything that is not a run's report (nothing is removed then)
+     */
+    public static int prepare(Path dir) throws IOException {
+        if (!Files.exists(dir)) {
+            Files.createDirectories(dir);
+            return 0;
+        }
+        if (!Files.isDirectory(dir)) {
+            throw new IOException("it is not a folder");
+        }
+        List<Path> ours = new ArrayList<>();
+        try (java.util.stream.Stream<Path> entries = Files.list(dir)) {
+            for (Path p : (Iterable<Path>) entries.sorted()::iterator) {
+                if (!Files.isRegularFile(p) || !REPORT_FILE.matcher(p.getFileName().toString()).matches()) {
+                    throw new IOException("it holds " + p.getFileName() + ", which is not a report of a run: give an empty or a new folder");
+                }
+                ours.add(p);
+            }
+        }
+        for (Path p : ours) {
+            Files.delete(p);
+        }
+        return ours.size();
+    }
+
     private static Path writeString(Path p, String text) throws IOException {
         Files.writeString(p, text, StandardCharsets.UTF_8);
         return p;
@@ -130,13 +164,24 @@ public final class ReportWriter {
         ArrayNode ms = root.putArray("missions");
         for (RunSummary.MissionLine m : s.missions()) {
             ObjectNode n = ms.addObject();
-            n.put("id", m.id()).put("kind", m.kind()).put("tasks", m.tasks()).put("done", m.done()).put("ok", m.ok());
+            n.put("id", m.id()).put("kind", m.kind()).put("tasks", m.tasks()).put("done", m.done()).put("late", m.late())
+                    .put("missed", m.missed()).put("leftOut", m.leftOut()).put("dropped", m.dropped()).put("ok", m.ok());
             if (m.completedMs().isPresent()) {
                 n.put("completedMs", m.completedMs().get());
             } else {
                 n.putNull("completedMs");
             }
+            if (m.endedMs().isPresent()) {
+                n.put("endedMs", m.endedMs().get());
+            } else {
+                n.putNull("endedMs");
+            }
             n.put("note", m.note());
+        }
+        ArrayNode ts = root.putArray("tasks");
+        for (RunSummary.TaskLine t : s.tasks()) {
+            ts.addObject().put("id", t.id()).put("mission", t.missionId()).put("outcome", t.outcome().name()).put("atMs", t.atMs())
+                    .put("vehicle", t.vehicle()).put("reason", t.reason());
         }
         ArrayNode vs = root.putArray("vehicles");
         for (RunSummary.VehicleLine v : s.vehicles()) {
@@ -259,7 +304,7 @@ public final class ReportWriter {
         for (RunSummary.MissionLine m : sum.missions()) {
             b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d / %d</td><td>%s</td><td class=\"%s\">%s</td></tr>%n",
                     esc(m.id()), m.kind(), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
-                    m.ok() ? "ok" : "bad", m.ok() ? "done" : esc(m.note())));
+                    m.ok() ? "ok" : "bad", m.endedMs().isPresent() ? "ended: " + esc(m.note()) : m.ok() ? "done" : esc(m.note())));
         }
         b.append("</table>\n<h2>UAVs</h2>\n<table><tr><th>UAV</th><th>type</th><th>tasks</th><th>distance [m]</th><th>busy [s]</th></tr>\n");
         for (RunSummary.VehicleLine v : sum.vehicles()) {

@@ -8,8 +8,8 @@ import java.util.Optional;
 
 import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecord;
+import org.uavta.control.TaskOutcome;
 import org.uavta.model.Mission;
-import org.uavta.model.TrackingMission;
 import org.uavta.planning.PlanElement;
 import org.uavta.scenario.FleetEntry;
 import org.uavta.scenario.Scenario;
@@ -21,10 +21,11 @@ import org.uavta.scenario.ScenarioEvent;
  * @param scenario     scenario name
  * @param endMs        when the run stopped
  * @param missions     per mission
+ * @param tasks        per task, how it ended
  * @param vehicles     per UAV
  * @param replannings  per replanning
  */
-public record RunSummary(String scenario, long endMs, List<MissionLine> missions, List<VehicleLine> vehicles,
+public record RunSummary(String scenario, long endMs, List<MissionLine> missions, List<TaskLine> tasks, List<VehicleLine> vehicles,
                          List<ReplanningLine> replannings) {
 
     /**
@@ -32,13 +33,32 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
      *
      * @param id          mission id
      * @param kind        mapping, search, ...
-     * @param tasks       tasks that had to be done by the end of the run
-     * @param done        of those, done
-     * @param ok          whether the mission met its goal (for tracking: reached before the deadline)
+     * @param tasks       tasks that had to be done by the end of the run (or by the mission's end)
+     * @param done        of those, done in time
+     * @param late        of those, done after their deadline (missed for the mission's goal)
+     * @param missed      of those, not done before their window closed
+     * @param leftOut     of those, not done when the run ended
+     * @param dropped     open tasks dropped when the operator ended the mission (not counted in {@code tasks})
+     * @param ok          whether the mission met its goal: every task it had to do done in time
      * @param completedMs when its last task was done, if all were
-     * @param note        what failed, if anything
+     * @param endedMs     when the operator ended it, if they did
+     * @param note        what failed, or how an ended mission stood
      */
-    public record MissionLine(String id, String kind, int tasks, int done, boolean ok, Optional<Long> completedMs, String note) {
+    public record MissionLine(String id, String kind, int tasks, int done, int late, int missed, int leftOut, int dropped,
+                              boolean ok, Optional<Long> completedMs, Optional<Long> endedMs, String note) {
+    }
+
+    /**
+     * How one task ended.
+     *
+     * @param id        task id
+     * @param missionId its mission
+     * @param outcome   how it ended
+     * @param atMs      when
+     * @param vehicle   the vehicle that did it, or that the last plan gave it to ("" for none)
+     * @param reason    why it ended so ("" for done)
+     */
+    public record TaskLine(String id, String missionId, TaskOutcome outcome, long atMs, String vehicle, String reason) {
     }
 
     /**
@@ -88,31 +108,21 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                 missions.put(a.mission().id(), a.mission());
             }
         }
-        Map<String, RunRecord.Window> windows = r.windows();
-        List<String> dropped = r.events().stream().filter(e -> e instanceof RunEvent.TasksDropped)
-                .flatMap(e -> ((RunEvent.TasksDropped) e).taskIds().stream()).distinct().toList();
+        Map<String, Long> ended = new LinkedHashMap<>();
+        for (RunEvent e : r.events()) {
+            if (e instanceof RunEvent.MissionEnded me) {
+                ended.put(me.missionId(), me.at().millis());
+            }
+        }
         List<MissionLine> ml = new ArrayList<>();
         for (Mission m : missions.values()) {
-            List<RunRecord.TaskRecord> tasks = r.tasksOf(m.id()).stream().filter(t -> {
-                // a task counts when its window closed before the end of the run, or it has none
-                RunRecord.Window w = windows.get(t.taskId());
-                return w == null || w.deadlineS() * 1000 <= r.end().millis() || !Double.isFinite(w.deadlineS())
-                        || t.completedAt().isPresent();
-            }).toList();
-            int done = (int) tasks.stream().filter(t -> t.completedAt().isPresent()).count();
-            long drops = dropped.stream().filter(d -> r.tasks().containsKey(d) && r.tasks().get(d).missionId().equals(m.id())).count();
-            boolean ok = done == tasks.size() && drops == 0 && !tasks.isEmpty();
-            String note = ok ? "" : (tasks.size() - done) + " of " + tasks.size() + " tasks not done" + (drops > 0 ? ", " + drops + " given up" : "");
-            if (m instanceof TrackingMission t && ok) {
-                long reached = tasks.get(0).completedAt().orElseThrow().millis();
-                if (t.deadline().isPresent() && reached > t.deadline().get().millis()) {
-                    ok = false;
-                    note = "reached at " + reached + " ms, after the deadline " + t.deadline().get().millis() + " ms";
-                }
-            }
-            Optional<Long> completed = done == tasks.size() && !tasks.isEmpty()
-                    ? tasks.stream().map(t -> t.completedAt().orElseThrow().millis()).max(Long::compare) : Optional.empty();
-            ml.add(new MissionLine(m.id(), m.kind(), tasks.size(), done, ok, completed, note));
+            ml.add(missionLine(m, r, Optional.ofNullable(ended.get(m.id()))));
+        }
+        List<TaskLine> tl = new ArrayList<>();
+        for (RunRecord.TaskRecord t : r.tasks().values()) {
+            TaskOutcome o = t.outcome().orElse(TaskOutcome.LEFT_OUT);
+            tl.add(new TaskLine(t.taskId(), t.missionId(), o, t.endedAt().orElse(r.end()).millis(),
+                    t.doneBy().or(t::plannedFor).orElse(""), t.outcome().isPresent() ? t.reason() : "the run ended first"));
         }
         List<ExecutedPlan.Piece> pieces = ExecutedPlan.of(r);
         List<VehicleLine> vl = new ArrayList<>();
@@ -133,6 +143,59 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
                     rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size()));
         }
-        return new RunSummary(s.name(), r.end().millis(), ml, vl, rl);
+        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl);
+    }
+
+    /**
+     * A mission's line: the tasks it had to do are those that ended before the run (or the
+     * mission) did, and those without a deadline or whose deadline had passed; tasks the
+     * operator's end dropped and tasks not yet due do not count.
+     */
+    private static MissionLine missionLine(Mission m, RunRecord r, Optional<Long> endedMs) {
+        List<RunRecord.TaskRecord> counted = new ArrayList<>();
+        int dropped = 0;
+        for (RunRecord.TaskRecord t : r.tasksOf(m.id())) {
+            TaskOutcome o = t.outcome().orElse(TaskOutcome.LEFT_OUT);
+            if (o == TaskOutcome.DROPPED) {
+                dropped++;
+            } else if (o != TaskOutcome.LEFT_OUT || t.deadline().isEmpty() || !t.deadline().get().isAfter(r.end())) {
+                counted.add(t);
+            }
+        }
+        Map<TaskOutcome, List<String>> by = new java.util.EnumMap<>(TaskOutcome.class);
+        for (RunRecord.TaskRecord t : counted) {
+            by.computeIfAbsent(t.outcome().orElse(TaskOutcome.LEFT_OUT), k -> new ArrayList<>()).add(t.taskId());
+        }
+        int done = by.getOrDefault(TaskOutcome.DONE, List.of()).size();
+        int late = by.getOrDefault(TaskOutcome.DONE_LATE, List.of()).size();
+        int missed = by.getOrDefault(TaskOutcome.MISSED, List.of()).size();
+        int leftOut = by.getOrDefault(TaskOutcome.LEFT_OUT, List.of()).size();
+        boolean ok = done == counted.size() && (!counted.isEmpty() || endedMs.isPresent());
+        List<String> parts = new ArrayList<>();
+        if (!ok && counted.isEmpty()) {
+            parts.add("no task was due");
+        }
+        if (!ok && done < counted.size()) {
+            parts.add((counted.size() - done) + " of " + counted.size() + " tasks not done in time");
+        }
+        describe(parts, "missed", by.get(TaskOutcome.MISSED));
+        describe(parts, "done late", by.get(TaskOutcome.DONE_LATE));
+        describe(parts, "left out", by.get(TaskOutcome.LEFT_OUT));
+        if (endedMs.isPresent()) {
+            parts.add(0, String.format(java.util.Locale.ROOT, "ended by the operator at %.1f s with %d of %d tasks done", endedMs.get() / 1000.0,
+                    done, counted.size() + dropped) + (dropped > 0 ? ", " + dropped + " dropped" : ""));
+        }
+        Optional<Long> completed = endedMs.isEmpty() && ok
+                ? counted.stream().map(t -> t.completedAt().orElseThrow().millis()).max(Long::compare) : Optional.empty();
+        return new MissionLine(m.id(), m.kind(), counted.size(), done, late, missed, leftOut, dropped, ok, completed, endedMs,
+                String.join("; ", parts));
+    }
+
+    private static void describe(List<String> parts, String what, List<String> ids) {
+        if (ids == null || ids.isEmpty()) {
+            return;
+        }
+        String shown = String.join(", ", ids.subList(0, Math.min(5, ids.size()))) + (ids.size() > 5 ? ", ..." : "");
+        parts.add(ids.size() + " " + what + " (" + shown + ")");
     }
 }

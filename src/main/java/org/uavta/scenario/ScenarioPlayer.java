@@ -92,9 +92,9 @@ public final class ScenarioPlayer {
             try {
                 loop(s, o, sim, recorder, model, controller, end);
             } finally {
-                controller.stop();
+                controller.finish();
             }
-            return recorder.snapshot(sim.now());
+            return recorder.snapshot(sim.now(), model);
         }
     }
 

@@ -6,7 +6,11 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 
+import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecord;
+import org.uavta.control.TaskOutcome;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.TaskState;
 import org.uavta.planning.PlanValidator;
 import org.uavta.planning.Violation;
 import org.uavta.report.RunSummary;
@@ -15,7 +19,7 @@ import org.uavta.report.RunSummary;
 public final class RunAssert {
 
     /** Slack between simulated and planned times: a step and the acceptance radius. */
-    public static final double TIME_TOLERANCE_S = 0.5;
+    public static final double TIME_TOLERANCE_S = RunRecord.LATE_TOLERANCE_S;
 
     private final RunResult run;
 
@@ -89,6 +93,88 @@ public final class RunAssert {
         }
         if (!bad.isEmpty()) {
             throw fail("tasks not flown as planned:%n  %s", String.join("\n  ", bad));
+        }
+        return this;
+    }
+
+    /**
+     * The run's books agree on every task: it ended exactly once (done, done late, missed,
+     * dropped or left out with a reason); the events say the same once; the operation model's
+     * final state matches ({@link RunRecord#modelStates()}, when taken); the summary's task and
+     * mission lines count the same; and no replanning that started after a task ended held it
+     * in its problem.
+     */
+    public RunAssert booksAreStraight() {
+        RunRecord r = run.record();
+        List<String> bad = new ArrayList<>();
+        Map<String, List<String>> endings = new java.util.HashMap<>();
+        java.util.function.BiConsumer<String, String> ending = (id, what) -> endings.computeIfAbsent(id, k -> new ArrayList<>()).add(what);
+        for (RunEvent e : r.events()) {
+            if (e instanceof RunEvent.TaskCompleted c) {
+                ending.accept(c.taskId(), c.late() ? "DONE_LATE" : "DONE");
+            } else if (e instanceof RunEvent.TasksMissed m) {
+                m.taskIds().forEach(id -> ending.accept(id, "MISSED"));
+            } else if (e instanceof RunEvent.MissionEnded m) {
+                m.droppedTaskIds().forEach(id -> ending.accept(id, "DROPPED"));
+            } else if (e instanceof RunEvent.TasksLeftOut l) {
+                l.reasons().keySet().forEach(id -> ending.accept(id, "LEFT_OUT"));
+            }
+        }
+        Map<String, RunSummary.TaskLine> lines = new java.util.HashMap<>();
+        run.summary().tasks().forEach(l -> lines.put(l.id(), l));
+        for (RunRecord.TaskRecord t : r.tasks().values()) {
+            if (t.outcome().isEmpty()) {
+                bad.add(t.taskId() + " never ended");
+                continue;
+            }
+            TaskOutcome o = t.outcome().get();
+            List<String> ev = endings.getOrDefault(t.taskId(), List.of());
+            if (!ev.equals(List.of(o.name()))) {
+                bad.add(t.taskId() + " ended " + o + " in the record but the events end it " + ev);
+            }
+            if (o != TaskOutcome.DONE && t.reason().isBlank()) {
+                bad.add(t.taskId() + " ended " + o + " without a reason");
+            }
+            if (!r.modelStates().isEmpty()) {
+                TaskState st = r.modelStates().get(t.taskId());
+                boolean agrees = switch (o) {
+                    case DONE, DONE_LATE -> st == TaskState.COMPLETED;
+                    case MISSED -> st == TaskState.MISSED;
+                    case DROPPED -> st == TaskState.DROPPED;
+                    case LEFT_OUT -> st != null && st.isOpen();
+                };
+                if (!agrees) {
+                    bad.add(t.taskId() + " ended " + o + " but the model says " + st);
+                }
+            }
+            RunSummary.TaskLine l = lines.get(t.taskId());
+            if (l == null || l.outcome() != o) {
+                bad.add(t.taskId() + " ended " + o + " but the summary says " + (l == null ? "nothing" : l.outcome()));
+            }
+            if ((o == TaskOutcome.DONE || o == TaskOutcome.DONE_LATE) && t.deadline().isPresent()) {
+                boolean late = t.completedAt().orElseThrow().secondsSince(t.deadline().get()) > RunRecord.LATE_TOLERANCE_S;
+                if (late != (o == TaskOutcome.DONE_LATE)) {
+                    bad.add(t.taskId() + " ended " + o + " at " + t.completedAt().get() + " with its deadline at " + t.deadline().get());
+                }
+            }
+            AbsoluteTime endedAt = t.endedAt().orElseThrow();
+            for (RunRecord.Replanning rp : r.replannings()) {
+                if (!rp.requestedAt().isBefore(endedAt) && rp.problem().task(t.taskId()).isPresent()) {
+                    bad.add(t.taskId() + " ended " + o + " at " + endedAt + " but replanning " + rp.generation() + " at " + rp.requestedAt()
+                            + " held it");
+                }
+            }
+        }
+        for (RunSummary.MissionLine m : run.summary().missions()) {
+            long done = run.summary().tasks().stream().filter(l -> l.missionId().equals(m.id()) && l.outcome() == TaskOutcome.DONE).count();
+            long dropped = run.summary().tasks().stream().filter(l -> l.missionId().equals(m.id()) && l.outcome() == TaskOutcome.DROPPED)
+                    .count();
+            if (done != m.done() || dropped != m.dropped() || m.done() + m.late() + m.missed() + m.leftOut() != m.tasks()) {
+                bad.add("mission " + m.id() + " counts " + m + " against " + done + " done and " + dropped + " dropped tasks");
+            }
+        }
+        if (!bad.isEmpty()) {
+            throw fail("the books of %s disagree:%n  %s", run.scenario().name(), String.join("\n  ", bad.subList(0, Math.min(30, bad.size()))));
         }
         return this;
     }

@@ -185,4 +185,26 @@ class CommandLineTest {
                     .startsWith(p + ": $.events[0].add.spacing: mission ME1 would make 10000000000 tasks");
         }
     }
+
+    @Test
+    void aReportFolderNeverMixesTwoRuns() throws Exception {
+        Path out = dir.resolve("same");
+        Run patrol = run("run", TestScenarios.path("patrol").toString(), "--iterations", "200", "--out", out.toString(), "--until", "120s");
+        assertThat(patrol.code()).as(patrol.err()).isIn(0, 1);
+        long plans = Files.list(out).filter(p -> p.getFileName().toString().startsWith("plan-")).count();
+        assertThat(plans).isGreaterThan(1);
+        Run mapping = run("run", TestScenarios.path("tracking").toString(), "--iterations", "200", "--out", out.toString());
+        assertThat(mapping.code()).as(mapping.err()).isZero();
+        assertThat(mapping.out()).contains("reports: removed the ").contains(" files of an earlier run from " + out);
+        List<String> left = Files.list(out).map(p -> p.getFileName().toString()).filter(n -> n.startsWith("plan-")).sorted().toList();
+        assertThat(left).containsExactly("plan-1.json");
+        assertThat(Files.readString(out.resolve("summary.json"))).contains("\"scenario\" : \"tracking\"");
+        // a folder with something else in it is refused before anything runs
+        Files.writeString(out.resolve("notes.txt"), "mine");
+        Run refused = run("run", TestScenarios.path("tracking").toString(), "--iterations", "200", "--out", out.toString());
+        assertThat(refused.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(refused.err()).isEqualTo(out + ": cannot write the reports there: it holds notes.txt, which is not a report of a run:"
+                + " give an empty or a new folder" + System.lineSeparator());
+        assertThat(out.resolve("summary.json")).exists();
+    }
 }

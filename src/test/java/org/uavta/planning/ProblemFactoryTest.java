@@ -113,4 +113,52 @@ class ProblemFactoryTest {
             assertThat(r.plan()).contains(pn);
         }
     }
+
+    @Test
+    void anInterruptingPlanThatWouldLeaveOutAStartedTaskIsNeverKept() {
+        ProblemPair pair = ProblemFactory.build(model(), Optional.of(handPlan()), AbsoluteTime.ofSeconds(35), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        Point b = Point.of(200, 0);
+        Point c = Point.of(300, 0);
+        // interrupting: v3 only, v2 (executing) left out, and cheaper than the non-interrupting plan
+        Plan intr = new Plan(pair.interrupting().timeline(), Map.of("V", List.of(new PlanElement.Move(b, c, 0, 10),
+                new PlanElement.TaskStep("ME.v3", c, c, 10, 10))),
+                List.of(new Unassigned("ME.v2", Unassigned.Reason.WINDOW_UNREACHABLE, "by hand")));
+        Plan non = new Plan(pair.nonInterrupting().timeline(), Map.of("V", List.of(new PlanElement.Wait(b, 0, 5),
+                new PlanElement.Move(b, c, 5, 10), new PlanElement.TaskStep("ME.v3", c, c, 15, 10))), List.of());
+        java.time.Duration z = java.time.Duration.ZERO;
+        PlanningOutcome oi = new PlanningOutcome.Solved("hand", z, intr, 0, true, z, z, 1);
+        PlanningOutcome on = new PlanningOutcome.Solved("hand", z, non, 0, true, z, z, 1);
+        assertThat(intr.cost(pair.interrupting())).isLessThan(non.cost(pair.nonInterrupting()));
+        assertThat(Planner.choose(pair, oi, on)).contains(Variant.NON_INTERRUPTING);
+        // when it plans v2 again, the cheaper interrupting plan wins as before
+        Plan again = new Plan(pair.interrupting().timeline(), Map.of("V", List.of(new PlanElement.TaskStep("ME.v2", b, b, 0, 10),
+                new PlanElement.Move(b, c, 10, 10), new PlanElement.TaskStep("ME.v3", c, c, 20, 10))), List.of());
+        Plan slow = new Plan(pair.nonInterrupting().timeline(), Map.of("V", List.of(new PlanElement.Wait(b, 0, 30),
+                new PlanElement.Move(b, c, 30, 10), new PlanElement.TaskStep("ME.v3", c, c, 40, 10))), List.of());
+        assertThat(Planner.choose(pair, new PlanningOutcome.Solved("hand", z, again, 0, true, z, z, 1),
+                new PlanningOutcome.Solved("hand", z, slow, 0, true, z, z, 1))).contains(Variant.INTERRUPTING);
+    }
+
+    @Test
+    void doneMissedDroppedAndClosedTasksNeverEnterAProblem() {
+        OperationModel m = model();
+        m.addMission(new TrackingMission("T", Point.of(0, 100), 5, 10, Optional.of(AbsoluteTime.ofSeconds(20))));
+        m.addMission(new MeasurementMission("ME2", Area.rectangle(0, 500, 100, 501), 100, 50, 10));
+        m.setState("ME.v1", TaskState.COMPLETED);
+        m.dropTasks(List.of("ME.v2"));
+        m.removeMission("ME2");
+        assertThat(m.task("ME.v2").orElseThrow().state()).isEqualTo(TaskState.MISSED);
+        assertThat(m.tasksOf("ME2")).extracting(t -> t.state()).containsOnly(TaskState.DROPPED);
+        assertThat(m.wasEnded("ME2")).isTrue();
+        // the tracking's window closes at 20 s: a plan from 30 s cannot hold it
+        ProblemPair pair = ProblemFactory.build(m, Optional.empty(), AbsoluteTime.ofSeconds(30), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(pair.interrupting().tasks()).extracting(ProblemTask::id).containsExactly("ME.v3");
+        ProblemPair early = ProblemFactory.build(m, Optional.empty(), AbsoluteTime.ofSeconds(10), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        assertThat(early.interrupting().tasks()).extracting(ProblemTask::id).containsExactly("ME.v3", "T.track");
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> m.setState("ME.v2", TaskState.PENDING))
+                .isInstanceOf(IllegalStateException.class).hasMessageContaining("ended already (MISSED)");
+    }
 }

@@ -61,7 +61,7 @@ class OperatorEndsMissionsIT {
         RunRecord r = run.record();
         AbsoluteTime end = AbsoluteTime.ofMillis(75_000);
         assertThat(r.events()).anyMatch(e -> e instanceof RunEvent.MissionEnded m && m.missionId().equals("M1")
-                && m.at().equals(end) && m.openTasksDropped() > 0);
+                && m.at().equals(end) && !m.droppedTaskIds().isEmpty());
         List<RunRecord.TaskRecord> m1 = r.tasksOf("M1");
         assertThat(m1).anyMatch(t -> t.completedAt().isPresent()).anyMatch(t -> t.startedAt().isEmpty());
         assertThat(m1).allSatisfy(t -> assertThat(t.startedAt().filter(s -> s.isAfter(end))).as(t.taskId()).isEmpty());

@@ -34,7 +34,8 @@ class ThesisScenariosIT {
         RunAssert.assertThat(run(name, 1))
                 .everyPlanIsValid()
                 .everyMissionMetItsGoal()
-                .everyTaskFlownAsPlanned();
+                .everyTaskFlownAsPlanned()
+                .booksAreStraight();
     }
 
     @Test
@@ -84,7 +85,7 @@ class ThesisScenariosIT {
                 assertThat(t.completedAt()).as("segment %s", t.taskId()).isPresent();
             }
         }
-        assertThat(r.events()).noneMatch(e -> e instanceof RunEvent.TasksDropped);
+        assertThat(r.events()).noneMatch(e -> e instanceof RunEvent.TasksMissed);
     }
 
     @Test
