@@ -10,7 +10,7 @@ class ConvergenceTest {
 
     @Test
     void pairedSummaryCountsTheSeedsWithinTheTarget() {
-        // the gaps of the six seeds the second session measured, against long runs of 100
+        // six gaps of about 1-2.4 %, against long runs of 100
         Convergence c = new Convergence(new double[]{101.12, 101.15, 100.87, 101.76, 101.85, 102.37},
                 new double[]{100, 100, 100, 100, 100, 100});
         assertThat(c.summary("10 s", "60 s", 2.0).get(0)).isEqualTo(

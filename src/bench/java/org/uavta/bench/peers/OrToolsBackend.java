@@ -46,9 +46,8 @@ import org.uavta.planning.Unassigned;
  *       construction cannot fit every window; tasks still left out are reported unassigned);</li>
  *   <li>objective: arc cost = travel time and a global span cost on the time dimension, i.e.
  *       the thesis' metric (makespan + move time); first solution by parallel cheapest
- *       insertion (measured here: far better than path cheapest arc once there are windows,
- *       e.g. 2387 against 6810 on gen-200-10 in 1 s), then guided local search within the
- *       budget.</li>
+ *       insertion (far better than path cheapest arc once there are windows: see
+ *       docs/history.md), then guided local search within the budget.</li>
  * </ul>
  * "First" is when the first solution without a left-out task came, "final" the last improvement.
  * Times are integer milliseconds, rounded up where feasibility depends on them (travel,

@@ -17,7 +17,7 @@ package org.uavta.planning.lns;
  *                                final best does
  * @param heatAbove               above this many tasks the temperatures are multiplied by {@code heat}
  * @param heat                    factor on the temperatures of instances above {@code heatAbove} tasks: {@code scaleFrom / tasks}
- *                                alone cools them far too much (measured on the generated instances of 200 to 1000 tasks)
+ *                                alone cools them far too much on the generated instances of 200 to 1000 tasks
  * @param intensifyFrom           for instances without local search during the search (above {@code polishUpTo}
  *                                tasks): from this fraction of the budget on, ruins remove at most
  *                                {@code intensifyMaxRemoved} tasks and recreation is greedy, about four times the
@@ -36,7 +36,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
                             double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
                             double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours) {
 
-    /** Defaults measured on the thesis' grids and the generated instances (see the README's benchmark). */
+    /** The defaults, chosen on the thesis' grids and the generated instances (docs/history.md says how). */
     public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
             100, 16.0, 0.35, 15, 0.03, 24);
 
