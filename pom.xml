@@ -52,10 +52,15 @@
       <artifactId>slf4j-api</artifactId>
       <version>${slf4j.version}</version>
     </dependency>
+    <!-- the library logs through slf4j-api only; Logback is the binding of the command line:
+         runtime scope and optional, so that it is in the shaded uavta.jar but never reaches the
+         class path of a project that depends on the library (which brings its own binding) -->
     <dependency>
       <groupId>ch.qos.logback</groupId>
       <artifactId>logback-classic</artifactId>
       <version>${logback.version}</version>
+      <scope>runtime</scope>
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.jfree</groupId>

@@ -41,15 +41,14 @@ public final class InstanceGenerator {
             String id = "t" + (i + 1);
             if (i < tracks) {
                 double lo = 5 + r.nextInt(6);
-                b.task(new ProblemTask(id, "T" + (i + 1), TaskKind.TRACK, a, a, false, 0, 0, Double.POSITIVE_INFINITY,
-                        lo, Math.min(20, lo + 2 + r.nextInt(10)), 10));
+                b.task(ProblemTask.track(id, "T" + (i + 1), a, lo, Math.min(20, lo + 2 + r.nextInt(10))).withPriority(10));
             } else if (r.nextInt(10) < 4) {
                 double ang = r.nextDouble() * 2 * Math.PI;
                 double len = 100 + r.nextInt(300);
                 Point c = Point.of(a.x() + len * Math.cos(ang), a.y() + len * Math.sin(ang));
-                b.task(new ProblemTask(id, "F", TaskKind.FLIGHT, a, c, r.nextInt(10) < 7, 0, early, late, 0, 0, 1));
+                b.task(ProblemTask.flight(id, "F", a, c).withReversible(r.nextInt(10) < 7).withWindow(early, late));
             } else {
-                b.task(new ProblemTask(id, "V", TaskKind.VISIT, a, a, false, 5 + r.nextInt(16), early, late, 0, 0, 1));
+                b.task(ProblemTask.visit(id, "V", a, 5 + r.nextInt(16)).withWindow(early, late));
             }
         }
         return b.build();

@@ -31,6 +31,14 @@ public final class Main implements Runnable {
         CommandLine cl = new CommandLine(new Main());
         cl.setOut(out);
         cl.setErr(err);
+        // a bad flag or value: its message and where to look, without the whole usage text
+        cl.setParameterExceptionHandler((ex, args) -> {
+            CommandLine cmd = ex.getCommandLine();
+            cmd.getErr().println(ex.getMessage());
+            cmd.getErr().println("(" + cmd.getCommandSpec().qualifiedName() + " --help lists the options)");
+            cmd.getErr().flush();
+            return EXIT_BAD_INPUT;
+        });
         cl.setExecutionExceptionHandler((ex, cmd, parseResult) -> {
             cmd.getErr().println("uavta: internal error: " + ex);
             if (System.getenv("UAVTA_DEBUG") != null) {
@@ -53,6 +61,11 @@ public final class Main implements Runnable {
 
     /** Runs the command line and exits with its code. */
     public static void main(String[] args) {
+        // the command line's own Logback configuration (the library jar ships none that would
+        // configure an application's logging); a user's -Dlogback.configurationFile wins
+        if (System.getProperty("logback.configurationFile") == null) {
+            System.setProperty("logback.configurationFile", "uavta-logback.xml");
+        }
         PrintWriter out = new PrintWriter(System.out, true);
         systemOut = out;
         PrintWriter err = new PrintWriter(System.err, true);

@@ -20,10 +20,10 @@ final class PlannerOptions {
     /** The configuration file read when {@code --config} is not given and it exists. */
     static final Path DEFAULT_CONFIG = Path.of("config", "planners.json");
 
-    @Option(names = "--planner", paramLabel = "NAME", defaultValue = "auto",
-            description = "auto, native, optic or lpg (default: ${DEFAULT-VALUE}; auto takes OPTIC if one is configured"
-                    + " or on the PATH, else the embedded planner)")
-    String planner;
+    @Option(names = "--planner", paramLabel = "NAME", defaultValue = "auto", converter = PlannerConverter.class,
+            completionCandidates = PlannerNames.class,
+            description = "${COMPLETION-CANDIDATES} (default: auto: OPTIC if one is configured or on the PATH, else the embedded planner)")
+    BackendChoice planner;
 
     @Option(names = "--budget", paramLabel = "TIME", defaultValue = "2s", converter = DurationConverter.class,
             description = "wall-clock budget of each planning, e.g. 500ms, 15s (default: ${DEFAULT-VALUE})")
@@ -44,9 +44,51 @@ final class PlannerOptions {
             description = "independent search threads of the embedded planner (default: ${DEFAULT-VALUE})")
     int threads;
 
-    @Option(names = "--objective", paramLabel = "NAME", defaultValue = "makespan+move-time",
-            description = "makespan+move-time (the thesis' metric) or weighted-completion (default: ${DEFAULT-VALUE})")
-    String objective;
+    @Option(names = "--objective", paramLabel = "NAME", defaultValue = "makespan+move-time", converter = ObjectiveConverter.class,
+            completionCandidates = ObjectiveNames.class,
+            description = "${COMPLETION-CANDIDATES}: the thesis' metric, or the sum of priority x completion time"
+                    + " (default: makespan+move-time)")
+    Objective objective;
+
+    /** The planner names, as the command line writes them. */
+    static final class PlannerNames implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() {
+            return java.util.Arrays.stream(BackendChoice.values()).map(c -> c.name().toLowerCase(java.util.Locale.ROOT)).iterator();
+        }
+    }
+
+    /** A planner name, any case. */
+    static final class PlannerConverter implements CommandLine.ITypeConverter<BackendChoice> {
+        @Override
+        public BackendChoice convert(String value) {
+            try {
+                return BackendChoice.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    /** The objective names. */
+    static final class ObjectiveNames implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() {
+            return java.util.List.of(Objective.THESIS.name(), Objective.WEIGHTED_COMPLETION.name()).iterator();
+        }
+    }
+
+    /** An objective by its name. */
+    static final class ObjectiveConverter implements CommandLine.ITypeConverter<Objective> {
+        @Override
+        public Objective convert(String value) {
+            try {
+                return Objective.named(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
 
     @Option(names = "--optic", paramLabel = "PATH", description = "the OPTIC binary (else the config file, UAVTA_OPTIC, optic-clp on the PATH)")
     String optic;
@@ -70,22 +112,13 @@ final class PlannerOptions {
     }
 
     /** The objective the options name. */
-    Objective objective(CommandLine cmd) {
-        try {
-            return Objective.named(objective);
-        } catch (IllegalArgumentException e) {
-            throw new CommandLine.ParameterException(cmd, "--objective: " + e.getMessage());
-        }
+    Objective objective() {
+        return objective;
     }
 
     /** The backend the options choose. */
     Backends.Selection backend(CommandLine cmd) {
-        BackendChoice choice;
-        try {
-            choice = BackendChoice.parse(planner);
-        } catch (IllegalArgumentException e) {
-            throw new CommandLine.ParameterException(cmd, "--planner: " + e.getMessage());
-        }
+        BackendChoice choice = planner;
         String cfgOptic = null;
         String cfgLpg = null;
         Path cfg = config != null ? config : (Files.isRegularFile(DEFAULT_CONFIG) ? DEFAULT_CONFIG : null);

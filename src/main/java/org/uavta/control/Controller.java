@@ -148,8 +148,7 @@ public final class Controller implements SimulationListener {
             Point c = trackTarget.get(v);
             double ang = rng.nextDouble() * 2 * Math.PI;
             double r = config.trackingRadius() * Math.sqrt(rng.nextDouble());
-            WayPoint next = new WayPoint(Point.of(c.x() + r * Math.cos(ang), c.y() + r * Math.sin(ang)), wp.height(),
-                    Optional.empty(), Optional.empty(), 0, Optional.empty(), Optional.empty(), true);
+            WayPoint next = WayPoint.tracking(Point.of(c.x() + r * Math.cos(ang), c.y() + r * Math.sin(ang)), wp.height());
             append(v, next);
         } else if (rest.isEmpty()) {
             append(v, WayPoint.waitAt(sim.position(v), wp.height(), sim.now().plusSeconds(config.waitLoopSeconds())));
@@ -457,8 +456,7 @@ public final class Controller implements SimulationListener {
                             wps.addAll(rest.subList(0, k));
                             // the old plan's next task and hold, merged into this way-point, are not kept
                             boolean visit = end.startsTask().equals(end.endsTask());
-                            wps.add(visit ? end : new WayPoint(end.point(), end.height(), end.expectedAt(), Optional.empty(), 0,
-                                    Optional.empty(), end.endsTask(), false));
+                            wps.add(visit ? end : WayPoint.through(end.point(), end.height(), end.expectedAt()).withEnd(end.endsTask()));
                             from = end.point();
                             break;
                         }

@@ -42,6 +42,31 @@ public record WayPoint(Point point, double height, Optional<AbsoluteTime> expect
         return new WayPoint(p, height, Optional.empty(), Optional.of(until), 0, Optional.empty(), Optional.empty(), false);
     }
 
+    /** A way-point of a tracking: fly there and on, around the target. */
+    public static WayPoint tracking(Point p, double height) {
+        return new WayPoint(p, height, Optional.empty(), Optional.empty(), 0, Optional.empty(), Optional.empty(), true);
+    }
+
+    /** A visit: the task starts on arrival, the vehicle holds {@code holdSeconds}, and the task ends. */
+    public static WayPoint visit(Point p, double height, double holdSeconds, String taskId) {
+        return new WayPoint(p, height, Optional.empty(), Optional.empty(), holdSeconds, Optional.of(taskId), Optional.of(taskId), false);
+    }
+
+    /** The same way-point, ending {@code taskId} when it is reached (or nothing, for empty). */
+    public WayPoint withEnd(Optional<String> taskId) {
+        return new WayPoint(point, height, expectedAt, notBefore, holdSeconds, startsTask, taskId, tracking);
+    }
+
+    /** The same way-point at another height. */
+    public WayPoint withHeight(double h) {
+        return new WayPoint(point, h, expectedAt, notBefore, holdSeconds, startsTask, endsTask, tracking);
+    }
+
+    /** The same way-point with another hold, seconds. */
+    public WayPoint withHoldSeconds(double seconds) {
+        return new WayPoint(point, height, expectedAt, notBefore, seconds, startsTask, endsTask, tracking);
+    }
+
     /** Whether the vehicle stays at this way-point for a while. */
     public boolean holds() {
         return notBefore.isPresent() || holdSeconds > 0;

@@ -56,16 +56,13 @@ public final class WayPoints {
                     // a track: one way-point at the target; the task ends on arrival
                     WayPoint last = out.isEmpty() ? null : out.get(out.size() - 1);
                     if (last != null && last.point().distanceTo(s.from()) <= SAME) {
-                        out.set(out.size() - 1, new WayPoint(last.point(), height, last.expectedAt(), last.notBefore(),
-                                last.holdSeconds(), last.startsTask(), Optional.of(s.taskId()), false));
+                        out.set(out.size() - 1, last.withHeight(height).withEnd(Optional.of(s.taskId())));
                     } else {
-                        out.add(new WayPoint(s.from(), height, Optional.of(end), Optional.empty(), 0,
-                                Optional.empty(), Optional.of(s.taskId()), false));
+                        out.add(WayPoint.through(s.from(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                     }
                 } else {
                     holdAt(out, at, s.from(), height, Optional.of(start), 0, s.taskId(), null);
-                    out.add(new WayPoint(s.to(), height, Optional.of(end), Optional.empty(), 0, Optional.empty(),
-                            Optional.of(s.taskId()), false));
+                    out.add(WayPoint.through(s.to(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                 }
                 at = s.to();
             }
@@ -83,7 +80,6 @@ public final class WayPoints {
             out.set(out.size() - 1, last.withHold(notBefore, seconds, startTask, endTask));
             return;
         }
-        out.add(new WayPoint(p, height, Optional.empty(), Optional.empty(), 0, Optional.empty(), Optional.empty(), false)
-                .withHold(notBefore, seconds, startTask, endTask));
+        out.add(WayPoint.through(p, height, Optional.empty()).withHold(notBefore, seconds, startTask, endTask));
     }
 }

@@ -115,16 +115,15 @@ public final class ProblemFactory {
         double earliest = w.delay().seconds();
         double latest = w.hasDeadline() ? w.deadline().seconds() : Double.POSITIVE_INFINITY;
         if (t instanceof FlightTask f) {
-            return new ProblemTask(t.id(), t.missionId(), TaskKind.FLIGHT, f.a(), f.b(), f.reversible(), 0,
-                    earliest, latest, 0, 0, priority);
+            return ProblemTask.flight(t.id(), t.missionId(), f.a(), f.b()).withReversible(f.reversible())
+                    .withWindow(earliest, latest).withPriority(priority);
         }
         if (t instanceof VisitTask v) {
-            return new ProblemTask(t.id(), t.missionId(), TaskKind.VISIT, v.at(), v.at(), false, v.duration(),
-                    earliest, latest, 0, 0, priority);
+            return ProblemTask.visit(t.id(), t.missionId(), v.at(), v.duration()).withWindow(earliest, latest).withPriority(priority);
         }
         TrackTask k = (TrackTask) t;
-        return new ProblemTask(t.id(), t.missionId(), TaskKind.TRACK, k.at(), k.at(), false, 0,
-                earliest, latest, k.targetMinSpeed(), k.targetMaxSpeed(), priority);
+        return ProblemTask.track(t.id(), t.missionId(), k.at(), k.targetMinSpeed(), k.targetMaxSpeed())
+                .withWindow(earliest, latest).withPriority(priority);
     }
 
     /** Where a vehicle will be at the offset and what it will be doing, from the current plan. */

@@ -65,4 +65,46 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
     public boolean hasDeadline() {
         return latest != Double.POSITIVE_INFINITY;
     }
+
+    /**
+     * A flight A to B, one way, with no window and priority 1; {@link #asReversible()},
+     * {@link #withWindow} and {@link #withPriority} give the rest.
+     */
+    public static ProblemTask flight(String id, String missionId, Point a, Point b) {
+        return new ProblemTask(id, missionId, TaskKind.FLIGHT, a, b, false, 0, 0, Double.POSITIVE_INFINITY, 0, 0, 1);
+    }
+
+    /** A visit of {@code seconds} at a point, with no window and priority 1. */
+    public static ProblemTask visit(String id, String missionId, Point at, double seconds) {
+        return new ProblemTask(id, missionId, TaskKind.VISIT, at, at, false, seconds, 0, Double.POSITIVE_INFINITY, 0, 0, 1);
+    }
+
+    /** A track task at a target moving at {@code minSpeed}-{@code maxSpeed} m/s, with no window and priority 1. */
+    public static ProblemTask track(String id, String missionId, Point at, double minSpeed, double maxSpeed) {
+        return new ProblemTask(id, missionId, TaskKind.TRACK, at, at, false, 0, 0, Double.POSITIVE_INFINITY, minSpeed, maxSpeed, 1);
+    }
+
+    /** The same task with the window [earliest, latest] (plan-relative seconds; latest may be infinite). */
+    public ProblemTask withWindow(double earliestStart, double latestEnd) {
+        return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliestStart, latestEnd, targetMinSpeed,
+                targetMaxSpeed, priority);
+    }
+
+    /** The same flight, which may also be flown B to A. */
+    public ProblemTask asReversible() {
+        return withReversible(true);
+    }
+
+    /** The same flight, reversible or not. */
+    public ProblemTask withReversible(boolean r) {
+        if (r && kind != TaskKind.FLIGHT) {
+            throw new IllegalArgumentException(kind + " task " + id + " cannot be reversible");
+        }
+        return new ProblemTask(id, missionId, kind, a, b, r, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, priority);
+    }
+
+    /** The same task with another priority (&gt; 0). */
+    public ProblemTask withPriority(double p) {
+        return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, p);
+    }
 }

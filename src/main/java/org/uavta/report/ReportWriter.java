@@ -287,8 +287,21 @@ public final class ReportWriter {
         return out;
     }
 
-    private static String esc(String s) {
-        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+    /** Text made safe for HTML element content and quoted attribute values. */
+    static String esc(String s) {
+        StringBuilder b = new StringBuilder(s.length() + 16);
+        for (int i = 0; i < s.length(); i++) {
+            char c = s.charAt(i);
+            switch (c) {
+                case '&' -> b.append("&amp;");
+                case '<' -> b.append("&lt;");
+                case '>' -> b.append("&gt;");
+                case '"' -> b.append("&quot;");
+                case '\'' -> b.append("&#39;");
+                default -> b.append(c);
+            }
+        }
+        return b.toString();
     }
 
     private static String html(Scenario s, RunSummary sum) {
@@ -303,7 +316,7 @@ public final class ReportWriter {
         b.append("<h2>Missions</h2>\n<table><tr><th>mission</th><th>kind</th><th>tasks done</th><th>completed [s]</th><th>outcome</th></tr>\n");
         for (RunSummary.MissionLine m : sum.missions()) {
             b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d / %d</td><td>%s</td><td class=\"%s\">%s</td></tr>%n",
-                    esc(m.id()), m.kind(), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
+                    esc(m.id()), esc(m.kind()), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
                     m.ok() ? "ok" : "bad", m.endedMs().isPresent() ? "ended: " + esc(m.note()) : m.ok() ? "done" : esc(m.note())));
         }
         b.append("</table>\n<h2>UAVs</h2>\n<table><tr><th>UAV</th><th>type</th><th>tasks</th><th>distance [m]</th><th>busy [s]</th></tr>\n");
@@ -316,7 +329,7 @@ public final class ReportWriter {
         for (RunSummary.ReplanningLine l : sum.replannings()) {
             b.append(String.format(Locale.ROOT, "<tr><td>%d</td><td>%.1f</td><td>%.1f</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td><td>%s</td>"
                             + "<td>%d</td><td>%s</td></tr>%n", l.generation(), l.atMs() / 1000.0, l.offsetMs() / 1000.0, esc(l.reason()),
-                    l.backend(), l.variant(), cost(l.costInterrupting()), cost(l.costNonInterrupting()), l.planningMs(),
+                    esc(l.backend()), esc(l.variant()), cost(l.costInterrupting()), cost(l.costNonInterrupting()), l.planningMs(),
                     l.applied() ? "yes" : l.superseded() ? "no (superseded)" : "no (no plan)"));
         }
         b.append("</table>\n<h2>Map</h2>\n<img src=\"map.svg\" alt=\"map of the run\">\n<h2>Timeline</h2>\n"

@@ -332,8 +332,7 @@ public final class SimulatorContract {
 
     private static void holdsFor(Run r) {
         double hold = 8;
-        WayPoint wp = new WayPoint(r.at(0, 200), 100, Optional.empty(), Optional.empty(), hold, Optional.of("visit"),
-                Optional.of("visit"), false);
+        WayPoint wp = WayPoint.visit(r.at(0, 200), 100, hold, "visit");
         r.sim.replaceFlightPlan(r.v.id(), r.sim.now(), List.of(wp));
         WayPointEvent d = r.awaitDone(wp, r.generous(200) + hold);
         if (r.arrived(wp).isEmpty()) {

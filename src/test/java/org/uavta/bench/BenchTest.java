@@ -33,8 +33,8 @@ class BenchTest {
     private static final PlanningProblem TWO_VISITS = PlanningProblem.builder("two", Timeline.SIMULATION)
             .objective(Objective.THESIS)
             .vehicle(new ProblemVehicle("U", Point.of(0, 0), 0, INF, 0, 10, 12))
-            .task(new ProblemTask("A", "M", TaskKind.VISIT, Point.of(100, 0), Point.of(100, 0), false, 5, 0, INF, 0, 0, 1))
-            .task(new ProblemTask("B", "M", TaskKind.VISIT, Point.of(200, 0), Point.of(200, 0), false, 5, 0, INF, 0, 0, 1))
+            .task(ProblemTask.visit("A", "M", Point.of(100, 0), 5))
+            .task(ProblemTask.visit("B", "M", Point.of(200, 0), 5))
             .build();
 
     /** A backend that returns a fixed plan. */

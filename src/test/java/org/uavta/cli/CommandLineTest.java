@@ -99,9 +99,10 @@ class CommandLineTest {
         }
         assertThat(run("run", TestScenarios.path("mapping").toString(), "--budget", "soon").code()).isEqualTo(2);
         assertThat(run("run", TestScenarios.path("mapping").toString(), "--planner", "magic").err())
-                .contains("--planner: unknown planner \"magic\" (known: auto, native, optic, lpg)");
+                .startsWith("Invalid value for option '--planner': unknown planner \"magic\" (known: auto, native, optic, lpg)")
+                .endsWith("(uavta run --help lists the options)" + System.lineSeparator());
         assertThat(run("plan", TestScenarios.path("mapping").toString(), "--objective", "fastest").err())
-                .contains("--objective: unknown objective \"fastest\"");
+                .contains("Invalid value for option '--objective': unknown objective \"fastest\"");
         assertThat(run("run", dir.resolve("missing.json").toString()).err()).contains("missing.json: $: no such file");
     }
 

@@ -119,6 +119,9 @@ class ThesisDecompositionTest {
         OperationModel m = modelAfterAllEvents("replan");
         int patrol = m.tasksOf("P1").size();
         assertThat(m.removeMission("T1")).hasSize(1);
-        assertThat(m.tasks()).hasSize(patrol);
+        // the ended mission's task stays in the model, for the record, as dropped
+        assertThat(m.openTasks()).hasSize(patrol);
+        assertThat(m.tasksOf("T1")).singleElement().extracting(Task::state).isEqualTo(org.uavta.model.TaskState.DROPPED);
+        assertThat(m.mission("T1")).isEmpty();
     }
 }

@@ -20,8 +20,8 @@ class PlanValidatorTest {
     private static PlanningProblem problem(double availableFrom, double endurance) {
         return PlanningProblem.builder("hand", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("V", Point.of(0, 0), availableFrom, endurance, 0, 10, 12))
-                .task(new ProblemTask("F", "M", TaskKind.FLIGHT, A, B, true, 0, 0, Double.POSITIVE_INFINITY, 0, 0, 1))
-                .task(new ProblemTask("W", "M", TaskKind.VISIT, C, C, false, 5, 0, 60, 0, 0, 1))
+                .task(ProblemTask.flight("F", "M", A, B).asReversible())
+                .task(ProblemTask.visit("W", "M", C, 5).withWindow(0, 60))
                 .build();
     }
 
@@ -76,7 +76,7 @@ class PlanValidatorTest {
     void windowsAndReversalOfAOneWayFlight() {
         PlanningProblem p = PlanningProblem.builder("hand", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("V", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 0, 10, 12))
-                .task(new ProblemTask("F", "M", TaskKind.FLIGHT, A, B, false, 0, 25, 30, 0, 0, 1))
+                .task(ProblemTask.flight("F", "M", A, B).withWindow(25, 30))
                 .build();
         Plan backwards = plan(new PlanElement.Move(Point.of(0, 0), B, 0, 20), new PlanElement.TaskStep("F", B, A, 20, 10));
         // B -> A is not allowed, and it starts at 20 s before its delay of 25 s (it ends at 30 s, on the deadline)
@@ -101,8 +101,8 @@ class PlanValidatorTest {
     void trackOnlyByACapableVehicleAndLast() {
         PlanningProblem p = PlanningProblem.builder("hand", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("V", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 5, 10, 12))
-                .task(new ProblemTask("T", "K", TaskKind.TRACK, A, A, false, 0, 0, 100, 4, 11, 10))
-                .task(new ProblemTask("W", "M", TaskKind.VISIT, C, C, false, 5, 0, 60, 0, 0, 1))
+                .task(ProblemTask.track("T", "K", A, 4, 11).withWindow(0, 100).withPriority(10))
+                .task(ProblemTask.visit("W", "M", C, 5).withWindow(0, 60))
                 .build();
         Plan plan = plan(new PlanElement.Move(Point.of(0, 0), A, 0, 10), new PlanElement.TaskStep("T", A, A, 10, 1),
                 new PlanElement.Move(A, C, 11, Math.hypot(100, 100) / 10), new PlanElement.TaskStep("W", C, C, 30, 5));

@@ -104,8 +104,7 @@ class FlightSimulatorContractTest {
 
     @Test
     void aSimulatorThatIgnoresHoldsFailsTheHoldCheckOnly() {
-        UnaryOperator<List<WayPoint>> noHolds = wps -> wps.stream().map(w -> new WayPoint(w.point(), w.height(), w.expectedAt(),
-                w.notBefore(), 0, w.startsTask(), w.endsTask(), w.tracking())).toList();
+        UnaryOperator<List<WayPoint>> noHolds = wps -> wps.stream().map(w -> w.withHoldSeconds(0)).toList();
         List<String> failed = failedChecks(s -> new Delegating(s) {
             @Override
             public void replaceFlightPlan(String vehicleId, AbsoluteTime from, List<WayPoint> wayPoints) {

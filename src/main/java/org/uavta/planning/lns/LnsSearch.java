@@ -36,12 +36,18 @@ final class LnsSearch {
     private final Ruin ruin;
     private final Recreate recreate;
     private final IntraRouteSearch local;
+    private final SearchListener listener;
     /** The smoothed makespan the search weighs candidates by, or null for the objective itself (see {@link NativeOptions#smoothMakespan()}). */
     private SoftMakespan sm;
     /** Tail exchange for new best candidates of large instances, or null (see {@link NativeOptions#tailNeighbours()}). */
     private TailExchange tails;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
+        this(in, opt, seed, clock, excluded, SearchListener.NONE);
+    }
+
+    LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded, SearchListener listener) {
+        this.listener = listener;
         this.in = in;
         this.opt = opt;
         this.rng = new SplittableRandom(seed);
@@ -115,7 +121,9 @@ final class LnsSearch {
             // enough for about four times the iterations when the search is close to a descent
             boolean intensify = !polishing && progress >= opt.intensifyFrom();
             int[] removed = ruin.apply(cand, intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved(), ruins);
-            recreate(cand, withUnassigned(cand, removed), intensify ? 1 : RecreateStrategy.draw(rng).k(), noise * rng.nextDouble());
+            RecreateStrategy how = intensify ? RecreateStrategy.GREEDY : RecreateStrategy.draw(rng);
+            listener.iteration(iter, removed.length, how, intensify);
+            recreate(cand, withUnassigned(cand, removed), how.k(), noise * rng.nextDouble());
             double candCost = searchCost(cand);
             if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && local.polish(cand)) {
                 candCost = searchCost(cand);
@@ -124,6 +132,7 @@ final class LnsSearch {
                 // a new best: make it a local optimum of the tail exchange, from the routes this
                 // iteration changed, before the search goes on from it
                 tails.descend(cand, deadlineNanos);
+                listener.descended(cand);
                 candCost = searchCost(cand);
             }
             iter++;

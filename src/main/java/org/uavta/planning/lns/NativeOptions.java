@@ -1,7 +1,8 @@
 package org.uavta.planning.lns;
 
 /**
- * Tuning of the embedded planner. {@link #DEFAULT} is what the command line uses.
+ * Tuning of the embedded planner. {@link #DEFAULT} is what the command line uses; other
+ * settings start from it: {@code NativeOptions.builder().heat(8).tailNeighbours(0).build()}.
  *
  * @param minRemoved              fewest tasks a ruin removes
  * @param maxRemoved              most tasks a ruin removes
@@ -37,8 +38,10 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
                             double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours) {
 
     /** The defaults, chosen on the thesis' grids and the generated instances (docs/history.md says how). */
-    public static final NativeOptions DEFAULT = new NativeOptions(2, 30, 0.4, 10, 0.15, 0.01, 0.0001, 400, 0.0, 25, 200,
-            100, 16.0, 0.35, 15, 0.03, 24);
+    public static final NativeOptions DEFAULT = new Builder().minRemoved(2).maxRemoved(30).maxRemovedFraction(0.4)
+            .maxStringLength(10).noise(0.15).startTemperature(0.01).endTemperature(0.0001).regretConstructionLimit(400)
+            .polishWithin(0.0).scaleFrom(25).polishUpTo(200).heatAbove(100).heat(16.0).intensifyFrom(0.35).intensifyMaxRemoved(15)
+            .smoothMakespan(0.03).tailNeighbours(24).build();
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -69,24 +72,183 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         }
     }
 
+    /** A builder that starts from {@link #DEFAULT}. */
+    public static Builder builder() {
+        return DEFAULT.toBuilder();
+    }
+
+    /** A builder that starts from these options. */
+    public Builder toBuilder() {
+        Builder b = new Builder();
+        b.minRemoved = minRemoved;
+        b.maxRemoved = maxRemoved;
+        b.maxRemovedFraction = maxRemovedFraction;
+        b.maxStringLength = maxStringLength;
+        b.noise = noise;
+        b.startTemperature = startTemperature;
+        b.endTemperature = endTemperature;
+        b.regretConstructionLimit = regretConstructionLimit;
+        b.polishWithin = polishWithin;
+        b.scaleFrom = scaleFrom;
+        b.polishUpTo = polishUpTo;
+        b.heatAbove = heatAbove;
+        b.heat = heat;
+        b.intensifyFrom = intensifyFrom;
+        b.intensifyMaxRemoved = intensifyMaxRemoved;
+        b.smoothMakespan = smoothMakespan;
+        b.tailNeighbours = tailNeighbours;
+        return b;
+    }
+
     /** The same options with another intensification phase (see {@link #intensifyFrom()}). */
     public NativeOptions withIntensify(double from, int cap) {
-        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
-                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat, from, cap,
-                smoothMakespan, tailNeighbours);
+        return toBuilder().intensifyFrom(from).intensifyMaxRemoved(cap).build();
     }
 
     /** The same options with another smoothing of the makespan (see {@link #smoothMakespan()}). */
     public NativeOptions withSmoothMakespan(double fraction) {
-        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
-                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat,
-                intensifyFrom, intensifyMaxRemoved, fraction, tailNeighbours);
+        return toBuilder().smoothMakespan(fraction).build();
     }
 
     /** The same options with another tail exchange for new best candidates (see {@link #tailNeighbours()}). */
     public NativeOptions withTailExchange(int neighbours) {
-        return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
-                endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove, heat,
-                intensifyFrom, intensifyMaxRemoved, smoothMakespan, neighbours);
+        return toBuilder().tailNeighbours(neighbours).build();
+    }
+
+    /** Options by name; {@link #build()} checks them all at once. */
+    public static final class Builder {
+        private int minRemoved;
+        private int maxRemoved;
+        private double maxRemovedFraction;
+        private int maxStringLength;
+        private double noise;
+        private double startTemperature;
+        private double endTemperature;
+        private int regretConstructionLimit;
+        private double polishWithin;
+        private int scaleFrom;
+        private int polishUpTo;
+        private int heatAbove;
+        private double heat;
+        private double intensifyFrom;
+        private int intensifyMaxRemoved;
+        private double smoothMakespan;
+        private int tailNeighbours;
+
+        private Builder() {
+        }
+
+        /** See {@link NativeOptions#minRemoved()}. */
+        public Builder minRemoved(int value) {
+            this.minRemoved = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#maxRemoved()}. */
+        public Builder maxRemoved(int value) {
+            this.maxRemoved = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#maxRemovedFraction()}. */
+        public Builder maxRemovedFraction(double value) {
+            this.maxRemovedFraction = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#maxStringLength()}. */
+        public Builder maxStringLength(int value) {
+            this.maxStringLength = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#noise()}. */
+        public Builder noise(double value) {
+            this.noise = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#startTemperature()}. */
+        public Builder startTemperature(double value) {
+            this.startTemperature = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#endTemperature()}. */
+        public Builder endTemperature(double value) {
+            this.endTemperature = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#regretConstructionLimit()}. */
+        public Builder regretConstructionLimit(int value) {
+            this.regretConstructionLimit = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#polishWithin()}. */
+        public Builder polishWithin(double value) {
+            this.polishWithin = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#scaleFrom()}. */
+        public Builder scaleFrom(int value) {
+            this.scaleFrom = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#polishUpTo()}. */
+        public Builder polishUpTo(int value) {
+            this.polishUpTo = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#heatAbove()}. */
+        public Builder heatAbove(int value) {
+            this.heatAbove = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#heat()}. */
+        public Builder heat(double value) {
+            this.heat = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#intensifyFrom()}. */
+        public Builder intensifyFrom(double value) {
+            this.intensifyFrom = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#intensifyMaxRemoved()}. */
+        public Builder intensifyMaxRemoved(int value) {
+            this.intensifyMaxRemoved = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#smoothMakespan()}. */
+        public Builder smoothMakespan(double value) {
+            this.smoothMakespan = value;
+            return this;
+        }
+
+        /** See {@link NativeOptions#tailNeighbours()}. */
+        public Builder tailNeighbours(int value) {
+            this.tailNeighbours = value;
+            return this;
+        }
+
+        /**
+         * The options.
+         *
+         * @throws IllegalArgumentException naming the value out of range
+         */
+        public NativeOptions build() {
+            return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
+                    endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove,
+                    heat, intensifyFrom, intensifyMaxRemoved, smoothMakespan, tailNeighbours);
+        }
     }
 }

@@ -42,12 +42,13 @@ class BruteForceTest {
             double late = rnd.nextInt(3) == 0 ? early + 20 + rnd.nextInt(120) : Double.POSITIVE_INFINITY;
             if (track && i == nTasks - 1) {
                 double lo = 4 + rnd.nextInt(10);
-                b.task(new ProblemTask("t" + i, "T", TaskKind.TRACK, a, a, false, 0, 0, late, lo, lo + rnd.nextInt(15), 10));
+                b.task(ProblemTask.track("t" + i, "T", a, lo, lo + rnd.nextInt(15)).withWindow(0, late).withPriority(10));
             } else if (rnd.nextBoolean()) {
                 Point c = Point.of(a.x() + 50 + rnd.nextInt(150), a.y() + rnd.nextInt(100) - 50);
-                b.task(new ProblemTask("t" + i, "M", TaskKind.FLIGHT, a, c, rnd.nextBoolean(), 0, early, late, 0, 0, 1 + rnd.nextInt(3)));
+                b.task(ProblemTask.flight("t" + i, "M", a, c).withReversible(rnd.nextBoolean()).withWindow(early, late)
+                        .withPriority(1 + rnd.nextInt(3)));
             } else {
-                b.task(new ProblemTask("t" + i, "M", TaskKind.VISIT, a, a, false, 1 + rnd.nextInt(10), early, late, 0, 0, 1 + rnd.nextInt(3)));
+                b.task(ProblemTask.visit("t" + i, "M", a, 1 + rnd.nextInt(10)).withWindow(early, late).withPriority(1 + rnd.nextInt(3)));
             }
         }
         return b.build();

@@ -118,13 +118,28 @@ class NativeBackendTest {
     void largeInstancesIntensifyWithSmallGreedyRepairsAndStillRepeat() {
         // above polishUpTo tasks; under an iteration budget the phase starts at its fraction of the iterations
         PlanningProblem p = InstanceGenerator.generate("gen-300-12", 300, 12, 300);
+        Instance in = new Instance(p);
+        boolean[] none = new boolean[in.nT];
+        for (double from : new double[]{0.0, 0.35, 2.0}) {
+            NativeOptions o = NativeOptions.DEFAULT.withIntensify(from, 6);
+            long[] intensified = {0};
+            new LnsSearch(in, o, 3, System::nanoTime, none, new SearchListener() {
+                @Override
+                public void iteration(long i, int removed, RecreateStrategy recreation, boolean intensifying) {
+                    assertThat(intensifying).as("iteration %d of 400 from %.2f", i, from).isEqualTo(i >= from * 400);
+                    if (intensifying) {
+                        intensified[0]++;
+                        assertThat(removed).isBetween(o.minRemoved(), 6);
+                        assertThat(recreation).isEqualTo(RecreateStrategy.GREEDY);
+                    }
+                }
+            }).run(400, Long.MAX_VALUE, Long.MAX_VALUE);
+            assertThat(intensified[0]).as("from %.2f", from).isEqualTo(from > 1 ? 0 : 400 - Math.round(Math.ceil(from * 400)));
+        }
         SolveLimits l = SolveLimits.iterations(400, 3);
         NativeBackend always = new NativeBackend(NativeOptions.DEFAULT.withIntensify(0.0, 6), System::nanoTime);
-        NativeBackend never = new NativeBackend(NativeOptions.DEFAULT.withIntensify(2.0, 6), System::nanoTime);
         String a = PlanJson.write(TestProblems.solvedAndValid(p, always.solve(p, l)));
         assertThat(PlanJson.write(TestProblems.solvedAndValid(p, always.solve(p, l)))).isEqualTo(a);
-        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, never.solve(p, l)))).isNotEqualTo(a);
-        assertThat(PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)))).isNotEqualTo(a);
     }
 
     @Test
@@ -147,16 +162,28 @@ class NativeBackendTest {
     @Test
     void largeInstancesMakeEachNewBestALocalOptimumOfTheTailExchange() {
         // above polishUpTo tasks a candidate better than the best so far gets the 2-opt* descent first:
-        // other plans than without it, each valid, the same ones twice under an iteration budget
+        // after it, no cut from the routes it changed improves (a second descent finds nothing)
         PlanningProblem p = InstanceGenerator.generate("gen-300-12", 300, 12, 300);
+        Instance in = new Instance(p);
+        int[] checked = {0};
+        new LnsSearch(in, NativeOptions.DEFAULT, 3, System::nanoTime, new boolean[in.nT], new SearchListener() {
+            @Override
+            public void descended(Solution candidate) {
+                Solution again = candidate.copy();
+                System.arraycopy(candidate.touched, 0, again.touched, 0, again.touched.length);
+                double cost = again.cost(in);
+                assertThat(new TailExchange(in, System::nanoTime, NativeOptions.DEFAULT.tailNeighbours()).descend(again, Long.MAX_VALUE))
+                        .as("a second descent from new best %d", checked[0]).isFalse();
+                assertThat(again.cost(in)).isEqualTo(cost);
+                checked[0]++;
+            }
+        }).run(400, Long.MAX_VALUE, Long.MAX_VALUE);
+        assertThat(checked[0]).as("new bests checked").isGreaterThan(5);
         SolveLimits l = SolveLimits.iterations(400, 3);
         PlanningOutcome with = backend.solve(p, l);
         Plan a = TestProblems.solvedAndValid(p, with);
         assertThat(((PlanningOutcome.Solved) with).metric()).isCloseTo(a.thesisMetric(), within(1e-6));
         assertThat(PlanJson.write(TestProblems.solvedAndValid(p, backend.solve(p, l)))).isEqualTo(PlanJson.write(a));
-        NativeBackend without = new NativeBackend(NativeOptions.DEFAULT.withTailExchange(0), System::nanoTime);
-        Plan b = TestProblems.solvedAndValid(p, without.solve(p, l));
-        assertThat(PlanJson.write(b)).isNotEqualTo(PlanJson.write(a));
     }
 
     @Test
@@ -188,14 +215,10 @@ class NativeBackendTest {
         PlanningProblem p = PlanningProblem.builder("impossible", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("V1", Point.of(0, 0), 0, 500, 10, 30, 35))
                 .vehicle(new ProblemVehicle("V2", Point.of(100, 0), 0, 500, 5, 15, 20))
-                .task(new ProblemTask("fast-target", "T", TaskKind.TRACK, Point.of(50, 50), Point.of(50, 50), false, 0,
-                        0, Double.POSITIVE_INFINITY, 8, 40, 10))
-                .task(new ProblemTask("too-soon", "P", TaskKind.VISIT, Point.of(3000, 0), Point.of(3000, 0), false, 5,
-                        0, 20, 0, 0, 1))
-                .task(new ProblemTask("too-far", "P", TaskKind.VISIT, Point.of(30000, 0), Point.of(30000, 0), false, 5,
-                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
-                .task(new ProblemTask("fine", "P", TaskKind.VISIT, Point.of(200, 0), Point.of(200, 0), false, 5,
-                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .task(ProblemTask.track("fast-target", "T", Point.of(50, 50), 8, 40).withPriority(10))
+                .task(ProblemTask.visit("too-soon", "P", Point.of(3000, 0), 5).withWindow(0, 20))
+                .task(ProblemTask.visit("too-far", "P", Point.of(30000, 0), 5))
+                .task(ProblemTask.visit("fine", "P", Point.of(200, 0), 5))
                 .build();
         Plan plan = solve(p, 100);
         assertThat(plan.unassigned()).extracting(Unassigned::taskId, Unassigned::reason).containsExactlyInAnyOrder(
@@ -211,12 +234,9 @@ class NativeBackendTest {
         PlanningProblem p = PlanningProblem.builder("wc", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("A", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 5, 15, 20))
                 .vehicle(new ProblemVehicle("B", Point.of(600, 0), 0, Double.POSITIVE_INFINITY, 5, 15, 20))
-                .task(new ProblemTask("track", "T", TaskKind.TRACK, Point.of(300, 0), Point.of(300, 0), false, 0,
-                        0, Double.POSITIVE_INFINITY, 10, 15, 10))
-                .task(new ProblemTask("v1", "M", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 30,
-                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
-                .task(new ProblemTask("v2", "M", TaskKind.VISIT, Point.of(20, 0), Point.of(20, 0), false, 30,
-                        0, Double.POSITIVE_INFINITY, 0, 0, 1))
+                .task(ProblemTask.track("track", "T", Point.of(300, 0), 10, 15).withPriority(10))
+                .task(ProblemTask.visit("v1", "M", Point.of(10, 0), 30))
+                .task(ProblemTask.visit("v2", "M", Point.of(20, 0), 30))
                 .build();
         Plan wc = solve(p.withObjective(Objective.WEIGHTED_COMPLETION), 300);
         double trackEnd = wc.taskSteps(wc.vehicleOf("track").orElseThrow()).stream()

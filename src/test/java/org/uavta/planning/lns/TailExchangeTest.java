@@ -19,7 +19,7 @@ class TailExchangeTest {
     private static final double INF = Double.POSITIVE_INFINITY;
 
     private static ProblemTask visit(String id, double x, double latest) {
-        return new ProblemTask(id, "M", TaskKind.VISIT, Point.of(x, 0), Point.of(x, 0), false, 1, 0, latest, 0, 0, 1);
+        return ProblemTask.visit(id, "M", Point.of(x, 0), 1).withWindow(0, latest);
     }
 
     /** A solution with the given task orders per vehicle, mode 0 throughout. */
@@ -94,12 +94,12 @@ class TailExchangeTest {
             double latest = r.nextDouble() < 0.3 ? earliest + 200 + r.nextDouble(1500) : INF;
             int kind = r.nextInt(10);
             if (kind < 4) {
-                b.task(new ProblemTask("f" + t, "M", TaskKind.FLIGHT, a, Point.of(r.nextDouble(2000), r.nextDouble(2000)),
-                        r.nextBoolean(), 0, earliest, latest, 0, 0, 1));
+                b.task(ProblemTask.flight("f" + t, "M", a, Point.of(r.nextDouble(2000), r.nextDouble(2000))).withReversible(r.nextBoolean())
+                        .withWindow(earliest, latest));
             } else if (kind < 9) {
-                b.task(new ProblemTask("v" + t, "M", TaskKind.VISIT, a, a, false, r.nextDouble(30), earliest, latest, 0, 0, 1));
+                b.task(ProblemTask.visit("v" + t, "M", a, r.nextDouble(30)).withWindow(earliest, latest));
             } else {
-                b.task(new ProblemTask("k" + t, "M", TaskKind.TRACK, a, a, false, 0, 0, INF, 4, 8, 1));
+                b.task(ProblemTask.track("k" + t, "M", a, 4, 8));
             }
         }
         return b.build();

@@ -63,10 +63,9 @@ public class LpgIT {
         PlanningProblem p = PlanningProblem.builder("time-windows", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("uav1", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 10, 30, 35))
                 .vehicle(new ProblemVehicle("uav2", Point.of(200, 0), 5, Double.POSITIVE_INFINITY, 5, 15, 20))
-                .task(new ProblemTask("t1", "M", TaskKind.FLIGHT, Point.of(100, 0), Point.of(100, 200), true, 0, 0,
-                        Double.POSITIVE_INFINITY, 0, 0, 1))
-                .task(new ProblemTask("t2", "M", TaskKind.FLIGHT, Point.of(250, 60), Point.of(250, 160), false, 0, 7, 60, 0, 0, 1))
-                .task(new ProblemTask("t3", "T", TaskKind.TRACK, Point.of(250, 160), Point.of(250, 160), false, 0, 0, 90, 8, 18, 10))
+                .task(ProblemTask.flight("t1", "M", Point.of(100, 0), Point.of(100, 200)).asReversible())
+                .task(ProblemTask.flight("t2", "M", Point.of(250, 60), Point.of(250, 160)).withWindow(7, 60))
+                .task(ProblemTask.track("t3", "T", Point.of(250, 160), 8, 18).withWindow(0, 90).withPriority(10))
                 .build();
         PlanningOutcome o = new LpgBackend(lpg()).solve(p, FIVE_SECONDS);
         assertThat(o.elapsed()).isLessThan(Duration.ofSeconds(6));

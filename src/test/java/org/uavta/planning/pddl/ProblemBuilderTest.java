@@ -57,14 +57,10 @@ class ProblemBuilderTest {
         PlanningProblem p = PlanningProblem.builder("w", Timeline.SIMULATION)
                 .vehicle(new ProblemVehicle("UAV_1", Point.of(0, 0), 0, 900, 10, 30, 35))
                 .vehicle(new ProblemVehicle("UAV_2", Point.of(10, 0), 12.5, Double.POSITIVE_INFINITY, 5, 15, 20))
-                .task(new ProblemTask("P1.k1.s1", "P1", TaskKind.FLIGHT, Point.of(100, 0), Point.of(200, 0), true, 0,
-                        35, 85, 0, 0, 1))
-                .task(new ProblemTask("S1.s1", "S1", TaskKind.FLIGHT, Point.of(100, 50), Point.of(200, 50), false, 0,
-                        49, 75.5, 0, 0, 1))
-                .task(new ProblemTask("T1.track", "T1", TaskKind.TRACK, Point.of(300, 0), Point.of(300, 0), false, 0,
-                        -15, 19, 12, 18, 10))
-                .task(new ProblemTask("old", "P1", TaskKind.VISIT, Point.of(0, 50), Point.of(0, 50), false, 5,
-                        -100, -50, 0, 0, 1))
+                .task(ProblemTask.flight("P1.k1.s1", "P1", Point.of(100, 0), Point.of(200, 0)).asReversible().withWindow(35, 85))
+                .task(ProblemTask.flight("S1.s1", "S1", Point.of(100, 50), Point.of(200, 50)).withWindow(49, 75.5))
+                .task(ProblemTask.track("T1.track", "T1", Point.of(300, 0), 12, 18).withWindow(-15, 19).withPriority(10))
+                .task(ProblemTask.visit("old", "P1", Point.of(0, 50), 5).withWindow(-100, -50))
                 .build();
         PddlProblem pddl = ProblemBuilder.build(p);
         String t = pddl.text();

@@ -47,8 +47,8 @@ class OrToolsBackendTest {
         // the track's place is nearer the start than the visit's; only the slow UAV's speeds cover the target
         PlanningProblem p = PlanningProblem.builder("track", Timeline.SIMULATION).objective(Objective.THESIS)
                 .vehicle(SLOW).vehicle(FAST)
-                .task(new ProblemTask("T", "M1", TaskKind.TRACK, Point.of(5, 0), Point.of(5, 0), false, 0, 0, INF, 0, 8, 1))
-                .task(new ProblemTask("V", "M2", TaskKind.VISIT, Point.of(60, 0), Point.of(60, 0), false, 10, 0, INF, 0, 0, 1))
+                .task(ProblemTask.track("T", "M1", Point.of(5, 0), 0, 8))
+                .task(ProblemTask.visit("V", "M2", Point.of(60, 0), 10))
                 .build();
         assertThat(taskOrder(solve(p), "slow")).containsExactly("V", "T");
     }
@@ -58,8 +58,8 @@ class OrToolsBackendTest {
         // 500 m take the slow UAV 71 s and the fast one 17 s; its start is 100 m from B and 600 m from A
         PlanningProblem p = PlanningProblem.builder("flight", Timeline.SIMULATION).objective(Objective.THESIS)
                 .vehicle(SLOW).vehicle(FAST)
-                .task(new ProblemTask("F", "M1", TaskKind.FLIGHT, Point.of(2600, 0), Point.of(2100, 0), true, 0, 0, 25, 0, 0, 1))
-                .task(new ProblemTask("V", "M2", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .task(ProblemTask.flight("F", "M1", Point.of(2600, 0), Point.of(2100, 0)).asReversible().withWindow(0, 25))
+                .task(ProblemTask.visit("V", "M2", Point.of(10, 0), 5))
                 .build();
         Plan plan = solve(p);
         assertThat(taskOrder(plan, "fast")).containsExactly("F");
@@ -73,10 +73,10 @@ class OrToolsBackendTest {
     void aTaskNoVehicleCanReachInTimeIsReportedAndTheRestPlanned() {
         PlanningProblem p = PlanningProblem.builder("late", Timeline.SIMULATION).objective(Objective.THESIS)
                 .vehicle(SLOW)
-                .task(new ProblemTask("FAR", "M1", TaskKind.VISIT, Point.of(5000, 0), Point.of(5000, 0), false, 5, 0, 60, 0, 0, 1))
-                .task(new ProblemTask("NEAR", "M2", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .task(ProblemTask.visit("FAR", "M1", Point.of(5000, 0), 5).withWindow(0, 60))
+                .task(ProblemTask.visit("NEAR", "M2", Point.of(10, 0), 5))
                 // a window shorter than the visit, at the vehicle's start
-                .task(new ProblemTask("SHORT", "M3", TaskKind.VISIT, Point.of(0, 0), Point.of(0, 0), false, 5, 0, 3, 0, 0, 1))
+                .task(ProblemTask.visit("SHORT", "M3", Point.of(0, 0), 5).withWindow(0, 3))
                 .build();
         Plan plan = solve(p);
         assertThat(plan.unassigned()).extracting(Unassigned::taskId).containsExactlyInAnyOrder("FAR", "SHORT");
@@ -87,7 +87,7 @@ class OrToolsBackendTest {
     void weightedCompletionIsNotExpressible() {
         PlanningProblem p = PlanningProblem.builder("wc", Timeline.SIMULATION).objective(Objective.WEIGHTED_COMPLETION)
                 .vehicle(SLOW)
-                .task(new ProblemTask("V", "M1", TaskKind.VISIT, Point.of(10, 0), Point.of(10, 0), false, 5, 0, INF, 0, 0, 1))
+                .task(ProblemTask.visit("V", "M1", Point.of(10, 0), 5))
                 .build();
         assertThat(new OrToolsBackend().canExpress(p)).isFalse();
     }

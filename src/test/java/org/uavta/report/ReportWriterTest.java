@@ -1,0 +1,38 @@
+package org.uavta.report;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.scenario.ScenarioLoader;
+import org.uavta.testkit.RunResult;
+import org.uavta.testkit.ScenarioRuns;
+
+/** The HTML report escapes every text it takes from the scenario. */
+class ReportWriterTest {
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void markupInAScenarioIsShownAsTextNeverRun() throws Exception {
+        Path file = dir.resolve("x.json");
+        Files.writeString(file, """
+                {"name": "a\\"b<i>", "description": "<img src=x onerror=\\"alert('x')\\">&amp;",
+                 "spawnAt": 0, "endAt": 20000,
+                 "fleet": [{"id": "U<1>", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 0, "add": {"id": "T'1", "type": "tracking", "target": [40, 0], "vMin": 12, "vMax": 18}}]}
+                """);
+        RunResult r = ScenarioRuns.of(ScenarioLoader.load(file).orElseThrow()).iterations(50).run();
+        Path out = dir.resolve("out");
+        ReportWriter.write(out, r.scenario(), r.record(), r.summary());
+        String html = Files.readString(out.resolve("report.html"));
+        assertThat(html).doesNotContain("<img src=x").doesNotContain("<i>").doesNotContain("U<1>").doesNotContain("T'1")
+                .contains("&lt;img src=x onerror=&quot;alert(&#39;x&#39;)&quot;&gt;&amp;amp;")
+                .contains("<h1>a&quot;b&lt;i&gt;</h1>").contains("U&lt;1&gt;").contains("T&#39;1");
+        assertThat(ReportWriter.esc("<>&\"'x")).isEqualTo("&lt;&gt;&amp;&quot;&#39;x");
+    }
+}
