@@ -88,6 +88,7 @@ final class DecomposeCommand extends ScenarioCommand {
             }
             r.put("delay", t.window().delay().seconds());
             r.put("deadline", t.window().hasDeadline() ? t.window().deadline().seconds() : null);
+            r.put("requires", t.requires().describe());
             rows.add(r);
         }
         out.println(m.writeValueAsString(rows));
@@ -103,18 +104,24 @@ final class DecomposeCommand extends ScenarioCommand {
             for (Task t : tasks) {
                 String window = window(t.window());
                 if (t instanceof FlightTask f) {
-                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8.1f %8.1f  %-20s %s%n",
-                            f.id(), "flight", f.a(), f.b(), f.length(), f.height(), window, f.reversible() ? "reversible" : "A->B only");
+                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8.1f %8.1f  %-20s %s%s%n",
+                            f.id(), "flight", f.a(), f.b(), f.length(), f.height(), window, f.reversible() ? "reversible" : "A->B only",
+                            requires(t));
                 } else if (t instanceof VisitTask v) {
-                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8s %8.1f  %-20s %s%n",
-                            v.id(), "visit", v.at(), "", "", v.height(), window, String.format(Locale.ROOT, "%.1f s", v.duration()));
+                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8s %8.1f  %-20s %s%s%n",
+                            v.id(), "visit", v.at(), "", "", v.height(), window, String.format(Locale.ROOT, "%.1f s", v.duration()),
+                            requires(t));
                 } else if (t instanceof TrackTask k) {
-                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8s %8s  %-20s %s%n",
+                    out.printf(Locale.ROOT, "  %-14s %-7s %-18s %-18s %8s %8s  %-20s %s%s%n",
                             k.id(), "track", k.at(), "", "", "", window,
-                            String.format(Locale.ROOT, "target %.1f-%.1f m/s", k.targetMinSpeed(), k.targetMaxSpeed()));
+                            String.format(Locale.ROOT, "target %.1f-%.1f m/s", k.targetMinSpeed(), k.targetMaxSpeed()), requires(t));
                 }
             }
         }
+    }
+
+    private static String requires(Task t) {
+        return t.requires().isNone() ? "" : ", requires " + t.requires().describe();
     }
 
     private static String window(TimeWindow w) {

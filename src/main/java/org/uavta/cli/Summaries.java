@@ -18,11 +18,13 @@ final class Summaries {
             String how = m.endedMs().isPresent() ? (m.ok() ? "ENDED: " : "ENDED, FAILED: ") + m.note()
                     : m.ok() ? "done" + m.completedMs().map(x -> String.format(Locale.ROOT, " at %.1f s", x / 1000.0)).orElse("")
                     : "FAILED: " + m.note();
-            o.printf(Locale.ROOT, "  %-6s %-11s %3d / %-3d tasks  %s%n", m.id(), m.kind(), m.done(), m.tasks(), how);
+            o.printf(Locale.ROOT, "  %-6s %-11s %3d / %-3d tasks  %s%s%n", m.id(), m.kind(), m.done(), m.tasks(), how,
+                    m.requires().equals("none") ? "" : "  (requires " + m.requires() + ")");
         }
         o.println("UAVs:");
         for (RunSummary.VehicleLine v : s.vehicles()) {
-            o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s%n", v.id(), v.type(), v.tasks(), v.distanceM(), v.busyS());
+            o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s  carries %s%n", v.id(), v.type(), v.tasks(),
+                    v.distanceM(), v.busyS(), v.payload());
         }
         o.println("replannings:");
         for (RunSummary.ReplanningLine l : s.replannings()) {

@@ -1,32 +1,99 @@
 package org.uavta.decompose;
 
-import java.util.Comparator;
 import java.util.List;
 
 import org.uavta.model.DecompositionContext;
+import org.uavta.model.PayloadSensor;
+import org.uavta.model.Requirement;
 import org.uavta.model.Sensor;
 import org.uavta.model.Vehicle;
 
 /**
- * Swath geometry shared by mapping and search. The thesis assumes one sensor for the whole
- * fleet; with several, the one with the fewest pixels across the track fixes the swath so
- * that every vehicle meets the required resolution, and the height follows from its FOV.
+ * Swath geometry shared by mapping and search. The thesis assumes one camera for the whole
+ * fleet. With several, the cameras that can fly the mission are those of the vehicles that meet
+ * its requirement (and of the requirement's spectrum); if there are none, those of the whole
+ * fleet (the tasks are then left out by the planner with the requirement named).
  *
- * @param width  swath width in metres
- * @param height flight height in metres
+ * <p>The rule for several widths: each candidate camera c gives swaths {@code rez * rH_c} wide,
+ * which only vehicles with a camera of at least {@code rH_c} pixels across the track can fly at
+ * the required resolution. The width chosen is the one with the largest coverage rate, the swath
+ * width times the summed cruise speed of the vehicles that can fly it (ties: the narrower, which
+ * more vehicles can fly). So one camera model gives the thesis' strips, and a wide camera on a
+ * fast UAV wins only where it covers the area faster than the whole fleet flying narrow strips.
+ * The strips then require a camera of at least that many pixels; the height follows from the
+ * chosen camera's FOV.
+ *
+ * @param width    swath width in metres
+ * @param height   flight height in metres
+ * @param requires what the vehicle that flies a strip must carry
  */
-record Coverage(double width, double height) {
+record Coverage(double width, double height, Requirement requires) {
 
-    static Coverage of(String missionId, double rez, DecompositionContext ctx) {
+    static Coverage of(String missionId, double rez, Requirement mission, DecompositionContext ctx) {
+        return of(missionId, rez, mission, ctx, null);
+    }
+
+    /**
+     * The same for a search of {@code together} (null for a mapping): its strips are flown at
+     * once, one vehicle each, so a width counts only if as many vehicles as it makes strips can
+     * fly it (when no width qualifies, the rule above decides, and the planner leaves out what
+     * cannot start together).
+     */
+    static Coverage of(String missionId, double rez, Requirement mission, DecompositionContext ctx, org.uavta.model.Area together) {
         List<Vehicle> fleet = ctx.fleet();
         if (fleet.isEmpty()) {
             throw new IllegalArgumentException("mission " + missionId
                     + " needs at least one vehicle in the operation: its sensor fixes the swath width");
         }
-        Sensor s = fleet.stream().map(Vehicle::sensor)
-                .min(Comparator.comparingDouble(Sensor::rH).thenComparingDouble(Sensor::fovH)).orElseThrow();
-        double width = s.swathWidth(rez);
-        return new Coverage(width, s.heightForSwath(width));
+        List<Vehicle> capable = fleet.stream().filter(v -> mission.metBy(v.payload())).toList();
+        Requirement wanted = mission.needsCamera() ? mission
+                : new Requirement(java.util.Optional.of(PayloadSensor.CAMERA), java.util.Optional.empty(), java.util.OptionalDouble.empty(),
+                java.util.Map.of());
+        List<Vehicle> flyers = capable.stream().filter(v -> v.payload().sensors().stream().anyMatch(wanted::accepts)).toList();
+        Requirement camera = wanted;
+        if (flyers.isEmpty()) {
+            // nobody can fly it: size the strips by any camera of the fleet; the planner leaves them out
+            flyers = fleet.stream().filter(v -> !v.payload().cameras().isEmpty()).toList();
+            camera = wanted.withoutSpectrum();
+        }
+        if (flyers.isEmpty()) {
+            throw new IllegalArgumentException("mission " + missionId + " needs a camera in the fleet to size its swaths; no UAV carries one");
+        }
+        Requirement accepted = camera;
+        Sensor best = null;
+        double bestRate = -1;
+        boolean bestFits = false;
+        for (Vehicle v : flyers) {
+            for (PayloadSensor c : v.payload().cameras()) {
+                if (!accepted.accepts(c)) {
+                    continue;
+                }
+                Sensor optics = c.optics().orElseThrow();
+                double speeds = 0;
+                int able = 0;
+                for (Vehicle w : flyers) {
+                    if (w.payload().cameras().stream().anyMatch(x -> accepted.accepts(x) && x.optics().orElseThrow().rH() >= optics.rH() - 1e-9)) {
+                        speeds += w.vOpt();
+                        able++;
+                    }
+                }
+                double rate = optics.swathWidth(rez) * speeds;
+                boolean fits = together == null || StripPlanner.stripCount(together, optics.swathWidth(rez)) <= able;
+                boolean better = fits && !bestFits || fits == bestFits && (rate > bestRate + 1e-9 || (Math.abs(rate - bestRate) <= 1e-9
+                        && (optics.rH() < best.rH() || optics.rH() == best.rH() && optics.fovH() < best.fovH())));
+                if (best == null || better) {
+                    best = optics;
+                    bestRate = rate;
+                    bestFits = fits;
+                }
+            }
+        }
+        double width = best.swathWidth(rez);
+        Sensor chosen = best;
+        // a strip is flown only by a camera at least as wide: said only when some capable camera is narrower
+        boolean narrower = flyers.stream().flatMap(v -> v.payload().cameras().stream())
+                .anyMatch(c -> accepted.accepts(c) && c.optics().orElseThrow().rH() < chosen.rH() - 1e-9);
+        return new Coverage(width, best.heightForSwath(width), narrower ? mission.withMinPixelsAcross(best.rH()) : mission);
     }
 
     /**

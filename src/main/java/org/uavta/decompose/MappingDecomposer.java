@@ -26,7 +26,7 @@ public final class MappingDecomposer implements Decomposer<MappingMission> {
 
     @Override
     public List<Task> decompose(MappingMission m, DecompositionContext ctx) {
-        Coverage cov = Coverage.of(m.id(), m.rez(), ctx);
+        Coverage cov = Coverage.of(m.id(), m.rez(), m.requires(), ctx);
         List<Strip> strips = Coverage.strips(m.id(), m.area(), m.rez(), cov, ctx);
         double total = strips.stream().mapToDouble(s -> Math.max(1, Math.floor(s.length() / ctx.constants().flightLength()))).sum();
         if (total > ctx.constants().maxTasksPerMission()) {
@@ -41,7 +41,7 @@ public final class MappingDecomposer implements Decomposer<MappingMission> {
             for (int p = 0; p < parts; p++) {
                 out.add(new FlightTask(m.id() + ".s" + stripNo + ".p" + (p + 1), m.id(),
                         s.at((double) p / parts), s.at((double) (p + 1) / parts), cov.height(), true,
-                        ctx.timeline(), TimeWindow.ALWAYS, TaskState.PENDING));
+                        ctx.timeline(), TimeWindow.ALWAYS, TaskState.PENDING, cov.requires()));
             }
         }
         return out;

@@ -79,7 +79,7 @@ public final class MeasurementDecomposer implements Decomposer<MeasurementMissio
                                 "more than " + limit + " grid points at spacing " + d + " m");
                     }
                     out.add(new VisitTask(m.id() + ".v" + n, m.id(), org.uavta.model.Point.of(x, y), m.height(),
-                            m.duration(), ctx.timeline(), TimeWindow.ALWAYS, TaskState.PENDING));
+                            m.duration(), ctx.timeline(), TimeWindow.ALWAYS, TaskState.PENDING, m.requires()));
                 }
             }
         }

@@ -50,7 +50,7 @@ public final class PatrolDecomposer implements Decomposer<PatrolMission> {
             TimeWindow w = new TimeWindow(ctx.timeline().toPlan(start), ctx.timeline().toPlan(end));
             for (int s = 0; s < m.segments(); s++) {
                 out.add(new FlightTask(m.id() + ".k" + k + ".s" + (s + 1), m.id(), m.route().get(s), m.route().get(s + 1),
-                        m.height(), true, ctx.timeline(), w, TaskState.PENDING));
+                        m.height(), true, ctx.timeline(), w, TaskState.PENDING, m.requires()));
             }
         }
         return out;

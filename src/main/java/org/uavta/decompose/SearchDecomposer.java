@@ -15,7 +15,7 @@ import org.uavta.model.Vehicle;
 /**
  * Search (thesis 7.1.2): the strips of mapping, each one flight A to B only, all in the same
  * direction, starting together at {@code t_start}; the deadline is the delay plus the time
- * the slowest vehicle of the fleet needs for the strip. Task ids are {@code <mission>.s<strip>}.
+ * the slowest vehicle that may fly it (the slowest of the fleet when none may) needs for the strip. Task ids are {@code <mission>.s<strip>}.
  */
 public final class SearchDecomposer implements Decomposer<SearchMission> {
 
@@ -26,8 +26,10 @@ public final class SearchDecomposer implements Decomposer<SearchMission> {
 
     @Override
     public List<Task> decompose(SearchMission m, DecompositionContext ctx) {
-        Coverage cov = Coverage.of(m.id(), m.rez(), ctx);
-        double slowest = ctx.fleet().stream().mapToDouble(Vehicle::vOpt).min().orElseThrow();
+        Coverage cov = Coverage.of(m.id(), m.rez(), m.requires(), ctx, m.area());
+        // the windows are as long as the slowest vehicle that may fly a strip needs
+        double slowest = ctx.fleet().stream().filter(v -> cov.requires().metBy(v.payload())).mapToDouble(Vehicle::vOpt).min()
+                .orElseGet(() -> ctx.fleet().stream().mapToDouble(Vehicle::vOpt).min().orElseThrow());
         PlanTime delay = ctx.timeline().toPlan(m.start());
         List<Task> out = new ArrayList<>();
         int stripNo = 0;
@@ -35,7 +37,7 @@ public final class SearchDecomposer implements Decomposer<SearchMission> {
             stripNo++;
             TimeWindow w = new TimeWindow(delay, delay.plus(s.length() / slowest));
             out.add(new FlightTask(m.id() + ".s" + stripNo, m.id(), s.a(), s.b(), cov.height(), false,
-                    ctx.timeline(), w, TaskState.PENDING));
+                    ctx.timeline(), w, TaskState.PENDING, cov.requires()));
         }
         return out;
     }

@@ -26,6 +26,6 @@ public final class TrackingDecomposer implements Decomposer<TrackingMission> {
         PlanTime deadline = m.deadline().map(ctx.timeline()::toPlan).orElse(PlanTime.NEVER);
         TimeWindow w = new TimeWindow(ctx.timeline().toPlan(ctx.addedAt()), deadline);
         return List.of(new TrackTask(m.id() + ".track", m.id(), m.target(), m.vMin(), m.vMax(),
-                ctx.timeline(), w, TaskState.PENDING));
+                ctx.timeline(), w, TaskState.PENDING, m.requires()));
     }
 }

@@ -16,12 +16,21 @@ import java.util.Objects;
  * @param timeline   timeline of the window
  * @param window     window of the whole flight
  * @param state      progress
+ * @param requires       what the vehicle that takes it must carry ({@link Requirement#NONE}: any)
  */
 public record FlightTask(String id, String missionId, Point a, Point b, double height, boolean reversible,
-                         Timeline timeline, TimeWindow window, TaskState state) implements Task {
+                         Timeline timeline, TimeWindow window, TaskState state,
+                         Requirement requires) implements Task {
+
+    /** The task with no requirement on the vehicle's payload. */
+    public FlightTask(String id, String missionId, Point a, Point b, double height, boolean reversible,
+                      Timeline timeline, TimeWindow window, TaskState state) {
+        this(id, missionId, a, b, height, reversible, timeline, window, state, Requirement.NONE);
+    }
 
     public FlightTask {
         Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(requires, "requires of task " + id);
         Objects.requireNonNull(missionId, "missionId of task " + id);
         Objects.requireNonNull(a, "a of task " + id);
         Objects.requireNonNull(b, "b of task " + id);
@@ -48,12 +57,12 @@ public record FlightTask(String id, String missionId, Point a, Point b, double h
 
     @Override
     public FlightTask withState(TaskState newState) {
-        return new FlightTask(id, missionId, a, b, height, reversible, timeline, window, newState);
+        return new FlightTask(id, missionId, a, b, height, reversible, timeline, window, newState, requires);
     }
 
     @Override
     public FlightTask rebase(Timeline newTimeline) {
         return new FlightTask(id, missionId, a, b, height, reversible, newTimeline,
-                window.rebase(timeline, newTimeline), state);
+                window.rebase(timeline, newTimeline), state, requires);
     }
 }

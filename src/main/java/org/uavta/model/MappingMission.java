@@ -8,8 +8,14 @@ import java.util.Objects;
  * @param id   mission id
  * @param area the area to map
  * @param rez  required resolution; swath width = rez * R_h metres
+ * @param requires what a UAV must carry to take its tasks ({@link Requirement#NONE}: any)
  */
-public record MappingMission(String id, Area area, double rez) implements Mission {
+public record MappingMission(String id, Area area, double rez, Requirement requires) implements Mission {
+
+    /** The mission with no requirement on the payload. */
+    public MappingMission(String id, Area area, double rez) {
+        this(id, area, rez, Requirement.NONE);
+    }
 
     public MappingMission {
         Objects.requireNonNull(id, "id");
@@ -22,5 +28,10 @@ public record MappingMission(String id, Area area, double rez) implements Missio
     @Override
     public String kind() {
         return "mapping";
+    }
+
+    @Override
+    public MappingMission withRequires(Requirement r) {
+        return new MappingMission(id, area, rez, r);
     }
 }

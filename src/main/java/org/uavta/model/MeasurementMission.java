@@ -10,8 +10,14 @@ import java.util.Objects;
  * @param spacing  grid spacing d in metres, &gt; 0
  * @param height   measurement height h in metres
  * @param duration duration t of one measurement in seconds, &gt; 0
+ * @param requires what a UAV must carry to take its tasks ({@link Requirement#NONE}: any)
  */
-public record MeasurementMission(String id, Area area, double spacing, double height, double duration) implements Mission {
+public record MeasurementMission(String id, Area area, double spacing, double height, double duration, Requirement requires) implements Mission {
+
+    /** The mission with no requirement on the payload. */
+    public MeasurementMission(String id, Area area, double spacing, double height, double duration) {
+        this(id, area, spacing, height, duration, Requirement.NONE);
+    }
 
     public MeasurementMission {
         Objects.requireNonNull(id, "id");
@@ -30,5 +36,10 @@ public record MeasurementMission(String id, Area area, double spacing, double he
     @Override
     public String kind() {
         return "measurement";
+    }
+
+    @Override
+    public MeasurementMission withRequires(Requirement r) {
+        return new MeasurementMission(id, area, spacing, height, duration, r);
     }
 }

@@ -12,6 +12,12 @@ public sealed interface Mission permits MappingMission, SearchMission, TrackingM
     /** The kind of mission, as written in scenario files. */
     String kind();
 
+    /** What a UAV must carry to take the mission's tasks. */
+    Requirement requires();
+
+    /** The same mission with another requirement. */
+    Mission withRequires(Requirement r);
+
     /**
      * Priority used by objectives that weigh tasks (weighted completion time): tracking 10,
      * search 5, others 1, unless the operator gave one.

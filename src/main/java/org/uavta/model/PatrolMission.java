@@ -12,8 +12,14 @@ import java.util.Objects;
  * @param route   at least two way-points; consecutive ones distinct
  * @param height  flight height in metres
  * @param period  length of a period in seconds, &gt; 0
+ * @param requires what a UAV must carry to take its tasks ({@link Requirement#NONE}: any)
  */
-public record PatrolMission(String id, List<Point> route, double height, double period) implements Mission {
+public record PatrolMission(String id, List<Point> route, double height, double period, Requirement requires) implements Mission {
+
+    /** The mission with no requirement on the payload. */
+    public PatrolMission(String id, List<Point> route, double height, double period) {
+        this(id, route, height, period, Requirement.NONE);
+    }
 
     public PatrolMission {
         Objects.requireNonNull(id, "id");
@@ -42,5 +48,10 @@ public record PatrolMission(String id, List<Point> route, double height, double 
     @Override
     public String kind() {
         return "patrol";
+    }
+
+    @Override
+    public PatrolMission withRequires(Requirement r) {
+        return new PatrolMission(id, route, height, period, r);
     }
 }

@@ -9,8 +9,14 @@ import java.util.Objects;
  * @param area  the area to search
  * @param rez   required resolution
  * @param start when the formation starts, absolute
+ * @param requires what a UAV must carry to take its tasks ({@link Requirement#NONE}: any)
  */
-public record SearchMission(String id, Area area, double rez, AbsoluteTime start) implements Mission {
+public record SearchMission(String id, Area area, double rez, AbsoluteTime start, Requirement requires) implements Mission {
+
+    /** The mission with no requirement on the payload. */
+    public SearchMission(String id, Area area, double rez, AbsoluteTime start) {
+        this(id, area, rez, start, Requirement.NONE);
+    }
 
     public SearchMission {
         Objects.requireNonNull(id, "id");
@@ -24,5 +30,10 @@ public record SearchMission(String id, Area area, double rez, AbsoluteTime start
     @Override
     public String kind() {
         return "search";
+    }
+
+    @Override
+    public SearchMission withRequires(Requirement r) {
+        return new SearchMission(id, area, rez, start, r);
     }
 }

@@ -21,6 +21,9 @@ public sealed interface Task permits FlightTask, VisitTask, TrackTask {
     /** When the task may be done, on {@link #timeline()}. */
     TimeWindow window();
 
+    /** What the vehicle that takes it must carry. */
+    Requirement requires();
+
     /** Where the vehicle must be to begin the task (for a reversible flight: point A). */
     Point start();
 

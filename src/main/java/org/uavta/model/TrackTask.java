@@ -15,12 +15,21 @@ import java.util.Objects;
  * @param timeline       timeline of the window
  * @param window         window; its deadline is the tracking deadline
  * @param state          progress
+ * @param requires       what the vehicle that takes it must carry ({@link Requirement#NONE}: any)
  */
 public record TrackTask(String id, String missionId, Point at, double targetMinSpeed, double targetMaxSpeed,
-                        Timeline timeline, TimeWindow window, TaskState state) implements Task {
+                        Timeline timeline, TimeWindow window, TaskState state,
+                        Requirement requires) implements Task {
+
+    /** The task with no requirement on the vehicle's payload. */
+    public TrackTask(String id, String missionId, Point at, double targetMinSpeed, double targetMaxSpeed,
+                     Timeline timeline, TimeWindow window, TaskState state) {
+        this(id, missionId, at, targetMinSpeed, targetMaxSpeed, timeline, window, state, Requirement.NONE);
+    }
 
     public TrackTask {
         Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(requires, "requires of task " + id);
         Objects.requireNonNull(missionId, "missionId of task " + id);
         Objects.requireNonNull(at, "at of task " + id);
         Objects.requireNonNull(timeline, "timeline of task " + id);
@@ -44,12 +53,12 @@ public record TrackTask(String id, String missionId, Point at, double targetMinS
 
     @Override
     public TrackTask withState(TaskState newState) {
-        return new TrackTask(id, missionId, at, targetMinSpeed, targetMaxSpeed, timeline, window, newState);
+        return new TrackTask(id, missionId, at, targetMinSpeed, targetMaxSpeed, timeline, window, newState, requires);
     }
 
     @Override
     public TrackTask rebase(Timeline newTimeline) {
         return new TrackTask(id, missionId, at, targetMinSpeed, targetMaxSpeed, newTimeline,
-                window.rebase(timeline, newTimeline), state);
+                window.rebase(timeline, newTimeline), state, requires);
     }
 }

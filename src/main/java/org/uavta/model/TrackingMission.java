@@ -12,9 +12,15 @@ import java.util.Optional;
  * @param vMin     estimated minimal speed of the target, m/s
  * @param vMax     estimated maximal speed of the target, m/s
  * @param deadline until when the target can be found at that position, absolute; empty for none
+ * @param requires what a UAV must carry to take its tasks ({@link Requirement#NONE}: any)
  */
-public record TrackingMission(String id, Point target, double vMin, double vMax, Optional<AbsoluteTime> deadline)
+public record TrackingMission(String id, Point target, double vMin, double vMax, Optional<AbsoluteTime> deadline, Requirement requires)
         implements Mission {
+
+    /** The mission with no requirement on the payload. */
+    public TrackingMission(String id, Point target, double vMin, double vMax, Optional<AbsoluteTime> deadline) {
+        this(id, target, vMin, vMax, deadline, Requirement.NONE);
+    }
 
     public TrackingMission {
         Objects.requireNonNull(id, "id");
@@ -29,5 +35,10 @@ public record TrackingMission(String id, Point target, double vMin, double vMax,
     @Override
     public String kind() {
         return "tracking";
+    }
+
+    @Override
+    public TrackingMission withRequires(Requirement r) {
+        return new TrackingMission(id, target, vMin, vMax, deadline, r);
     }
 }

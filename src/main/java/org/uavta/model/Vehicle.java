@@ -4,7 +4,7 @@ import java.util.Objects;
 
 /**
  * A UAV as the planner sees it (thesis 3.1): {@code V = [x, y, t_rem, v_min, v_opt, v_max,
- * sensor]}. {@code vOpt} is the cruise speed used for planning.
+ * sensor]}, the sensor generalised to a payload (thesis 2.2). {@code vOpt} is the cruise speed used for planning.
  *
  * @param id       unique id, e.g. {@code UAV_1}
  * @param position current position in metres
@@ -12,9 +12,14 @@ import java.util.Objects;
  * @param vMin     minimal speed in m/s (0 for a VTOL that can hover)
  * @param vOpt     optimal cruise speed in m/s, in [vMin, vMax], &gt; 0
  * @param vMax     maximal speed in m/s
- * @param sensor   the sensor on board
+ * @param payload  what it carries: sensors and equipment
  */
-public record Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Sensor sensor) {
+public record Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Payload payload) {
+
+    /** A vehicle whose payload is one visible-light camera (the thesis' UAVs). */
+    public Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Sensor camera) {
+        this(id, position, tRem, vMin, vOpt, vMax, Payload.camera(Objects.requireNonNull(camera, "sensor of vehicle " + id)));
+    }
 
     public Vehicle {
         Objects.requireNonNull(id, "id");
@@ -22,7 +27,7 @@ public record Vehicle(String id, Point position, double tRem, double vMin, doubl
             throw new IllegalArgumentException("vehicle id must not be blank");
         }
         Objects.requireNonNull(position, "position of vehicle " + id);
-        Objects.requireNonNull(sensor, "sensor of vehicle " + id);
+        Objects.requireNonNull(payload, "payload of vehicle " + id);
         if (!(tRem >= 0) || Double.isNaN(tRem)) {
             throw new IllegalArgumentException("tRem (" + tRem + ") of vehicle " + id + " must be >= 0");
         }
@@ -45,11 +50,16 @@ public record Vehicle(String id, Point position, double tRem, double vMin, doubl
 
     /** The same vehicle at another position. */
     public Vehicle at(Point newPosition) {
-        return new Vehicle(id, newPosition, tRem, vMin, vOpt, vMax, sensor);
+        return new Vehicle(id, newPosition, tRem, vMin, vOpt, vMax, payload);
     }
 
     /** The same vehicle with another remaining flight time. */
     public Vehicle withRemaining(double newTRem) {
-        return new Vehicle(id, position, newTRem, vMin, vOpt, vMax, sensor);
+        return new Vehicle(id, position, newTRem, vMin, vOpt, vMax, payload);
+    }
+
+    /** The same vehicle with another payload. */
+    public Vehicle withPayload(Payload p) {
+        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, p);
     }
 }

@@ -14,12 +14,21 @@ import java.util.Objects;
  * @param timeline  timeline of the window
  * @param window    window of the whole visit
  * @param state     progress
+ * @param requires       what the vehicle that takes it must carry ({@link Requirement#NONE}: any)
  */
 public record VisitTask(String id, String missionId, Point at, double height, double duration,
-                        Timeline timeline, TimeWindow window, TaskState state) implements Task {
+                        Timeline timeline, TimeWindow window, TaskState state,
+                        Requirement requires) implements Task {
+
+    /** The task with no requirement on the vehicle's payload. */
+    public VisitTask(String id, String missionId, Point at, double height, double duration,
+                     Timeline timeline, TimeWindow window, TaskState state) {
+        this(id, missionId, at, height, duration, timeline, window, state, Requirement.NONE);
+    }
 
     public VisitTask {
         Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(requires, "requires of task " + id);
         Objects.requireNonNull(missionId, "missionId of task " + id);
         Objects.requireNonNull(at, "at of task " + id);
         Objects.requireNonNull(timeline, "timeline of task " + id);
@@ -37,11 +46,11 @@ public record VisitTask(String id, String missionId, Point at, double height, do
 
     @Override
     public VisitTask withState(TaskState newState) {
-        return new VisitTask(id, missionId, at, height, duration, timeline, window, newState);
+        return new VisitTask(id, missionId, at, height, duration, timeline, window, newState, requires);
     }
 
     @Override
     public VisitTask rebase(Timeline newTimeline) {
-        return new VisitTask(id, missionId, at, height, duration, newTimeline, window.rebase(timeline, newTimeline), state);
+        return new VisitTask(id, missionId, at, height, duration, newTimeline, window.rebase(timeline, newTimeline), state, requires);
     }
 }

@@ -130,8 +130,12 @@ public final class PlanValidator {
             out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
                     String.format(Locale.ROOT, "%s ends at %.3f s after its deadline %.3f s", what, s.end(), t.latest())));
         }
+        if (!t.requires().metBy(v.payload())) {
+            out.add(new Violation(Violation.Rule.CAPABILITY, v.id(), t.id(), what + " requires " + t.requires().describe()
+                    + "; the vehicle carries " + v.payload().describe()));
+        }
         if (t.kind() == TaskKind.TRACK) {
-            if (!t.capable(v)) {
+            if (!t.speedCapable(v)) {
                 out.add(new Violation(Violation.Rule.TRACK, v.id(), t.id(), String.format(Locale.ROOT,
                         "vehicle speeds [%.1f, %.1f] m/s do not cover the target's [%.1f, %.1f] m/s",
                         v.vMin(), v.vMax(), t.targetMinSpeed(), t.targetMaxSpeed())));

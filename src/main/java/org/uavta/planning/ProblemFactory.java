@@ -83,12 +83,13 @@ public final class ProblemFactory {
                 trackingTasks.add(e.trackingTask);
                 continue;
             }
-            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax()));
+            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload()));
             if (e.executing != null) {
                 executing.put(e.executing, v.id());
-                non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax()));
+                non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax(),
+                        v.payload()));
             } else {
-                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax()));
+                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload()));
             }
         }
         for (Task t : model.openTasks()) {
@@ -116,14 +117,15 @@ public final class ProblemFactory {
         double latest = w.hasDeadline() ? w.deadline().seconds() : Double.POSITIVE_INFINITY;
         if (t instanceof FlightTask f) {
             return ProblemTask.flight(t.id(), t.missionId(), f.a(), f.b()).withReversible(f.reversible())
-                    .withWindow(earliest, latest).withPriority(priority);
+                    .withWindow(earliest, latest).withPriority(priority).withRequirement(t.requires());
         }
         if (t instanceof VisitTask v) {
-            return ProblemTask.visit(t.id(), t.missionId(), v.at(), v.duration()).withWindow(earliest, latest).withPriority(priority);
+            return ProblemTask.visit(t.id(), t.missionId(), v.at(), v.duration()).withWindow(earliest, latest).withPriority(priority)
+                    .withRequirement(t.requires());
         }
         TrackTask k = (TrackTask) t;
         return ProblemTask.track(t.id(), t.missionId(), k.at(), k.targetMinSpeed(), k.targetMaxSpeed())
-                .withWindow(earliest, latest).withPriority(priority);
+                .withWindow(earliest, latest).withPriority(priority).withRequirement(t.requires());
     }
 
     /** Where a vehicle will be at the offset and what it will be doing, from the current plan. */

@@ -3,6 +3,7 @@ package org.uavta.planning;
 import java.util.Objects;
 
 import org.uavta.model.Point;
+import org.uavta.model.Requirement;
 
 /**
  * An open elementary task as one planning problem sees it, in plan-relative seconds.
@@ -19,12 +20,21 @@ import org.uavta.model.Point;
  * @param targetMinSpeed track only: target's minimal speed
  * @param targetMaxSpeed track only: target's maximal speed
  * @param priority       weight for objectives that weigh completion times, &gt; 0
+ * @param requires       what the vehicle must carry
  */
 public record ProblemTask(String id, String missionId, TaskKind kind, Point a, Point b, boolean reversible,
                           double visitDuration, double earliest, double latest, double targetMinSpeed,
-                          double targetMaxSpeed, double priority) {
+                          double targetMaxSpeed, double priority, Requirement requires) {
+
+    /** A task with no requirement on the payload. */
+    public ProblemTask(String id, String missionId, TaskKind kind, Point a, Point b, boolean reversible, double visitDuration,
+                       double earliest, double latest, double targetMinSpeed, double targetMaxSpeed, double priority) {
+        this(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, priority,
+                Requirement.NONE);
+    }
 
     public ProblemTask {
+        Objects.requireNonNull(requires, "requires of task " + id);
         Objects.requireNonNull(id, "id");
         Objects.requireNonNull(missionId, "missionId of task " + id);
         Objects.requireNonNull(kind, "kind of task " + id);
@@ -56,9 +66,20 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
         };
     }
 
-    /** Whether {@code v} may do this task at all (the speed constraints of a track task). */
+    /** Whether {@code v} may do this task at all: it carries what the task requires, and covers a track's speed range. */
     public boolean capable(ProblemVehicle v) {
+        return speedCapable(v) && requires.metBy(v.payload());
+    }
+
+    /** Whether {@code v}'s speed range covers a track task's target (true for other kinds). */
+    public boolean speedCapable(ProblemVehicle v) {
         return kind != TaskKind.TRACK || (v.vMin() <= targetMinSpeed && v.vMax() >= targetMaxSpeed);
+    }
+
+    /** The same task with a requirement on the payload. */
+    public ProblemTask withRequirement(Requirement r) {
+        return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed,
+                priority, r);
     }
 
     /** Whether a deadline is set. */
@@ -87,7 +108,7 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
     /** The same task with the window [earliest, latest] (plan-relative seconds; latest may be infinite). */
     public ProblemTask withWindow(double earliestStart, double latestEnd) {
         return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliestStart, latestEnd, targetMinSpeed,
-                targetMaxSpeed, priority);
+                targetMaxSpeed, priority, requires);
     }
 
     /** The same flight, which may also be flown B to A. */
@@ -100,11 +121,13 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
         if (r && kind != TaskKind.FLIGHT) {
             throw new IllegalArgumentException(kind + " task " + id + " cannot be reversible");
         }
-        return new ProblemTask(id, missionId, kind, a, b, r, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, priority);
+        return new ProblemTask(id, missionId, kind, a, b, r, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, priority,
+                requires);
     }
 
     /** The same task with another priority (&gt; 0). */
     public ProblemTask withPriority(double p) {
-        return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, p);
+        return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, p,
+                requires);
     }
 }

@@ -2,6 +2,7 @@ package org.uavta.planning;
 
 import java.util.Objects;
 
+import org.uavta.model.Payload;
 import org.uavta.model.Point;
 
 /**
@@ -15,12 +16,19 @@ import org.uavta.model.Point;
  * @param vMin           minimal speed, m/s
  * @param vOpt           cruise speed used for every duration, m/s
  * @param vMax           maximal speed, m/s
+ * @param payload        what it carries (tasks may require some of it)
  */
 public record ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd,
-                             double vMin, double vOpt, double vMax) {
+                             double vMin, double vOpt, double vMax, Payload payload) {
+
+    /** A vehicle that carries nothing a task could require. */
+    public ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd, double vMin, double vOpt, double vMax) {
+        this(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, Payload.EMPTY);
+    }
 
     public ProblemVehicle {
         Objects.requireNonNull(id, "id");
+        Objects.requireNonNull(payload, "payload of vehicle " + id);
         Objects.requireNonNull(start, "start of vehicle " + id);
         if (!(availableFrom >= 0) || !Double.isFinite(availableFrom)) {
             throw new IllegalArgumentException("availableFrom (" + availableFrom + ") of vehicle " + id + " must be >= 0");

@@ -28,6 +28,8 @@ public record Violation(Rule rule, String vehicleId, String taskId, String messa
         ENDURANCE,
         /** A task is not done, or done more than once, or both planned and reported unassigned. */
         COVERAGE,
+        /** A vehicle does a task whose required payload it does not carry. */
+        CAPABILITY,
         /** A flight flown in a direction it does not allow, or a task step not at the task's place. */
         DIRECTION,
         /** A task starts before its delay or ends after its deadline. */

@@ -165,7 +165,8 @@ public final class ReportWriter {
         for (RunSummary.MissionLine m : s.missions()) {
             ObjectNode n = ms.addObject();
             n.put("id", m.id()).put("kind", m.kind()).put("tasks", m.tasks()).put("done", m.done()).put("late", m.late())
-                    .put("missed", m.missed()).put("leftOut", m.leftOut()).put("dropped", m.dropped()).put("ok", m.ok());
+                    .put("missed", m.missed()).put("leftOut", m.leftOut()).put("dropped", m.dropped()).put("ok", m.ok())
+                    .put("requires", m.requires());
             if (m.completedMs().isPresent()) {
                 n.put("completedMs", m.completedMs().get());
             } else {
@@ -186,7 +187,7 @@ public final class ReportWriter {
         ArrayNode vs = root.putArray("vehicles");
         for (RunSummary.VehicleLine v : s.vehicles()) {
             vs.addObject().put("id", v.id()).put("type", v.type()).put("tasks", v.tasks()).put("distanceM", round(v.distanceM()))
-                    .put("busyS", round(v.busyS()));
+                    .put("busyS", round(v.busyS())).put("payload", v.payload());
         }
         ArrayNode rs = root.putArray("replannings");
         for (RunSummary.ReplanningLine l : s.replannings()) {
@@ -313,16 +314,16 @@ public final class ReportWriter {
         b.append("<h1>").append(esc(s.name())).append("</h1>\n<p>").append(esc(s.description())).append("</p>\n");
         b.append(String.format(Locale.ROOT, "<p>Run ended at %.1f s: %s.</p>%n", sum.endMs() / 1000.0,
                 sum.allOk() ? "<span class=\"ok\">every mission met its goal</span>" : "<span class=\"bad\">a mission failed</span>"));
-        b.append("<h2>Missions</h2>\n<table><tr><th>mission</th><th>kind</th><th>tasks done</th><th>completed [s]</th><th>outcome</th></tr>\n");
+        b.append("<h2>Missions</h2>\n<table><tr><th>mission</th><th>kind</th><th>requires</th><th>tasks done</th><th>completed [s]</th><th>outcome</th></tr>\n");
         for (RunSummary.MissionLine m : sum.missions()) {
-            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d / %d</td><td>%s</td><td class=\"%s\">%s</td></tr>%n",
-                    esc(m.id()), esc(m.kind()), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
+            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%s</td><td>%d / %d</td><td>%s</td><td class=\"%s\">%s</td></tr>%n",
+                    esc(m.id()), esc(m.kind()), esc(m.requires()), m.done(), m.tasks(), m.completedMs().map(x -> String.format(Locale.ROOT, "%.1f", x / 1000.0)).orElse("-"),
                     m.ok() ? "ok" : "bad", m.endedMs().isPresent() ? "ended: " + esc(m.note()) : m.ok() ? "done" : esc(m.note())));
         }
-        b.append("</table>\n<h2>UAVs</h2>\n<table><tr><th>UAV</th><th>type</th><th>tasks</th><th>distance [m]</th><th>busy [s]</th></tr>\n");
+        b.append("</table>\n<h2>UAVs</h2>\n<table><tr><th>UAV</th><th>type</th><th>payload</th><th>tasks</th><th>distance [m]</th><th>busy [s]</th></tr>\n");
         for (RunSummary.VehicleLine v : sum.vehicles()) {
-            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%d</td><td>%.0f</td><td>%.1f</td></tr>%n",
-                    esc(v.id()), esc(v.type()), v.tasks(), v.distanceM(), v.busyS()));
+            b.append(String.format(Locale.ROOT, "<tr><td>%s</td><td>%s</td><td>%s</td><td>%d</td><td>%.0f</td><td>%.1f</td></tr>%n",
+                    esc(v.id()), esc(v.type()), esc(v.payload()), v.tasks(), v.distanceM(), v.busyS()));
         }
         b.append("</table>\n<h2>Replannings</h2>\n<table><tr><th>#</th><th>at [s]</th><th>plan from [s]</th><th>why</th><th>backend</th>"
                 + "<th>kept</th><th>interrupting</th><th>non-interrupting</th><th>planning [ms]</th><th>applied</th></tr>\n");

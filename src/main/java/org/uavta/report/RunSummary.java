@@ -42,10 +42,11 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
      * @param ok          whether the mission met its goal: every task it had to do done in time
      * @param completedMs when its last task was done, if all were
      * @param endedMs     when the operator ended it, if they did
+     * @param requires    what a UAV must carry to take its tasks ("none" for any)
      * @param note        what failed, or how an ended mission stood
      */
     public record MissionLine(String id, String kind, int tasks, int done, int late, int missed, int leftOut, int dropped,
-                              boolean ok, Optional<Long> completedMs, Optional<Long> endedMs, String note) {
+                              boolean ok, Optional<Long> completedMs, Optional<Long> endedMs, String requires, String note) {
     }
 
     /**
@@ -69,8 +70,9 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
      * @param tasks     tasks it completed
      * @param distanceM distance flown, metres
      * @param busyS     time on tasks and moves (not waiting), seconds
+     * @param payload   what it carries
      */
-    public record VehicleLine(String id, String type, int tasks, double distanceM, double busyS) {
+    public record VehicleLine(String id, String type, int tasks, double distanceM, double busyS, String payload) {
     }
 
     /**
@@ -135,7 +137,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
             }
             double busy = pieces.stream().filter(p -> p.vehicleId().equals(f.id()) && !(p.element() instanceof PlanElement.Wait))
                     .mapToDouble(p -> Math.max(0, p.endS() - p.startS())).sum();
-            vl.add(new VehicleLine(f.id(), f.type(), tasks, dist, busy));
+            vl.add(new VehicleLine(f.id(), f.type(), tasks, dist, busy, f.vehicle().payload().describe()));
         }
         List<ReplanningLine> rl = new ArrayList<>();
         for (RunRecord.Replanning rp : r.replannings()) {
@@ -181,6 +183,12 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         describe(parts, "missed", by.get(TaskOutcome.MISSED));
         describe(parts, "done late", by.get(TaskOutcome.DONE_LATE));
         describe(parts, "left out", by.get(TaskOutcome.LEFT_OUT));
+        // name the requirement when tasks went undone for want of a capable vehicle
+        boolean forPayload = counted.stream().anyMatch(t -> t.outcome().filter(o -> o != TaskOutcome.DONE).isPresent()
+                && t.reason().contains("NO_CAPABLE_VEHICLE"));
+        if (forPayload && !m.requires().isNone()) {
+            parts.add("no UAV that carries " + m.requires().describe() + " could take them");
+        }
         if (endedMs.isPresent()) {
             parts.add(0, String.format(java.util.Locale.ROOT, "ended by the operator at %.1f s with %d of %d tasks done", endedMs.get() / 1000.0,
                     done, counted.size() + dropped) + (dropped > 0 ? ", " + dropped + " dropped" : ""));
@@ -188,7 +196,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         Optional<Long> completed = endedMs.isEmpty() && ok
                 ? counted.stream().map(t -> t.completedAt().orElseThrow().millis()).max(Long::compare) : Optional.empty();
         return new MissionLine(m.id(), m.kind(), counted.size(), done, late, missed, leftOut, dropped, ok, completed, endedMs,
-                String.join("; ", parts));
+                m.requires().describe(), String.join("; ", parts));
     }
 
     private static void describe(List<String> parts, String what, List<String> ids) {

@@ -21,7 +21,10 @@ import org.uavta.model.MeasurementMission;
 import org.uavta.model.Mission;
 import org.uavta.model.PatrolMission;
 import org.uavta.model.MissionTooLargeException;
+import org.uavta.model.Payload;
+import org.uavta.model.PayloadSensor;
 import org.uavta.model.Point;
+import org.uavta.model.Requirement;
 import org.uavta.model.SearchMission;
 import org.uavta.model.TrackingMission;
 import org.uavta.model.Vehicle;
@@ -80,7 +83,8 @@ public final class ScenarioLoader {
                 .map(n -> fleet(in, n, root.path("fleet"), catalog, world)).orElse(List.of());
         Map<String, String> missionPaths = new HashMap<>();
         List<ScenarioEvent> events = root.field("events", true)
-                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths)).orElse(List.of());
+                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet)))
+                .orElse(List.of());
         root.done();
         if (endAt.isPresent() && spawnAt.isPresent() && endAt.get() <= spawnAt.get()) {
             in.report(root.path("endAt"), "value " + endAt.get() + " must lie after spawnAt (" + spawnAt.get() + ")");
@@ -203,6 +207,8 @@ public final class ScenarioLoader {
                 Optional<String> typeName = o.text("type", true);
                 Optional<Point> pos = o.field("position", true).flatMap(v -> point(in, v, o.path("position")));
                 Optional<Double> endurance = o.number("endurance", false, v -> v >= 0, ">= 0 s");
+                boolean overrides = o.has("payload");
+                Optional<Payload> payload = o.field("payload", false).flatMap(v -> UavTypeCatalog.readPayload(in, v, o.path("payload")));
                 o.done();
                 id.ifPresent(s -> {
                     if (!ids.add(s)) {
@@ -225,14 +231,18 @@ public final class ScenarioLoader {
                 if (id.isPresent() && type.isPresent() && pos.isPresent()) {
                     UavType t = type.get();
                     Vehicle v = t.vehicle(id.get(), pos.get(), endurance.orElse(t.endurance()));
-                    out.add(new FleetEntry(t.name(), v));
+                    if (overrides && payload.isEmpty()) {
+                        return;
+                    }
+                    out.add(new FleetEntry(t.name(), payload.map(v::withPayload).orElse(v)));
                 }
             });
         }
         return out;
     }
 
-    private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths) {
+    private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths,
+                                              Vocabulary words) {
         List<ScenarioEvent> out = new ArrayList<>();
         Map<String, Long> addedAt = new HashMap<>();
         Map<String, Integer> autoIds = new HashMap<>();
@@ -269,7 +279,7 @@ public final class ScenarioLoader {
                                     + "): a mission needs the fleet in the air");
                         }
                     });
-                    m.flatMap(mn -> mission(in, mn, o.path("add"), autoIds)).ifPresent(mission -> {
+                    m.flatMap(mn -> mission(in, mn, o.path("add"), autoIds, words)).ifPresent(mission -> {
                         if (addedAt.containsKey(mission.id())) {
                             in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
                         } else if (at.isPresent()) {
@@ -296,7 +306,7 @@ public final class ScenarioLoader {
         return out;
     }
 
-    private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds) {
+    private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds, Vocabulary words) {
         return in.object(n, path).flatMap(o -> {
             Optional<String> kind = o.text("type", true);
             Optional<String> givenId = o.text("id", false);
@@ -348,8 +358,76 @@ public final class ScenarioLoader {
                             area.isPresent() && spacing.isPresent() && height.isPresent() && duration.isPresent());
                 }
             };
+            boolean asks = o.has("requires");
+            Optional<Requirement> req = o.field("requires", false).flatMap(r -> requirement(in, r, o.path("requires"), words));
             o.done();
-            return m;
+            if (asks && req.isEmpty()) {
+                return Optional.empty();
+            }
+            return req.isEmpty() ? m : m.map(x -> x.withRequires(req.get()));
+        });
+    }
+
+    /** The sensor kinds and equipment names the scenario's UAV types and fleet declare. */
+    record Vocabulary(java.util.Set<String> sensors, java.util.Set<String> equipment) {
+        static Vocabulary of(UavTypeCatalog catalog, List<FleetEntry> fleet) {
+            java.util.Set<String> s = new java.util.TreeSet<>(List.of(PayloadSensor.CAMERA));
+            java.util.Set<String> e = new java.util.TreeSet<>();
+            if (catalog != null) {
+                s.addAll(catalog.sensorKinds());
+                e.addAll(catalog.equipmentNames());
+            }
+            for (FleetEntry f : fleet) {
+                f.vehicle().payload().sensors().forEach(x -> s.add(x.kind()));
+                e.addAll(f.vehicle().payload().equipment().keySet());
+            }
+            return new Vocabulary(s, e);
+        }
+    }
+
+    /**
+     * A mission's requirement: {@code {"sensor": "camera", "spectrum": "ir", "minPixelsAcross": 1000,
+     * "equipment": {"radioRangeM": 1500, "pressureSensor": true}}}. A kind, spectrum or piece of
+     * equipment that no UAV type of the scenario knows is an input error; one the fleet lacks is not.
+     */
+    private static Optional<Requirement> requirement(JsonInput in, JsonNode n, String path, Vocabulary words) {
+        return in.object(n, path).flatMap(o -> {
+            boolean ok = true;
+            Optional<String> sensor = o.text("sensor", false);
+            if (sensor.isPresent() && !words.sensors().contains(sensor.get())) {
+                in.report(o.path("sensor"), "unknown sensor kind \"" + sensor.get() + "\" (the UAV types know: "
+                        + String.join(", ", words.sensors()) + ")");
+                ok = false;
+            }
+            Optional<String> spectrum = o.text("spectrum", false);
+            if (spectrum.isPresent() && !UavTypeCatalog.SPECTRA.contains(spectrum.get())) {
+                in.report(o.path("spectrum"), "unknown spectrum \"" + spectrum.get() + "\" (known: " + String.join(", ", UavTypeCatalog.SPECTRA) + ")");
+                ok = false;
+            }
+            if (spectrum.isPresent() && sensor.filter(k -> !k.equals(PayloadSensor.CAMERA)).isPresent()) {
+                in.report(o.path("spectrum"), "a spectrum goes with a camera, not with sensor \"" + sensor.get() + "\"");
+                ok = false;
+            }
+            Optional<Double> px = o.number("minPixelsAcross", false, v -> v > 0, "> 0 px");
+            Map<String, Double> equipment = o.field("equipment", false)
+                    .map(e -> UavTypeCatalog.readEquipment(in, e, o.path("equipment"), true)).orElse(Map.of());
+            if (equipment == null) {
+                ok = false;
+            } else {
+                for (String k : equipment.keySet()) {
+                    if (!words.equipment().contains(k)) {
+                        in.report(o.path("equipment") + "." + k, "unknown equipment \"" + k + "\" (the UAV types declare: "
+                                + (words.equipment().isEmpty() ? "none" : String.join(", ", words.equipment())) + ")");
+                        ok = false;
+                    }
+                }
+            }
+            o.done();
+            if (!ok) {
+                return Optional.empty();
+            }
+            return Optional.of(new Requirement(sensor, spectrum, px.map(java.util.OptionalDouble::of).orElse(java.util.OptionalDouble.empty()),
+                    equipment));
         });
     }
 

@@ -2,6 +2,7 @@ package org.uavta.scenario;
 
 import java.util.Objects;
 
+import org.uavta.model.Payload;
 import org.uavta.model.Point;
 import org.uavta.model.Sensor;
 import org.uavta.model.Vehicle;
@@ -14,19 +15,24 @@ import org.uavta.model.Vehicle;
  * @param vOpt      cruise speed, m/s
  * @param vMax      maximal speed, m/s
  * @param endurance flight time of a full vehicle, seconds
- * @param sensor    the sensor on board
+ * @param payload   what it carries
  */
-public record UavType(String name, double vMin, double vOpt, double vMax, double endurance, Sensor sensor) {
+public record UavType(String name, double vMin, double vOpt, double vMax, double endurance, Payload payload) {
+
+    /** A type that carries one visible-light camera (the thesis' types). */
+    public UavType(String name, double vMin, double vOpt, double vMax, double endurance, Sensor camera) {
+        this(name, vMin, vOpt, vMax, endurance, Payload.camera(camera));
+    }
 
     public UavType {
         Objects.requireNonNull(name, "name");
-        Objects.requireNonNull(sensor, "sensor");
+        Objects.requireNonNull(payload, "payload");
         // the vehicle constructor holds the speed rules; build one to check them
-        new Vehicle(name, Point.of(0, 0), endurance, vMin, vOpt, vMax, sensor);
+        new Vehicle(name, Point.of(0, 0), endurance, vMin, vOpt, vMax, payload);
     }
 
     /** A vehicle of this type. */
     public Vehicle vehicle(String id, Point position, double tRem) {
-        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, sensor);
+        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, payload);
     }
 }

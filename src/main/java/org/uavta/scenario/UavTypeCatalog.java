@@ -5,12 +5,15 @@ import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import org.uavta.model.Payload;
+import org.uavta.model.PayloadSensor;
 import org.uavta.model.Sensor;
 
 /**
@@ -19,6 +22,9 @@ import org.uavta.model.Sensor;
  * {"types": {"fast": {"vMin": 10, "vOpt": 30, "vMax": 35, "endurance": 3600,
  *            "sensor": {"fovV": 70, "fovH": 70, "rV": 480, "rH": 640, "fps": 30}}}}
  * }</pre>
+ * A type gives either {@code sensor} (one visible-light camera, the thesis' form) or
+ * {@code payload}: {@code {"sensors": [{"kind": "camera", "spectrum": "ir", "fovV": ..., ...},
+ * {"kind": "gas"}], "equipment": {"radioRangeM": 2000, "pressureSensor": true}}}.
  */
 public final class UavTypeCatalog {
 
@@ -97,13 +103,25 @@ public final class UavTypeCatalog {
             var vOpt = o.number("vOpt", true, v -> v > 0, "> 0 m/s");
             var vMax = o.number("vMax", true, v -> v > 0, "> 0 m/s");
             var endurance = o.number("endurance", true, v -> v > 0, "> 0 s");
-            Optional<Sensor> sensor = o.field("sensor", true).flatMap(s -> readSensor(in, s, o.path("sensor")));
+            boolean hasSensor = o.has("sensor");
+            boolean hasPayload = o.has("payload");
+            Optional<Payload> payload;
+            if (hasSensor == hasPayload) {
+                in.report(path, "a UAV type needs exactly one of \"sensor\" (one visible camera) or \"payload\" (sensors and equipment)");
+                o.field("sensor", false);
+                o.field("payload", false);
+                payload = Optional.empty();
+            } else if (hasSensor) {
+                payload = o.field("sensor", true).flatMap(s -> readSensor(in, s, o.path("sensor"))).map(Payload::camera);
+            } else {
+                payload = o.field("payload", true).flatMap(p -> readPayload(in, p, o.path("payload")));
+            }
             o.done();
-            if (vMin.isEmpty() || vOpt.isEmpty() || vMax.isEmpty() || endurance.isEmpty() || sensor.isEmpty()) {
+            if (vMin.isEmpty() || vOpt.isEmpty() || vMax.isEmpty() || endurance.isEmpty() || payload.isEmpty()) {
                 return Optional.empty();
             }
             try {
-                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), sensor.get()));
+                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), payload.get()));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();
@@ -111,19 +129,117 @@ public final class UavTypeCatalog {
         });
     }
 
-    static Optional<Sensor> readSensor(JsonInput in, JsonNode n, String path) {
+    /** Spectra a camera may have. */
+    public static final List<String> SPECTRA = List.of("visible", "ir", "nir", "thermal", "uv", "multispectral");
+
+    /** A payload: {@code {"sensors": [...], "equipment": {...}}}; also read for a fleet entry that overrides its type's. */
+    static Optional<Payload> readPayload(JsonInput in, JsonNode n, String path) {
         return in.object(n, path).flatMap(o -> {
-            var fovV = o.number("fovV", true, v -> v > 0 && v < 180, "in (0, 180) degrees");
-            var fovH = o.number("fovH", true, v -> v > 0 && v < 180, "in (0, 180) degrees");
-            var rV = o.number("rV", true, v -> v > 0, "> 0 px");
-            var rH = o.number("rH", true, v -> v > 0, "> 0 px");
-            var fps = o.number("fps", true, v -> v > 0, "> 0");
+            List<PayloadSensor> sensors = new ArrayList<>();
+            boolean ok = true;
+            Optional<List<JsonNode>> items = o.field("sensors", true).flatMap(a -> in.array(a, o.path("sensors")));
+            if (items.isPresent()) {
+                for (int i = 0; i < items.get().size(); i++) {
+                    Optional<PayloadSensor> s = readPayloadSensor(in, items.get().get(i), o.path("sensors") + "[" + i + "]");
+                    ok &= s.isPresent();
+                    s.ifPresent(sensors::add);
+                }
+            }
+            Map<String, Double> equipment = o.field("equipment", false).map(e -> readEquipment(in, e, o.path("equipment"), false))
+                    .orElse(Map.of());
             o.done();
-            if (fovV.isEmpty() || fovH.isEmpty() || rV.isEmpty() || rH.isEmpty() || fps.isEmpty()) {
+            return ok && items.isPresent() && equipment != null ? Optional.of(new Payload(sensors, equipment)) : Optional.empty();
+        });
+    }
+
+    private static Optional<PayloadSensor> readPayloadSensor(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<String> kind = o.text("kind", true);
+            if (kind.isEmpty()) {
+                o.done();
                 return Optional.empty();
             }
-            return Optional.of(new Sensor(fovV.get(), fovH.get(), rV.get(), rH.get(), fps.get()));
+            if (!kind.get().matches("[a-z][a-z0-9-]*")) {
+                in.report(o.path("kind"), "sensor kind \"" + kind.get() + "\" must be lower-case letters, digits and dashes");
+                o.done();
+                return Optional.empty();
+            }
+            if (!kind.get().equals(PayloadSensor.CAMERA)) {
+                o.done();
+                return Optional.of(PayloadSensor.of(kind.get()));
+            }
+            String spectrum = o.text("spectrum", false).orElse("visible");
+            if (!SPECTRA.contains(spectrum)) {
+                in.report(o.path("spectrum"), "unknown spectrum \"" + spectrum + "\" (known: " + String.join(", ", SPECTRA) + ")");
+                spectrum = null;
+            }
+            Optional<Sensor> optics = opticsOf(in, o);
+            o.done();
+            String sp = spectrum;
+            return sp == null ? Optional.empty() : optics.map(x -> PayloadSensor.camera(sp, x));
         });
+    }
+
+    /**
+     * Equipment: named numbers or flags ({@code true} is 1, {@code false} 0); null after
+     * reporting a bad value. {@code atLeast}: a requirement's minima, where {@code false} makes no sense.
+     */
+    static Map<String, Double> readEquipment(JsonInput in, JsonNode n, String path, boolean atLeast) {
+        Optional<JsonInput.Obj> obj = in.object(n, path);
+        if (obj.isEmpty()) {
+            return null;
+        }
+        Map<String, Double> out = new LinkedHashMap<>();
+        boolean ok = true;
+        for (var e : n.properties()) {
+            obj.get().has(e.getKey());
+            String p = path + "." + e.getKey();
+            JsonNode v = e.getValue();
+            if (v.isBoolean() && !(atLeast && !v.booleanValue())) {
+                out.put(e.getKey(), v.booleanValue() ? 1.0 : 0.0);
+            } else if (v.isNumber() && Double.isFinite(v.doubleValue())) {
+                out.put(e.getKey(), v.doubleValue());
+            } else {
+                in.report(p, "expected " + (atLeast ? "true or a least value" : "true, false or a number") + ", got " + JsonInput.show(v));
+                ok = false;
+            }
+        }
+        obj.get().done();
+        return ok ? out : null;
+    }
+
+    static Optional<Sensor> readSensor(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<Sensor> s = opticsOf(in, o);
+            o.done();
+            return s;
+        });
+    }
+
+    /** The sensor kinds, spectra and equipment names the types of this catalogue carry. */
+    public java.util.Set<String> sensorKinds() {
+        java.util.Set<String> out = new java.util.TreeSet<>();
+        types.values().forEach(t -> t.payload().sensors().forEach(s -> out.add(s.kind())));
+        return out;
+    }
+
+    /** The equipment names the types of this catalogue declare. */
+    public java.util.Set<String> equipmentNames() {
+        java.util.Set<String> out = new java.util.TreeSet<>();
+        types.values().forEach(t -> out.addAll(t.payload().equipment().keySet()));
+        return out;
+    }
+
+    private static Optional<Sensor> opticsOf(JsonInput in, JsonInput.Obj o) {
+        var fovV = o.number("fovV", true, v -> v > 0 && v < 180, "in (0, 180) degrees");
+        var fovH = o.number("fovH", true, v -> v > 0 && v < 180, "in (0, 180) degrees");
+        var rV = o.number("rV", true, v -> v > 0, "> 0 px");
+        var rH = o.number("rH", true, v -> v > 0, "> 0 px");
+        var fps = o.number("fps", true, v -> v > 0, "> 0");
+        if (fovV.isEmpty() || fovH.isEmpty() || rV.isEmpty() || rH.isEmpty() || fps.isEmpty()) {
+            return Optional.empty();
+        }
+        return Optional.of(new Sensor(fovV.get(), fovH.get(), rV.get(), rH.get(), fps.get()));
     }
 
     /** Reads a catalogue from a path, throwing on problems; for tests and tools. */

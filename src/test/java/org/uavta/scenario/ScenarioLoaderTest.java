@@ -129,4 +129,52 @@ class ScenarioLoaderTest {
         assertThat(s.fleet().get(0).vehicle().tRem()).isEqualTo(600.0);
         assertThat(((ScenarioEvent.AddMission) s.events().get(0)).priority()).isEqualTo(3.0);
     }
+
+    @Test
+    void payloadsAndRequirementsAreReadAndUnknownWordsAreErrorsWithTheirPath() throws IOException {
+        Scenario pay = TestScenarios.load("payload");
+        FleetEntry wing = pay.fleet().stream().filter(f -> f.id().equals("WING_1")).findFirst().orElseThrow();
+        assertThat(wing.vehicle().payload().describe()).isEqualTo("camera visible 1920 px, camera ir 640 px; radioRangeM 5000");
+        org.uavta.model.Mission s1 = pay.events().stream().filter(e -> e instanceof ScenarioEvent.AddMission a && a.mission().id().equals("S1"))
+                .map(e -> ((ScenarioEvent.AddMission) e).mission()).findFirst().orElseThrow();
+        assertThat(s1.requires().describe()).isEqualTo("camera ir");
+
+        Path types = write("types.json", """
+                {"types": {"q": {"vMin": 0, "vOpt": 10, "vMax": 12, "endurance": 900,
+                                 "payload": {"sensors": [{"kind": "camera", "spectrum": "ir", "fovV": 40, "fovH": 50, "rV": 240, "rH": 320,
+                                                          "fps": 9}, {"kind": "gas"}], "equipment": {"radioRangeM": 800}}}}}
+                """);
+        Path bad = write("bad.json", """
+                {"name": "bad", "uavTypes": "types.json", "spawnAt": 0,
+                 "fleet": [{"id": "U1", "type": "q", "position": [0, 0], "payload": {"sensors": [{"kind": "camera", "spectrum": "xray",
+                            "fovV": 40, "fovH": 50, "rV": 240, "rH": 320, "fps": 9}]}}],
+                 "events": [{"at": 0, "add": {"type": "measurement", "area": [0, 0, 50, 50], "spacing": 25, "height": 10, "duration": 2,
+                                              "requires": {"sensor": "sonar"}}},
+                            {"at": 0, "add": {"type": "patrol", "route": [[0, 0], [10, 0]], "height": 10, "period": 60,
+                                              "requires": {"equipment": {"radioRangeM": "far", "laser": true}}}},
+                            {"at": 0, "add": {"type": "search", "area": [0, 0, 50, 50], "rez": 0.1, "start": 1000,
+                                              "requires": {"spectrum": "uvb"}}}]}
+                """);
+        assertThat(problems(ScenarioLoader.load(bad))).containsExactlyInAnyOrder(
+                bad + ": $.fleet[0].payload.sensors[0].spectrum: unknown spectrum \"xray\" (known: visible, ir, nir, thermal, uv, multispectral)",
+                bad + ": $.events[0].add.requires.sensor: unknown sensor kind \"sonar\" (the UAV types know: camera, gas)",
+                bad + ": $.events[1].add.requires.equipment.radioRangeM: expected true or a least value, got \"far\"",
+                bad + ": $.events[2].add.requires.spectrum: unknown spectrum \"uvb\" (known: visible, ir, nir, thermal, uv, multispectral)");
+        Path unknownEquipment = write("eq.json", """
+                {"name": "eq", "uavTypes": "types.json", "spawnAt": 0,
+                 "fleet": [{"id": "U1", "type": "q", "position": [0, 0]}],
+                 "events": [{"at": 0, "add": {"type": "patrol", "route": [[0, 0], [10, 0]], "height": 10, "period": 60,
+                                              "requires": {"equipment": {"laser": true}}}}]}
+                """);
+        assertThat(problems(ScenarioLoader.load(unknownEquipment))).containsExactly(
+                unknownEquipment + ": $.events[0].add.requires.equipment.laser: unknown equipment \"laser\" (the UAV types declare: radioRangeM)");
+        // a requirement the fleet cannot meet is not an input error
+        Path unmet = write("unmet.json", """
+                {"name": "unmet", "uavTypes": "types.json", "spawnAt": 0,
+                 "fleet": [{"id": "U1", "type": "q", "position": [0, 0]}],
+                 "events": [{"at": 0, "add": {"type": "patrol", "route": [[0, 0], [10, 0]], "height": 10, "period": 60,
+                                              "requires": {"equipment": {"radioRangeM": 5000}}}}]}
+                """);
+        assertThat(ScenarioLoader.load(unmet)).isInstanceOf(LoadResult.Loaded.class);
+    }
 }

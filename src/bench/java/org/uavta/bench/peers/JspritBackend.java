@@ -65,19 +65,35 @@ public final class JspritBackend implements PeerBackend {
         long t0 = System.nanoTime();
         Map<String, Double> speed = new HashMap<>();
         VehicleRoutingProblem.Builder b = VehicleRoutingProblem.Builder.newInstance().setFleetSize(VehicleRoutingProblem.FleetSize.FINITE);
+        // payload requirements as jsprit skills: one skill per distinct requirement, held by the vehicles that meet it
+        Map<String, org.uavta.model.Requirement> skills = new java.util.LinkedHashMap<>();
+        for (ProblemTask t : p.tasks()) {
+            if (!t.requires().isNone()) {
+                skills.putIfAbsent(skill(t.requires()), t.requires());
+            }
+        }
         for (ProblemVehicle v : p.vehicles()) {
             speed.put(v.id(), v.vOpt());
             VehicleTypeImpl type = VehicleTypeImpl.Builder.newInstance("type-" + v.id()).setCostPerDistance(0).setCostPerTransportTime(1)
                     .setCostPerServiceTime(0).setCostPerWaitingTime(0).build();
-            b.addVehicle(VehicleImpl.Builder.newInstance(v.id()).setStartLocation(loc("start-" + v.id(), v.start())).setReturnToDepot(false)
-                    .setType(type).setEarliestStart(v.availableFrom())
-                    .setLatestArrival(Double.isFinite(v.enduranceEnd()) ? v.enduranceEnd() : Double.MAX_VALUE).build());
+            VehicleImpl.Builder vb = VehicleImpl.Builder.newInstance(v.id()).setStartLocation(loc("start-" + v.id(), v.start()))
+                    .setReturnToDepot(false).setType(type).setEarliestStart(v.availableFrom())
+                    .setLatestArrival(Double.isFinite(v.enduranceEnd()) ? v.enduranceEnd() : Double.MAX_VALUE);
+            skills.forEach((name, r) -> {
+                if (r.metBy(v.payload())) {
+                    vb.addSkill(name);
+                }
+            });
+            b.addVehicle(vb.build());
         }
         for (ProblemTask t : p.tasks()) {
             Service.Builder s = Service.Builder.newInstance(t.id()).setLocation(loc(t.id(), t.a())).setServiceTime(t.visitDuration());
             double lo = Math.max(0, t.earliest());
             double hi = t.hasDeadline() ? t.latest() - t.visitDuration() : Double.MAX_VALUE;
             s.setTimeWindow(TimeWindow.newInstance(lo, hi));
+            if (!t.requires().isNone()) {
+                s.addRequiredSkill(skill(t.requires()));
+            }
             b.addJob(s.build());
         }
         double fastest = p.vehicles().stream().mapToDouble(ProblemVehicle::vOpt).max().orElse(1);
@@ -206,5 +222,10 @@ public final class JspritBackend implements PeerBackend {
             }
         }
         return makespan + move + 1e6 * sol.getUnassignedJobs().size();
+    }
+
+    /** A jsprit skill name for a requirement (skills are compared lower case). */
+    private static String skill(org.uavta.model.Requirement r) {
+        return "requires " + r.describe().toLowerCase(java.util.Locale.ROOT);
     }
 }

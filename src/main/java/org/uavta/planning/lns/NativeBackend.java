@@ -145,9 +145,7 @@ public final class NativeBackend implements PlanningBackend {
             excluded[t] = true;
             ProblemTask pt = tasks.get(t);
             if (!anyCapable) {
-                out.add(new Unassigned(pt.id(), Unassigned.Reason.NO_CAPABLE_VEHICLE, String.format(Locale.ROOT,
-                        "target speeds [%.1f, %.1f] m/s; no vehicle has vMin <= %.1f and vMax >= %.1f",
-                        pt.targetMinSpeed(), pt.targetMaxSpeed(), pt.targetMinSpeed(), pt.targetMaxSpeed())));
+                out.add(new Unassigned(pt.id(), Unassigned.Reason.NO_CAPABLE_VEHICLE, noCapableVehicle(pt, vs)));
             } else if (!windowOk) {
                 out.add(new Unassigned(pt.id(), Unassigned.Reason.WINDOW_UNREACHABLE, String.format(Locale.ROOT,
                         "the earliest any capable vehicle can end it is %.2f s; its deadline is %.2f s", bestEnd, pt.latest())));
@@ -160,6 +158,16 @@ public final class NativeBackend implements PlanningBackend {
             LOG.info("{}: {} of {} tasks cannot be done by any vehicle", in.problem.name(), out.size(), in.nT);
         }
         return out;
+    }
+
+    /** Why no vehicle may take a task: the payload it requires, or a track's speed range. */
+    static String noCapableVehicle(ProblemTask pt, List<ProblemVehicle> vs) {
+        if (!pt.requires().isNone() && vs.stream().noneMatch(v -> pt.requires().metBy(v.payload()))) {
+            return "it requires " + pt.requires().describe() + "; no vehicle carries it";
+        }
+        return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s; no vehicle%s has vMin <= %.1f and vMax >= %.1f",
+                pt.targetMinSpeed(), pt.targetMaxSpeed(), pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(),
+                pt.targetMinSpeed(), pt.targetMaxSpeed());
     }
 
     static Plan toPlan(Instance in, Solution s, List<Unassigned> impossible, boolean[] excluded) {

@@ -31,6 +31,7 @@ import org.uavta.planning.Unassigned;
  * timed literal from the action that needs it by an epsilon, so a window exactly as long as
  * its task (the strips of a search, which must start together) could never be met. The
  * validator accepts plans that use no more than that slack.</li>
+ * <li>{@code (can-do v t)} for every vehicle that carries what task t requires.</li>
  * <li>The goal is every task completed; the metric {@code minimize (+ (total-time) (move-time))}.</li>
  * </ul>
  * Tasks whose deadline has passed before the plan starts cannot be written (a timed literal at
@@ -145,6 +146,19 @@ public final class ProblemBuilder {
                 }
             }
             sb.append('\n');
+        }
+        // which vehicle carries what each task requires
+        for (ProblemVehicle v : p.vehicles()) {
+            StringBuilder line = new StringBuilder();
+            for (ProblemTask t : tasks) {
+                if (t.requires().metBy(v.payload())) {
+                    line.append(line.length() == 0 ? "   " : "").append(" (can-do ").append(names.name("vehicle", v.id())).append(' ')
+                            .append(names.name("task", t.id())).append(')');
+                }
+            }
+            if (line.length() > 0) {
+                sb.append(' ').append(line).append('\n');
+            }
         }
         for (int i = 0; i < distinct.size(); i++) {
             for (int j = 0; j < distinct.size(); j++) {

@@ -76,4 +76,17 @@ public class LpgIT {
         }
         assertThat(ProcessHandle.current().descendants().filter(PlannerProcess::running).toList()).isEmpty();
     }
+
+    @Test
+    void payloadRequirementsReachLpgAsCanDoFactsAndItsPlanHonoursThem() {
+        // the payload scenario's first planning: a mapping only the wide camera may fly, a gas measurement only GAS_1 may do
+        PlanningProblem p = TestProblems.firstPlanning("payload").interrupting();
+        assertThat(ProblemBuilder.build(p).text()).contains("(can-do gas_1 me1-v1)").doesNotContain("(can-do rgb_1 me1-v1)");
+        PlanningOutcome o = new LpgBackend(lpg()).solve(p, new SolveLimits(Duration.ofSeconds(40), Long.MAX_VALUE, Long.MAX_VALUE, 1, 1));
+        Plan plan = TestProblems.solvedAndValid(p, o);
+        assertThat(plan.unassigned()).isEmpty();
+        for (org.uavta.planning.ProblemTask t : p.tasks()) {
+            assertThat(plan.vehicleOf(t.id())).as(t.id()).contains(t.missionId().equals("ME1") ? "GAS_1" : "WING_1");
+        }
+    }
 }
