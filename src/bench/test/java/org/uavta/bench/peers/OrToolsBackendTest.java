@@ -91,4 +91,26 @@ class OrToolsBackendTest {
                 .build();
         assertThat(new OrToolsBackend().canExpress(p)).isFalse();
     }
+
+    @Test
+    void payloadRequirementsKeepTasksOnTheVehiclesThatCarryWhatTheyNeed() {
+        // the gas sensor is on the far, slow UAV; both visits need it although the fast one is next to them
+        org.uavta.model.Payload gas = new org.uavta.model.Payload(List.of(org.uavta.model.PayloadSensor.of("gas")), java.util.Map.of());
+        org.uavta.model.Requirement needsGas = new org.uavta.model.Requirement(java.util.Optional.of("gas"), java.util.Optional.empty(),
+                java.util.OptionalDouble.empty(), java.util.Map.of());
+        PlanningProblem p = PlanningProblem.builder("gas", Timeline.SIMULATION).objective(Objective.THESIS)
+                .vehicle(new ProblemVehicle("slow", Point.of(0, 0), 0, INF, 0, 7, 10, gas)).vehicle(FAST)
+                .task(ProblemTask.visit("G1", "ME", Point.of(1900, 0), 5).withRequirement(needsGas))
+                .task(ProblemTask.visit("G2", "ME", Point.of(1950, 0), 5).withRequirement(needsGas))
+                .task(ProblemTask.visit("V", "M", Point.of(2050, 0), 5))
+                .build();
+        Plan plan = solve(p);
+        assertThat(taskOrder(plan, "slow")).containsExactlyInAnyOrder("G1", "G2");
+        assertThat(plan.vehicleOf("V")).isPresent();
+        Plan js = ((PlanningOutcome.Solved) new JspritBackend().solve(p, new SolveLimits(Duration.ofMillis(300), Long.MAX_VALUE,
+                Long.MAX_VALUE, 1, 1))).plan();
+        assertThat(PlanValidator.validate(p, js)).isEmpty();
+        assertThat(js.vehicleOf("G1")).contains("slow");
+        assertThat(js.vehicleOf("G2")).contains("slow");
+    }
 }
