@@ -75,10 +75,22 @@ final class BenchCommand implements Callable<Integer> {
             description = "with --convergence: compare for the seeds seed, seed+1, ... seed+N-1 (default: ${DEFAULT-VALUE})")
     int convergenceSeeds;
 
+    @Option(names = "--drift", description = {"instead of the planners' table: fly every scenario of --scenarios in the bundled",
+            "simulator (virtual time, --drift-iterations per planning, --seed) and print how far the flights drift from their",
+            "plans: completion minus planned end, median, 90th percentile and maximum, over all completions and per UAV type"})
+    boolean drift;
+
+    @Option(names = "--drift-iterations", paramLabel = "N", defaultValue = "3000",
+            description = "with --drift: iteration budget of each planning (default: ${DEFAULT-VALUE})")
+    long driftIterations;
+
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        if (drift) {
+            return driftTable(out, err);
+        }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {
             return Main.EXIT_BAD_INPUT;
@@ -186,6 +198,45 @@ final class BenchCommand implements Callable<Integer> {
             return false;
         }
         return true;
+    }
+
+    /** The drift table of every scenario file in {@link #scenarios}; exit 1 when a plan of a run is invalid. */
+    private int driftTable(PrintWriter out, PrintWriter err) throws java.io.IOException {
+        if (driftIterations < 1) {
+            err.println("--drift-iterations: value " + driftIterations + " must be >= 1");
+            return Main.EXIT_BAD_INPUT;
+        }
+        List<Path> files;
+        try (var s = java.nio.file.Files.list(scenarios)) {
+            files = s.filter(f -> f.toString().endsWith(".json")).sorted().toList();
+        } catch (java.io.IOException e) {
+            err.println(scenarios + ": cannot list the scenarios: " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
+        out.printf(Locale.ROOT, "drift: completion minus planned end, %d iterations per planning, seed %d, virtual time%n",
+                driftIterations, seed);
+        out.printf(Locale.ROOT, "| %-16s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "UAV type", "completions", "median", "p90", "max");
+        out.println("|------------------|------------|-------------|----------|----------|----------|");
+        int code = 0;
+        for (Path f : files) {
+            var loaded = org.uavta.scenario.ScenarioLoader.load(f);
+            if (!(loaded instanceof org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario> l)) {
+                continue; // a UAV type file or another file that is not a scenario
+            }
+            org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(seed).iterations(driftIterations).run();
+            try {
+                org.uavta.testkit.RunAssert.assertThat(r).everyPlanIsValid();
+            } catch (AssertionError e) {
+                err.println(f + ": " + e.getMessage());
+                code = Main.EXIT_FAILED;
+            }
+            for (org.uavta.report.Drift d : r.summary().drift()) {
+                out.printf(Locale.ROOT, "| %-16s | %-10s | %11d | %6.1f s | %6.1f s | %6.1f s |%n", l.value().name(), d.type(),
+                        d.completions(), d.medianS(), d.p90S(), d.maxS());
+            }
+            out.flush();
+        }
+        return code;
     }
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */

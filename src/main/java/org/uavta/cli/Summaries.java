@@ -26,6 +26,11 @@ final class Summaries {
             o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s  carries %s%n", v.id(), v.type(), v.tasks(),
                     v.distanceM(), v.busyS(), v.payload());
         }
+        o.println("drift (completion minus planned end):");
+        for (org.uavta.report.Drift d : s.drift()) {
+            o.printf(Locale.ROOT, "  %-10s %4d completions  median %6.1f s  p90 %6.1f s  max %6.1f s%n", d.type(), d.completions(),
+                    d.medianS(), d.p90S(), d.maxS());
+        }
         o.println("replannings:");
         for (RunSummary.ReplanningLine l : s.replannings()) {
             o.printf(Locale.ROOT, "  #%-3d at %6.1f s  %-7s kept %-16s interrupting %8s  non-interrupting %8s  %5d ms  %s%s%n",

@@ -189,6 +189,13 @@ public final class ReportWriter {
             vs.addObject().put("id", v.id()).put("type", v.type()).put("tasks", v.tasks()).put("distanceM", round(v.distanceM()))
                     .put("busyS", round(v.busyS())).put("payload", v.payload());
         }
+        ArrayNode ds = root.putArray("drift");
+        for (Drift d : s.drift()) {
+            ObjectNode n = ds.addObject().put("type", d.type()).put("completions", d.completions());
+            putCost(n, "medianS", d.medianS());
+            putCost(n, "p90S", d.p90S());
+            putCost(n, "maxS", d.maxS());
+        }
         ArrayNode rs = root.putArray("replannings");
         for (RunSummary.ReplanningLine l : s.replannings()) {
             ObjectNode n = rs.addObject();

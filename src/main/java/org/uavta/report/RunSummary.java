@@ -24,9 +24,10 @@ import org.uavta.scenario.ScenarioEvent;
  * @param tasks        per task, how it ended
  * @param vehicles     per UAV
  * @param replannings  per replanning
+ * @param drift        completion minus planned end: over all completions, then per UAV type
  */
 public record RunSummary(String scenario, long endMs, List<MissionLine> missions, List<TaskLine> tasks, List<VehicleLine> vehicles,
-                         List<ReplanningLine> replannings) {
+                         List<ReplanningLine> replannings, List<Drift> drift) {
 
     /**
      * A mission's outcome.
@@ -145,7 +146,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
                     rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size()));
         }
-        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl);
+        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r));
     }
 
     /**

@@ -179,6 +179,19 @@ public final class RunAssert {
         return this;
     }
 
+    /**
+     * The flights drift from their plans by at most {@code p90S} seconds at the 90th percentile
+     * and {@code maxS} at most, over all completions ({@link org.uavta.report.Drift}).
+     */
+    public RunAssert driftAtMost(double p90S, double maxS) {
+        org.uavta.report.Drift d = run.summary().drift().get(0);
+        if (d.completions() > 0 && (d.p90S() > p90S || d.maxS() > maxS)) {
+            throw fail("drift of %s over %d completions: p90 %.2f s, max %.2f s; expected at most %.2f s and %.2f s (per type: %s)",
+                    run.scenario().name(), d.completions(), d.p90S(), d.maxS(), p90S, maxS, run.summary().drift());
+        }
+        return this;
+    }
+
     /** Assertions on one task. */
     public TaskAssert task(String taskId) {
         RunRecord.TaskRecord t = run.record().tasks().get(taskId);

@@ -1,0 +1,249 @@
+package org.uavta.planning.travel;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+import org.uavta.model.Point;
+
+/**
+ * Shortest paths of bounded curvature between two oriented points (Dubins, 1957): a vehicle that
+ * flies forward at a constant speed and turns with a radius of at least {@code rho} goes from one
+ * pose to another along one of six words of at most three segments, each a left turn (L), a
+ * straight line (S) or a right turn (R). Closed forms of each word's segment lengths as in Shkel
+ * and Lumelsky, "Classification of the Dubins set" (2001), in units of {@code rho} after the
+ * start is moved to the origin and the goal onto the x axis.
+ *
+ * <p>Headings are radians counter-clockwise from +x (east). No maintained Java library on Maven
+ * Central computes these paths; this one is tested against an independent implementation
+ * ({@code DubinsTest}, 2000 reference pairs).
+ */
+public final class Dubins {
+
+    private static final double TWO_PI = 2 * Math.PI;
+
+    private Dubins() {
+    }
+
+    /** The six words: the kind of each of the three segments. */
+    public enum Word {
+        LSL('L', 'S', 'L'), LSR('L', 'S', 'R'), RSL('R', 'S', 'L'), RSR('R', 'S', 'R'), RLR('R', 'L', 'R'), LRL('L', 'R', 'L');
+
+        private final char[] segments;
+
+        Word(char a, char b, char c) {
+            this.segments = new char[]{a, b, c};
+        }
+
+        char segment(int i) {
+            return segments[i];
+        }
+    }
+
+    /**
+     * A pose: a place and a heading.
+     *
+     * @param x       east, metres
+     * @param y       north, metres
+     * @param heading radians counter-clockwise from east
+     */
+    public record Pose(double x, double y, double heading) {
+
+        /** The pose at a point. */
+        public static Pose of(Point p, double heading) {
+            return new Pose(p.x(), p.y(), heading);
+        }
+
+        /** Its point. */
+        public Point point() {
+            return Point.of(x, y);
+        }
+    }
+
+    /**
+     * A path: its word and the lengths of its three segments in units of {@code rho} (a turn's
+     * length is its angle in radians).
+     *
+     * @param start the pose it starts at
+     * @param word  its word
+     * @param t     first segment
+     * @param p     second segment
+     * @param q     third segment
+     * @param rho   the turn radius, metres
+     */
+    public record Path(Pose start, Word word, double t, double p, double q, double rho) {
+
+        /** Its length in metres. */
+        public double length() {
+            return (t + p + q) * rho;
+        }
+
+        /** The pose after {@code s} metres along it (clamped to its ends). */
+        public Pose at(double s) {
+            double u = Math.max(0, Math.min(s, length())) / rho;
+            double[] seg = {t, p, q};
+            double x = 0;
+            double y = 0;
+            double h = start.heading();
+            for (int i = 0; i < 3 && u > 0; i++) {
+                double l = Math.min(u, seg[i]);
+                char kind = word.segment(i);
+                if (kind == 'L') {
+                    x += Math.sin(h + l) - Math.sin(h);
+                    y += -Math.cos(h + l) + Math.cos(h);
+                    h += l;
+                } else if (kind == 'R') {
+                    x += -Math.sin(h - l) + Math.sin(h);
+                    y += Math.cos(h - l) - Math.cos(h);
+                    h -= l;
+                } else {
+                    x += Math.cos(h) * l;
+                    y += Math.sin(h) * l;
+                }
+                u -= l;
+            }
+            return new Pose(start.x() + x * rho, start.y() + y * rho, mod2pi(h));
+        }
+
+        /** Points along it at most {@code step} metres apart, its start and end included. */
+        public List<Point> sample(double step) {
+            if (!(step > 0)) {
+                throw new IllegalArgumentException("step (" + step + ") must be > 0");
+            }
+            int n = Math.max(1, (int) Math.ceil(length() / step));
+            List<Point> out = new ArrayList<>(n + 1);
+            for (int i = 0; i <= n; i++) {
+                out.add(at(length() * i / n).point());
+            }
+            return out;
+        }
+    }
+
+    /**
+     * The shortest path from {@code from} to {@code to} with turns of radius {@code rho}.
+     *
+     * @throws IllegalArgumentException if {@code rho} is not positive
+     */
+    public static Path shortest(Pose from, Pose to, double rho) {
+        Objects.requireNonNull(from, "from");
+        Objects.requireNonNull(to, "to");
+        if (!(rho > 0) || !Double.isFinite(rho)) {
+            throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
+        }
+        double dx = to.x() - from.x();
+        double dy = to.y() - from.y();
+        double d = Math.hypot(dx, dy) / rho;
+        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
+        double alpha = mod2pi(from.heading() - theta);
+        double beta = mod2pi(to.heading() - theta);
+        Path best = null;
+        double[] tpq = new double[3];
+        for (Word w : Word.values()) {
+            if (segments(w, alpha, beta, d, tpq)) {
+                double len = tpq[0] + tpq[1] + tpq[2];
+                if (best == null || len < best.t() + best.p() + best.q()) {
+                    best = new Path(from, w, tpq[0], tpq[1], tpq[2], rho);
+                }
+            }
+        }
+        return best;
+    }
+
+    /** The path of one word, or null when that word has none between these poses. */
+    public static Path shortestOfWord(Pose from, Pose to, double rho, Word w) {
+        double dx = to.x() - from.x();
+        double dy = to.y() - from.y();
+        double d = Math.hypot(dx, dy) / rho;
+        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
+        double[] tpq = new double[3];
+        return segments(w, mod2pi(from.heading() - theta), mod2pi(to.heading() - theta), d, tpq)
+                ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
+    }
+
+    /** The length of {@link #shortest}, metres. */
+    public static double length(Pose from, Pose to, double rho) {
+        return shortest(from, to, rho).length();
+    }
+
+    /** Writes the three segment lengths of word {@code w} into {@code out}; false when the word has no path here. */
+    private static boolean segments(Word w, double alpha, double beta, double d, double[] out) {
+        double sa = Math.sin(alpha);
+        double sb = Math.sin(beta);
+        double ca = Math.cos(alpha);
+        double cb = Math.cos(beta);
+        double cab = Math.cos(alpha - beta);
+        double dd = d * d;
+        switch (w) {
+            case LSL -> {
+                double pSq = 2 + dd - 2 * cab + 2 * d * (sa - sb);
+                if (pSq < 0) {
+                    return false;
+                }
+                double a = Math.atan2(cb - ca, d + sa - sb);
+                out[0] = mod2pi(a - alpha);
+                out[1] = Math.sqrt(pSq);
+                out[2] = mod2pi(beta - a);
+            }
+            case RSR -> {
+                double pSq = 2 + dd - 2 * cab + 2 * d * (sb - sa);
+                if (pSq < 0) {
+                    return false;
+                }
+                double a = Math.atan2(ca - cb, d - sa + sb);
+                out[0] = mod2pi(alpha - a);
+                out[1] = Math.sqrt(pSq);
+                out[2] = mod2pi(a - beta);
+            }
+            case LSR -> {
+                double pSq = -2 + dd + 2 * cab + 2 * d * (sa + sb);
+                if (pSq < 0) {
+                    return false;
+                }
+                double p = Math.sqrt(pSq);
+                double a = Math.atan2(-ca - cb, d + sa + sb) - Math.atan2(-2.0, p);
+                out[0] = mod2pi(a - alpha);
+                out[1] = p;
+                out[2] = mod2pi(a - beta);
+            }
+            case RSL -> {
+                double pSq = -2 + dd + 2 * cab - 2 * d * (sa + sb);
+                if (pSq < 0) {
+                    return false;
+                }
+                double p = Math.sqrt(pSq);
+                double a = Math.atan2(ca + cb, d - sa - sb) - Math.atan2(2.0, p);
+                out[0] = mod2pi(alpha - a);
+                out[1] = p;
+                out[2] = mod2pi(beta - a);
+            }
+            case RLR -> {
+                double c = (6 - dd + 2 * cab + 2 * d * (sa - sb)) / 8;
+                if (Math.abs(c) > 1) {
+                    return false;
+                }
+                double p = mod2pi(TWO_PI - Math.acos(c));
+                out[0] = mod2pi(alpha - Math.atan2(ca - cb, d - sa + sb) + p / 2);
+                out[1] = p;
+                out[2] = mod2pi(alpha - beta - out[0] + p);
+            }
+            case LRL -> {
+                double c = (6 - dd + 2 * cab + 2 * d * (sb - sa)) / 8;
+                if (Math.abs(c) > 1) {
+                    return false;
+                }
+                double p = mod2pi(TWO_PI - Math.acos(c));
+                out[0] = mod2pi(-alpha - Math.atan2(ca - cb, d + sa - sb) + p / 2);
+                out[1] = p;
+                out[2] = mod2pi(beta - alpha - out[0] + p);
+            }
+            default -> throw new IllegalStateException("word " + w);
+        }
+        return true;
+    }
+
+    /** An angle in [0, 2 pi). */
+    static double mod2pi(double a) {
+        double r = a % TWO_PI;
+        return r < 0 ? r + TWO_PI : r;
+    }
+}
