@@ -215,26 +215,31 @@ final class BenchCommand implements Callable<Integer> {
         }
         out.printf(Locale.ROOT, "drift: completion minus planned end, %d iterations per planning, seed %d, virtual time%n",
                 driftIterations, seed);
-        out.printf(Locale.ROOT, "| %-16s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "UAV type", "completions", "median", "p90", "max");
-        out.println("|------------------|------------|-------------|----------|----------|----------|");
+        out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "travel", "UAV type", "completions",
+                "median", "p90", "max");
+        out.println("|------------------|------------|------------|-------------|----------|----------|----------|");
         int code = 0;
         for (Path f : files) {
             var loaded = org.uavta.scenario.ScenarioLoader.load(f);
             if (!(loaded instanceof org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario> l)) {
                 continue; // a UAV type file or another file that is not a scenario
             }
-            org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(seed).iterations(driftIterations).run();
-            try {
-                org.uavta.testkit.RunAssert.assertThat(r).everyPlanIsValid();
-            } catch (AssertionError e) {
-                err.println(f + ": " + e.getMessage());
-                code = Main.EXIT_FAILED;
+            for (org.uavta.planning.TravelModel travel : List.of(org.uavta.planning.TravelModel.STRAIGHT_LINE,
+                    org.uavta.planning.TravelModel.TURN_AWARE)) {
+                org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(seed).iterations(driftIterations)
+                        .travel(travel).run();
+                try {
+                    org.uavta.testkit.RunAssert.assertThat(r).everyPlanIsValid();
+                } catch (AssertionError e) {
+                    err.println(f + " (" + travel + "): " + e.getMessage());
+                    code = Main.EXIT_FAILED;
+                }
+                for (org.uavta.report.Drift d : r.summary().drift()) {
+                    out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11d | %6.1f s | %6.1f s | %6.1f s |%n", l.value().name(), travel,
+                            d.type(), d.completions(), d.medianS(), d.p90S(), d.maxS());
+                }
+                out.flush();
             }
-            for (org.uavta.report.Drift d : r.summary().drift()) {
-                out.printf(Locale.ROOT, "| %-16s | %-10s | %11d | %6.1f s | %6.1f s | %6.1f s |%n", l.value().name(), d.type(),
-                        d.completions(), d.medianS(), d.p90S(), d.maxS());
-            }
-            out.flush();
         }
         return code;
     }

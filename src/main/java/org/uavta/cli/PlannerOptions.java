@@ -4,11 +4,13 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import org.uavta.planning.Objective;
 import org.uavta.planning.SolveLimits;
+import org.uavta.planning.TravelModel;
 import org.uavta.planning.backends.BackendChoice;
 import org.uavta.planning.backends.Backends;
 import picocli.CommandLine;
@@ -49,6 +51,33 @@ final class PlannerOptions {
             description = "${COMPLETION-CANDIDATES}: the thesis' metric, or the sum of priority x completion time"
                     + " (default: makespan+move-time)")
     Objective objective;
+
+    @Option(names = "--travel", paramLabel = "MODEL", defaultValue = "straight", converter = TravelConverter.class,
+            completionCandidates = TravelNames.class,
+            description = "${COMPLETION-CANDIDATES}: straight lines at cruise speed with turns on the spot (the thesis' model), or"
+                    + " shortest paths of bounded curvature for fixed-wings (Dubins; hovering UAVs fly straight) (default: straight)")
+    TravelModel travel;
+
+    /** The travel model names. */
+    static final class TravelNames implements Iterable<String> {
+        @Override
+        public java.util.Iterator<String> iterator() {
+            return java.util.List.of(TravelModel.STRAIGHT_LINE.toString(), TravelModel.TURN_AWARE.toString()).iterator();
+        }
+    }
+
+    /** A travel model by its name. */
+    static final class TravelConverter implements CommandLine.ITypeConverter<TravelModel> {
+        @Override
+        public TravelModel convert(String value) {
+            for (TravelModel t : List.of(TravelModel.STRAIGHT_LINE, TravelModel.TURN_AWARE)) {
+                if (t.toString().equals(value)) {
+                    return t;
+                }
+            }
+            throw new CommandLine.TypeConversionException("unknown travel model \"" + value + "\" (known: straight, turn-aware)");
+        }
+    }
 
     /** The planner names, as the command line writes them. */
     static final class PlannerNames implements Iterable<String> {
@@ -119,6 +148,7 @@ final class PlannerOptions {
     /** The backend the options choose. */
     Backends.Selection backend(CommandLine cmd) {
         BackendChoice choice = planner;
+
         String cfgOptic = null;
         String cfgLpg = null;
         Path cfg = config != null ? config : (Files.isRegularFile(DEFAULT_CONFIG) ? DEFAULT_CONFIG : null);
@@ -144,6 +174,12 @@ final class PlannerOptions {
                 throw new CommandLine.ParameterException(cmd, cfg + ": $: cannot read the configuration: " + e.getMessage());
             }
         }
-        return Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(), System.getenv()));
+        Backends.Selection sel = Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(),
+                System.getenv()));
+        if (travel.turnAware() && !(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
+            throw new CommandLine.ParameterException(cmd, "--travel turn-aware: only the embedded planner plans with it, and "
+                    + sel.how() + "; a PDDL problem holds one distance per pair of places (use --planner native, or --travel straight)");
+        }
+        return sel;
     }
 }

@@ -75,7 +75,7 @@ final class RunCommand extends ScenarioCommand {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), TravelModel.STRAIGHT_LINE,
+        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
                 !realtime, 40, 30, po.seed);
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());

@@ -13,12 +13,28 @@ import java.util.Objects;
  * @param vOpt     optimal cruise speed in m/s, in [vMin, vMax], &gt; 0
  * @param vMax     maximal speed in m/s
  * @param payload  what it carries: sensors and equipment
+ * @param turnRateDegPerS how fast a fixed-wing turns, degrees per second (its turn radius at v is v / rate);
+ *                 a vehicle that can hover turns on the spot
  */
-public record Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Payload payload) {
+public record Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Payload payload,
+                      double turnRateDegPerS) {
+
+    /** The turn rate of a fixed-wing when its type does not say: the bundled simulator's. */
+    public static final double DEFAULT_TURN_RATE = 60;
 
     /** A vehicle whose payload is one visible-light camera (the thesis' UAVs). */
     public Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Sensor camera) {
         this(id, position, tRem, vMin, vOpt, vMax, Payload.camera(Objects.requireNonNull(camera, "sensor of vehicle " + id)));
+    }
+
+    /** A vehicle with the default turn rate. */
+    public Vehicle(String id, Point position, double tRem, double vMin, double vOpt, double vMax, Payload payload) {
+        this(id, position, tRem, vMin, vOpt, vMax, payload, DEFAULT_TURN_RATE);
+    }
+
+    /** Its turn radius at cruise speed, metres; 0 for a vehicle that can hover. */
+    public double turnRadius() {
+        return canHover() ? 0 : vOpt / Math.toRadians(turnRateDegPerS);
     }
 
     public Vehicle {
@@ -28,6 +44,9 @@ public record Vehicle(String id, Point position, double tRem, double vMin, doubl
         }
         Objects.requireNonNull(position, "position of vehicle " + id);
         Objects.requireNonNull(payload, "payload of vehicle " + id);
+        if (!(turnRateDegPerS > 0) || !Double.isFinite(turnRateDegPerS)) {
+            throw new IllegalArgumentException("turnRateDegPerS (" + turnRateDegPerS + ") of vehicle " + id + " must be > 0");
+        }
         if (!(tRem >= 0) || Double.isNaN(tRem)) {
             throw new IllegalArgumentException("tRem (" + tRem + ") of vehicle " + id + " must be >= 0");
         }
@@ -50,16 +69,16 @@ public record Vehicle(String id, Point position, double tRem, double vMin, doubl
 
     /** The same vehicle at another position. */
     public Vehicle at(Point newPosition) {
-        return new Vehicle(id, newPosition, tRem, vMin, vOpt, vMax, payload);
+        return new Vehicle(id, newPosition, tRem, vMin, vOpt, vMax, payload, turnRateDegPerS);
     }
 
     /** The same vehicle with another remaining flight time. */
     public Vehicle withRemaining(double newTRem) {
-        return new Vehicle(id, position, newTRem, vMin, vOpt, vMax, payload);
+        return new Vehicle(id, position, newTRem, vMin, vOpt, vMax, payload, turnRateDegPerS);
     }
 
     /** The same vehicle with another payload. */
     public Vehicle withPayload(Payload p) {
-        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, p);
+        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, p, turnRateDegPerS);
     }
 }

@@ -70,6 +70,8 @@ public final class PlanValidator {
     private static void checkRoute(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route,
                                    Map<String, Integer> done, List<Violation> out) {
         Point at = v.start();
+        // the vehicle's heading where it is: a turn-aware travel model measures moves between headings
+        double heading = v.turnRadius() > 0 ? v.startHeading() : Double.NaN;
         double lastEnd = Double.NEGATIVE_INFINITY;
         boolean tracking = false;
         for (int i = 0; i < route.size(); i++) {
@@ -96,14 +98,42 @@ public final class PlanValidator {
                         String.format(Locale.ROOT, "%s ends at %.3f s; the endurance runs out at %.3f s", what, e.end(), v.enduranceEnd())));
             }
             if (e instanceof PlanElement.Move m) {
-                double expected = problem.travel().distance(m.from(), m.to()) / v.vOpt();
+                double expected = problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1))
+                        / v.vOpt();
                 checkDuration(out, v, null, what, m.duration(), expected);
             } else if (e instanceof PlanElement.TaskStep s) {
                 tracking = checkTask(problem, v, s, what, done, out);
             }
             lastEnd = Math.max(lastEnd, e.end());
             at = e.to();
+            heading = headingAfter(problem, e);
         }
+    }
+
+    /**
+     * The heading a vehicle leaves an element with: a flight's direction; NaN (any) after a
+     * visit, a track, a wait (a loiter or hover) or a move (which only ever leads to a task).
+     */
+    private static double headingAfter(PlanningProblem problem, PlanElement e) {
+        if (e instanceof PlanElement.TaskStep s && problem.task(s.taskId()).filter(t -> t.kind() == TaskKind.FLIGHT).isPresent()
+                && s.from().distanceTo(s.to()) > 0) {
+            return Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
+        }
+        return Double.NaN;
+    }
+
+    /** The heading the next task of the route (after waits) starts with: a flight's direction, NaN for any. */
+    private static double headingOfNextTask(PlanningProblem problem, List<PlanElement> route, int from) {
+        for (int k = from; k < route.size(); k++) {
+            PlanElement e = route.get(k);
+            if (e instanceof PlanElement.TaskStep) {
+                return headingAfter(problem, e);
+            }
+            if (!(e instanceof PlanElement.Wait)) {
+                return Double.NaN;
+            }
+        }
+        return Double.NaN;
     }
 
     private static boolean checkTask(PlanningProblem problem, ProblemVehicle v, PlanElement.TaskStep s, String what,

@@ -83,13 +83,15 @@ public final class ProblemFactory {
                 trackingTasks.add(e.trackingTask);
                 continue;
             }
-            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload()));
+            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
+                    v.turnRadius(), e.heading));
             if (e.executing != null) {
                 executing.put(e.executing, v.id());
                 non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax(),
-                        v.payload()));
+                        v.payload(), v.turnRadius(), e.executingHeading));
             } else {
-                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload()));
+                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
+                        v.turnRadius(), e.heading));
             }
         }
         for (Task t : model.openTasks()) {
@@ -134,6 +136,10 @@ public final class ProblemFactory {
         String executing;
         Point executingEnd;
         double executingRemaining;
+        /** Heading at {@link #position}: that of the element being flown, NaN when at rest or unknown. */
+        double heading = Double.NaN;
+        /** Heading at {@link #executingEnd}: a flight's direction, NaN after a visit. */
+        double executingHeading = Double.NaN;
         String trackingTask;
         final Set<String> done = new HashSet<>();
 
@@ -178,9 +184,13 @@ public final class ProblemFactory {
             }
             double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
             e.position = Point.of(el.from().x() + f * (el.to().x() - el.from().x()), el.from().y() + f * (el.to().y() - el.from().y()));
+            if (el.from().distanceTo(el.to()) > 1e-9 && !(el instanceof PlanElement.Wait)) {
+                e.heading = Math.atan2(el.to().y() - el.from().y(), el.to().x() - el.from().x());
+            }
             if (taskId != null && task.isPresent()) {
                 e.executing = taskId;
                 e.executingEnd = el.to();
+                e.executingHeading = e.heading;
                 e.executingRemaining = el.end() - tau;
             }
             break;

@@ -17,18 +17,29 @@ import org.uavta.model.Point;
  * @param vOpt           cruise speed used for every duration, m/s
  * @param vMax           maximal speed, m/s
  * @param payload        what it carries (tasks may require some of it)
+ * @param turnRadius     radius of its turns at vOpt, metres; 0 for a vehicle that can hover
+ * @param startHeading   its heading at {@code start}, radians counter-clockwise from east; NaN for any
  */
 public record ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd,
-                             double vMin, double vOpt, double vMax, Payload payload) {
+                             double vMin, double vOpt, double vMax, Payload payload, double turnRadius, double startHeading) {
 
     /** A vehicle that carries nothing a task could require. */
     public ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd, double vMin, double vOpt, double vMax) {
         this(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, Payload.EMPTY);
     }
 
+    /** A vehicle that turns on the spot (no turn radius), its heading free. */
+    public ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd, double vMin, double vOpt, double vMax,
+                          Payload payload) {
+        this(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, payload, 0, Double.NaN);
+    }
+
     public ProblemVehicle {
         Objects.requireNonNull(id, "id");
         Objects.requireNonNull(payload, "payload of vehicle " + id);
+        if (!(turnRadius >= 0) || !Double.isFinite(turnRadius)) {
+            throw new IllegalArgumentException("turnRadius (" + turnRadius + ") of vehicle " + id + " must be >= 0");
+        }
         Objects.requireNonNull(start, "start of vehicle " + id);
         if (!(availableFrom >= 0) || !Double.isFinite(availableFrom)) {
             throw new IllegalArgumentException("availableFrom (" + availableFrom + ") of vehicle " + id + " must be >= 0");

@@ -1,18 +1,87 @@
 package org.uavta.planning;
 
 import org.uavta.model.Point;
+import org.uavta.planning.travel.Dubins;
 
 /**
- * The one source of distances between places for moves (not for the straight flight of a
- * flight task, which is straight by definition). Straight lines now; a model that routes
- * around no-fly zones plugs in here.
+ * The one source of the length of the paths vehicles fly between tasks (not of the flight of a
+ * flight task, which is straight by definition). A path starts at a place with the heading the
+ * vehicle has there, or with any heading ({@code NaN}: after a visit's loiter, a hover, or where
+ * nothing is known), and ends at a place with the heading the next task needs ({@code NaN}: any).
  */
-@FunctionalInterface
 public interface TravelModel {
 
-    /** Straight-line distances. */
-    TravelModel STRAIGHT_LINE = Point::distanceTo;
+    /** Straight lines, whatever the headings: vehicles turn on the spot (the thesis' model). */
+    TravelModel STRAIGHT_LINE = new TravelModel() {
+        @Override
+        public double distance(Point a, Point b) {
+            return a.distanceTo(b);
+        }
 
-    /** Length in metres of the path a vehicle flies from {@code a} to {@code b}; 0 iff a equals b. */
+        @Override
+        public String toString() {
+            return "straight";
+        }
+    };
+
+    /**
+     * Turn-aware travel: a vehicle with a turn radius (a fixed-wing) flies the shortest path of
+     * bounded curvature ({@link Dubins}) between the headings given; to a place of any heading (a
+     * visit's loiter) the shortest to any heading; from a place of any heading (a loiter, a start
+     * whose heading is not known) as if it faced away from where it goes, since the heading a
+     * fixed-wing leaves a loiter with is where its hold happened to end. A vehicle without a
+     * turn radius (it can hover) flies straight.
+     */
+    TravelModel TURN_AWARE = new TravelModel() {
+        @Override
+        public double distance(Point a, Point b) {
+            return a.distanceTo(b);
+        }
+
+        @Override
+        public double distance(ProblemVehicle v, Point a, double headingA, Point b, double headingB) {
+            double rho = v.turnRadius();
+            if (rho <= 0 || a.distanceTo(b) < 1e-9 && (Double.isNaN(headingA) || Double.isNaN(headingB)
+                    || Math.abs(Math.IEEEremainder(headingA - headingB, 2 * Math.PI)) < 1e-6)) {
+                return a.distanceTo(b);
+            }
+            boolean freeB = Double.isNaN(headingB);
+            if (Double.isNaN(headingA)) {
+                // leaving a loiter (or a start of unknown heading): the heading it leaves with is where the
+                // hold happened to end, so plan for the worst, facing away from where it goes next
+                headingA = Math.atan2(b.y() - a.y(), b.x() - a.x()) + Math.PI;
+            }
+            if (freeB) {
+                return Dubins.toPoint(Dubins.Pose.of(a, headingA), b, rho);
+            }
+            return Dubins.length(Dubins.Pose.of(a, headingA), Dubins.Pose.of(b, headingB), rho);
+        }
+
+        @Override
+        public boolean turnAware() {
+            return true;
+        }
+
+        @Override
+        public String toString() {
+            return "turn-aware";
+        }
+    };
+
+    /** Length in metres of the straight way from {@code a} to {@code b}; 0 iff a equals b. */
     double distance(Point a, Point b);
+
+    /**
+     * Length in metres of the path {@code v} flies from {@code a}, heading {@code headingA}, to
+     * {@code b}, heading {@code headingB} (radians counter-clockwise from east; {@code NaN}: any).
+     * The default ignores the headings.
+     */
+    default double distance(ProblemVehicle v, Point a, double headingA, Point b, double headingB) {
+        return distance(a, b);
+    }
+
+    /** Whether headings matter: the planner then tells poses apart. */
+    default boolean turnAware() {
+        return false;
+    }
 }

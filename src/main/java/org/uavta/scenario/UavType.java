@@ -16,23 +16,24 @@ import org.uavta.model.Vehicle;
  * @param vMax      maximal speed, m/s
  * @param endurance flight time of a full vehicle, seconds
  * @param payload   what it carries
+ * @param turnRateDegPerS how fast it turns when it cannot hover, degrees per second
  */
-public record UavType(String name, double vMin, double vOpt, double vMax, double endurance, Payload payload) {
+public record UavType(String name, double vMin, double vOpt, double vMax, double endurance, Payload payload, double turnRateDegPerS) {
 
-    /** A type that carries one visible-light camera (the thesis' types). */
+    /** A type that carries one visible-light camera (the thesis' types), at the default turn rate. */
     public UavType(String name, double vMin, double vOpt, double vMax, double endurance, Sensor camera) {
-        this(name, vMin, vOpt, vMax, endurance, Payload.camera(camera));
+        this(name, vMin, vOpt, vMax, endurance, Payload.camera(camera), Vehicle.DEFAULT_TURN_RATE);
     }
 
     public UavType {
         Objects.requireNonNull(name, "name");
         Objects.requireNonNull(payload, "payload");
         // the vehicle constructor holds the speed rules; build one to check them
-        new Vehicle(name, Point.of(0, 0), endurance, vMin, vOpt, vMax, payload);
+        new Vehicle(name, Point.of(0, 0), endurance, vMin, vOpt, vMax, payload, turnRateDegPerS);
     }
 
     /** A vehicle of this type. */
     public Vehicle vehicle(String id, Point position, double tRem) {
-        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, payload);
+        return new Vehicle(id, position, tRem, vMin, vOpt, vMax, payload, turnRateDegPerS);
     }
 }

@@ -15,6 +15,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import org.uavta.model.Payload;
 import org.uavta.model.PayloadSensor;
 import org.uavta.model.Sensor;
+import org.uavta.model.Vehicle;
 
 /**
  * The UAV types a fleet may use, read from a file such as {@code config/uav-types.json}:
@@ -103,6 +104,7 @@ public final class UavTypeCatalog {
             var vOpt = o.number("vOpt", true, v -> v > 0, "> 0 m/s");
             var vMax = o.number("vMax", true, v -> v > 0, "> 0 m/s");
             var endurance = o.number("endurance", true, v -> v > 0, "> 0 s");
+            double turnRate = o.number("turnRateDegPerS", false, v -> v > 0 && v <= 720, "in (0, 720] deg/s").orElse(Vehicle.DEFAULT_TURN_RATE);
             boolean hasSensor = o.has("sensor");
             boolean hasPayload = o.has("payload");
             Optional<Payload> payload;
@@ -121,7 +123,7 @@ public final class UavTypeCatalog {
                 return Optional.empty();
             }
             try {
-                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), payload.get()));
+                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), payload.get(), turnRate));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();

@@ -31,6 +31,7 @@ public final class ScenarioRuns {
     private Duration budget = Duration.ofMinutes(10);
     private double tRep = 15;
     private Objective objective = Objective.THESIS;
+    private TravelModel travel = TravelModel.STRAIGHT_LINE;
     private PlanningBackend backend = new NativeBackend();
     private Optional<AbsoluteTime> until = Optional.empty();
 
@@ -92,6 +93,12 @@ public final class ScenarioRuns {
         return this;
     }
 
+    /** The travel model (default straight lines, the thesis'). */
+    public ScenarioRuns travel(TravelModel t) {
+        this.travel = Objects.requireNonNull(t, "travel");
+        return this;
+    }
+
     /** Another planning backend (default the embedded planner). */
     public ScenarioRuns backend(PlanningBackend b) {
         this.backend = Objects.requireNonNull(b, "backend");
@@ -107,7 +114,7 @@ public final class ScenarioRuns {
     /** Plays the scenario. */
     public RunResult run() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
-        ControllerConfig cc = new ControllerConfig(tRep, limits, objective, TravelModel.STRAIGHT_LINE,
+        ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
                 true, 40, 30, seed);
         ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
                 ScenarioPlayer.Progress.NONE);

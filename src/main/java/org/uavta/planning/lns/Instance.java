@@ -12,7 +12,12 @@ import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.TaskKind;
 
-/** A planning problem as flat arrays: distinct places, distances, per-task modes (directions). */
+/**
+ * A planning problem as flat arrays: distinct places, distances, per-task modes (directions).
+ * With a turn-aware travel model a place is a pose, a point and the heading a vehicle has
+ * there (a flight's direction; none, NaN, at a visit or track), and vehicles with a turn radius
+ * travel by it; otherwise a place is a point.
+ */
 final class Instance {
 
     final PlanningProblem problem;
@@ -31,6 +36,13 @@ final class Instance {
     final double[] vAvail;
     final double[] vEndCap;
     final double[] vInvSpeed;
+    /** The heading of each place, NaN for any (all NaN without a turn-aware travel model). */
+    final double[] heading;
+    /** Per vehicle, its row of {@link #turnDist}, or -1 when it travels straight. */
+    private final int[] turnGroup;
+    /** Per group of vehicles with one turn radius, pose-to-pose lengths, computed when first asked (NaN until then). */
+    private final float[][] turnDist;
+    private final ProblemVehicle[] groupVehicle;
     final int[] vStart;
     final int[] modeCount;
     final int[][] entry;
@@ -55,8 +67,10 @@ final class Instance {
         List<ProblemTask> ts = p.tasks();
         nV = vs.size();
         nT = ts.size();
-        Map<Point, Integer> index = new HashMap<>();
+        boolean turnAware = p.travel().turnAware();
+        Map<PlaceKey, Integer> index = new HashMap<>();
         java.util.ArrayList<Point> pts = new java.util.ArrayList<>();
+        java.util.ArrayList<Double> hds = new java.util.ArrayList<>();
         vAvail = new double[nV];
         vEndCap = new double[nV];
         vInvSpeed = new double[nV];
@@ -66,7 +80,7 @@ final class Instance {
             vAvail[v] = pv.availableFrom();
             vEndCap[v] = pv.enduranceEnd();
             vInvSpeed[v] = 1.0 / pv.vOpt();
-            vStart[v] = indexOf(pv.start(), index, pts);
+            vStart[v] = indexOf(pv.start(), turnAware && pv.turnRadius() > 0 ? pv.startHeading() : Double.NaN, index, pts, hds);
         }
         modeCount = new int[nT];
         entry = new int[nT][];
@@ -80,14 +94,16 @@ final class Instance {
         capable = new boolean[nV][nT];
         for (int t = 0; t < nT; t++) {
             ProblemTask pt = ts.get(t);
-            int a = indexOf(pt.a(), index, pts);
-            int b = indexOf(pt.b(), index, pts);
             flight[t] = pt.kind() == TaskKind.FLIGHT;
             track[t] = pt.kind() == TaskKind.TRACK;
+            double forward = flight[t] && turnAware ? Math.atan2(pt.b().y() - pt.a().y(), pt.b().x() - pt.a().x()) : Double.NaN;
+            int a = indexOf(pt.a(), forward, index, pts, hds);
+            int b = indexOf(pt.b(), forward, index, pts, hds);
             if (flight[t] && pt.reversible()) {
+                double back = Double.isNaN(forward) ? Double.NaN : forward + Math.PI;
                 modeCount[t] = 2;
-                entry[t] = new int[]{a, b};
-                exit[t] = new int[]{b, a};
+                entry[t] = new int[]{a, indexOf(pt.b(), back, index, pts, hds)};
+                exit[t] = new int[]{b, indexOf(pt.a(), back, index, pts, hds)};
             } else {
                 modeCount[t] = 1;
                 entry[t] = new int[]{a};
@@ -103,13 +119,41 @@ final class Instance {
         }
         nP = pts.size();
         points = pts.toArray(new Point[0]);
+        heading = new double[nP];
+        for (int i = 0; i < nP; i++) {
+            heading[i] = hds.get(i);
+        }
+        // vehicles of one turn radius share a matrix of pose-to-pose lengths
+        turnGroup = new int[nV];
+        java.util.List<ProblemVehicle> groups = new java.util.ArrayList<>();
+        for (int v = 0; v < nV; v++) {
+            ProblemVehicle pv = vs.get(v);
+            turnGroup[v] = -1;
+            if (turnAware && pv.turnRadius() > 0) {
+                for (int g = 0; g < groups.size() && turnGroup[v] < 0; g++) {
+                    if (groups.get(g).turnRadius() == pv.turnRadius()) {
+                        turnGroup[v] = g;
+                    }
+                }
+                if (turnGroup[v] < 0) {
+                    turnGroup[v] = groups.size();
+                    groups.add(pv);
+                }
+            }
+        }
+        groupVehicle = groups.toArray(new ProblemVehicle[0]);
+        turnDist = new float[groups.size()][];
+        for (int g = 0; g < groups.size(); g++) {
+            turnDist[g] = new float[nP * nP];
+            java.util.Arrays.fill(turnDist[g], Float.NaN);
+        }
         px = new double[nP];
         py = new double[nP];
         for (int i = 0; i < nP; i++) {
             px[i] = points[i].x();
             py[i] = points[i].y();
         }
-        euclid = p.travel() == org.uavta.planning.TravelModel.STRAIGHT_LINE;
+        euclid = p.travel() == org.uavta.planning.TravelModel.STRAIGHT_LINE || turnAware;
         if (euclid) {
             dist = null;
         } else {
@@ -191,18 +235,40 @@ final class Instance {
         return nearestStarts[t];
     }
 
-    private static int indexOf(Point p, Map<Point, Integer> index, List<Point> pts) {
-        Integer i = index.get(p);
+    /** A place: a point and a heading quantised to a microradian, or none. */
+    private record PlaceKey(Point p, long heading) {
+        static PlaceKey of(Point p, double h) {
+            return new PlaceKey(p, Double.isNaN(h) ? Long.MIN_VALUE : Math.round(org.uavta.planning.travel.Dubins.normalise(h) * 1e6));
+        }
+    }
+
+    private static int indexOf(Point p, double h, Map<PlaceKey, Integer> index, List<Point> pts, List<Double> hds) {
+        PlaceKey key = PlaceKey.of(p, h);
+        Integer i = index.get(key);
         if (i == null) {
             i = pts.size();
-            index.put(p, i);
+            index.put(key, i);
             pts.add(p);
+            hds.add(Double.isNaN(h) ? Double.NaN : key.heading() / 1e6);
         }
         return i;
     }
 
+    /** Travel time of vehicle {@code v} between two places, seconds. */
     double travel(int v, int from, int to) {
-        return distance(from, to) * vInvSpeed[v];
+        int g = turnGroup[v];
+        if (g < 0 || from == to) {
+            return distance(from, to) * vInvSpeed[v];
+        }
+        float[] row = turnDist[g];
+        int k = from * nP + to;
+        float d = row[k];
+        if (Float.isNaN(d)) {
+            // computed once per pair and group; two threads may both compute it, to the same value
+            d = (float) problem.travel().distance(groupVehicle[g], points[from], heading[from], points[to], heading[to]);
+            row[k] = d;
+        }
+        return d * vInvSpeed[v];
     }
 
     double duration(int v, int t) {

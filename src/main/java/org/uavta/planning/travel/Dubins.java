@@ -160,6 +160,43 @@ public final class Dubins {
                 ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
     }
 
+    /**
+     * The length of the shortest path from {@code from} to the point {@code to} with any final
+     * heading. Such a path is a turn and a straight line, or two turns (Bui et al., 1994); the
+     * first kind is computed in closed form, and for a point within four turn radii, where two
+     * turns may be shorter, the shortest Dubins path over 360 final headings is taken if shorter
+     * (within about rho * 0.5 degree of the exact length).
+     */
+    public static double toPoint(Pose from, Point to, double rho) {
+        double best = Double.POSITIVE_INFINITY;
+        for (int side = -1; side <= 1; side += 2) {
+            // side 1: left turn (centre to the left), -1: right turn
+            double cx = from.x() - side * rho * Math.sin(from.heading());
+            double cy = from.y() + side * rho * Math.cos(from.heading());
+            double dc = Math.hypot(to.x() - cx, to.y() - cy);
+            if (dc < rho - 1e-9) {
+                continue;
+            }
+            double phi = Math.atan2(to.y() - cy, to.x() - cx);
+            double off = Math.acos(Math.min(1, rho / dc));
+            double psi0 = from.heading() - side * Math.PI / 2;
+            double psi = phi - side * off;
+            double arc = side > 0 ? mod2pi(psi - psi0) : mod2pi(psi0 - psi);
+            best = Math.min(best, rho * arc + Math.sqrt(Math.max(0, dc * dc - rho * rho)));
+        }
+        if (Math.hypot(to.x() - from.x(), to.y() - from.y()) < 4 * rho) {
+            for (int k = 0; k < 360; k++) {
+                best = Math.min(best, length(from, new Pose(to.x(), to.y(), k * TWO_PI / 360), rho));
+            }
+        }
+        return best;
+    }
+
+    /** The length of the shortest path from the point {@code from}, any first heading, to {@code to}: the reverse of {@link #toPoint}. */
+    public static double fromPoint(Point from, Pose to, double rho) {
+        return toPoint(new Pose(to.x(), to.y(), to.heading() + Math.PI), from, rho);
+    }
+
     /** The length of {@link #shortest}, metres. */
     public static double length(Pose from, Pose to, double rho) {
         return shortest(from, to, rho).length();
@@ -238,7 +275,18 @@ public final class Dubins {
             }
             default -> throw new IllegalStateException("word " + w);
         }
+        // a turn of almost a full circle from rounding (a goal dead ahead) is no turn
+        for (int i = 0; i < 3; i += 2) {
+            if (out[i] > TWO_PI - 1e-9) {
+                out[i] = 0;
+            }
+        }
         return true;
+    }
+
+    /** An angle in [0, 2 pi). */
+    public static double normalise(double a) {
+        return mod2pi(a);
     }
 
     /** An angle in [0, 2 pi). */

@@ -96,6 +96,34 @@ class DubinsTest {
     }
 
     @Test
+    void aGoalDeadAheadIsAStraightLineWhateverTheRounding() {
+        for (int k = 0; k < 1000; k++) {
+            double h = k * 0.0061;
+            double len = 10 + k;
+            Dubins.Pose a = new Dubins.Pose(3.3, -7.1, h);
+            Dubins.Pose b = new Dubins.Pose(3.3 + len * Math.cos(h), -7.1 + len * Math.sin(h), Math.atan2(Math.sin(h), Math.cos(h)));
+            assertThat(Dubins.length(a, b, 28.65)).as("heading %s", h).isCloseTo(len, within(1e-6));
+        }
+    }
+
+    @Test
+    void toAPointWithAnyHeadingIsTheShortestOverEveryHeading() {
+        java.util.SplittableRandom r = new java.util.SplittableRandom(4);
+        for (int k = 0; k < 300; k++) {
+            Dubins.Pose a = new Dubins.Pose(r.nextDouble(-200, 200), r.nextDouble(-200, 200), r.nextDouble(-Math.PI, Math.PI));
+            Point b = Point.of(r.nextDouble(-200, 200), r.nextDouble(-200, 200));
+            double rho = r.nextDouble(5, 40);
+            double sampled = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < 3600; i++) {
+                sampled = Math.min(sampled, Dubins.length(a, new Dubins.Pose(b.x(), b.y(), i * 2 * Math.PI / 3600), rho));
+            }
+            double free = Dubins.toPoint(a, b, rho);
+            assertThat(free).as("pair %d", k).isLessThanOrEqualTo(sampled + 0.01 * rho).isGreaterThanOrEqualTo(sampled - 0.01 * rho);
+            assertThat(Dubins.fromPoint(b, new Dubins.Pose(a.x(), a.y(), a.heading() + Math.PI), rho)).isCloseTo(free, within(1e-9));
+        }
+    }
+
+    @Test
     void aSampledPathRunsFromTheStartToTheGoalInStepsOfAtMostTheStep() {
         Dubins.Pose a = new Dubins.Pose(10, -20, 1.0);
         Dubins.Pose b = new Dubins.Pose(-150, 90, -2.5);
