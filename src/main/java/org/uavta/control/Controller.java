@@ -463,7 +463,7 @@ public final class Controller implements SimulationListener {
                     }
                 }
             }
-            wps.addAll(WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit));
+            wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
             remaining.put(v, new ArrayList<>(wps));
             sim.replaceFlightPlan(v, p.offset(), wps);
         }
@@ -503,6 +503,29 @@ public final class Controller implements SimulationListener {
             missed(now, closed, "abandoned after its window closed");
         }
     }
+
+    /** A vehicle's way-points of a plan: along the planned turns of a fixed-wing under turn-aware travel. */
+    private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
+        Optional<org.uavta.planning.ProblemVehicle> pv = pair.get(variant).vehicle(v);
+        double rho = pv.map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
+        if (!config.travel().turnAware() || rho <= 0) {
+            return WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit);
+        }
+        WayPoints.Curve curve = (a, ha, b, hb) -> {
+            if (Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
+                return List.of();   // the heading it leaves with is not known: it turns as it must
+            }
+            org.uavta.planning.travel.Dubins.Pose start = org.uavta.planning.travel.Dubins.Pose.of(a, ha);
+            org.uavta.planning.travel.Dubins.Path path = Double.isNaN(hb) ? org.uavta.planning.travel.Dubins.pathToPoint(start, b, rho)
+                    : org.uavta.planning.travel.Dubins.shortest(start, org.uavta.planning.travel.Dubins.Pose.of(b, hb), rho);
+            List<Point> pts = path.sample(CURVE_STEP_M);
+            return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
+        };
+        return WayPoints.of(plan.route(v), plan.timeline(), from, pv.get().startHeading(), this::heightOf, this::isVisit, curve);
+    }
+
+    /** Way-points along a planned turn are this far apart, metres. */
+    private static final double CURVE_STEP_M = 10;
 
     private double heightOf(String taskId) {
         Optional<Task> t = model.task(taskId);

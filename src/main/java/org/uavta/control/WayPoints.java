@@ -25,28 +25,73 @@ public final class WayPoints {
     }
 
     /**
-     * The way-points of a route.
-     *
-     * @param route    the elements, in time order
-     * @param timeline the plan's timeline
-     * @param from     where the vehicle is when the route begins
-     * @param heightOf the flight height of a task, by id
-     * @param isVisit  whether a task id is a visit
+     * The points a move passes between its ends, for way-points that follow the planned path:
+     * none for a straight move.
      */
+    @FunctionalInterface
+    public interface Curve {
+        /** Straight moves: no point between the ends. */
+        Curve STRAIGHT = (a, ha, b, hb) -> List.of();
+
+        /**
+         * Points strictly between {@code a} and {@code b} along the path from {@code a}, heading
+         * {@code ha}, to {@code b}, heading {@code hb} (NaN: any), in order.
+         */
+        List<Point> between(Point a, double ha, Point b, double hb);
+    }
+
+    /** The way-points of a route whose moves are straight; see {@link #of(List, Timeline, Point, double, Function, Function, Curve)}. */
     public static List<WayPoint> of(List<PlanElement> route, Timeline timeline, Point from, Function<String, Double> heightOf,
                                     Function<String, Boolean> isVisit) {
+        return of(route, timeline, from, Double.NaN, heightOf, isVisit, Curve.STRAIGHT);
+    }
+
+    /**
+     * The way-points of a route.
+     *
+     * @param route       the elements, in time order
+     * @param timeline    the plan's timeline
+     * @param from        where the vehicle is when the route begins
+     * @param fromHeading its heading there (NaN: unknown)
+     * @param heightOf    the flight height of a task, by id
+     * @param isVisit     whether a task id is a visit
+     * @param curve       the points a move passes between its ends (a fixed-wing's turns), each a way-point
+     *                    whose expected time is proportional to its distance along the move
+     */
+    public static List<WayPoint> of(List<PlanElement> route, Timeline timeline, Point from, double fromHeading,
+                                    Function<String, Double> heightOf, Function<String, Boolean> isVisit, Curve curve) {
         List<WayPoint> out = new ArrayList<>();
         Point at = from;
+        double heading = fromHeading;
         double height = 100;
-        for (PlanElement e : route) {
+        for (int k = 0; k < route.size(); k++) {
+            PlanElement e = route.get(k);
             AbsoluteTime start = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start()));
             AbsoluteTime end = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.end()));
             if (e instanceof PlanElement.Move m) {
+                List<Point> mid = curve.between(m.from(), heading, m.to(), nextHeading(route, k + 1, isVisit));
+                double total = 0;
+                Point prev = m.from();
+                for (Point p : mid) {
+                    total += prev.distanceTo(p);
+                    prev = p;
+                }
+                total += prev.distanceTo(m.to());
+                double walked = 0;
+                prev = m.from();
+                for (Point p : mid) {
+                    walked += prev.distanceTo(p);
+                    prev = p;
+                    AbsoluteTime due = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start() + e.duration() * walked / total));
+                    out.add(WayPoint.through(p, height, Optional.of(due)));
+                }
                 out.add(WayPoint.through(m.to(), height, Optional.of(end)));
                 at = m.to();
+                heading = Double.NaN;
             } else if (e instanceof PlanElement.Wait w) {
                 holdAt(out, at, w.at(), height, Optional.of(end), 0, null, null);
                 at = w.at();
+                heading = Double.NaN;
             } else {
                 PlanElement.TaskStep s = (PlanElement.TaskStep) e;
                 height = heightOf.apply(s.taskId());
@@ -65,9 +110,26 @@ public final class WayPoints {
                     out.add(WayPoint.through(s.to(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                 }
                 at = s.to();
+                heading = Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
+                        : Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
             }
         }
         return out;
+    }
+
+    /** The heading the next task after a move (and its waits) starts with: a flight's direction, NaN for any. */
+    private static double nextHeading(List<PlanElement> route, int from, Function<String, Boolean> isVisit) {
+        for (int k = from; k < route.size(); k++) {
+            PlanElement e = route.get(k);
+            if (e instanceof PlanElement.TaskStep s) {
+                return Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
+                        : Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
+            }
+            if (!(e instanceof PlanElement.Wait)) {
+                return Double.NaN;
+            }
+        }
+        return Double.NaN;
     }
 
     /** Holds at {@code p}: on the last way-point if it is there, else on a new one. */

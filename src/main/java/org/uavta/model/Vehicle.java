@@ -32,9 +32,13 @@ public record Vehicle(String id, Point position, double tRem, double vMin, doubl
         this(id, position, tRem, vMin, vOpt, vMax, payload, DEFAULT_TURN_RATE);
     }
 
-    /** Its turn radius at cruise speed, metres; 0 for a vehicle that can hover. */
+    /**
+     * The radius of the turns it is planned with, metres: at v_max, the widest of its speeds, so
+     * that a planned curve can be flown at any speed it takes to keep its schedule; 0 for a
+     * vehicle that can hover.
+     */
     public double turnRadius() {
-        return canHover() ? 0 : vOpt / Math.toRadians(turnRateDegPerS);
+        return canHover() ? 0 : vMax / Math.toRadians(turnRateDegPerS);
     }
 
     public Vehicle {

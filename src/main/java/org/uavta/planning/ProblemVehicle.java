@@ -17,7 +17,7 @@ import org.uavta.model.Point;
  * @param vOpt           cruise speed used for every duration, m/s
  * @param vMax           maximal speed, m/s
  * @param payload        what it carries (tasks may require some of it)
- * @param turnRadius     radius of its turns at vOpt, metres; 0 for a vehicle that can hover
+ * @param turnRadius     radius of the turns it flies, metres; 0 for a vehicle that can hover
  * @param startHeading   its heading at {@code start}, radians counter-clockwise from east; NaN for any
  */
 public record ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd,

@@ -192,6 +192,37 @@ public final class Dubins {
         return best;
     }
 
+    /** The path {@link #toPoint} measures: the shortest Dubins path to the best final heading it finds. */
+    public static Path pathToPoint(Pose from, Point to, double rho) {
+        double bestHeading = Double.NaN;
+        double best = Double.POSITIVE_INFINITY;
+        for (int side = -1; side <= 1; side += 2) {
+            double cx = from.x() - side * rho * Math.sin(from.heading());
+            double cy = from.y() + side * rho * Math.cos(from.heading());
+            double dc = Math.hypot(to.x() - cx, to.y() - cy);
+            if (dc < rho - 1e-9) {
+                continue;
+            }
+            double psi = Math.atan2(to.y() - cy, to.x() - cx) - side * Math.acos(Math.min(1, rho / dc));
+            double h = psi + side * Math.PI / 2;
+            double l = length(from, new Pose(to.x(), to.y(), h), rho);
+            if (l < best) {
+                best = l;
+                bestHeading = h;
+            }
+        }
+        if (Math.hypot(to.x() - from.x(), to.y() - from.y()) < 4 * rho || Double.isNaN(bestHeading)) {
+            for (int k = 0; k < 360; k++) {
+                double l = length(from, new Pose(to.x(), to.y(), k * TWO_PI / 360), rho);
+                if (l < best) {
+                    best = l;
+                    bestHeading = k * TWO_PI / 360;
+                }
+            }
+        }
+        return shortest(from, new Pose(to.x(), to.y(), bestHeading), rho);
+    }
+
     /** The length of the shortest path from the point {@code from}, any first heading, to {@code to}: the reverse of {@link #toPoint}. */
     public static double fromPoint(Point from, Pose to, double rho) {
         return toPoint(new Pose(to.x(), to.y(), to.heading() + Math.PI), from, rho);
