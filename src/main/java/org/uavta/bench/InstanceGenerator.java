@@ -8,7 +8,6 @@ import org.uavta.planning.Objective;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
-import org.uavta.planning.TaskKind;
 
 /**
  * Large random instances of mixed task types: about half visits (5 to 20 s), two fifths flights

@@ -12,7 +12,6 @@ import java.util.Optional;
 import org.uavta.control.ControllerConfig;
 import org.uavta.control.RunRecord;
 import org.uavta.model.AbsoluteTime;
-import org.uavta.planning.TravelModel;
 import org.uavta.planning.backends.Backends;
 import org.uavta.report.ReportWriter;
 import org.uavta.report.RunSummary;

@@ -34,16 +34,23 @@ public final class StripPlanner {
      */
     public static double stripCount(Area area, double width) {
         Polygon poly = Geometry.polygon(area);
-        double[] u = sweepDirection(poly);
+        double[] e = extents(poly, sweepDirection(poly));
+        return Math.max(1, Math.ceil((e[1] - e[0]) / width - 1e-9));
+    }
+
+    /** {nMin, nMax, uMin, uMax}: the polygon's extent across ({@code n}) and along ({@code u}) the sweep direction. */
+    private static double[] extents(Polygon poly, double[] u) {
         double[] n = {-u[1], u[0]};
-        double nMin = Double.POSITIVE_INFINITY;
-        double nMax = Double.NEGATIVE_INFINITY;
+        double[] e = {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY};
         for (Coordinate c : poly.getCoordinates()) {
             double pn = c.x * n[0] + c.y * n[1];
-            nMin = Math.min(nMin, pn);
-            nMax = Math.max(nMax, pn);
+            double pu = c.x * u[0] + c.y * u[1];
+            e[0] = Math.min(e[0], pn);
+            e[1] = Math.max(e[1], pn);
+            e[2] = Math.min(e[2], pu);
+            e[3] = Math.max(e[3], pu);
         }
-        return Math.max(1, Math.ceil((nMax - nMin) / width - 1e-9));
+        return e;
     }
 
     /**
@@ -59,18 +66,11 @@ public final class StripPlanner {
         Polygon poly = Geometry.polygon(area);
         double[] u = sweepDirection(poly);
         double[] n = {-u[1], u[0]};
-        double nMin = Double.POSITIVE_INFINITY;
-        double nMax = Double.NEGATIVE_INFINITY;
-        double uMin = Double.POSITIVE_INFINITY;
-        double uMax = Double.NEGATIVE_INFINITY;
-        for (Coordinate c : poly.getCoordinates()) {
-            double pn = c.x * n[0] + c.y * n[1];
-            double pu = c.x * u[0] + c.y * u[1];
-            nMin = Math.min(nMin, pn);
-            nMax = Math.max(nMax, pn);
-            uMin = Math.min(uMin, pu);
-            uMax = Math.max(uMax, pu);
-        }
+        double[] ext = extents(poly, u);
+        double nMin = ext[0];
+        double nMax = ext[1];
+        double uMin = ext[2];
+        double uMax = ext[3];
         double extent = nMax - nMin;
         int count = Math.max(1, (int) Math.ceil(extent / width - 1e-9));
         double spacing = extent / count;

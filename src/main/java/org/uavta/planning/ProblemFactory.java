@@ -13,7 +13,6 @@ import org.uavta.model.FlightTask;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
-import org.uavta.model.TaskState;
 import org.uavta.model.Timeline;
 import org.uavta.model.TimeWindow;
 import org.uavta.model.TrackTask;

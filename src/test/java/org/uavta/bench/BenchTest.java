@@ -21,7 +21,6 @@ import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.Sequences;
 import org.uavta.planning.SolveLimits;
-import org.uavta.planning.TaskKind;
 import org.uavta.planning.Unassigned;
 import org.uavta.planning.lns.NativeBackend;
 

@@ -12,7 +12,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.planning.Plan;
-import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TestProblems;

@@ -168,28 +168,7 @@ public final class Dubins {
      * (within about rho * 0.5 degree of the exact length).
      */
     public static double toPoint(Pose from, Point to, double rho) {
-        double best = Double.POSITIVE_INFINITY;
-        for (int side = -1; side <= 1; side += 2) {
-            // side 1: left turn (centre to the left), -1: right turn
-            double cx = from.x() - side * rho * Math.sin(from.heading());
-            double cy = from.y() + side * rho * Math.cos(from.heading());
-            double dc = Math.hypot(to.x() - cx, to.y() - cy);
-            if (dc < rho - 1e-9) {
-                continue;
-            }
-            double phi = Math.atan2(to.y() - cy, to.x() - cx);
-            double off = Math.acos(Math.min(1, rho / dc));
-            double psi0 = from.heading() - side * Math.PI / 2;
-            double psi = phi - side * off;
-            double arc = side > 0 ? mod2pi(psi - psi0) : mod2pi(psi0 - psi);
-            best = Math.min(best, rho * arc + Math.sqrt(Math.max(0, dc * dc - rho * rho)));
-        }
-        if (Math.hypot(to.x() - from.x(), to.y() - from.y()) < 4 * rho) {
-            for (int k = 0; k < 360; k++) {
-                best = Math.min(best, length(from, new Pose(to.x(), to.y(), k * TWO_PI / 360), rho));
-            }
-        }
-        return best;
+        return pathToPoint(from, to, rho).length();
     }
 
     /** The path {@link #toPoint} measures: the shortest Dubins path to the best final heading it finds. */

@@ -3,25 +3,17 @@ package org.uavta.planning.lns;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
-import java.util.List;
 import java.util.SplittableRandom;
 
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
-import org.uavta.model.Point;
 import org.uavta.planning.Objective;
-import org.uavta.planning.Plan;
-import org.uavta.planning.PlanElement;
-import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningProblem;
-import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TestProblems;
 import org.uavta.planning.TravelModel;
-import org.uavta.planning.Violation;
-import org.uavta.model.Timeline;
 
 /**
  * The embedded planner and the validator on turn-aware travel: fixed-wings (a turn radius) fly

@@ -7,7 +7,6 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.uavta.model.Point;
-import org.uavta.planning.Objective;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.PlanValidator;

@@ -18,7 +18,6 @@ import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.SolveLimits;
-import org.uavta.planning.TaskKind;
 import org.uavta.planning.TestProblems;
 
 /**

@@ -12,7 +12,6 @@ import org.uavta.model.Timeline;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
-import org.uavta.planning.TaskKind;
 import org.uavta.planning.TestProblems;
 import org.uavta.planning.Unassigned;
 

@@ -17,7 +17,6 @@ import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.SolveLimits;
-import org.uavta.planning.TaskKind;
 import org.uavta.planning.Unassigned;
 
 /** OR-Tools' modelling of the planning problem: each hard rule on an instance that needs it. */
