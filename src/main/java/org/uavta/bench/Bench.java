@@ -44,13 +44,16 @@ public final class Bench {
 
     /**
      * One backend on one instance: solved, validated, timed; "cannot express" for a peer that
-     * cannot model it. The row's ratio is to the best known metric, NaN when none is known.
+     * cannot model it, and for any backend but the embedded planner on turn-aware travel. The row's ratio is to the best known metric, NaN when none is known.
      */
     public static BenchRow measure(BenchInstance in, PlanningBackend b, SolveLimits limits) {
         int tasks = in.problem().tasks().size();
         int vehicles = in.problem().vehicles().size();
         double known = in.bestKnown().orElse(Double.NaN);
-        if (b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
+        // turn-aware travel: only the embedded planner plans with it (a PDDL problem and the peers' matrices hold one distance
+        // per pair of places)
+        boolean turns = in.problem().travel().turnAware() && !(b instanceof org.uavta.planning.lns.NativeBackend);
+        if (turns || b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
             return new BenchRow(in.name(), tasks, vehicles, b.name(), "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, known);
         }
         PlanningOutcome o = b.solve(in.problem(), limits);
@@ -75,9 +78,9 @@ public final class Bench {
      */
     public static void spread(List<BenchInstance> instances, List<PlanningBackend> backends, SolveLimits limits, int seeds,
                               PrintWriter out) {
-        out.printf(Locale.ROOT, "| %-12s | %-7s | %5s | %10s | %10s | %10s | %9s | %9s |%n",
+        out.printf(Locale.ROOT, "| %-17s | %-7s | %5s | %10s | %10s | %10s | %9s | %9s |%n",
                 "instance", "backend", "valid", "mean", "min", "max", "final [s]", "max [s]");
-        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(14), "-".repeat(9), "-".repeat(7), "-".repeat(12),
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(19), "-".repeat(9), "-".repeat(7), "-".repeat(12),
                 "-".repeat(12), "-".repeat(12), "-".repeat(11), "-".repeat(11));
         for (BenchInstance in : instances) {
             for (PlanningBackend b : backends) {
@@ -91,7 +94,7 @@ public final class Bench {
                     }
                 }
                 boolean any = metric.getCount() > 0;
-                out.printf(Locale.ROOT, "| %-12s | %-7s | %2d/%-2d | %10s | %10s | %10s | %9s | %9s |%n", in.name(), b.name(),
+                out.printf(Locale.ROOT, "| %-17s | %-7s | %2d/%-2d | %10s | %10s | %10s | %9s | %9s |%n", in.name(), b.name(),
                         metric.getCount(), seeds, any ? fmt(metric.getAverage()) : "-", any ? fmt(metric.getMin()) : "-",
                         any ? fmt(metric.getMax()) : "-", any ? secs(time.getAverage()) : "-", any ? secs(time.getMax()) : "-");
                 out.flush();
@@ -104,9 +107,9 @@ public final class Bench {
     }
 
     private static void header(PrintWriter out) {
-        out.printf(Locale.ROOT, "| %-12s | %5s | %4s | %-7s | %-15s | %9s | %9s | %10s | %10s | %-9s |%n",
+        out.printf(Locale.ROOT, "| %-17s | %5s | %4s | %-7s | %-15s | %9s | %9s | %10s | %10s | %-9s |%n",
                 "instance", "tasks", "uavs", "backend", "outcome", "first [s]", "final [s]", "metric", "best", "ratio");
-        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(14), "-".repeat(7), "-".repeat(6), "-".repeat(9),
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(19), "-".repeat(7), "-".repeat(6), "-".repeat(9),
                 "-".repeat(17), "-".repeat(11), "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(11));
     }
 
@@ -121,7 +124,7 @@ public final class Bench {
         if (r.violations() > 0) {
             metric += " INVALID";
         }
-        out.printf(Locale.ROOT, "| %-12s | %5d | %4d | %-7s | %-15s | %9s | %9s | %10s | %10s | %-9s |%n", r.instance(), r.tasks(),
+        out.printf(Locale.ROOT, "| %-17s | %5d | %4d | %-7s | %-15s | %9s | %9s | %10s | %10s | %-9s |%n", r.instance(), r.tasks(),
                 r.vehicles(), r.backend(), r.outcome(), secs(r.firstPlanS()), secs(r.finalPlanS()), metric,
                 Double.isNaN(r.bestKnown()) ? "-" : String.format(Locale.ROOT, "%.2f", r.bestKnown()), ratio);
     }

@@ -29,7 +29,10 @@ public final class InstanceGenerator {
         PlanningProblem.Builder b = PlanningProblem.builder(name, Timeline.SIMULATION).objective(Objective.THESIS);
         for (int v = 0; v < vehicles; v++) {
             double[] t = TYPES[v % 3];
-            b.vehicle(new ProblemVehicle("UAV_" + (v + 1), point(r, half), 0, Double.POSITIVE_INFINITY, t[0], t[1], t[2]));
+            // a fixed-wing (v_min > 0) turns at the default rate, with the radius at v_max, under a turn-aware travel model
+            double radius = t[0] > 0 ? t[2] / Math.toRadians(org.uavta.model.Vehicle.DEFAULT_TURN_RATE) : 0;
+            b.vehicle(new ProblemVehicle("UAV_" + (v + 1), point(r, half), 0, Double.POSITIVE_INFINITY, t[0], t[1], t[2],
+                    org.uavta.model.Payload.EMPTY, radius, Double.NaN));
         }
         int tracks = Math.max(1, tasks / 100);
         for (int i = 0; i < tasks; i++) {

@@ -75,6 +75,12 @@ final class BenchCommand implements Callable<Integer> {
             description = "with --convergence: compare for the seeds seed, seed+1, ... seed+N-1 (default: ${DEFAULT-VALUE})")
     int convergenceSeeds;
 
+    @Option(names = "--travel", split = ",", paramLabel = "MODEL", defaultValue = "straight",
+            converter = PlannerOptions.TravelConverter.class,
+            description = "travel models to plan every instance with, side by side: straight, turn-aware (default: ${DEFAULT-VALUE});"
+                    + " rows of turn-aware instances are named NAME+turns; the PDDL planners are given only straight instances")
+    List<org.uavta.planning.TravelModel> travel;
+
     @Option(names = "--drift", description = {"instead of the planners' table: fly every scenario of --scenarios in the bundled",
             "simulator (virtual time, --drift-iterations per planning, --seed) and print how far the flights drift from their",
             "plans: completion minus planned end, median, 90th percentile and maximum, over all completions and per UAV type"})
@@ -147,6 +153,7 @@ final class BenchCommand implements Callable<Integer> {
                 Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
                 Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed, threads);
         SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads);
+        list = withTravel(list);
         List<BenchRow> rows = Bench.run(list, bs, limits, out);
         if (seeds > 1) {
             out.printf(Locale.ROOT, "%nspread over seeds %d-%d (complete valid plans only):%n", seed, seed + seeds - 1);
@@ -198,6 +205,18 @@ final class BenchCommand implements Callable<Integer> {
             return false;
         }
         return true;
+    }
+
+    /** The instances once per travel model of {@link #travel}; turn-aware copies have no best known. */
+    private List<BenchInstance> withTravel(List<BenchInstance> list) {
+        List<BenchInstance> out = new ArrayList<>();
+        for (BenchInstance in : list) {
+            for (org.uavta.planning.TravelModel t : travel) {
+                out.add(t.turnAware() ? new BenchInstance(in.name() + "+turns", in.problem().toBuilder().travel(t).build(),
+                        java.util.OptionalDouble.empty()) : in);
+            }
+        }
+        return out;
     }
 
     /** The drift table of every scenario file in {@link #scenarios}; exit 1 when a plan of a run is invalid. */

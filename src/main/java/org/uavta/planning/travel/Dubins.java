@@ -164,8 +164,8 @@ public final class Dubins {
      * The length of the shortest path from {@code from} to the point {@code to} with any final
      * heading. Such a path is a turn and a straight line, or two turns (Bui et al., 1994); the
      * first kind is computed in closed form, and for a point within four turn radii, where two
-     * turns may be shorter, the shortest Dubins path over 360 final headings is taken if shorter
-     * (within about rho * 0.5 degree of the exact length).
+     * turns may be shorter, the shortest Dubins path over the final headings is taken if shorter
+     * (36 headings, then a ternary search around the best).
      */
     public static double toPoint(Pose from, Point to, double rho) {
         return pathToPoint(from, to, rho).length();
@@ -191,11 +191,33 @@ public final class Dubins {
             }
         }
         if (Math.hypot(to.x() - from.x(), to.y() - from.y()) < 4 * rho || Double.isNaN(bestHeading)) {
-            for (int k = 0; k < 360; k++) {
-                double l = length(from, new Pose(to.x(), to.y(), k * TWO_PI / 360), rho);
+            // near the start two turns may be shorter: 36 headings, then a ternary search around the best
+            double coarse = Double.POSITIVE_INFINITY;
+            double around = 0;
+            for (int k = 0; k < 36; k++) {
+                double l = length(from, new Pose(to.x(), to.y(), k * TWO_PI / 36), rho);
+                if (l < coarse) {
+                    coarse = l;
+                    around = k * TWO_PI / 36;
+                }
+            }
+            double lo = around - TWO_PI / 36;
+            double hi = around + TWO_PI / 36;
+            for (int i = 0; i < 40; i++) {
+                double m1 = lo + (hi - lo) / 3;
+                double m2 = hi - (hi - lo) / 3;
+                if (length(from, new Pose(to.x(), to.y(), m1), rho) < length(from, new Pose(to.x(), to.y(), m2), rho)) {
+                    hi = m2;
+                } else {
+                    lo = m1;
+                }
+            }
+            double h = (lo + hi) / 2;
+            for (double cand : new double[]{h, around}) {
+                double l = length(from, new Pose(to.x(), to.y(), cand), rho);
                 if (l < best) {
                     best = l;
-                    bestHeading = k * TWO_PI / 360;
+                    bestHeading = cand;
                 }
             }
         }
