@@ -131,7 +131,7 @@ class CommandLineTest {
         Run r = run("bench", "--instances", "grid-25,mapping", "--budget", "200ms", "--backends", "native",
                 "--scenarios", TestScenarios.root().resolve("scenarios").toString());
         assertThat(r.code()).as(r.err()).isZero();
-        assertThat(r.out()).contains("| instance ").contains("| grid-25      |    25 |    3 | native  |").contains("| mapping ");
+        assertThat(r.out()).contains("| instance ").contains("| grid-25           |    25 |    3 | native  |").contains("| mapping ");
     }
 
     @Test
@@ -207,5 +207,17 @@ class CommandLineTest {
         assertThat(refused.err()).isEqualTo(out + ": cannot write the reports there: it holds notes.txt, which is not a report of a run:"
                 + " give an empty or a new folder" + System.lineSeparator());
         assertThat(out.resolve("summary.json")).exists();
+    }
+
+    @Test
+    void benchPlansBothTravelModelsSideBySideAndOnlyTheEmbeddedPlannerTakesTurns() {
+        Run r = run("bench", "--instances", "mapping", "--budget", "200ms", "--backends", "native,lpg", "--travel", "straight,turn-aware");
+        assertThat(r.code()).as(r.out() + r.err()).isZero();
+        assertThat(r.out()).containsPattern("\\| mapping +\\| +12 \\| +3 \\| native +\\| solved")
+                .containsPattern("\\| mapping\\+turns +\\| +12 \\| +3 \\| native +\\| solved");
+        if (r.out().contains("backend lpg")) {
+            assertThat(r.out()).containsPattern("\\| mapping\\+turns +\\| +12 \\| +3 \\| lpg +\\| cannot express");
+        }
+        assertThat(run("bench", "--travel", "curvy").err()).contains("unknown travel model \"curvy\" (known: straight, turn-aware)");
     }
 }
