@@ -110,11 +110,19 @@ public final class MapRenderer {
             Color c = Palette.color(i);
             g.setColor(Palette.light(c, 200));
             g.setStroke(new BasicStroke(2f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND, 1f, new float[]{8f, 6f}, 0f));
-            for (ExecutedPlan.Piece p : pieces) {
-                if (p.vehicleId().equals(id) && !(p.element() instanceof PlanElement.Wait)) {
-                    g.draw(new Line2D.Double(sx(p.element().from().x(), width), sy(p.element().from().y(), width),
-                            sx(p.element().to().x(), width), sy(p.element().to().y(), width)));
+            List<ExecutedPlan.Piece> mine = pieces.stream().filter(p -> p.vehicleId().equals(id)).toList();
+            for (int k = 0; k < mine.size(); k++) {
+                ExecutedPlan.Piece p = mine.get(k);
+                if (p.element() instanceof PlanElement.Wait) {
+                    continue;
                 }
+                List<Point> line = plannedLine(mine, k);
+                Path2D path = new Path2D.Double();
+                path.moveTo(sx(line.get(0).x(), width), sy(line.get(0).y(), width));
+                for (Point q : line.subList(1, line.size())) {
+                    path.lineTo(sx(q.x(), width), sy(q.y(), width));
+                }
+                g.draw(path);
             }
             List<RunRecord.Sample> tr = record.trajectories().getOrDefault(id, List.of());
             if (!tr.isEmpty()) {
@@ -260,5 +268,45 @@ public final class MapRenderer {
         }
         g.setColor(Color.DARK_GRAY);
         g.drawString("solid: flown, dashed: planned; grey lines and squares: tasks", x + 10, y);
+    }
+
+    /**
+     * The planned line of piece {@code k} of a vehicle's pieces: straight, or for a move of a
+     * fixed-wing planned with turn-aware travel from a known heading, the Dubins path it was
+     * planned along.
+     */
+    private List<Point> plannedLine(List<ExecutedPlan.Piece> mine, int k) {
+        PlanElement e = mine.get(k).element();
+        List<Point> straight = List.of(e.from(), e.to());
+        if (!(e instanceof PlanElement.Move)) {
+            return straight;
+        }
+        java.util.Optional<RunRecord.Replanning> rp = record.replannings().stream()
+                .filter(x -> x.generation() == mine.get(k).generation()).findFirst();
+        if (rp.isEmpty() || !rp.get().problem().travel().turnAware()) {
+            return straight;
+        }
+        double rho = rp.get().problem().vehicle(mine.get(k).vehicleId()).map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
+        double before = k > 0 ? flightHeading(mine.get(k - 1).element()) : Double.NaN;
+        double after = Double.NaN;
+        for (int j = k + 1; j < mine.size() && !(mine.get(j).element() instanceof PlanElement.Move); j++) {
+            if (mine.get(j).element() instanceof PlanElement.TaskStep) {
+                after = flightHeading(mine.get(j).element());
+                break;
+            }
+        }
+        if (rho <= 0 || Double.isNaN(before)) {
+            return straight;
+        }
+        org.uavta.planning.travel.Dubins.Pose a = org.uavta.planning.travel.Dubins.Pose.of(e.from(), before);
+        org.uavta.planning.travel.Dubins.Path path = Double.isNaN(after) ? org.uavta.planning.travel.Dubins.pathToPoint(a, e.to(), rho)
+                : org.uavta.planning.travel.Dubins.shortest(a, org.uavta.planning.travel.Dubins.Pose.of(e.to(), after), rho);
+        return path.sample(5);
+    }
+
+    /** The direction of a flight's step, NaN for anything else. */
+    private static double flightHeading(PlanElement e) {
+        return e instanceof PlanElement.TaskStep && e.from().distanceTo(e.to()) > 1e-9
+                ? Math.atan2(e.to().y() - e.from().y(), e.to().x() - e.from().x()) : Double.NaN;
     }
 }
