@@ -62,6 +62,8 @@ public final class Controller implements SimulationListener {
     private final Map<String, List<WayPoint>> remaining = new HashMap<>();
     private final Map<String, String> tracking = new HashMap<>();
     private final Map<String, Point> trackTarget = new HashMap<>();
+    /** When the hold of each visit being measured began (from its way-point's arrival). */
+    private final Map<String, AbsoluteTime> visitHoldStart = new HashMap<>();
     /** The vehicle executing each task that is executing. */
     private final Map<String, String> executingBy = new HashMap<>();
     private Optional<Plan> current = Optional.empty();
@@ -130,6 +132,10 @@ public final class Controller implements SimulationListener {
             if (wp.endsTask().isPresent() && !visit) {
                 complete(wp.endsTask().get(), v, e.arrivedAt());
             }
+            if (visit) {
+                // the visit's measurement runs from here: a plan applied during it keeps what is done
+                visitHoldStart.putIfAbsent(wp.startsTask().get(), e.holdStart());
+            }
             return;
         }
         List<WayPoint> rest = remaining.getOrDefault(v, new ArrayList<>());
@@ -138,7 +144,9 @@ public final class Controller implements SimulationListener {
             rest.subList(0, i + 1).clear();
         }
         if (visit) {
-            start(wp.startsTask().get(), v, e.holdStart());
+            AbsoluteTime began = visitHoldStart.getOrDefault(wp.startsTask().get(), e.holdStart());
+            visitHoldStart.remove(wp.startsTask().get());
+            start(wp.startsTask().get(), v, began.isAfter(e.holdStart()) ? e.holdStart() : began);
             complete(wp.endsTask().get(), v, e.doneAt());
         } else {
             wp.endsTask().ifPresent(t -> complete(t, v, e.arrivedAt()));
@@ -427,6 +435,7 @@ public final class Controller implements SimulationListener {
                     // interrupted: it starts again as the new plan says
                     model.setState(s.taskId(), TaskState.PENDING);
                     executingBy.remove(s.taskId());
+                    visitHoldStart.remove(s.taskId());
                 }
             }
         }
@@ -440,6 +449,8 @@ public final class Controller implements SimulationListener {
             }
         });
         abandon(now, plan, planned, keepExecuting);
+        // a visit being measured that the new plan does not let its vehicle finish starts afresh when it is done again
+        visitHoldStart.keySet().removeIf(t -> !keepExecuting.containsKey(t));
         for (String v : registered.keySet()) {
             if (tracking.containsKey(v)) {
                 continue;
@@ -456,7 +467,8 @@ public final class Controller implements SimulationListener {
                             wps.addAll(rest.subList(0, k));
                             // the old plan's next task and hold, merged into this way-point, are not kept
                             boolean visit = end.startsTask().equals(end.endsTask());
-                            wps.add(visit ? end : WayPoint.through(end.point(), end.height(), end.expectedAt()).withEnd(end.endsTask()));
+                            wps.add(visit ? rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
+                                    .withEnd(end.endsTask()));
                             from = end.point();
                             break;
                         }
@@ -502,6 +514,18 @@ public final class Controller implements SimulationListener {
         if (!closed.isEmpty()) {
             missed(now, closed, "abandoned after its window closed");
         }
+    }
+
+    /**
+     * A visit's way-point as it is sent again with a new plan that starts at {@code from}: the
+     * part of its hold already done by then is not held again.
+     */
+    private WayPoint rest(WayPoint visit, AbsoluteTime from) {
+        AbsoluteTime began = visitHoldStart.get(visit.startsTask().orElseThrow());
+        if (began == null || began.isAfter(from)) {
+            return visit;
+        }
+        return visit.withHoldSeconds(Math.max(0, visit.holdSeconds() - from.secondsSince(began)));
     }
 
     /** A vehicle's way-points of a plan: along the planned turns of a fixed-wing under turn-aware travel. */

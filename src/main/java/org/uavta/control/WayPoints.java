@@ -106,7 +106,11 @@ public final class WayPoints {
                         out.add(WayPoint.through(s.from(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                     }
                 } else {
-                    holdAt(out, at, s.from(), height, Optional.of(start), 0, s.taskId(), null);
+                    // a fixed-wing that follows its planned turns reaches a flight's start with the flight's heading;
+                    // told to hold there it would loiter and lose that heading: it holds only where the plan waits
+                    boolean waits = k > 0 && route.get(k - 1) instanceof PlanElement.Wait;
+                    Optional<AbsoluteTime> notBefore = curve != Curve.STRAIGHT && !waits && k > 0 ? Optional.empty() : Optional.of(start);
+                    holdAt(out, at, s.from(), height, notBefore, 0, s.taskId(), null);
                     out.add(WayPoint.through(s.to(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                 }
                 at = s.to();
