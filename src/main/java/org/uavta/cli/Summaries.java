@@ -37,7 +37,9 @@ final class Summaries {
                     l.generation(), l.atMs() / 1000.0, l.backend(), l.variant(), cost(l.costInterrupting()),
                     cost(l.costNonInterrupting()), l.planningMs(),
                     l.applied() ? "applied" : l.superseded() ? "superseded, cancelled" : "no plan",
-                    l.unassigned() > 0 ? ", " + l.unassigned() + (l.unassigned() == 1 ? " task" : " tasks") + " left out" : "");
+                    (l.unassigned() > 0 ? ", " + l.unassigned() + (l.unassigned() == 1 ? " task" : " tasks") + " left out" : "")
+                            + (l.churn().common() > 0 ? String.format(Locale.ROOT, "; of %d tasks in the plan before, %d moved, %d shifted",
+                            l.churn().common(), l.churn().moved(), l.churn().shifted()) : ""));
         }
     }
 

@@ -205,6 +205,7 @@ public final class ReportWriter {
             putCost(n, "costNonInterrupting", l.costNonInterrupting());
             n.put("planningMs", l.planningMs()).put("applied", l.applied()).put("superseded", l.superseded())
                     .put("unassigned", l.unassigned());
+            n.putObject("churn").put("common", l.churn().common()).put("moved", l.churn().moved()).put("shifted", l.churn().shifted());
         }
         return root;
     }

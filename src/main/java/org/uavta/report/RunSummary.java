@@ -91,10 +91,11 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
      * @param applied           whether applied
      * @param superseded        whether a newer replanning cancelled it
      * @param unassigned        tasks left out
+     * @param churn             for an applied plan, how much it changed the plan applied before it
      */
     public record ReplanningLine(long generation, long atMs, long offsetMs, String reason, String backend, String variant,
                                  double costInterrupting, double costNonInterrupting, long planningMs, boolean applied,
-                                 boolean superseded, int unassigned) {
+                                 boolean superseded, int unassigned, Churn churn) {
     }
 
     /** Whether every mission met its goal and every planning that was not superseded found a plan. */
@@ -141,10 +142,16 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
             vl.add(new VehicleLine(f.id(), f.type(), tasks, dist, busy, f.vehicle().payload().describe()));
         }
         List<ReplanningLine> rl = new ArrayList<>();
+        Optional<org.uavta.planning.Plan> before = Optional.empty();
         for (RunRecord.Replanning rp : r.replannings()) {
+            Churn churn = Churn.NONE;
+            if (rp.applied() && rp.plan().isPresent()) {
+                churn = before.map(b -> Churn.between(b, rp.plan().get())).orElse(Churn.NONE);
+                before = rp.plan();
+            }
             rl.add(new ReplanningLine(rp.generation(), rp.requestedAt().millis(), rp.offset().millis(), rp.reason(), rp.backend(),
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
-                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size()));
+                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size(), churn));
         }
         return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r));
     }
