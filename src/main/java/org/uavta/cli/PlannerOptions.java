@@ -58,6 +58,10 @@ final class PlannerOptions {
                     + " shortest paths of bounded curvature for fixed-wings (Dubins; hovering UAVs fly straight) (default: straight)")
     TravelModel travel;
 
+    @Option(names = "--warm-start", description = "the embedded planner starts each replanning from the plan being flown"
+            + " (what still fits, in its order) and inserts only the rest, instead of from scratch")
+    boolean warmStart;
+
     /** The travel model names. */
     static final class TravelNames implements Iterable<String> {
         @Override
@@ -179,6 +183,14 @@ final class PlannerOptions {
         if (travel.turnAware() && !(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
             throw new CommandLine.ParameterException(cmd, "--travel turn-aware: only the embedded planner plans with it, and "
                     + sel.how() + "; a PDDL problem holds one distance per pair of places (use --planner native, or --travel straight)");
+        }
+        if (warmStart) {
+            if (!(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
+                throw new CommandLine.ParameterException(cmd, "--warm-start: only the embedded planner starts from the plan being flown, and "
+                        + sel.how());
+            }
+            return new Backends.Selection(new org.uavta.planning.lns.NativeBackend(
+                    org.uavta.planning.lns.NativeOptions.builder().warmStart(true).build(), System::nanoTime), sel.how() + ", warm start", true);
         }
         return sel;
     }

@@ -33,6 +33,7 @@ public final class PlanningProblem {
     private final TravelModel travel;
     private final Map<String, ProblemVehicle> vehicleById;
     private final Map<String, ProblemTask> taskById;
+    private final Map<String, List<String>> initialRoutes;
 
     private PlanningProblem(Builder b) {
         this.name = b.name;
@@ -48,6 +49,18 @@ public final class PlanningProblem {
         tasks.forEach(t -> ts.put(t.id(), t));
         this.vehicleById = vs;
         this.taskById = ts;
+        Map<String, List<String>> ir = new LinkedHashMap<>();
+        b.initialRoutes.forEach((k, v) -> ir.put(k, List.copyOf(v)));
+        this.initialRoutes = java.util.Collections.unmodifiableMap(ir);
+    }
+
+    /**
+     * A plan to start from (a warm start): per vehicle, the tasks in the order it is to do them,
+     * usually those of the plan being flown; empty for none. A planner may ignore it, and must
+     * drop what no longer fits.
+     */
+    public Map<String, List<String>> initialRoutes() {
+        return initialRoutes;
     }
 
     /** A builder for a problem on {@code timeline}. */
@@ -109,7 +122,7 @@ public final class PlanningProblem {
 
     /** A builder holding this problem's contents. */
     public Builder toBuilder() {
-        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel);
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes);
         vehicles.forEach(b::vehicle);
         tasks.forEach(b::task);
         return b;
@@ -132,6 +145,7 @@ public final class PlanningProblem {
         private final Set<String> taskIds = new HashSet<>();
         private Objective objective = Objective.THESIS;
         private TravelModel travel = TravelModel.STRAIGHT_LINE;
+        private Map<String, List<String>> initialRoutes = Map.of();
 
         private Builder(String name, Timeline timeline) {
             this.name = Objects.requireNonNull(name, "name");
@@ -151,6 +165,12 @@ public final class PlanningProblem {
         }
 
         /** Sets the travel model (default straight lines). */
+        /** A plan to start from: per vehicle id, task ids in order (see {@link PlanningProblem#initialRoutes()}). */
+        public Builder initialRoutes(Map<String, List<String>> routes) {
+            this.initialRoutes = Objects.requireNonNull(routes, "routes");
+            return this;
+        }
+
         public Builder travel(TravelModel t) {
             this.travel = Objects.requireNonNull(t, "travel");
             return this;

@@ -108,6 +108,15 @@ public final class ProblemFactory {
                 non.task(pt);
             }
         }
+        // warm start: each vehicle's tasks in the order the plan being flown gives them
+        current.ifPresent(plan -> {
+            Map<String, List<String>> routes = new java.util.LinkedHashMap<>();
+            for (String v : plan.routes().keySet()) {
+                routes.put(v, plan.taskSteps(v).stream().map(PlanElement.TaskStep::taskId).toList());
+            }
+            intr.initialRoutes(routes);
+            non.initialRoutes(routes);
+        });
         return new ProblemPair(intr.build(), non.build(), done, executing);
     }
 

@@ -43,6 +43,9 @@ final class Instance {
     /** Per group of vehicles with one turn radius, pose-to-pose lengths, computed when first asked (NaN until then). */
     private final float[][] turnDist;
     private final ProblemVehicle[] groupVehicle;
+    /** Task index by id, vehicle index by id. */
+    final Map<String, Integer> taskIndex = new HashMap<>();
+    final Map<String, Integer> vehicleIndex = new HashMap<>();
     final int[] vStart;
     final int[] modeCount;
     final int[][] entry;
@@ -116,6 +119,12 @@ final class Instance {
                 capable[v][t] = pt.capable(vs.get(v));
                 durations[v * nT + t] = pt.duration(vs.get(v));
             }
+        }
+        for (int t = 0; t < nT; t++) {
+            taskIndex.put(ts.get(t).id(), t);
+        }
+        for (int v = 0; v < nV; v++) {
+            vehicleIndex.put(vs.get(v).id(), v);
         }
         nP = pts.size();
         points = pts.toArray(new Point[0]);

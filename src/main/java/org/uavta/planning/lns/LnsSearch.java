@@ -73,7 +73,9 @@ final class LnsSearch {
                 all[c++] = t;
             }
         }
-        recreate(cur, Arrays.copyOf(all, c), in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
+        // a warm start keeps what it can of the plan it is given, in its order; the rest is inserted
+        int[] rest = warmStart(cur, Arrays.copyOf(all, c));
+        recreate(cur, rest, in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
         boolean polishing = c <= opt.polishUpTo();
         RuinMix ruins = polishing ? RuinMix.ALL : RuinMix.LARGE;
         if (polishing) {
@@ -198,6 +200,62 @@ final class LnsSearch {
     /** Intra-route local search of the touched routes of {@code s}; whether anything changed. */
     boolean polish(Solution s) {
         return local.polish(s);
+    }
+
+    /**
+     * Places the tasks of {@link org.uavta.planning.PlanningProblem#initialRoutes()} on their
+     * vehicles in the order given, each in the direction that ends first, skipping any that the
+     * vehicle may not do or that would break its route; returns the tasks of {@code pending} not
+     * placed.
+     */
+    private int[] warmStart(Solution s, int[] pending) {
+        var hint = in.problem.initialRoutes();
+        if (!opt.warmStart() || hint.isEmpty()) {
+            return pending;
+        }
+        boolean[] want = new boolean[in.nT];
+        for (int t : pending) {
+            want[t] = true;
+        }
+        for (var e : hint.entrySet()) {
+            Integer v = in.vehicleIndex.get(e.getKey());
+            if (v == null) {
+                continue;
+            }
+            Route r = s.routes[v];
+            for (String id : e.getValue()) {
+                Integer t = in.taskIndex.get(id);
+                if (t == null || !want[t] || !in.capable[v][t] || r.endsWithTrack(in)) {
+                    continue;
+                }
+                int bestMode = -1;
+                double bestEnd = Double.POSITIVE_INFINITY;
+                for (int m = 0; m < in.modeCount[t]; m++) {
+                    r.insert(r.n, t, m);
+                    if (r.update(in, r.n - 1) && r.endTime < bestEnd) {
+                        bestEnd = r.endTime;
+                        bestMode = m;
+                    }
+                    r.removeAt(r.n - 1);
+                }
+                if (bestMode >= 0) {
+                    r.insert(r.n, t, bestMode);
+                    s.routeOf[t] = v;
+                    want[t] = false;
+                }
+                r.update(in, 0);
+            }
+            s.touched[v] = true;
+            s.reindex(v);
+        }
+        int k = 0;
+        int[] out = new int[pending.length];
+        for (int t : pending) {
+            if (want[t]) {
+                out[k++] = t;
+            }
+        }
+        return Arrays.copyOf(out, k);
     }
 
     /** The removed tasks plus those the solution had left out (they get another chance). */

@@ -31,17 +31,21 @@ package org.uavta.planning.lns;
  * @param tailNeighbours          for instances without local search during the search: each candidate better than the
  *                                best so far is first improved by exchanging route tails (2-opt*), cutting after a task
  *                                and joining it to one of its this many nearest tasks in another route; 0 never
+ * @param warmStart               whether the first plan starts from the problem's
+ *                                {@link org.uavta.planning.PlanningProblem#initialRoutes()} (the plan being flown) and
+ *                                inserts only the rest, instead of inserting every task afresh
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
                             double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
-                            double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours) {
+                            double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours,
+                            boolean warmStart) {
 
     /** The defaults, chosen on the thesis' grids and the generated instances (docs/history.md says how). */
     public static final NativeOptions DEFAULT = new Builder().minRemoved(2).maxRemoved(30).maxRemovedFraction(0.4)
             .maxStringLength(10).noise(0.15).startTemperature(0.01).endTemperature(0.0001).regretConstructionLimit(400)
             .polishWithin(0.0).scaleFrom(25).polishUpTo(200).heatAbove(100).heat(16.0).intensifyFrom(0.35).intensifyMaxRemoved(15)
-            .smoothMakespan(0.03).tailNeighbours(24).build();
+            .smoothMakespan(0.03).tailNeighbours(24).warmStart(false).build();
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -97,6 +101,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         b.intensifyMaxRemoved = intensifyMaxRemoved;
         b.smoothMakespan = smoothMakespan;
         b.tailNeighbours = tailNeighbours;
+        b.warmStart = warmStart;
         return b;
     }
 
@@ -134,6 +139,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         private int intensifyMaxRemoved;
         private double smoothMakespan;
         private int tailNeighbours;
+        private boolean warmStart;
 
         private Builder() {
         }
@@ -240,6 +246,12 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
             return this;
         }
 
+        /** See {@link NativeOptions#warmStart()}. */
+        public Builder warmStart(boolean value) {
+            this.warmStart = value;
+            return this;
+        }
+
         /**
          * The options.
          *
@@ -248,7 +260,8 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         public NativeOptions build() {
             return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
                     endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove,
-                    heat, intensifyFrom, intensifyMaxRemoved, smoothMakespan, tailNeighbours);
+                    heat, intensifyFrom, intensifyMaxRemoved, smoothMakespan, tailNeighbours,
+                    warmStart);
         }
     }
 }
