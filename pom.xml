@@ -72,6 +72,13 @@
       <artifactId>org.jfree.svg</artifactId>
       <version>5.0.6</version>
     </dependency>
+    <!-- WGS84 longitude/latitude for a scenario's local metres: a maintained projection library
+         instead of hand-written geodesy -->
+    <dependency>
+      <groupId>org.locationtech.proj4j</groupId>
+      <artifactId>proj4j</artifactId>
+      <version>1.4.1</version>
+    </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
@@ -81,6 +88,13 @@
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <!-- a real GeoJSON reader for the tests of plan.geojson -->
+    <dependency>
+      <groupId>org.locationtech.jts.io</groupId>
+      <artifactId>jts-io-common</artifactId>
+      <version>${jts.version}</version>
       <scope>test</scope>
     </dependency>
     <dependency>

@@ -234,11 +234,11 @@ public final class ReportWriter {
                 if (area != null) {
                     List<Point> ring = new ArrayList<>(area.vertices());
                     ring.add(ring.get(0));
-                    feature(fs, "Polygon", List.of(ring), Map.of("mission", m.id(), "kind", m.kind(), "role", "area"));
+                    feature(fs, s.frame(), "Polygon", List.of(ring), Map.of("mission", m.id(), "kind", m.kind(), "role", "area"));
                 } else if (m instanceof PatrolMission p) {
-                    feature(fs, "LineString", p.route(), Map.of("mission", m.id(), "kind", m.kind(), "role", "route"));
+                    feature(fs, s.frame(), "LineString", p.route(), Map.of("mission", m.id(), "kind", m.kind(), "role", "route"));
                 } else if (m instanceof TrackingMission t) {
-                    feature(fs, "Point", t.target(), Map.of("mission", m.id(), "kind", m.kind(), "role", "target"));
+                    feature(fs, s.frame(), "Point", t.target(), Map.of("mission", m.id(), "kind", m.kind(), "role", "target"));
                 }
             }
         }
@@ -248,9 +248,9 @@ public final class ReportWriter {
             Map<String, Object> props = Map.of("task", t.id(), "mission", t.missionId(), "kind", t.kind().name().toLowerCase(Locale.ROOT),
                     "role", "task");
             if (t.kind() == TaskKind.FLIGHT) {
-                feature(fs, "LineString", List.of(t.a(), t.b()), props);
+                feature(fs, s.frame(), "LineString", List.of(t.a(), t.b()), props);
             } else {
-                feature(fs, "Point", t.a(), props);
+                feature(fs, s.frame(), "Point", t.a(), props);
             }
         }
         Map<String, List<Point>> planned = new LinkedHashMap<>();
@@ -265,33 +265,36 @@ public final class ReportWriter {
         }
         planned.forEach((v, line) -> {
             if (line.size() >= 2) {
-                feature(fs, "LineString", line, Map.of("vehicle", v, "role", "planned path"));
+                feature(fs, s.frame(), "LineString", line, Map.of("vehicle", v, "role", "planned path"));
             }
         });
         r.trajectories().forEach((v, tr) -> {
             if (tr.size() >= 2) {
-                feature(fs, "LineString", tr.stream().map(RunRecord.Sample::point).toList(), Map.of("vehicle", v, "role", "flown trajectory"));
+                feature(fs, s.frame(), "LineString", tr.stream().map(RunRecord.Sample::point).toList(),
+                        Map.of("vehicle", v, "role", "flown trajectory"));
             }
         });
         return root;
     }
 
-    private static void feature(ArrayNode fs, String type, Object coords, Map<String, Object> props) {
+    /** A GeoJSON feature; its local points as WGS84 longitude/latitude (RFC 7946), to 1e-8 degree (about 1 mm). */
+    private static void feature(ArrayNode fs, org.uavta.scenario.GeoFrame frame, String type, Object coords, Map<String, Object> props) {
         ObjectNode f = fs.addObject();
         f.put("type", "Feature");
         ObjectNode g = f.putObject("geometry");
         g.put("type", type);
-        g.set("coordinates", JSON.valueToTree(coordinates(coords)));
+        g.set("coordinates", JSON.valueToTree(coordinates(coords, frame)));
         f.set("properties", JSON.valueToTree(props));
     }
 
-    private static Object coordinates(Object c) {
+    private static Object coordinates(Object c, org.uavta.scenario.GeoFrame frame) {
         if (c instanceof Point p) {
-            return List.of(p.x(), p.y());
+            double[] ll = frame.toLonLat(p);
+            return List.of(Math.rint(ll[0] * 1e8) / 1e8, Math.rint(ll[1] * 1e8) / 1e8);
         }
         List<Object> out = new ArrayList<>();
         for (Object o : (List<?>) c) {
-            out.add(coordinates(o));
+            out.add(coordinates(o, frame));
         }
         return out;
     }

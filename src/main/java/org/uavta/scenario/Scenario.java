@@ -19,9 +19,21 @@ import org.uavta.model.Constants;
  * @param fleet       the vehicles
  * @param events      the operator's actions, in time order
  * @param endAt       when the run stops at the latest; empty: when every task is done
+ * @param origin      where the local frame's origin is on the Earth, if the scenario says
  */
 public record Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
-                       List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt) {
+                       List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt, Optional<GeoFrame> origin) {
+
+    /** A scenario placed nowhere in particular ({@link GeoFrame#DEFAULT} for its maps). */
+    public Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
+                    List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt) {
+        this(name, description, world, constants, spawnAt, fleet, events, endAt, Optional.empty());
+    }
+
+    /** The frame that places it on the Earth: its origin, or {@link GeoFrame#DEFAULT}. */
+    public GeoFrame frame() {
+        return origin.orElse(GeoFrame.DEFAULT);
+    }
 
     public Scenario {
         Objects.requireNonNull(name, "name");
@@ -32,5 +44,6 @@ public record Scenario(String name, String description, WorldBounds world, Const
         fleet = List.copyOf(fleet);
         events = List.copyOf(events);
         Objects.requireNonNull(endAt, "endAt");
+        Objects.requireNonNull(origin, "origin");
     }
 }

@@ -75,6 +75,7 @@ public final class ScenarioLoader {
         String description = root.text("description", false).orElse("");
         UavTypeCatalog catalog = catalog(in, root, folder);
         WorldBounds world = root.field("world", false).flatMap(n -> world(in, n, root.path("world"))).orElse(WorldBounds.THESIS);
+        Optional<GeoFrame> origin = root.field("origin", false).flatMap(n -> origin(in, n, root.path("origin")));
         Constants constants = root.field("constants", false).flatMap(n -> constants(in, n, root.path("constants")))
                 .orElse(Constants.DEFAULT);
         Optional<Long> spawnAt = root.integer("spawnAt", true, 0);
@@ -108,7 +109,7 @@ public final class ScenarioLoader {
             return new LoadResult.Rejected<>(in.problems());
         }
         Scenario scenario = new Scenario(name.orElseThrow(), description, world, constants,
-                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis));
+                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis), origin);
         sizeCheck(in, scenario, missionPaths);
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
@@ -151,6 +152,16 @@ public final class ScenarioLoader {
             return null;
         }
         return ((LoadResult.Loaded<UavTypeCatalog>) r).value();
+    }
+
+    /** {@code {"lat": degrees north, "lon": degrees east}} (WGS84): where the local frame's origin is. */
+    private static Optional<GeoFrame> origin(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            var lat = o.number("lat", true, v -> v >= -80 && v <= 84, "in [-80, 84] degrees");
+            var lon = o.number("lon", true, v -> v >= -180 && v <= 180, "in [-180, 180] degrees");
+            o.done();
+            return lat.isPresent() && lon.isPresent() ? Optional.of(new GeoFrame(lat.get(), lon.get())) : Optional.empty();
+        });
     }
 
     private static Optional<WorldBounds> world(JsonInput in, JsonNode n, String path) {

@@ -1,0 +1,80 @@
+package org.uavta.report;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+import org.locationtech.jts.geom.GeometryCollection;
+import org.locationtech.jts.io.geojson.GeoJsonReader;
+import org.uavta.TestScenarios;
+import org.uavta.model.Point;
+import org.uavta.scenario.GeoFrame;
+import org.uavta.scenario.ScenarioLoader;
+import org.uavta.testkit.RunResult;
+import org.uavta.testkit.ScenarioRuns;
+
+/** plan.geojson is RFC 7946: WGS84 longitude/latitude that a GeoJSON reader gives back as the input within 1 cm. */
+class GeoJsonTest {
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void aScenarioWithAnOriginIsWrittenInLongitudeAndLatitudeAndReadsBackToItsMetres() throws Exception {
+        Path f = dir.resolve("placed.json");
+        Files.writeString(f, """
+                {"name": "placed", "origin": {"lat": 49.2, "lon": 16.6}, "spawnAt": 0, "endAt": 120000,
+                 "fleet": [{"id": "U1", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 0, "add": {"id": "ME1", "type": "measurement", "area": [[-300, -200], [400, -200], [400, 350], [-300, 350]],
+                                              "spacing": 350, "height": 20, "duration": 2}}]}
+                """);
+        RunResult r = ScenarioRuns.of(ScenarioLoader.load(f).orElseThrow()).iterations(100).run();
+        Path out = dir.resolve("out");
+        ReportWriter.write(out, r.scenario(), r.record(), r.summary());
+        Geometry all = new GeoJsonReader().read(Files.readString(out.resolve("plan.geojson")));
+        assertThat(all).isInstanceOf(GeometryCollection.class);
+        GeoFrame frame = r.scenario().frame();
+        assertThat(frame).isEqualTo(new GeoFrame(49.2, 16.6));
+        // the first feature is the mission's area, its ring closed
+        Coordinate[] ring = all.getGeometryN(0).getCoordinates();
+        Point[] input = {Point.of(-300, -200), Point.of(400, -200), Point.of(400, 350), Point.of(-300, 350), Point.of(-300, -200)};
+        assertThat(ring).hasSize(input.length);
+        for (int i = 0; i < ring.length; i++) {
+            assertThat(ring[i].x).as("longitude").isBetween(16.5, 16.7);
+            assertThat(ring[i].y).as("latitude").isBetween(49.1, 49.3);
+            Point back = frame.toLocal(ring[i].x, ring[i].y);
+            assertThat(back.distanceTo(input[i])).as("vertex %d", i).isLessThan(0.01);
+        }
+        // 700 m east at 49.2 N is about 700 / (111320 cos 49.2) degrees of longitude
+        assertThat(ring[1].x - ring[0].x).isCloseTo(700 / (111_320 * Math.cos(Math.toRadians(49.2))), within(2e-5));
+    }
+
+    @Test
+    void aScenarioWithoutAnOriginIsPlacedAtTheDefaultOrigin() {
+        GeoFrame f = TestScenarios.load("mapping").frame();
+        assertThat(f).isEqualTo(GeoFrame.DEFAULT);
+        double[] ll = f.toLonLat(Point.of(0, 0));
+        assertThat(ll[0]).isCloseTo(14.4378, within(1e-9));
+        assertThat(ll[1]).isCloseTo(50.0755, within(1e-9));
+        assertThat(f.toLocal(ll[0], ll[1]).distanceTo(Point.of(0, 0))).isLessThan(1e-6);
+    }
+
+    @Test
+    void anOriginOffTheMapIsAnInputErrorWithItsPath() throws Exception {
+        Path f = dir.resolve("bad.json");
+        Files.writeString(f, """
+                {"name": "bad", "origin": {"lat": 91, "lon": 16.6}, "spawnAt": 0,
+                 "fleet": [{"id": "U1", "type": "fast", "position": [0, 0]}], "events": []}
+                """);
+        var r = ScenarioLoader.load(f);
+        assertThat(r).isInstanceOf(org.uavta.scenario.LoadResult.Rejected.class);
+        assertThat(((org.uavta.scenario.LoadResult.Rejected<?>) r).problems()).singleElement().asString()
+                .isEqualTo(f + ": $.origin.lat: value 91 out of range: must be in [-80, 84] degrees");
+    }
+}
