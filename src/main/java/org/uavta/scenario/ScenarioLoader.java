@@ -76,15 +76,19 @@ public final class ScenarioLoader {
         UavTypeCatalog catalog = catalog(in, root, folder);
         WorldBounds world = root.field("world", false).flatMap(n -> world(in, n, root.path("world"))).orElse(WorldBounds.THESIS);
         Optional<GeoFrame> origin = root.field("origin", false).flatMap(n -> origin(in, n, root.path("origin")));
+        boolean originGiven = root.has("origin");
+        Crs crs = root.text("crs", false).flatMap(c -> Crs.read(in, c, root.path("crs"), origin, originGiven))
+                .orElse(Crs.LOCAL);
         Constants constants = root.field("constants", false).flatMap(n -> constants(in, n, root.path("constants")))
                 .orElse(Constants.DEFAULT);
         Optional<Long> spawnAt = root.integer("spawnAt", true, 0);
         Optional<Long> endAt = root.integer("endAt", false, 0);
         List<FleetEntry> fleet = root.field("fleet", true)
-                .map(n -> fleet(in, n, root.path("fleet"), catalog, world)).orElse(List.of());
+                .map(n -> fleet(in, n, root.path("fleet"), catalog, world, crs)).orElse(List.of());
         Map<String, String> missionPaths = new HashMap<>();
         List<ScenarioEvent> events = root.field("events", true)
-                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet)))
+                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet),
+                        new MissionCrs(crs, origin, originGiven)))
                 .orElse(List.of());
         root.done();
         if (endAt.isPresent() && spawnAt.isPresent() && endAt.get() <= spawnAt.get()) {
@@ -204,7 +208,7 @@ public final class ScenarioLoader {
         });
     }
 
-    private static List<FleetEntry> fleet(JsonInput in, JsonNode n, String path, UavTypeCatalog catalog, WorldBounds world) {
+    private static List<FleetEntry> fleet(JsonInput in, JsonNode n, String path, UavTypeCatalog catalog, WorldBounds world, Crs crs) {
         List<FleetEntry> out = new ArrayList<>();
         Set<String> ids = new HashSet<>();
         List<JsonNode> items = in.array(n, path).orElse(List.of());
@@ -216,7 +220,7 @@ public final class ScenarioLoader {
             in.object(items.get(i), p).ifPresent(o -> {
                 Optional<String> id = o.text("id", true);
                 Optional<String> typeName = o.text("type", true);
-                Optional<Point> pos = o.field("position", true).flatMap(v -> point(in, v, o.path("position")));
+                Optional<Point> pos = o.field("position", true).flatMap(v -> point(in, v, o.path("position"), crs));
                 Optional<Double> endurance = o.number("endurance", false, v -> v >= 0, ">= 0 s");
                 boolean overrides = o.has("payload");
                 Optional<Payload> payload = o.field("payload", false).flatMap(v -> UavTypeCatalog.readPayload(in, v, o.path("payload")));
@@ -253,7 +257,7 @@ public final class ScenarioLoader {
     }
 
     private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths,
-                                              Vocabulary words) {
+                                              Vocabulary words, MissionCrs crsOf) {
         List<ScenarioEvent> out = new ArrayList<>();
         Map<String, Long> addedAt = new HashMap<>();
         Map<String, Integer> autoIds = new HashMap<>();
@@ -290,7 +294,7 @@ public final class ScenarioLoader {
                                     + "): a mission needs the fleet in the air");
                         }
                     });
-                    m.flatMap(mn -> mission(in, mn, o.path("add"), autoIds, words)).ifPresent(mission -> {
+                    m.flatMap(mn -> mission(in, mn, o.path("add"), autoIds, words, crsOf)).ifPresent(mission -> {
                         if (addedAt.containsKey(mission.id())) {
                             in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
                         } else if (at.isPresent()) {
@@ -317,8 +321,15 @@ public final class ScenarioLoader {
         return out;
     }
 
-    private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds, Vocabulary words) {
+    private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds, Vocabulary words,
+                                             MissionCrs crsOf) {
         return in.object(n, path).flatMap(o -> {
+            boolean asksCrs = o.has("crs");
+            Optional<Crs> own = o.text("crs", false).flatMap(c -> Crs.read(in, c, o.path("crs"), crsOf.origin(), crsOf.originGiven()));
+            if (asksCrs && own.isEmpty()) {
+                return Optional.empty();
+            }
+            Crs crs = own.orElse(crsOf.scenario());
             Optional<String> kind = o.text("type", true);
             Optional<String> givenId = o.text("id", false);
             if (kind.isPresent() && !KINDS.contains(kind.get())) {
@@ -331,20 +342,20 @@ public final class ScenarioLoader {
             String id = givenId.orElseGet(() -> autoId(kind.get(), autoIds));
             Optional<Mission> m = switch (kind.get()) {
                 case "mapping" -> {
-                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area"), crs));
                     var rez = o.number("rez", true, v -> v > 0, "> 0");
                     yield build(in, path, () -> new MappingMission(id, area.orElseThrow(), rez.orElseThrow()),
                             area.isPresent() && rez.isPresent());
                 }
                 case "search" -> {
-                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area"), crs));
                     var rez = o.number("rez", true, v -> v > 0, "> 0");
                     var start = o.integer("start", true, 0);
                     yield build(in, path, () -> new SearchMission(id, area.orElseThrow(), rez.orElseThrow(),
                             AbsoluteTime.ofMillis(start.orElseThrow())), area.isPresent() && rez.isPresent() && start.isPresent());
                 }
                 case "tracking" -> {
-                    var target = o.field("target", true).flatMap(a -> point(in, a, o.path("target")));
+                    var target = o.field("target", true).flatMap(a -> point(in, a, o.path("target"), crs));
                     var vMin = o.number("vMin", true, v -> v >= 0, ">= 0 m/s");
                     var vMax = o.number("vMax", true, v -> v >= 0, ">= 0 m/s");
                     var deadline = o.integer("deadline", false, 0);
@@ -353,14 +364,14 @@ public final class ScenarioLoader {
                             target.isPresent() && vMin.isPresent() && vMax.isPresent());
                 }
                 case "patrol" -> {
-                    var route = o.field("route", true).flatMap(a -> route(in, a, o.path("route")));
+                    var route = o.field("route", true).flatMap(a -> route(in, a, o.path("route"), crs));
                     var height = o.number("height", true, v -> v >= 0, ">= 0 m");
                     var period = o.number("period", true, v -> v > 0, "> 0 s");
                     yield build(in, path, () -> new PatrolMission(id, route.orElseThrow(), height.orElseThrow(), period.orElseThrow()),
                             route.isPresent() && height.isPresent() && period.isPresent());
                 }
                 default -> {
-                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area")));
+                    var area = o.field("area", true).flatMap(a -> area(in, a, o.path("area"), crs));
                     var spacing = o.number("spacing", true, v -> v > 0, "> 0 m");
                     var height = o.number("height", true, v -> v >= 0, ">= 0 m");
                     var duration = o.number("duration", true, v -> v > 0, "> 0 s");
@@ -377,6 +388,41 @@ public final class ScenarioLoader {
             }
             return req.isEmpty() ? m : m.map(x -> x.withRequires(req.get()));
         });
+    }
+
+    /**
+     * How a file gives its points: {@code "local"} (x east, y north metres from the origin; the
+     * default) or {@code "WGS84"} ([longitude, latitude] degrees, GeoJSON's order, projected through
+     * the scenario's {@link GeoFrame}, which then must be given).
+     */
+    record Crs(Optional<GeoFrame> frame) {
+        static final Crs LOCAL = new Crs(Optional.empty());
+        static final List<String> NAMES = List.of("local", "WGS84");
+
+        String pointShape() {
+            return frame.isPresent() ? "[lon, lat]" : "[x, y]";
+        }
+
+        static Optional<Crs> read(JsonInput in, String name, String path, Optional<GeoFrame> origin, boolean originGiven) {
+            if (name.equals("local")) {
+                return Optional.of(LOCAL);
+            }
+            if (!name.equals("WGS84")) {
+                in.report(path, "unknown crs \"" + name + "\" (known: " + String.join(", ", NAMES) + ")");
+                return Optional.empty();
+            }
+            if (origin.isEmpty()) {
+                if (!originGiven) {
+                    in.report(path, "crs \"WGS84\" needs the scenario's \"origin\" {\"lat\", \"lon\"}: the local frame the planner works in is centred there");
+                }
+                return Optional.empty();
+            }
+            return Optional.of(new Crs(origin));
+        }
+    }
+
+    /** What a mission's own {@code crs} is read against: the scenario's crs and origin. */
+    record MissionCrs(Crs scenario, Optional<GeoFrame> origin, boolean originGiven) {
     }
 
     /** The sensor kinds and equipment names the scenario's UAV types and fleet declare. */
@@ -466,17 +512,22 @@ public final class ScenarioLoader {
         }
     }
 
-    private static Optional<Point> point(JsonInput in, JsonNode n, String path) {
+    private static Optional<Point> point(JsonInput in, JsonNode n, String path, Crs crs) {
         if (n == null || !n.isArray() || n.size() != 2) {
-            in.report(path, "expected a point [x, y], got " + JsonInput.show(n));
+            in.report(path, "expected a point " + crs.pointShape() + ", got " + JsonInput.show(n));
             return Optional.empty();
+        }
+        if (crs.frame().isPresent()) {
+            var lon = in.number(n.get(0), path + "[0]", v -> v >= -180 && v <= 180, "a longitude in [-180, 180] degrees");
+            var lat = in.number(n.get(1), path + "[1]", v -> v >= -90 && v <= 90, "a latitude in [-90, 90] degrees");
+            return lon.isPresent() && lat.isPresent() ? Optional.of(crs.frame().get().toLocal(lon.get(), lat.get())) : Optional.empty();
         }
         var x = in.number(n.get(0), path + "[0]", v -> true, "a number");
         var y = in.number(n.get(1), path + "[1]", v -> true, "a number");
         return x.isPresent() && y.isPresent() ? Optional.of(Point.of(x.get(), y.get())) : Optional.empty();
     }
 
-    private static Optional<List<Point>> route(JsonInput in, JsonNode n, String path) {
+    private static Optional<List<Point>> route(JsonInput in, JsonNode n, String path, Crs crs) {
         Optional<List<JsonNode>> items = in.array(n, path);
         if (items.isEmpty()) {
             return Optional.empty();
@@ -484,7 +535,7 @@ public final class ScenarioLoader {
         List<Point> pts = new ArrayList<>();
         boolean ok = true;
         for (int i = 0; i < items.get().size(); i++) {
-            Optional<Point> p = point(in, items.get().get(i), path + "[" + i + "]");
+            Optional<Point> p = point(in, items.get().get(i), path + "[" + i + "]", crs);
             ok &= p.isPresent();
             p.ifPresent(pts::add);
         }
@@ -495,8 +546,11 @@ public final class ScenarioLoader {
         return ok ? Optional.of(pts) : Optional.empty();
     }
 
-    /** An area: the thesis' bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...]. */
-    private static Optional<Area> area(JsonInput in, JsonNode n, String path) {
+    /**
+     * An area: the thesis' bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...]; in WGS84 a box
+     * [lon1, lat1, lon2, lat2] becomes the polygon of its four projected corners.
+     */
+    private static Optional<Area> area(JsonInput in, JsonNode n, String path, Crs crs) {
         if (n != null && n.isArray() && n.size() == 4 && n.get(0).isNumber()) {
             double[] v = new double[4];
             for (int i = 0; i < 4; i++) {
@@ -507,13 +561,22 @@ public final class ScenarioLoader {
                 v[i] = d.get();
             }
             if (!(v[0] < v[2]) || !(v[1] < v[3])) {
-                in.report(path, "bounding box " + n + " needs x1 < x2 and y1 < y2");
+                in.report(path, "bounding box " + n + (crs.frame().isPresent() ? " needs lon1 < lon2 and lat1 < lat2" : " needs x1 < x2 and y1 < y2"));
                 return Optional.empty();
+            }
+            if (crs.frame().isPresent()) {
+                if (v[0] < -180 || v[2] > 180 || v[1] < -90 || v[3] > 90) {
+                    in.report(path, "bounding box " + n + " needs longitudes in [-180, 180] and latitudes in [-90, 90] degrees");
+                    return Optional.empty();
+                }
+                GeoFrame f = crs.frame().get();
+                return Optional.of(new Area(List.of(f.toLocal(v[0], v[1]), f.toLocal(v[2], v[1]), f.toLocal(v[2], v[3]),
+                        f.toLocal(v[0], v[3]))));
             }
             return Optional.of(Area.rectangle(v[0], v[1], v[2], v[3]));
         }
         if (n != null && n.isArray() && n.size() > 0 && n.get(0).isArray()) {
-            Optional<List<Point>> pts = route(in, n, path);
+            Optional<List<Point>> pts = route(in, n, path, crs);
             if (pts.isEmpty()) {
                 return Optional.empty();
             }
@@ -528,7 +591,9 @@ public final class ScenarioLoader {
             }
             return Optional.of(new Area(v));
         }
-        in.report(path, "expected a bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...], got " + JsonInput.show(n));
+        in.report(path, crs.frame().isPresent()
+                ? "expected a bounding box [lon1, lat1, lon2, lat2] or a polygon [[lon, lat], ...], got " + JsonInput.show(n)
+                : "expected a bounding box [x1, y1, x2, y2] or a polygon [[x, y], ...], got " + JsonInput.show(n));
         return Optional.empty();
     }
 }

@@ -16,6 +16,7 @@ import org.uavta.TestScenarios;
 import org.uavta.model.Point;
 import org.uavta.scenario.GeoFrame;
 import org.uavta.scenario.ScenarioLoader;
+import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
 
@@ -53,6 +54,27 @@ class GeoJsonTest {
         }
         // 700 m east at 49.2 N is about 700 / (111320 cos 49.2) degrees of longitude
         assertThat(ring[1].x - ring[0].x).isCloseTo(700 / (111_320 * Math.cos(Math.toRadians(49.2))), within(2e-5));
+    }
+
+    /** prague.json gives its points in lon/lat: plan.geojson gives the same lon/lat back, within 1 cm. */
+    @Test
+    void longitudeAndLatitudeGivenInTheScenarioComeBackInTheGeoJson() throws Exception {
+        Path scenario = TestScenarios.path("prague");
+        RunResult r = ScenarioRuns.of(scenario).iterations(100).run();
+        RunAssert.assertThat(r).everyPlanIsValid().everyMissionMetItsGoal();
+        Path out = dir.resolve("out");
+        ReportWriter.write(out, r.scenario(), r.record(), r.summary());
+        Coordinate[] ring = new GeoJsonReader().read(Files.readString(out.resolve("plan.geojson"))).getGeometryN(0).getCoordinates();
+        com.fasterxml.jackson.databind.JsonNode area = new com.fasterxml.jackson.databind.ObjectMapper().readTree(scenario.toFile())
+                .at("/events/0/add/area");
+        assertThat(ring).hasSize(area.size() + 1);
+        GeoFrame frame = r.scenario().frame();
+        for (int i = 0; i < ring.length; i++) {
+            com.fasterxml.jackson.databind.JsonNode given = area.get(i % area.size());
+            Point a = frame.toLocal(given.get(0).asDouble(), given.get(1).asDouble());
+            Point b = frame.toLocal(ring[i].x, ring[i].y);
+            assertThat(b.distanceTo(a)).as("vertex %d", i).isLessThan(0.01);
+        }
     }
 
     @Test
