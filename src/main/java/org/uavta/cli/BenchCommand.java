@@ -86,6 +86,10 @@ final class BenchCommand implements Callable<Integer> {
             "plans: completion minus planned end, median, 90th percentile and maximum, over all completions and per UAV type"})
     boolean drift;
 
+    @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
+            "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
+    boolean airspace;
+
     @Option(names = "--drift-iterations", paramLabel = "N", defaultValue = "3000",
             description = "with --drift: iteration budget of each planning (default: ${DEFAULT-VALUE})")
     long driftIterations;
@@ -96,6 +100,9 @@ final class BenchCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         if (drift) {
             return driftTable(out, err);
+        }
+        if (airspace) {
+            return org.uavta.bench.AirspaceBench.table(out, seed) ? 0 : Main.EXIT_FAILED;
         }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {
