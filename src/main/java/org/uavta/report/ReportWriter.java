@@ -47,7 +47,7 @@ import org.uavta.scenario.ScenarioEvent;
 /**
  * Writes the reports of a run into a folder: {@code map.svg}, {@code map.png},
  * {@code timeline.svg}, {@code timeline.png}, {@code plan-K.json} for each replanning,
- * {@code events.jsonl}, {@code summary.json}, {@code plan.geojson} and {@code report.html}.
+ * {@code events.jsonl}, {@code summary.json}, {@code plan.geojson}, {@code plan.kml} and {@code report.html}.
  * GeoJSON coordinates are the scenario's local metres (x east, y north), not WGS84.
  */
 public final class ReportWriter {
@@ -112,13 +112,14 @@ public final class ReportWriter {
         out.add(events);
         out.add(writeString(dir.resolve("summary.json"), JSON.writeValueAsString(summaryTree(summary))));
         out.add(writeString(dir.resolve("plan.geojson"), JSON.writeValueAsString(geoJson(s, r))));
+        out.add(writeString(dir.resolve("plan.kml"), KmlWriter.kml(s, r, plannedPaths(r))));
         out.add(writeString(dir.resolve("report.html"), html(s, summary)));
         return out;
     }
 
     /** Names of the files {@link #write} writes. */
     private static final java.util.regex.Pattern REPORT_FILE = java.util.regex.Pattern.compile(
-            "map\\.(svg|png)|timeline\\.(svg|png)|plan-\\d+\\.json|events\\.jsonl|summary\\.json|plan\\.geojson|report\\.html");
+            "map\\.(svg|png)|timeline\\.(svg|png)|plan-\\d+\\.json|events\\.jsonl|summary\\.json|plan\\.geojson|plan\\.kml|report\\.html");
 
     /**
      * Makes {@code dir} ready for a run's reports: it is created if missing, and the reports of
@@ -253,17 +254,7 @@ public final class ReportWriter {
                 feature(fs, s.frame(), "Point", t.a(), props);
             }
         }
-        Map<String, List<Point>> planned = new LinkedHashMap<>();
-        for (ExecutedPlan.Piece p : ExecutedPlan.of(r)) {
-            if (!(p.element() instanceof PlanElement.Wait)) {
-                List<Point> line = planned.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>());
-                if (line.isEmpty() || !line.get(line.size() - 1).equals(p.element().from())) {
-                    line.add(p.element().from());
-                }
-                line.add(p.element().to());
-            }
-        }
-        planned.forEach((v, line) -> {
+        plannedPaths(r).forEach((v, line) -> {
             if (line.size() >= 2) {
                 feature(fs, s.frame(), "LineString", line, Map.of("vehicle", v, "role", "planned path"));
             }
@@ -275,6 +266,21 @@ public final class ReportWriter {
             }
         });
         return root;
+    }
+
+    /** By vehicle: the path of the plan it flew (the pieces of each plan up to the next applied one), waits left out. */
+    static Map<String, List<Point>> plannedPaths(RunRecord r) {
+        Map<String, List<Point>> planned = new LinkedHashMap<>();
+        for (ExecutedPlan.Piece p : ExecutedPlan.of(r)) {
+            if (!(p.element() instanceof PlanElement.Wait)) {
+                List<Point> line = planned.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>());
+                if (line.isEmpty() || !line.get(line.size() - 1).equals(p.element().from())) {
+                    line.add(p.element().from());
+                }
+                line.add(p.element().to());
+            }
+        }
+        return planned;
     }
 
     /** A GeoJSON feature; its local points as WGS84 longitude/latitude (RFC 7946), to 1e-8 degree (about 1 mm). */
@@ -346,7 +352,7 @@ public final class ReportWriter {
         }
         b.append("</table>\n<h2>Map</h2>\n<img src=\"map.svg\" alt=\"map of the run\">\n<h2>Timeline</h2>\n"
                 + "<img src=\"timeline.svg\" alt=\"timeline of the run\">\n<p>Files: <a href=\"summary.json\">summary.json</a>, "
-                + "<a href=\"events.jsonl\">events.jsonl</a>, <a href=\"plan.geojson\">plan.geojson</a>, plan-K.json per replanning.</p>\n"
+                + "<a href=\"events.jsonl\">events.jsonl</a>, <a href=\"plan.geojson\">plan.geojson</a>, <a href=\"plan.kml\">plan.kml</a>, plan-K.json per replanning.</p>\n"
                 + "</body></html>\n");
         return b.toString();
     }
