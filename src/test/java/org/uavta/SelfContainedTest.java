@@ -1,4 +1,4 @@
-package org.uavta.build;
+package org.uavta;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -12,7 +12,6 @@ import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.TestScenarios;
 
 /**
  * The repository stands alone: no source, build or CI file reads a folder beside the clone,
