@@ -79,7 +79,8 @@ final class PlannerOptions {
                     return t;
                 }
             }
-            throw new CommandLine.TypeConversionException("unknown travel model \"" + value + "\" (known: straight, turn-aware)");
+            throw new CommandLine.TypeConversionException("unknown travel model \"" + value + "\" (known: "
+                    + String.join(", ", new TravelNames()) + ")");
         }
     }
 

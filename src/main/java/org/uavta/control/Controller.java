@@ -539,10 +539,7 @@ public final class Controller implements SimulationListener {
             if (Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
                 return List.of();   // the heading it leaves with is not known: it turns as it must
             }
-            org.uavta.planning.travel.Dubins.Pose start = org.uavta.planning.travel.Dubins.Pose.of(a, ha);
-            org.uavta.planning.travel.Dubins.Path path = Double.isNaN(hb) ? org.uavta.planning.travel.Dubins.pathToPoint(start, b, rho)
-                    : org.uavta.planning.travel.Dubins.shortest(start, org.uavta.planning.travel.Dubins.Pose.of(b, hb), rho);
-            List<Point> pts = path.sample(CURVE_STEP_M);
+            List<Point> pts = org.uavta.planning.travel.Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M);
             return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
         };
         return WayPoints.of(plan.route(v), plan.timeline(), from, pv.get().startHeading(), this::heightOf, this::isVisit, curve);

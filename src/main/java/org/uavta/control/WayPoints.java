@@ -115,7 +115,7 @@ public final class WayPoints {
                 }
                 at = s.to();
                 heading = Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
-                        : Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
+                        : s.from().headingTo(s.to());
             }
         }
         return out;
@@ -127,7 +127,7 @@ public final class WayPoints {
             PlanElement e = route.get(k);
             if (e instanceof PlanElement.TaskStep s) {
                 return Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
-                        : Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
+                        : s.from().headingTo(s.to());
             }
             if (!(e instanceof PlanElement.Wait)) {
                 return Double.NaN;

@@ -29,16 +29,24 @@ public sealed interface Mission permits MappingMission, SearchMission, TrackingM
         return this instanceof SearchMission ? 5.0 : 1.0;
     }
 
-    /** The points that place the mission: its area's vertices, its route, or its target. */
-    default java.util.List<Point> geometry() {
+    /** The area of a mapping, search or measurement mission; empty for a patrol or a tracking. */
+    default java.util.Optional<Area> coveredArea() {
         if (this instanceof MappingMission m) {
-            return m.area().vertices();
+            return java.util.Optional.of(m.area());
         }
         if (this instanceof SearchMission m) {
-            return m.area().vertices();
+            return java.util.Optional.of(m.area());
         }
         if (this instanceof MeasurementMission m) {
-            return m.area().vertices();
+            return java.util.Optional.of(m.area());
+        }
+        return java.util.Optional.empty();
+    }
+
+    /** The points that place the mission: its area's vertices, its route, or its target. */
+    default java.util.List<Point> geometry() {
+        if (coveredArea().isPresent()) {
+            return coveredArea().get().vertices();
         }
         if (this instanceof PatrolMission m) {
             return m.route();

@@ -24,6 +24,11 @@ public record Point(double x, double y) {
         return Math.hypot(x - o.x, y - o.y);
     }
 
+    /** The direction from here to {@code o}, radians counter-clockwise from east (x), in (-pi, pi]. */
+    public double headingTo(Point o) {
+        return Math.atan2(o.y - y, o.x - x);
+    }
+
     @Override
     public String toString() {
         return String.format(java.util.Locale.ROOT, "(%.1f, %.1f)", x, y);

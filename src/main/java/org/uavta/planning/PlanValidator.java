@@ -117,7 +117,7 @@ public final class PlanValidator {
     private static double headingAfter(PlanningProblem problem, PlanElement e) {
         if (e instanceof PlanElement.TaskStep s && problem.task(s.taskId()).filter(t -> t.kind() == TaskKind.FLIGHT).isPresent()
                 && s.from().distanceTo(s.to()) > 0) {
-            return Math.atan2(s.to().y() - s.from().y(), s.to().x() - s.from().x());
+            return s.from().headingTo(s.to());
         }
         return Double.NaN;
     }

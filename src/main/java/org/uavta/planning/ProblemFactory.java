@@ -193,7 +193,7 @@ public final class ProblemFactory {
             double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
             e.position = Point.of(el.from().x() + f * (el.to().x() - el.from().x()), el.from().y() + f * (el.to().y() - el.from().y()));
             if (el.from().distanceTo(el.to()) > 1e-9 && !(el instanceof PlanElement.Wait)) {
-                e.heading = Math.atan2(el.to().y() - el.from().y(), el.to().x() - el.from().x());
+                e.heading = el.from().headingTo(el.to());
             }
             if (taskId != null && task.isPresent()) {
                 e.executing = taskId;

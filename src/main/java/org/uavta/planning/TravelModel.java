@@ -49,7 +49,7 @@ public interface TravelModel {
             if (Double.isNaN(headingA)) {
                 // leaving a loiter (or a start of unknown heading): the heading it leaves with is where the
                 // hold happened to end, so plan for the worst, facing away from where it goes next
-                headingA = Math.atan2(b.y() - a.y(), b.x() - a.x()) + Math.PI;
+                headingA = a.headingTo(b) + Math.PI;
             }
             if (freeB) {
                 return Dubins.toPoint(Dubins.Pose.of(a, headingA), b, rho);

@@ -14,12 +14,9 @@ import javax.xml.stream.XMLStreamWriter;
 
 import org.uavta.control.RunRecord;
 import org.uavta.model.Area;
-import org.uavta.model.MappingMission;
-import org.uavta.model.MeasurementMission;
 import org.uavta.model.Mission;
 import org.uavta.model.PatrolMission;
 import org.uavta.model.Point;
-import org.uavta.model.SearchMission;
 import org.uavta.model.TrackingMission;
 import org.uavta.scenario.GeoFrame;
 import org.uavta.scenario.Scenario;
@@ -88,8 +85,7 @@ final class KmlWriter {
     }
 
     private static void mission(XMLStreamWriter w, GeoFrame f, Mission m) throws XMLStreamException {
-        Area area = m instanceof MappingMission x ? x.area() : m instanceof SearchMission y ? y.area()
-                : m instanceof MeasurementMission z ? z.area() : null;
+        Area area = m.coveredArea().orElse(null);
         String name = m.id() + " (" + m.kind() + ")";
         if (area != null) {
             placemark(w, name, "mission");

@@ -189,8 +189,7 @@ public final class MapRenderer {
 
     private void drawMission(Graphics2D g, int w, Mission m) {
         Color c = missionColor(m);
-        Area area = m instanceof MappingMission a ? a.area() : m instanceof SearchMission s ? s.area()
-                : m instanceof MeasurementMission ms ? ms.area() : null;
+        Area area = m.coveredArea().orElse(null);
         if (area != null) {
             Path2D poly = new Path2D.Double();
             List<Point> v = area.vertices();
@@ -298,15 +297,12 @@ public final class MapRenderer {
         if (rho <= 0 || Double.isNaN(before)) {
             return straight;
         }
-        org.uavta.planning.travel.Dubins.Pose a = org.uavta.planning.travel.Dubins.Pose.of(e.from(), before);
-        org.uavta.planning.travel.Dubins.Path path = Double.isNaN(after) ? org.uavta.planning.travel.Dubins.pathToPoint(a, e.to(), rho)
-                : org.uavta.planning.travel.Dubins.shortest(a, org.uavta.planning.travel.Dubins.Pose.of(e.to(), after), rho);
-        return path.sample(5);
+        return org.uavta.planning.travel.Dubins.between(e.from(), before, e.to(), after, rho).sample(5);
     }
 
     /** The direction of a flight's step, NaN for anything else. */
     private static double flightHeading(PlanElement e) {
         return e instanceof PlanElement.TaskStep && e.from().distanceTo(e.to()) > 1e-9
-                ? Math.atan2(e.to().y() - e.from().y(), e.to().x() - e.from().x()) : Double.NaN;
+                ? e.from().headingTo(e.to()) : Double.NaN;
     }
 }

@@ -30,12 +30,9 @@ import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Area;
-import org.uavta.model.MappingMission;
-import org.uavta.model.MeasurementMission;
 import org.uavta.model.Mission;
 import org.uavta.model.PatrolMission;
 import org.uavta.model.Point;
-import org.uavta.model.SearchMission;
 import org.uavta.model.TrackingMission;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.PlanJson;
@@ -230,8 +227,7 @@ public final class ReportWriter {
         for (ScenarioEvent e : s.events()) {
             if (e instanceof ScenarioEvent.AddMission a) {
                 Mission m = a.mission();
-                Area area = m instanceof MappingMission x ? x.area() : m instanceof SearchMission y ? y.area()
-                        : m instanceof MeasurementMission z ? z.area() : null;
+                Area area = m.coveredArea().orElse(null);
                 if (area != null) {
                     List<Point> ring = new ArrayList<>(area.vertices());
                     ring.add(ring.get(0));

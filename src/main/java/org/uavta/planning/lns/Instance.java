@@ -99,7 +99,7 @@ final class Instance {
             ProblemTask pt = ts.get(t);
             flight[t] = pt.kind() == TaskKind.FLIGHT;
             track[t] = pt.kind() == TaskKind.TRACK;
-            double forward = flight[t] && turnAware ? Math.atan2(pt.b().y() - pt.a().y(), pt.b().x() - pt.a().x()) : Double.NaN;
+            double forward = flight[t] && turnAware ? pt.a().headingTo(pt.b()) : Double.NaN;
             int a = indexOf(pt.a(), forward, index, pts, hds);
             int b = indexOf(pt.b(), forward, index, pts, hds);
             if (flight[t] && pt.reversible()) {

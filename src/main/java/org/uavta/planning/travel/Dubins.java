@@ -171,6 +171,15 @@ public final class Dubins {
         return pathToPoint(from, to, rho).length();
     }
 
+    /**
+     * The path a fixed-wing flies from {@code a}, heading {@code ha}, to {@code b}: to the pose
+     * ({@code b}, {@code hb}), or with any final heading when {@code hb} is NaN.
+     */
+    public static Path between(Point a, double ha, Point b, double hb, double rho) {
+        Pose start = Pose.of(a, ha);
+        return Double.isNaN(hb) ? pathToPoint(start, b, rho) : shortest(start, Pose.of(b, hb), rho);
+    }
+
     /** The path {@link #toPoint} measures: the shortest Dubins path to the best final heading it finds. */
     public static Path pathToPoint(Pose from, Point to, double rho) {
         double bestHeading = Double.NaN;
