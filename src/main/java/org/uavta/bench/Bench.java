@@ -56,7 +56,7 @@ public final class Bench {
         if (turns || b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
             return new BenchRow(in.name(), tasks, vehicles, b.name(), "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, known);
         }
-        PlanningOutcome o = b.solve(in.problem(), limits);
+        PlanningOutcome o = b instanceof PeerBackend ? PeerBackend.solveOutsideZones(b, in.problem(), limits) : b.solve(in.problem(), limits);
         if (o instanceof PlanningOutcome.Solved s) {
             int violations = PlanValidator.validate(in.problem(), s.plan()).size();
             return new BenchRow(in.name(), tasks, vehicles, b.name(), s.finished() ? "solved" : "solved (limit)",

@@ -33,7 +33,7 @@ public final class BenchInstances {
 
     /** Names of the standard instances, in table order. */
     public static final List<String> NAMES = List.of("grid-25", "grid-36", "grid-49", "grid-64", "grid-81", "mapping", "patrol",
-            "replan", "gen-200-10", "gen-500-20", "gen-1000-50");
+            "replan", "gen-200-10", "gen-500-20", "gen-500-20-zones", "gen-1000-50");
 
     /**
      * The instances of those names.
@@ -55,6 +55,8 @@ public final class BenchInstances {
                 case "replan" -> replan(scenarios);
                 case "gen-200-10" -> new BenchInstance(n, InstanceGenerator.generate(n, 200, 10, 200), OptionalDouble.empty());
                 case "gen-500-20" -> new BenchInstance(n, InstanceGenerator.generate(n, 500, 20, 500), OptionalDouble.empty());
+                case "gen-500-20-zones" -> new BenchInstance(n, InstanceGenerator.withZones(
+                        InstanceGenerator.generate(n, 500, 20, 500), 20, 500), OptionalDouble.empty());
                 case "gen-1000-50" -> new BenchInstance(n, InstanceGenerator.generate(n, 1000, 50, 1000), OptionalDouble.empty());
                 default -> throw new IllegalArgumentException("unknown instance \"" + n + "\" (known: " + String.join(", ", NAMES) + ")");
             });

@@ -56,6 +56,43 @@ public final class InstanceGenerator {
         return b.build();
     }
 
+    /**
+     * The same instance in restricted airspace: {@code zones} random no-fly zones over its square
+     * (boxes and concave L shapes, 3 to 8 % of the side across, some overlapping), grown by the
+     * clearance an operation with its fleet keeps ({@link org.uavta.model.Constants#clearanceFor}:
+     * twice the fixed-wings' largest turn radius). Tasks that fall inside are left out by every
+     * backend with their reason.
+     */
+    public static PlanningProblem withZones(PlanningProblem p, int zones, long seed) {
+        SplittableRandom r = new SplittableRandom(seed ^ 0x5A0E5L);
+        double half = p.vehicles().stream().mapToDouble(v -> Math.max(Math.abs(v.start().x()), Math.abs(v.start().y()))).max().orElse(500);
+        java.util.List<org.locationtech.jts.geom.Polygon> polys = new java.util.ArrayList<>();
+        while (polys.size() < zones) {
+            double w = (0.06 + 0.10 * r.nextDouble()) * half;
+            double h = (0.06 + 0.10 * r.nextDouble()) * half;
+            Point c = point(r, half * 0.9);
+            double x = c.x() - w / 2;
+            double y = c.y() - h / 2;
+            java.util.List<Point> ring;
+            if (r.nextBoolean()) {
+                ring = java.util.List.of(Point.of(x, y), Point.of(x + w, y), Point.of(x + w, y + h), Point.of(x, y + h));
+            } else {
+                double t = Math.min(w, h) / 3;
+                ring = java.util.List.of(Point.of(x, y), Point.of(x + w, y), Point.of(x + w, y + t), Point.of(x + t, y + t),
+                        Point.of(x + t, y + h), Point.of(x, y + h));
+            }
+            org.locationtech.jts.geom.Polygon z = org.uavta.planning.travel.Airspace.polygon(ring);
+            // no vehicle starts in a zone (a scenario refuses that)
+            if (p.vehicles().stream().noneMatch(v -> z.buffer(70).contains(z.getFactory().createPoint(
+                    new org.locationtech.jts.geom.Coordinate(v.start().x(), v.start().y()))))) {
+                polys.add(z);
+            }
+        }
+        double rho = p.vehicles().stream().mapToDouble(ProblemVehicle::turnRadius).max().orElse(0);
+        double clearance = Math.max(org.uavta.model.Constants.NO_FLY_CLEARANCE, 2 * rho);
+        return p.toBuilder().travel(p.travel().avoiding(org.uavta.planning.travel.Airspace.of(polys, clearance))).build();
+    }
+
     private static Point point(SplittableRandom r, double half) {
         return Point.of(Math.rint((r.nextDouble() * 2 - 1) * half), Math.rint((r.nextDouble() * 2 - 1) * half));
     }

@@ -48,7 +48,7 @@ public final class Controller implements SimulationListener {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
     private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
-                           Cancellation cancellation, CompletableFuture<Planner.Result> result) {
+                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int zonesVersion) {
     }
 
     private final OperationModel model;
@@ -70,6 +70,15 @@ public final class Controller implements SimulationListener {
     private long generation;
     private Pending pending;
     private final List<String> reasons = new ArrayList<>();
+    /** Counts the zones added: a plan made before the last one is not applied. */
+    private int zonesVersion;
+    /** Vehicles held out of a zone just added, until the next plan, and where. */
+    private final Map<String, Point> holding = new LinkedHashMap<>();
+    /** Zones whose end has been recorded. */
+    private final Set<String> zonesEnded = new HashSet<>();
+    private List<org.uavta.model.NoFlyZone> airspaceZones = List.of();
+    private double airspaceClearance = Double.NaN;
+    private org.uavta.planning.travel.Airspace airspace = org.uavta.planning.travel.Airspace.NONE;
 
     /**
      * A controller.
@@ -164,8 +173,9 @@ public final class Controller implements SimulationListener {
     }
 
     private void append(String v, WayPoint wp) {
-        remaining.computeIfAbsent(v, k -> new ArrayList<>()).add(wp);
-        sim.appendWayPoints(v, List.of(wp));
+        WayPoint sent = keptOut(v, List.of(wp)).get(0);
+        remaining.computeIfAbsent(v, k -> new ArrayList<>()).add(sent);
+        sim.appendWayPoints(v, List.of(sent));
     }
 
     private void start(String taskId, String vehicle, AbsoluteTime at) {
@@ -222,6 +232,11 @@ public final class Controller implements SimulationListener {
         List<Task> tasks = model.addMission(m, priority);
         created(tasks);
         recorder.event(new RunEvent.MissionAdded(now, m.id(), m.kind(), tasks.size()));
+        List<String> clipped = model.decompositionNotes(m.id());
+        if (!clipped.isEmpty()) {
+            recorder.event(new RunEvent.MissionClipped(now, m.id(), clipped));
+            clipped.forEach(n -> LOG.info("{}", n));
+        }
         reasons.add("mission " + m.id() + " added");
     }
 
@@ -244,6 +259,102 @@ public final class Controller implements SimulationListener {
             }
         }
         reasons.add("mission " + missionId + " ended");
+    }
+
+    /**
+     * A no-fly zone becomes known now (it may be active already or later). Plans avoid it from
+     * now on: a replanning starts at once, a plan made before it is not applied, and every
+     * vehicle whose way ahead crosses it (or that is inside it) is stopped and held outside it
+     * until the next plan.
+     *
+     * @throws IllegalArgumentException if a zone of that id exists
+     */
+    public void addZone(org.uavta.model.NoFlyZone z) {
+        AbsoluteTime now = sim.now();
+        model.advanceTo(now);
+        model.addZone(z);
+        zonesVersion++;
+        sim.setNoFlyZones(model.zones());
+        recorder.event(new RunEvent.ZoneAdded(now, z.id(), z.from(), z.until().orElse(null)));
+        org.uavta.planning.travel.Airspace air = airspace();
+        for (String v : registered.keySet()) {
+            if (tracking.containsKey(v)) {
+                continue;
+            }
+            Point at = sim.position(v);
+            boolean crosses = air.inside(at);
+            Point prev = at;
+            for (WayPoint w : remaining.getOrDefault(v, List.of())) {
+                crosses |= air.blocked(prev, w.point());
+                prev = w.point();
+            }
+            if (crosses) {
+                Point out = air.outside(at);
+                WayPoint hold = WayPoint.waitAt(out, 100, now.plusSeconds(config.waitLoopSeconds()));
+                remaining.put(v, new ArrayList<>(List.of(hold)));
+                sim.replaceFlightPlan(v, now, List.of(hold));
+                holding.put(v, out);
+                recorder.event(new RunEvent.VehicleHeld(now, v, z.id(), out));
+                LOG.info("{} held at {}: its way ahead crosses no-fly zone {}", v, out, z.id());
+            }
+        }
+        if (!model.openTasks().isEmpty() || pending != null) {
+            reasons.add("no-fly zone " + z.id() + " added");
+        }
+    }
+
+    /**
+     * The operator ends a no-fly zone now; a replanning starts, whose paths may cross it.
+     *
+     * @throws IllegalArgumentException if there is no such zone
+     */
+    public void endZone(String zoneId) {
+        AbsoluteTime now = sim.now();
+        model.advanceTo(now);
+        model.endZone(zoneId);
+        sim.setNoFlyZones(model.zones());
+        zonesEnded.add(zoneId);
+        recorder.event(new RunEvent.ZoneEnded(now, zoneId));
+        if (!model.openTasks().isEmpty()) {
+            reasons.add("no-fly zone " + zoneId + " ended");
+        }
+    }
+
+    @Override
+    public void incursion(String vehicleId, String zoneId, AbsoluteTime at, Point where) {
+        recorder.event(new RunEvent.Incursion(at, vehicleId, zoneId, where));
+        LOG.warn("{} entered no-fly zone {} at {} ({})", vehicleId, zoneId, where, at);
+    }
+
+    /** The restricted airspace plans avoid now: the zones active now or later, grown by the clearance. */
+    public org.uavta.planning.travel.Airspace airspace() {
+        List<org.uavta.model.NoFlyZone> ahead = model.zonesAhead();
+        double c = model.clearance();
+        if (!ahead.equals(airspaceZones) || c != airspaceClearance) {
+            airspaceZones = ahead;
+            airspaceClearance = c;
+            airspace = org.uavta.planning.travel.Airspace.ahead(model);
+        }
+        return airspace;
+    }
+
+    /** Way-points as sent: any inside restricted airspace is moved out of it (and said so). */
+    private List<WayPoint> keptOut(String v, List<WayPoint> wps) {
+        org.uavta.planning.travel.Airspace air = airspace();
+        if (air.isEmpty()) {
+            return wps;
+        }
+        List<WayPoint> out = new ArrayList<>(wps.size());
+        for (WayPoint w : wps) {
+            Point q = air.outside(w.point());
+            if (q != w.point()) {
+                recorder.event(new RunEvent.WayPointMoved(sim.now(), v, w.point(), q));
+                LOG.warn("way-point {} of {} lies in restricted airspace; sent at {}", w.point(), v, q);
+                w = w.at(q);
+            }
+            out.add(w);
+        }
+        return out;
     }
 
     /**
@@ -306,8 +417,18 @@ public final class Controller implements SimulationListener {
             reasons.add(grown.size() + " tasks of new patrol periods");
         }
         dropExpired(now);
-        // a plan is applied at its offset; in real time a late one as soon as it is there
-        if (pending != null && !pending.offset().isAfter(now) && (config.waitForPlans() || pending.result().isDone())) {
+        for (org.uavta.model.NoFlyZone z : model.zones()) {
+            if (z.until().filter(u -> !u.isAfter(now)).isPresent() && zonesEnded.add(z.id())) {
+                recorder.event(new RunEvent.ZoneEnded(now, z.id()));
+                sim.setNoFlyZones(model.zones());
+                if (!model.openTasks().isEmpty()) {
+                    reasons.add("no-fly zone " + z.id() + " ended");
+                }
+            }
+        }
+        // a plan is applied at its offset; in real time a late one as soon as it is there; never one made before a zone was added
+        if (pending != null && pending.zonesVersion() == zonesVersion && !pending.offset().isAfter(now)
+                && (config.waitForPlans() || pending.result().isDone())) {
             apply(pending, pending.result().join(), now);
             pending = null;
         }
@@ -373,8 +494,8 @@ public final class Controller implements SimulationListener {
         refreshVehicles(now);
         long gen = ++generation;
         AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
-        ProblemPair pair = ProblemFactory.build(model, current, offset, config.objective(), config.travel(), "plan-" + gen,
-                new HashSet<>(tracking.keySet()));
+        ProblemPair pair = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
+                "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
         recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
         LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
         if (pending != null) {
@@ -394,7 +515,7 @@ public final class Controller implements SimulationListener {
         CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair,
                 config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel),
                 r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
-        pending = new Pending(gen, now, offset, reason, pair, cancel, f);
+        pending = new Pending(gen, now, offset, reason, pair, cancel, f, zonesVersion);
     }
 
     /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
@@ -425,6 +546,7 @@ public final class Controller implements SimulationListener {
         Plan plan = r.plan().get();
         Variant variant = r.chosen().orElseThrow();
         current = Optional.of(plan);
+        holding.clear();
         model.rebaseTo(plan.timeline());
         Set<String> planned = new HashSet<>();
         for (var route : plan.routes().entrySet()) {
@@ -476,6 +598,7 @@ public final class Controller implements SimulationListener {
                 }
             }
             wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
+            wps = keptOut(v, wps);
             remaining.put(v, new ArrayList<>(wps));
             sim.replaceFlightPlan(v, p.offset(), wps);
         }
@@ -532,17 +655,33 @@ public final class Controller implements SimulationListener {
     private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
         Optional<org.uavta.planning.ProblemVehicle> pv = pair.get(variant).vehicle(v);
         double rho = pv.map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
-        if (!config.travel().turnAware() || rho <= 0) {
+        org.uavta.planning.travel.Airspace air = pair.get(variant).travel().airspace();
+        boolean turns = config.travel().turnAware() && rho > 0;
+        if (!turns && air.isEmpty()) {
             return WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit);
         }
-        WayPoints.Curve curve = (a, ha, b, hb) -> {
-            if (Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
-                return List.of();   // the heading it leaves with is not known: it turns as it must
+        WayPoints.Curve curve = new WayPoints.Curve() {
+            @Override
+            public List<Point> between(Point a, double ha, Point b, double hb) {
+                if (air.blocked(a, b)) {
+                    // around the no-fly zones: a way-point at every corner of the planned path
+                    List<Point> path = air.path(a, b).orElse(List.of(a, b));
+                    return path.subList(1, path.size() - 1);
+                }
+                if (!turns || Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
+                    return List.of();   // the heading it leaves with is not known: it turns as it must
+                }
+                List<Point> pts = org.uavta.planning.travel.Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M);
+                return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
             }
-            List<Point> pts = org.uavta.planning.travel.Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M);
-            return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
+
+            @Override
+            public boolean turns() {
+                return turns;
+            }
         };
-        return WayPoints.of(plan.route(v), plan.timeline(), from, pv.get().startHeading(), this::heightOf, this::isVisit, curve);
+        double heading = pv.map(org.uavta.planning.ProblemVehicle::startHeading).orElse(Double.NaN);
+        return WayPoints.of(plan.route(v), plan.timeline(), from, turns ? heading : Double.NaN, this::heightOf, this::isVisit, curve);
     }
 
     /** Way-points along a planned turn are this far apart, metres. */

@@ -5,7 +5,9 @@ import org.uavta.model.AbsoluteTime;
 /** Something that happened during a run, with its absolute time. */
 public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.MissionAdded, RunEvent.MissionEnded,
         RunEvent.ReplanningStarted, RunEvent.PlanApplied, RunEvent.PlanDiscarded, RunEvent.TaskStarted,
-        RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut {
+        RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut,
+        RunEvent.ZoneAdded, RunEvent.ZoneEnded, RunEvent.MissionClipped, RunEvent.VehicleHeld, RunEvent.WayPointMoved,
+        RunEvent.Incursion {
 
     /** When. */
     AbsoluteTime at();
@@ -69,5 +71,38 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
         public TasksLeftOut {
             reasons = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(reasons));
         }
+    }
+
+    /** A no-fly zone became known to the operation, active from {@code from} until {@code until} (null: for ever). */
+    record ZoneAdded(AbsoluteTime at, String zoneId, AbsoluteTime from, AbsoluteTime until) implements RunEvent {
+    }
+
+    /** The operator ended a no-fly zone, or its interval ran out. */
+    record ZoneEnded(AbsoluteTime at, String zoneId) implements RunEvent {
+    }
+
+    /** A mission's coverage was clipped to what may be flown; {@code notes} say what was left out. */
+    record MissionClipped(AbsoluteTime at, String missionId, java.util.List<String> notes) implements RunEvent {
+        public MissionClipped {
+            notes = java.util.List.copyOf(notes);
+        }
+    }
+
+    /**
+     * A vehicle's way ahead crossed a no-fly zone just added: the controller stopped its flight
+     * plan and holds it at {@code where} (outside the zone) until the next plan.
+     */
+    record VehicleHeld(AbsoluteTime at, String vehicleId, String zoneId, org.uavta.model.Point where) implements RunEvent {
+    }
+
+    /**
+     * A way-point the controller was about to send lay inside restricted airspace (a tracking
+     * way-point near a zone, a plan made before the zone): it was sent moved out to {@code to}.
+     */
+    record WayPointMoved(AbsoluteTime at, String vehicleId, org.uavta.model.Point from, org.uavta.model.Point to) implements RunEvent {
+    }
+
+    /** The simulator saw a vehicle enter an active no-fly zone. */
+    record Incursion(AbsoluteTime at, String vehicleId, String zoneId, org.uavta.model.Point where) implements RunEvent {
     }
 }

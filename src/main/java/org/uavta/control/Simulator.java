@@ -36,4 +36,12 @@ public interface Simulator {
      * The testkit's {@code SimulatorContract} checks an implementation against this port.
      */
     void appendWayPoints(String vehicleId, List<WayPoint> wayPoints);
+
+    /**
+     * The no-fly zones of the operation, each with its active interval (a geofence upload): all
+     * of them, each call replacing the last. A simulator that can tells its listener of every
+     * entry into an active zone ({@link SimulationListener#incursion}). The default ignores them.
+     */
+    default void setNoFlyZones(List<org.uavta.model.NoFlyZone> zones) {
+    }
 }

@@ -57,6 +57,11 @@ public record WayPoint(Point point, double height, Optional<AbsoluteTime> expect
         return new WayPoint(point, height, expectedAt, notBefore, holdSeconds, startsTask, taskId, tracking);
     }
 
+    /** The same way-point at another place. */
+    public WayPoint at(Point p) {
+        return new WayPoint(p, height, expectedAt, notBefore, holdSeconds, startsTask, endsTask, tracking);
+    }
+
     /** The same way-point at another height. */
     public WayPoint withHeight(double h) {
         return new WayPoint(point, h, expectedAt, notBefore, holdSeconds, startsTask, endsTask, tracking);

@@ -38,6 +38,14 @@ public final class WayPoints {
          * {@code ha}, to {@code b}, heading {@code hb} (NaN: any), in order.
          */
         List<Point> between(Point a, double ha, Point b, double hb);
+
+        /**
+         * Whether it follows a fixed-wing's turns (then a flight's start way-point holds only where
+         * the plan waits, not to lose the heading it arrives with); a path around no-fly zones alone does not.
+         */
+        default boolean turns() {
+            return true;
+        }
     }
 
     /** The way-points of a route whose moves are straight; see {@link #of(List, Timeline, Point, double, Function, Function, Curve)}. */
@@ -109,7 +117,8 @@ public final class WayPoints {
                     // a fixed-wing that follows its planned turns reaches a flight's start with the flight's heading;
                     // told to hold there it would loiter and lose that heading: it holds only where the plan waits
                     boolean waits = k > 0 && route.get(k - 1) instanceof PlanElement.Wait;
-                    Optional<AbsoluteTime> notBefore = curve != Curve.STRAIGHT && !waits && k > 0 ? Optional.empty() : Optional.of(start);
+                    Optional<AbsoluteTime> notBefore = curve != Curve.STRAIGHT && curve.turns() && !waits && k > 0 ? Optional.empty()
+                            : Optional.of(start);
                     holdAt(out, at, s.from(), height, notBefore, 0, s.taskId(), null);
                     out.add(WayPoint.through(s.to(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                 }

@@ -109,6 +109,78 @@ record Coverage(double width, double height, Requirement requires) {
                     ctx.constants(), String.format(java.util.Locale.ROOT, "strips %.3g m wide for rez %s over an area of %.3g m2",
                             cov.width(), rez, Geometry.polygon(area).getArea()));
         }
-        return StripPlanner.strips(area, cov.width());
+        List<Strip> all = StripPlanner.strips(area, cov.width());
+        return ctx.restricted().isEmpty() ? all : clip(missionId, all, ctx);
+    }
+
+    /** Pieces of a strip shorter than this are not flown, metres. */
+    static final double MIN_PIECE = 1.0;
+    /** How far a piece's end cut at a zone's edge is pulled back from it, metres. */
+    static final double EDGE_BACK = 0.01;
+
+    /**
+     * The strips cut where they cross restricted airspace: each becomes the pieces of its centre
+     * line outside, in order along it; what is cut away is said in the context's notes.
+     */
+    static List<Strip> clip(String missionId, List<Strip> strips, DecompositionContext ctx) {
+        org.locationtech.jts.geom.Geometry no = ctx.restricted();
+        org.locationtech.jts.geom.prep.PreparedGeometry prep = org.locationtech.jts.geom.prep.PreparedGeometryFactory.prepare(no);
+        List<Strip> out = new java.util.ArrayList<>();
+        double before = 0;
+        double after = 0;
+        int cut = 0;
+        for (Strip s : strips) {
+            before += s.length();
+            org.locationtech.jts.geom.LineString line = Geometry.FACTORY.createLineString(new org.locationtech.jts.geom.Coordinate[]{
+                    new org.locationtech.jts.geom.Coordinate(s.a().x(), s.a().y()), new org.locationtech.jts.geom.Coordinate(s.b().x(), s.b().y())});
+            if (!prep.intersects(line)) {
+                out.add(s);
+                after += s.length();
+                continue;
+            }
+            cut++;
+            org.locationtech.jts.geom.Geometry free = line.difference(no);
+            List<Strip> pieces = new java.util.ArrayList<>();
+            for (int g = 0; g < free.getNumGeometries(); g++) {
+                org.locationtech.jts.geom.Coordinate[] cs = free.getGeometryN(g).getCoordinates();
+                if (cs.length < 2) {
+                    continue;
+                }
+                org.uavta.model.Point a = org.uavta.model.Point.of(cs[0].x, cs[0].y);
+                org.uavta.model.Point b = org.uavta.model.Point.of(cs[cs.length - 1].x, cs[cs.length - 1].y);
+                // keep the strip's direction
+                if (s.a().distanceTo(a) > s.a().distanceTo(b)) {
+                    org.uavta.model.Point t = a;
+                    a = b;
+                    b = t;
+                }
+                // an end cut at a zone's edge is pulled back a centimetre, off the edge that rounding may put it beyond
+                double len = a.distanceTo(b);
+                if (len >= MIN_PIECE) {
+                    org.uavta.model.Point a0 = a;
+                    org.uavta.model.Point b0 = b;
+                    double ux = (b0.x() - a0.x()) / len;
+                    double uy = (b0.y() - a0.y()) / len;
+                    if (a0.distanceTo(s.a()) > EDGE_BACK) {
+                        a = org.uavta.model.Point.of(a0.x() + ux * EDGE_BACK, a0.y() + uy * EDGE_BACK);
+                    }
+                    if (b0.distanceTo(s.b()) > EDGE_BACK) {
+                        b = org.uavta.model.Point.of(b0.x() - ux * EDGE_BACK, b0.y() - uy * EDGE_BACK);
+                    }
+                    pieces.add(new Strip(s.index(), a, b, s.width()));
+                }
+            }
+            pieces.sort(java.util.Comparator.comparingDouble(x -> s.a().distanceTo(x.a())));
+            for (Strip x : pieces) {
+                out.add(x);
+                after += x.length();
+            }
+        }
+        if (cut > 0) {
+            ctx.notes().accept(String.format(java.util.Locale.ROOT,
+                    "%d of %d strips of mission %s cut by no-fly zones: %.0f of %.0f m of centre line left out", cut, strips.size(),
+                    missionId, before - after, before));
+        }
+        return out;
     }
 }

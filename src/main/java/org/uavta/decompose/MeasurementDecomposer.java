@@ -57,6 +57,9 @@ public final class MeasurementDecomposer implements Decomposer<MeasurementMissio
         org.locationtech.jts.geom.Geometry grown = poly.buffer(1e-3);
         List<Task> out = new ArrayList<>();
         int n = 0;
+        int inZones = 0;
+        org.locationtech.jts.geom.prep.PreparedGeometry no = ctx.restricted().isEmpty() ? null
+                : org.locationtech.jts.geom.prep.PreparedGeometryFactory.prepare(ctx.restricted());
         for (int r = 0; r <= rows; r++) {
             double y = y0 + r * d;
             LineString row = Geometry.FACTORY.createLineString(new Coordinate[]{new Coordinate(x0 - 1, y), new Coordinate(maxX + 1, y)});
@@ -73,6 +76,10 @@ public final class MeasurementDecomposer implements Decomposer<MeasurementMissio
             for (int c : columns) {
                 double x = x0 + c * d;
                 if (poly.distance(Geometry.FACTORY.createPoint(new Coordinate(x, y))) <= ON_BOUNDARY) {
+                    if (no != null && no.intersects(Geometry.FACTORY.createPoint(new Coordinate(x, y)))) {
+                        inZones++;
+                        continue;
+                    }
                     n++;
                     if (n > limit) {
                         throw MissionTooLargeException.perMission(m.id(), "spacing", n, ctx.constants(),
@@ -82,6 +89,10 @@ public final class MeasurementDecomposer implements Decomposer<MeasurementMissio
                             m.duration(), ctx.timeline(), TimeWindow.ALWAYS, TaskState.PENDING, m.requires()));
                 }
             }
+        }
+        if (inZones > 0) {
+            ctx.notes().accept(String.format(Locale.ROOT, "%d of %d grid points of mission %s dropped: inside a no-fly zone or its clearance",
+                    inZones, inZones + n, m.id()));
         }
         return out;
     }

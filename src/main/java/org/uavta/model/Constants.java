@@ -9,8 +9,17 @@ package org.uavta.model;
  * @param maxTasksPerMission    most elementary tasks one mission may decompose into (a patrol: those of
  *                              the periods within {@code planAheadLimit})
  * @param maxTasksPerOperation  most tasks the operation may hold at once
+ * @param noFlyClearance        how far every path keeps from a no-fly zone, metres; a fleet with fixed-wings keeps
+ *                              at least twice their turn radius (see {@link #clearanceFor})
  */
-public record Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation) {
+public record Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation,
+                        double noFlyClearance) {
+
+    /**
+     * Default {@link #noFlyClearance()}: 20 m, four times the bundled simulator's capture radius, so a
+     * vehicle that turns at a zone's corner way-point as it reaches it stays out.
+     */
+    public static final double NO_FLY_CLEARANCE = 20.0;
 
     /** Default {@link #maxTasksPerMission()}: five times the largest generated bench instance of one mission. */
     public static final int MAX_TASKS_PER_MISSION = 5_000;
@@ -23,6 +32,22 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
     /** The constants with the default limits. */
     public Constants(double flightLength, double planAheadLimit) {
         this(flightLength, planAheadLimit, MAX_TASKS_PER_MISSION, MAX_TASKS_PER_OPERATION);
+    }
+
+    /** The constants with the default no-fly clearance. */
+    public Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation) {
+        this(flightLength, planAheadLimit, maxTasksPerMission, maxTasksPerOperation, NO_FLY_CLEARANCE);
+    }
+
+    /**
+     * The clearance paths keep from no-fly zones in an operation with this fleet: the constant, and
+     * for a fleet with fixed-wings at least twice the largest of their turn radii: a fixed-wing
+     * that turns at a zone's corner swings out by up to its radius, and the bundled simulator
+     * counts a way-point passed within two turn radii as reached.
+     */
+    public double clearanceFor(java.util.Collection<Vehicle> fleet) {
+        double rho = fleet.stream().mapToDouble(Vehicle::turnRadius).max().orElse(0);
+        return Math.max(noFlyClearance, 2 * rho);
     }
 
     public Constants {
@@ -38,6 +63,9 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
         if (maxTasksPerOperation < maxTasksPerMission) {
             throw new IllegalArgumentException("maxTasksPerOperation (" + maxTasksPerOperation + ") must be >= maxTasksPerMission ("
                     + maxTasksPerMission + ")");
+        }
+        if (!(noFlyClearance >= 0) || !Double.isFinite(noFlyClearance)) {
+            throw new IllegalArgumentException("noFlyClearance (" + noFlyClearance + ") must be >= 0 m");
         }
     }
 }

@@ -35,6 +35,8 @@ public final class OperationModel {
     private final Map<String, MissionEntry> missions = new LinkedHashMap<>();
     private final Map<String, Task> tasks = new LinkedHashMap<>();
     private final java.util.Set<String> ended = new java.util.HashSet<>();
+    private final Map<String, NoFlyZone> zones = new LinkedHashMap<>();
+    private final Map<String, List<String>> notes = new LinkedHashMap<>();
     private AbsoluteTime now = AbsoluteTime.ZERO;
     private Timeline timeline = Timeline.SIMULATION;
 
@@ -143,7 +145,9 @@ public final class OperationModel {
      */
     private List<Task> addTasks(MissionEntry e, boolean limited) {
         List<Task> fresh = new ArrayList<>();
-        DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants);
+        List<String> said = new ArrayList<>();
+        DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants,
+                restricted(), said::add);
         for (Task t : decomposer.decompose(e.mission(), ctx)) {
             if (!t.missionId().equals(e.mission().id())) {
                 throw new IllegalStateException("decomposer gave task " + t.id() + " of mission " + t.missionId()
@@ -161,6 +165,9 @@ public final class OperationModel {
         }
         for (Task t : fresh) {
             tasks.put(t.id(), t);
+        }
+        if (!said.isEmpty()) {
+            notes.computeIfAbsent(e.mission().id(), k -> new ArrayList<>()).addAll(said);
         }
         return List.copyOf(fresh);
     }
@@ -265,5 +272,70 @@ public final class OperationModel {
         for (String id : taskIds) {
             setState(id, state);
         }
+    }
+
+    /**
+     * What the decompositions of a mission left out and why (coverage clipped by no-fly zones),
+     * one line each, in order.
+     */
+    public synchronized List<String> decompositionNotes(String missionId) {
+        return List.copyOf(notes.getOrDefault(missionId, List.of()));
+    }
+
+    /**
+     * Adds a no-fly zone.
+     *
+     * @throws IllegalArgumentException if a zone with that id exists
+     */
+    public synchronized void addZone(NoFlyZone z) {
+        Objects.requireNonNull(z, "zone");
+        if (zones.containsKey(z.id())) {
+            throw new IllegalArgumentException("no-fly zone " + z.id() + " exists already");
+        }
+        zones.put(z.id(), z);
+    }
+
+    /**
+     * Ends a no-fly zone now (one that has not begun yet never does).
+     *
+     * @return the zone as it now is
+     * @throws IllegalArgumentException if there is no such zone
+     */
+    public synchronized NoFlyZone endZone(String id) {
+        NoFlyZone z = zones.get(id);
+        if (z == null) {
+            throw new IllegalArgumentException("no no-fly zone " + id);
+        }
+        NoFlyZone ended = z.endingAt(now);
+        zones.put(id, ended);
+        return ended;
+    }
+
+    /** Every zone, ended ones included, in the order they were added. */
+    public synchronized List<NoFlyZone> zones() {
+        return List.copyOf(zones.values());
+    }
+
+    /**
+     * The zones a plan made now must avoid: those active now or later. A zone known to begin
+     * later is avoided from now on, so that no leg flown when it begins crosses it.
+     */
+    public synchronized List<NoFlyZone> zonesAhead() {
+        return zones.values().stream().filter(z -> z.activeFrom(now)).toList();
+    }
+
+    /** The clearance paths keep from the zones, with this fleet ({@link Constants#clearanceFor}). */
+    public synchronized double clearance() {
+        return constants.clearanceFor(vehicles.values());
+    }
+
+    /** The zones ahead grown by the clearance, united; an empty geometry for none. */
+    public synchronized org.locationtech.jts.geom.Geometry restricted() {
+        List<NoFlyZone> ahead = zonesAhead();
+        if (ahead.isEmpty()) {
+            return DecompositionContext.UNRESTRICTED;
+        }
+        double c = clearance();
+        return org.locationtech.jts.operation.union.UnaryUnionOp.union(ahead.stream().map(z -> NoFlyZone.grow(z.polygon(), c)).toList());
     }
 }

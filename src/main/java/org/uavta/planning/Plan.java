@@ -26,6 +26,16 @@ public record Plan(Timeline timeline, Map<String, List<PlanElement>> routes, Lis
         unassigned = List.copyOf(unassigned);
     }
 
+    /** The same plan leaving out {@code more} tasks as well. */
+    public Plan withUnassigned(List<Unassigned> more) {
+        if (more.isEmpty()) {
+            return this;
+        }
+        List<Unassigned> all = new java.util.ArrayList<>(unassigned);
+        all.addAll(more);
+        return new Plan(timeline, routes, all);
+    }
+
     /** The elements of one vehicle (empty if it has none). */
     public List<PlanElement> route(String vehicleId) {
         return routes.getOrDefault(vehicleId, List.of());

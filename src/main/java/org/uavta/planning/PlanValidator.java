@@ -97,6 +97,7 @@ public final class PlanValidator {
                 out.add(new Violation(Violation.Rule.ENDURANCE, v.id(), null,
                         String.format(Locale.ROOT, "%s ends at %.3f s; the endurance runs out at %.3f s", what, e.end(), v.enduranceEnd())));
             }
+            checkAirspace(problem, v, e, what, out);
             if (e instanceof PlanElement.Move m) {
                 double expected = problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1))
                         / v.vOpt();
@@ -173,6 +174,39 @@ public final class PlanValidator {
             return true;
         }
         return false;
+    }
+
+    /**
+     * Restricted airspace, checked by JTS's relate rather than the planners' own segment test: a
+     * move is flown along the shortest path around the zones, every piece of which must stay out
+     * of their interiors; a task or wait must not lie in one, nor a flight cross one.
+     */
+    private static void checkAirspace(PlanningProblem problem, ProblemVehicle v, PlanElement e, String what, List<Violation> out) {
+        org.uavta.planning.travel.Airspace air = problem.travel().airspace();
+        if (air.isEmpty()) {
+            return;
+        }
+        if (e instanceof PlanElement.Move m) {
+            var path = air.path(m.from(), m.to());
+            if (path.isEmpty()) {
+                out.add(new Violation(Violation.Rule.AIRSPACE, v.id(), null, what + ": no path outside the no-fly zones joins "
+                        + m.from() + " to " + m.to()));
+                return;
+            }
+            List<Point> ps = path.get();
+            for (int k = 0; k + 1 < ps.size(); k++) {
+                if (air.blockedByRelate(ps.get(k), ps.get(k + 1))) {
+                    out.add(new Violation(Violation.Rule.AIRSPACE, v.id(), null, what + ": its leg " + ps.get(k) + " -> " + ps.get(k + 1)
+                            + " enters a no-fly zone"));
+                }
+            }
+            return;
+        }
+        String task = e instanceof PlanElement.TaskStep s ? s.taskId() : null;
+        if (air.blockedByRelate(e.from(), e.to())) {
+            out.add(new Violation(Violation.Rule.AIRSPACE, v.id(), task, what + " at " + e.from()
+                    + (e.from().equals(e.to()) ? "" : " -> " + e.to()) + " enters a no-fly zone"));
+        }
     }
 
     private static void checkDuration(List<Violation> out, ProblemVehicle v, String taskId, String what, double actual, double expected) {

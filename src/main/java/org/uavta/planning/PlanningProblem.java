@@ -34,6 +34,7 @@ public final class PlanningProblem {
     private final Map<String, ProblemVehicle> vehicleById;
     private final Map<String, ProblemTask> taskById;
     private final Map<String, List<String>> initialRoutes;
+    private List<Unassigned> airspaceLeftOut;
 
     private PlanningProblem(Builder b) {
         this.name = b.name;
@@ -101,6 +102,34 @@ public final class PlanningProblem {
     /** The travel model every move distance comes from. */
     public TravelModel travel() {
         return travel;
+    }
+
+    /**
+     * The tasks no plan may hold because of restricted airspace, with the reason: a task whose
+     * place lies inside a zone (grown by the clearance) or whose own flight crosses one
+     * ({@link Unassigned.Reason#IN_NO_FLY_ZONE}), or one no path outside the zones joins to any
+     * vehicle's start ({@link Unassigned.Reason#NO_PATH}). Empty without zones. Every backend
+     * leaves these out and plans the rest.
+     */
+    public synchronized List<Unassigned> leftOutByAirspace() {
+        if (airspaceLeftOut == null) {
+            airspaceLeftOut = AirspaceRules.leftOut(this);
+        }
+        return airspaceLeftOut;
+    }
+
+    /** This problem without the tasks of {@link #leftOutByAirspace()} (this one when there are none). */
+    public PlanningProblem withoutLeftOutByAirspace() {
+        List<Unassigned> out = leftOutByAirspace();
+        if (out.isEmpty()) {
+            return this;
+        }
+        Set<String> gone = new HashSet<>();
+        out.forEach(u -> gone.add(u.taskId()));
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes);
+        vehicles.forEach(b::vehicle);
+        tasks.stream().filter(t -> !gone.contains(t.id())).forEach(b::task);
+        return b.build();
     }
 
     /** A vehicle by id. */

@@ -60,6 +60,19 @@ public final class ProblemFactory {
      */
     public static ProblemPair build(OperationModel model, Optional<Plan> current, AbsoluteTime offset,
                                     Objective objective, TravelModel travel, String name, Set<String> unavailable) {
+        return build(model, current, offset, objective, travel, name, unavailable, Map.of());
+    }
+
+    /**
+     * The same, for vehicles some of which the controller has stopped the current plan of and
+     * holds somewhere (out of a no-fly zone added across their way): they start the new plan
+     * there, idle.
+     *
+     * @param holding where each held vehicle holds, by id
+     */
+    public static ProblemPair build(OperationModel model, Optional<Plan> current, AbsoluteTime offset,
+                                    Objective objective, TravelModel travel, String name, Set<String> unavailable,
+                                    Map<String, Point> holding) {
         Objects.requireNonNull(current, "current");
         Timeline tl = Timeline.startingAt(offset);
         AbsoluteTime now = model.now();
@@ -76,7 +89,8 @@ public final class ProblemFactory {
                 continue;
             }
             double endurance = v.tRem() - ahead;
-            Estimate e = current.map(p -> estimate(model, p, v, offset)).orElse(Estimate.idle(v.position()));
+            Estimate e = holding.containsKey(v.id()) ? Estimate.idle(holding.get(v.id()))
+                    : current.map(p -> estimate(model, p, v, offset, travel.airspace())).orElse(Estimate.idle(v.position()));
             done.addAll(e.done);
             if (e.trackingTask != null) {
                 trackingTasks.add(e.trackingTask);
@@ -158,7 +172,8 @@ public final class ProblemFactory {
         }
     }
 
-    private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset) {
+    private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset,
+                                     org.uavta.planning.travel.Airspace airspace) {
         double tau = plan.timeline().toPlan(offset).seconds();
         List<PlanElement> route = plan.route(v.id());
         Estimate e = Estimate.idle(v.position());
@@ -191,9 +206,13 @@ public final class ProblemFactory {
                 break;
             }
             double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
-            e.position = Point.of(el.from().x() + f * (el.to().x() - el.from().x()), el.from().y() + f * (el.to().y() - el.from().y()));
-            if (el.from().distanceTo(el.to()) > 1e-9 && !(el instanceof PlanElement.Wait)) {
-                e.heading = el.from().headingTo(el.to());
+            // a move goes around the no-fly zones: the vehicle is that far along the path
+            List<Point> way = el instanceof PlanElement.Move ? airspace.path(el.from(), el.to()).orElse(List.of(el.from(), el.to()))
+                    : List.of(el.from(), el.to());
+            Point[] at = along(way, f);
+            e.position = at[0];
+            if (at[0].distanceTo(at[1]) > 1e-9 && !(el instanceof PlanElement.Wait)) {
+                e.heading = at[0].headingTo(at[1]);
             }
             if (taskId != null && task.isPresent()) {
                 e.executing = taskId;
@@ -204,5 +223,25 @@ public final class ProblemFactory {
             break;
         }
         return e;
+    }
+
+    /** The point at fraction {@code f} of a polyline's length, and the end of the piece it lies on. */
+    static Point[] along(List<Point> way, double f) {
+        double total = 0;
+        for (int k = 0; k + 1 < way.size(); k++) {
+            total += way.get(k).distanceTo(way.get(k + 1));
+        }
+        double left = Math.max(0, Math.min(1, f)) * total;
+        for (int k = 0; k + 1 < way.size(); k++) {
+            Point a = way.get(k);
+            Point b = way.get(k + 1);
+            double d = a.distanceTo(b);
+            if (left <= d || k + 2 == way.size()) {
+                double g = d <= 0 ? 1.0 : Math.min(1, left / d);
+                return new Point[]{Point.of(a.x() + g * (b.x() - a.x()), a.y() + g * (b.y() - a.y())), b};
+            }
+            left -= d;
+        }
+        return new Point[]{way.get(way.size() - 1), way.get(way.size() - 1)};
     }
 }

@@ -1,6 +1,9 @@
 package org.uavta.planning;
 
+import java.util.List;
+
 import org.uavta.model.Point;
+import org.uavta.planning.travel.Airspace;
 import org.uavta.planning.travel.Dubins;
 
 /**
@@ -83,5 +86,35 @@ public interface TravelModel {
     /** Whether headings matter: the planner then tells poses apart. */
     default boolean turnAware() {
         return false;
+    }
+
+    /**
+     * The straight-way lengths ({@link #distance(Point, Point)}) between every two of
+     * {@code points}, {@code +inf} where there is no way: a travel matrix.
+     */
+    default double[][] distances(List<Point> points) {
+        int n = points.size();
+        double[][] out = new double[n][n];
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < n; j++) {
+                out[i][j] = i == j ? 0 : distance(points.get(i), points.get(j));
+            }
+        }
+        return out;
+    }
+
+    /** The restricted airspace this model keeps out of ({@link Airspace#NONE} for none). */
+    default Airspace airspace() {
+        return Airspace.NONE;
+    }
+
+    /** The model beneath the airspace: this one when it avoids nothing. */
+    default TravelModel base() {
+        return this;
+    }
+
+    /** This model keeping out of {@code airspace} (this one itself when the airspace is empty). */
+    default TravelModel avoiding(Airspace airspace) {
+        return airspace.isEmpty() ? base() : new AvoidingTravel(base(), airspace);
     }
 }

@@ -20,7 +20,11 @@ public record Unassigned(String taskId, Reason reason, String detail) {
         /** No capable vehicle can do it before its endurance runs out, even with nothing else to do. */
         ENDURANCE,
         /** Each capable vehicle could do it alone, but not together with the tasks it was given. */
-        CONFLICT
+        CONFLICT,
+        /** Its place lies inside a no-fly zone (or its clearance), or its own flight crosses one. */
+        IN_NO_FLY_ZONE,
+        /** No path outside the no-fly zones reaches it from any vehicle. */
+        NO_PATH
     }
 
     public Unassigned {

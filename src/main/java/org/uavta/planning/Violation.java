@@ -35,7 +35,9 @@ public record Violation(Rule rule, String vehicleId, String taskId, String messa
         /** A task starts before its delay or ends after its deadline. */
         WINDOW,
         /** A track task given to a vehicle outside its speed range, or followed by another element. */
-        TRACK
+        TRACK,
+        /** A move, task or wait enters restricted airspace (a no-fly zone grown by its clearance), or a move has no path around it. */
+        AIRSPACE
     }
 
     public Violation {

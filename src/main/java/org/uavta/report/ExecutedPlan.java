@@ -5,6 +5,7 @@ import java.util.List;
 
 import org.uavta.control.RunRecord;
 import org.uavta.model.PlanTime;
+import org.uavta.model.Point;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
 
@@ -49,5 +50,49 @@ public final class ExecutedPlan {
             }
         }
         return out;
+    }
+
+    /**
+     * The planned line of piece {@code k} of a vehicle's pieces: straight; for a move around
+     * no-fly zones, the path around them it was planned along; for a move of a fixed-wing
+     * planned with turn-aware travel from a known heading, the Dubins path.
+     */
+    public static List<Point> line(RunRecord record, List<Piece> mine, int k) {
+        PlanElement e = mine.get(k).element();
+        List<Point> straight = List.of(e.from(), e.to());
+        if (!(e instanceof PlanElement.Move)) {
+            return straight;
+        }
+        java.util.Optional<RunRecord.Replanning> rp = record.replannings().stream()
+                .filter(x -> x.generation() == mine.get(k).generation()).findFirst();
+        if (rp.isEmpty()) {
+            return straight;
+        }
+        org.uavta.planning.travel.Airspace air = rp.get().problem().travel().airspace();
+        if (air.blocked(e.from(), e.to())) {
+            return air.path(e.from(), e.to()).orElse(straight);
+        }
+        if (!rp.get().problem().travel().turnAware()) {
+            return straight;
+        }
+        double rho = rp.get().problem().vehicle(mine.get(k).vehicleId()).map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
+        double before = k > 0 ? flightHeading(mine.get(k - 1).element()) : Double.NaN;
+        double after = Double.NaN;
+        for (int j = k + 1; j < mine.size() && !(mine.get(j).element() instanceof PlanElement.Move); j++) {
+            if (mine.get(j).element() instanceof PlanElement.TaskStep) {
+                after = flightHeading(mine.get(j).element());
+                break;
+            }
+        }
+        if (rho <= 0 || Double.isNaN(before)) {
+            return straight;
+        }
+        return org.uavta.planning.travel.Dubins.between(e.from(), before, e.to(), after, rho).sample(5);
+    }
+
+    /** The direction of a flight's step, NaN for anything else. */
+    private static double flightHeading(PlanElement e) {
+        return e instanceof PlanElement.TaskStep && e.from().distanceTo(e.to()) > 1e-9
+                ? e.from().headingTo(e.to()) : Double.NaN;
     }
 }

@@ -52,6 +52,16 @@ final class KmlWriter {
                 style(w, "v" + i, Palette.color(i));
             }
             style(w, "mission", new Color(0x555555));
+            style(w, "zone", new Color(200, 30, 30));
+            List<org.uavta.model.NoFlyZone> zones = MapRenderer.zones(s);
+            if (!zones.isEmpty()) {
+                w.writeStartElement("Folder");
+                text(w, "name", "no-fly zones");
+                for (org.uavta.model.NoFlyZone z : zones) {
+                    polygon(w, s.frame(), "no-fly " + z.id(), "zone", z.ring());
+                }
+                w.writeEndElement();
+            }
             w.writeStartElement("Folder");
             text(w, "name", "missions");
             for (ScenarioEvent e : s.events()) {
@@ -84,21 +94,25 @@ final class KmlWriter {
         return out.toString();
     }
 
+    private static void polygon(XMLStreamWriter w, GeoFrame f, String name, String style, List<Point> vertices) throws XMLStreamException {
+        placemark(w, name, style);
+        w.writeStartElement("Polygon");
+        w.writeStartElement("outerBoundaryIs");
+        w.writeStartElement("LinearRing");
+        List<Point> ring = new ArrayList<>(vertices);
+        ring.add(ring.get(0));
+        coordinates(w, f, ring);
+        w.writeEndElement();
+        w.writeEndElement();
+        w.writeEndElement();
+        w.writeEndElement();
+    }
+
     private static void mission(XMLStreamWriter w, GeoFrame f, Mission m) throws XMLStreamException {
         Area area = m.coveredArea().orElse(null);
         String name = m.id() + " (" + m.kind() + ")";
         if (area != null) {
-            placemark(w, name, "mission");
-            w.writeStartElement("Polygon");
-            w.writeStartElement("outerBoundaryIs");
-            w.writeStartElement("LinearRing");
-            List<Point> ring = new ArrayList<>(area.vertices());
-            ring.add(ring.get(0));
-            coordinates(w, f, ring);
-            w.writeEndElement();
-            w.writeEndElement();
-            w.writeEndElement();
-            w.writeEndElement();
+            polygon(w, f, name, "mission", area.vertices());
         } else if (m instanceof PatrolMission p) {
             line(w, f, name, "mission", p.route());
         } else if (m instanceof TrackingMission t) {

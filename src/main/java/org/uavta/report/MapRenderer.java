@@ -66,6 +66,71 @@ public final class MapRenderer {
         y1 = by + m;
     }
 
+    /** The scenario's no-fly zones, in the order they become known, each ending where an event ends it. */
+    static List<org.uavta.model.NoFlyZone> zones(Scenario s) {
+        Map<String, org.uavta.model.NoFlyZone> zs = new LinkedHashMap<>();
+        for (ScenarioEvent e : s.events()) {
+            if (e instanceof ScenarioEvent.AddZone a) {
+                zs.put(a.zone().id(), a.zone());
+            } else if (e instanceof ScenarioEvent.EndZone end && zs.containsKey(end.zoneId())) {
+                zs.put(end.zoneId(), zs.get(end.zoneId()).endingAt(end.at()));
+            }
+        }
+        return List.copyOf(zs.values());
+    }
+
+    /**
+     * No-fly zones hatched in red with their id and active interval, the clearance paths keep
+     * from them as a dashed outline.
+     */
+    private void drawZones(Graphics2D g, int width) {
+        List<org.uavta.model.NoFlyZone> zs = zones(scenario);
+        if (zs.isEmpty()) {
+            return;
+        }
+        Color red = new Color(200, 30, 30);
+        double clearance = scenario.constants().clearanceFor(scenario.fleet().stream().map(FleetEntry::vehicle).toList());
+        for (org.uavta.model.NoFlyZone z : zs) {
+            Path2D shape = outline(z.ring(), width);
+            java.awt.Shape clip = g.getClip();
+            g.clip(shape);
+            g.setColor(new Color(200, 30, 30, 90));
+            g.setStroke(new BasicStroke(1f));
+            java.awt.Rectangle b = shape.getBounds();
+            for (int d = -b.height; d < b.width; d += 8) {
+                g.draw(new Line2D.Double(b.x + d, b.y + b.height, b.x + d + b.height, b.y));
+            }
+            g.setClip(clip);
+            g.setColor(red);
+            g.setStroke(new BasicStroke(1.8f));
+            g.draw(shape);
+            org.locationtech.jts.geom.Geometry grown = org.uavta.model.NoFlyZone.grow(z.polygon(), clearance);
+            if (clearance > 0 && grown instanceof org.locationtech.jts.geom.Polygon gp) {
+                List<Point> ring = java.util.Arrays.stream(gp.getExteriorRing().getCoordinates()).map(c -> Point.of(c.x, c.y)).toList();
+                g.setColor(Palette.light(red, 150));
+                g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 1f, new float[]{4f, 4f}, 0f));
+                g.draw(outline(ring, width));
+            }
+            Point c = z.ring().get(0);
+            g.setColor(red);
+            String when = z.from().millis() > 0 || z.until().isPresent()
+                    ? String.format(Locale.ROOT, " %.0f-%s s", z.from().millis() / 1000.0,
+                    z.until().map(u -> String.format(Locale.ROOT, "%.0f", u.millis() / 1000.0)).orElse(""))
+                    : "";
+            g.drawString("no-fly " + z.id() + when, (float) sx(c.x(), width) + 3, (float) sy(c.y(), width) - 3);
+        }
+    }
+
+    private Path2D outline(List<Point> ring, int width) {
+        Path2D p = new Path2D.Double();
+        p.moveTo(sx(ring.get(0).x(), width), sy(ring.get(0).y(), width));
+        for (Point q : ring.subList(1, ring.size())) {
+            p.lineTo(sx(q.x(), width), sy(q.y(), width));
+        }
+        p.closePath();
+        return p;
+    }
+
     /** Height in pixels for a drawing {@code width} pixels wide (legend strip included). */
     public int height(int width) {
         return (int) Math.round(width * (y1 - y0) / (x1 - x0)) + 64;
@@ -99,6 +164,7 @@ public final class MapRenderer {
                 missions.put(a.mission().id(), a.mission());
             }
         }
+        drawZones(g, width);
         for (Mission m : missions.values()) {
             drawMission(g, width, m);
         }
@@ -116,7 +182,7 @@ public final class MapRenderer {
                 if (p.element() instanceof PlanElement.Wait) {
                     continue;
                 }
-                List<Point> line = plannedLine(mine, k);
+                List<Point> line = ExecutedPlan.line(record, mine, k);
                 Path2D path = new Path2D.Double();
                 path.moveTo(sx(line.get(0).x(), width), sy(line.get(0).y(), width));
                 for (Point q : line.subList(1, line.size())) {
@@ -269,40 +335,4 @@ public final class MapRenderer {
         g.drawString("solid: flown, dashed: planned; grey lines and squares: tasks", x + 10, y);
     }
 
-    /**
-     * The planned line of piece {@code k} of a vehicle's pieces: straight, or for a move of a
-     * fixed-wing planned with turn-aware travel from a known heading, the Dubins path it was
-     * planned along.
-     */
-    private List<Point> plannedLine(List<ExecutedPlan.Piece> mine, int k) {
-        PlanElement e = mine.get(k).element();
-        List<Point> straight = List.of(e.from(), e.to());
-        if (!(e instanceof PlanElement.Move)) {
-            return straight;
-        }
-        java.util.Optional<RunRecord.Replanning> rp = record.replannings().stream()
-                .filter(x -> x.generation() == mine.get(k).generation()).findFirst();
-        if (rp.isEmpty() || !rp.get().problem().travel().turnAware()) {
-            return straight;
-        }
-        double rho = rp.get().problem().vehicle(mine.get(k).vehicleId()).map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
-        double before = k > 0 ? flightHeading(mine.get(k - 1).element()) : Double.NaN;
-        double after = Double.NaN;
-        for (int j = k + 1; j < mine.size() && !(mine.get(j).element() instanceof PlanElement.Move); j++) {
-            if (mine.get(j).element() instanceof PlanElement.TaskStep) {
-                after = flightHeading(mine.get(j).element());
-                break;
-            }
-        }
-        if (rho <= 0 || Double.isNaN(before)) {
-            return straight;
-        }
-        return org.uavta.planning.travel.Dubins.between(e.from(), before, e.to(), after, rho).sample(5);
-    }
-
-    /** The direction of a flight's step, NaN for anything else. */
-    private static double flightHeading(PlanElement e) {
-        return e instanceof PlanElement.TaskStep && e.from().distanceTo(e.to()) > 1e-9
-                ? e.from().headingTo(e.to()) : Double.NaN;
-    }
 }

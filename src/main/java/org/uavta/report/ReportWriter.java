@@ -239,6 +239,16 @@ public final class ReportWriter {
                 }
             }
         }
+        for (org.uavta.model.NoFlyZone z : MapRenderer.zones(s)) {
+            List<Point> ring = new ArrayList<>(z.ring());
+            ring.add(ring.get(0));
+            Map<String, Object> props = new LinkedHashMap<>();
+            props.put("zone", z.id());
+            props.put("role", "no-fly zone");
+            props.put("from", z.from().millis() / 1000.0);
+            z.until().ifPresent(u -> props.put("until", u.millis() / 1000.0));
+            feature(fs, s.frame(), "Polygon", List.of(ring), props);
+        }
         Map<String, ProblemTask> tasks = new LinkedHashMap<>();
         r.replannings().forEach(rp -> rp.problem().tasks().forEach(t -> tasks.putIfAbsent(t.id(), t)));
         for (ProblemTask t : tasks.values()) {
@@ -267,15 +277,22 @@ public final class ReportWriter {
     /** By vehicle: the path of the plan it flew (the pieces of each plan up to the next applied one), waits left out. */
     static Map<String, List<Point>> plannedPaths(RunRecord r) {
         Map<String, List<Point>> planned = new LinkedHashMap<>();
-        for (ExecutedPlan.Piece p : ExecutedPlan.of(r)) {
-            if (!(p.element() instanceof PlanElement.Wait)) {
-                List<Point> line = planned.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>());
-                if (line.isEmpty() || !line.get(line.size() - 1).equals(p.element().from())) {
-                    line.add(p.element().from());
+        List<ExecutedPlan.Piece> pieces = ExecutedPlan.of(r);
+        Map<String, List<ExecutedPlan.Piece>> byVehicle = new LinkedHashMap<>();
+        pieces.forEach(p -> byVehicle.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>()).add(p));
+        byVehicle.forEach((v, mine) -> {
+            for (int k = 0; k < mine.size(); k++) {
+                if (mine.get(k).element() instanceof PlanElement.Wait) {
+                    continue;
                 }
-                line.add(p.element().to());
+                List<Point> line = planned.computeIfAbsent(v, x -> new ArrayList<>());
+                for (Point q : ExecutedPlan.line(r, mine, k)) {
+                    if (line.isEmpty() || !line.get(line.size() - 1).equals(q)) {
+                        line.add(q);
+                    }
+                }
             }
-        }
+        });
         return planned;
     }
 

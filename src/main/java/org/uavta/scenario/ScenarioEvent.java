@@ -6,7 +6,8 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Mission;
 
 /** A timed action of the operator in a scenario (the thesis' ScenarioPlayer). */
-public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission {
+public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission, ScenarioEvent.AddZone,
+        ScenarioEvent.EndZone {
 
     /** When it happens, absolute. */
     AbsoluteTime at();
@@ -35,6 +36,32 @@ public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, Scenario
         public EndMission {
             Objects.requireNonNull(at, "at");
             Objects.requireNonNull(missionId, "missionId");
+        }
+    }
+
+    /**
+     * A no-fly zone becomes known (the scenario's {@code noFlyZones} at time 0, an {@code addZone} event later).
+     *
+     * @param at   when
+     * @param zone the zone, with its active interval
+     */
+    record AddZone(AbsoluteTime at, org.uavta.model.NoFlyZone zone) implements ScenarioEvent {
+        public AddZone {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(zone, "zone");
+        }
+    }
+
+    /**
+     * The operator ends a no-fly zone.
+     *
+     * @param at     when
+     * @param zoneId the zone
+     */
+    record EndZone(AbsoluteTime at, String zoneId) implements ScenarioEvent {
+        public EndZone {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(zoneId, "zoneId");
         }
     }
 }

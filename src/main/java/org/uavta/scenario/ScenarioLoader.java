@@ -19,6 +19,7 @@ import org.uavta.model.Constants;
 import org.uavta.model.MappingMission;
 import org.uavta.model.MeasurementMission;
 import org.uavta.model.Mission;
+import org.uavta.model.NoFlyZone;
 import org.uavta.model.PatrolMission;
 import org.uavta.model.MissionTooLargeException;
 import org.uavta.model.Payload;
@@ -86,10 +87,22 @@ public final class ScenarioLoader {
         List<FleetEntry> fleet = root.field("fleet", true)
                 .map(n -> fleet(in, n, root.path("fleet"), catalog, world, crs)).orElse(List.of());
         Map<String, String> missionPaths = new HashMap<>();
-        List<ScenarioEvent> events = root.field("events", true)
-                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet),
-                        new MissionCrs(crs, origin, originGiven)))
-                .orElse(List.of());
+        MissionCrs crsOf = new MissionCrs(crs, origin, originGiven);
+        Map<String, String> zonePaths = new HashMap<>();
+        List<ScenarioEvent> zones = new ArrayList<>();
+        root.field("noFlyZones", false).ifPresent(n -> {
+            List<JsonNode> items = in.array(n, root.path("noFlyZones")).orElse(List.of());
+            for (int i = 0; i < items.size(); i++) {
+                String p = root.path("noFlyZones") + "[" + i + "]";
+                zone(in, items.get(i), p, crsOf, zonePaths).ifPresent(z -> zones.add(new ScenarioEvent.AddZone(AbsoluteTime.ZERO, z)));
+            }
+        });
+        List<ScenarioEvent> events = new ArrayList<>(zones);
+        events.addAll(root.field("events", true)
+                .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet), crsOf,
+                        zonePaths))
+                .orElse(List.of()));
+        events.sort(Comparator.comparing(ScenarioEvent::at));
         root.done();
         if (endAt.isPresent() && spawnAt.isPresent() && endAt.get() <= spawnAt.get()) {
             in.report(root.path("endAt"), "value " + endAt.get() + " must lie after spawnAt (" + spawnAt.get() + ")");
@@ -109,6 +122,10 @@ public final class ScenarioLoader {
                 }
             }
         }
+        if (in.hasProblems()) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
+        airspaceCheck(in, fleet, events, constants, missionPaths, zonePaths, root.path("fleet"));
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
         }
@@ -193,6 +210,8 @@ public final class ScenarioLoader {
             double pa = o.number("planAheadLimit", false, v -> v > 0, "> 0 s").orElse(Constants.DEFAULT.planAheadLimit());
             long perMission = o.integer("maxTasksPerMission", false, 1).orElse((long) Constants.MAX_TASKS_PER_MISSION);
             long perOperation = o.integer("maxTasksPerOperation", false, 1).orElse((long) Constants.MAX_TASKS_PER_OPERATION);
+            double clearance = o.number("noFlyClearance", false, v -> v >= 0 && v <= 10_000, "in [0, 10000] m")
+                    .orElse(Constants.NO_FLY_CLEARANCE);
             o.done();
             if (perMission > 1_000_000 || perOperation > 1_000_000) {
                 in.report(path, "maxTasksPerMission and maxTasksPerOperation must be at most 1000000, got " + perMission + " and "
@@ -200,7 +219,7 @@ public final class ScenarioLoader {
                 return Optional.empty();
             }
             try {
-                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation));
+                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation, clearance));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();
@@ -257,7 +276,7 @@ public final class ScenarioLoader {
     }
 
     private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths,
-                                              Vocabulary words, MissionCrs crsOf) {
+                                              Vocabulary words, MissionCrs crsOf, Map<String, String> zonePaths) {
         List<ScenarioEvent> out = new ArrayList<>();
         Map<String, Long> addedAt = new HashMap<>();
         Map<String, Integer> autoIds = new HashMap<>();
@@ -277,11 +296,42 @@ public final class ScenarioLoader {
                 Optional<Long> at = o.integer("at", true, 0);
                 boolean hasAdd = o.has("add");
                 boolean hasEnd = o.has("end");
-                if (hasAdd == hasEnd) {
-                    in.report(p, "an event needs exactly one of \"add\" (a mission) or \"end\" (a mission id)");
-                    o.field("add", false);
-                    o.field("end", false);
+                boolean hasAddZone = o.has("addZone");
+                boolean hasRemoveZone = o.has("removeZone");
+                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0);
+                if (kinds != 1) {
+                    in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone)"
+                            + " or \"removeZone\" (a zone id)");
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority")) {
+                        o.field(k, false);
+                    }
                     o.done();
+                    return;
+                }
+                if (hasAddZone) {
+                    Optional<JsonNode> zn = o.field("addZone", true);
+                    o.done();
+                    zn.flatMap(z -> zone(in, z, o.path("addZone"), crsOf, zonePaths)).ifPresent(z -> at.ifPresent(t -> {
+                        NoFlyZone known = z.from().millis() < t ? new NoFlyZone(z.id(), z.ring(), AbsoluteTime.ofMillis(t), z.until()) : z;
+                        if (known.until().isPresent() && !known.until().get().isAfter(known.from())) {
+                            in.report(o.path("addZone") + ".until", "value " + known.until().get().millis()
+                                    + " ms does not lie after the event's time " + t + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.AddZone(AbsoluteTime.ofMillis(t), known));
+                        }
+                    }));
+                    return;
+                }
+                if (hasRemoveZone) {
+                    Optional<String> id = o.text("removeZone", true);
+                    o.done();
+                    if (id.isPresent() && at.isPresent()) {
+                        if (!zonePaths.containsKey(id.get())) {
+                            in.report(o.path("removeZone"), "no no-fly zone \"" + id.get() + "\" is added before " + at.get() + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.EndZone(AbsoluteTime.ofMillis(at.get()), id.get()));
+                        }
+                    }
                     return;
                 }
                 if (hasAdd) {
@@ -319,6 +369,80 @@ public final class ScenarioLoader {
             });
         }
         return out;
+    }
+
+    /**
+     * A no-fly zone: {@code id}, {@code area} (a bounding box or a simple polygon, in the
+     * scenario's or the zone's own {@code crs}), and optionally {@code from} and {@code until}
+     * (ms) when it is active.
+     */
+    private static Optional<NoFlyZone> zone(JsonInput in, JsonNode n, String path, MissionCrs crsOf, Map<String, String> zonePaths) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<String> id = o.text("id", true);
+            boolean asksCrs = o.has("crs");
+            Optional<Crs> own = o.text("crs", false).flatMap(c -> Crs.read(in, c, o.path("crs"), crsOf.origin(), crsOf.originGiven()));
+            Crs crs = own.orElse(crsOf.scenario());
+            Optional<Area> area = o.field("area", true).flatMap(a -> asksCrs && own.isEmpty() ? Optional.empty() : area(in, a, o.path("area"), crs));
+            Optional<Long> from = o.integer("from", false, 0);
+            Optional<Long> until = o.integer("until", false, 0);
+            o.done();
+            if (id.isPresent() && zonePaths.containsKey(id.get())) {
+                in.report(o.path("id"), "duplicate no-fly zone id \"" + id.get() + "\" (first at " + zonePaths.get(id.get()) + ")");
+                return Optional.empty();
+            }
+            if (id.isEmpty() || area.isEmpty()) {
+                return Optional.empty();
+            }
+            if (until.isPresent() && until.get() <= from.orElse(0L)) {
+                in.report(o.path("until"), "value " + until.get() + " ms must lie after \"from\" (" + from.orElse(0L) + " ms)");
+                return Optional.empty();
+            }
+            try {
+                NoFlyZone z = new NoFlyZone(id.get(), area.get().vertices(), AbsoluteTime.ofMillis(from.orElse(0L)),
+                        until.map(AbsoluteTime::ofMillis));
+                zonePaths.put(z.id(), path);
+                return Optional.of(z);
+            } catch (IllegalArgumentException e) {
+                in.report(o.path("area"), e.getMessage());
+                return Optional.empty();
+            }
+        });
+    }
+
+    /**
+     * Restricted airspace against the fleet and the missions: no vehicle may start inside a zone
+     * active when the fleet spawns (nothing could bring it out), and no mission may lie wholly
+     * inside a zone active when it is added (nothing of it could be flown).
+     */
+    private static void airspaceCheck(JsonInput in, List<FleetEntry> fleet, List<ScenarioEvent> events, Constants constants,
+                                      Map<String, String> missionPaths, Map<String, String> zonePaths, String fleetPath) {
+        List<NoFlyZone> zones = events.stream().filter(e -> e instanceof ScenarioEvent.AddZone).map(e -> ((ScenarioEvent.AddZone) e).zone())
+                .toList();
+        if (zones.isEmpty()) {
+            return;
+        }
+        for (int i = 0; i < fleet.size(); i++) {
+            Point p = fleet.get(i).vehicle().position();
+            org.locationtech.jts.geom.Point at = org.uavta.decompose.Geometry.FACTORY.createPoint(new org.locationtech.jts.geom.Coordinate(p.x(), p.y()));
+            for (NoFlyZone z : zones) {
+                if (z.from().equals(AbsoluteTime.ZERO) && z.polygon().intersects(at)) {
+                    in.report(fleetPath + "[" + i + "].position", "vehicle " + fleet.get(i).id() + " starts at " + p
+                            + ", inside no-fly zone " + z.id() + " (" + zonePaths.get(z.id()) + ")");
+                }
+            }
+        }
+        for (ScenarioEvent e : events) {
+            if (!(e instanceof ScenarioEvent.AddMission a) || a.mission().coveredArea().isEmpty()) {
+                continue;
+            }
+            org.locationtech.jts.geom.Polygon area = org.uavta.decompose.Geometry.polygon(a.mission().coveredArea().get());
+            for (NoFlyZone z : zones) {
+                if (z.activeFrom(a.at()) && !z.from().isAfter(a.at()) && z.polygon().covers(area)) {
+                    in.report(missionPaths.get(a.mission().id()), "mission " + a.mission().id() + " lies wholly inside no-fly zone "
+                            + z.id() + " (" + zonePaths.get(z.id()) + "): nothing of it may be flown");
+                }
+            }
+        }
     }
 
     private static Optional<Mission> mission(JsonInput in, JsonNode n, String path, Map<String, Integer> autoIds, Vocabulary words,

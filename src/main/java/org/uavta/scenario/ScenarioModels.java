@@ -9,6 +9,7 @@ import org.uavta.planning.Objective;
 import org.uavta.planning.ProblemFactory;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.TravelModel;
+import org.uavta.planning.travel.Airspace;
 
 /** Building an {@link OperationModel} from a scenario without simulating it. */
 public final class ScenarioModels {
@@ -30,11 +31,17 @@ public final class ScenarioModels {
             if (e.at().isAfter(upTo)) {
                 break;
             }
-            model.advanceTo(e.at());
+            if (e.at().isAfter(model.now())) {
+                model.advanceTo(e.at());
+            }
             if (e instanceof ScenarioEvent.AddMission a) {
                 model.addMission(a.mission(), a.priority());
             } else if (e instanceof ScenarioEvent.EndMission end) {
                 model.removeMission(end.missionId());
+            } else if (e instanceof ScenarioEvent.AddZone z) {
+                model.addZone(z.zone());
+            } else if (e instanceof ScenarioEvent.EndZone z) {
+                model.endZone(z.zoneId());
             }
         }
         return model;
@@ -48,12 +55,14 @@ public final class ScenarioModels {
      */
     public static ProblemPair firstPlanning(Scenario s, double tRepSeconds, Objective objective, String name) {
         AbsoluteTime first = firstEvent(s);
-        return ProblemFactory.build(at(s, first), Optional.empty(), first.plusSeconds(tRepSeconds), objective,
-                TravelModel.STRAIGHT_LINE, name);
+        OperationModel model = at(s, first);
+        return ProblemFactory.build(model, Optional.empty(), first.plusSeconds(tRepSeconds), objective,
+                TravelModel.STRAIGHT_LINE.avoiding(Airspace.ahead(model)), name);
     }
 
-    /** The time of the first operator action, or the spawn time if there is none. */
+    /** The time of the first mission the operator adds (or ends), or the spawn time if there is none. */
     public static AbsoluteTime firstEvent(Scenario s) {
-        return s.events().isEmpty() ? s.spawnAt() : s.events().get(0).at();
+        return s.events().stream().filter(e -> e instanceof ScenarioEvent.AddMission || e instanceof ScenarioEvent.EndMission)
+                .map(ScenarioEvent::at).findFirst().orElse(s.spawnAt());
     }
 }

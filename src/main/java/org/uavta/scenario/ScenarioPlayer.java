@@ -116,6 +116,10 @@ public final class ScenarioPlayer {
                     controller.addMission(a.mission(), a.priority());
                 } else if (e instanceof ScenarioEvent.EndMission m) {
                     controller.endMission(m.missionId());
+                } else if (e instanceof ScenarioEvent.AddZone z) {
+                    controller.addZone(z.zone());
+                } else if (e instanceof ScenarioEvent.EndZone z) {
+                    controller.endZone(z.zoneId());
                 }
             }
             controller.tick(now);

@@ -73,6 +73,8 @@ public final class FlightSimulator implements Simulator {
         AbsoluteTime holdEnd;
         /** Where the vehicle holds since its flight plan ran out (null while it has way-points). */
         Point idleAt;
+        /** The no-fly zones it is inside. */
+        final java.util.Set<String> inZones = new java.util.HashSet<>();
 
         Body(Vehicle v) {
             spec = v;
@@ -94,6 +96,13 @@ public final class FlightSimulator implements Simulator {
     private final Map<String, Body> bodies = new LinkedHashMap<>();
     private AbsoluteTime now;
     private SimulationListener listener;
+    private List<Fence> fences = List.of();
+
+    /** A no-fly zone as the simulator checks it: its interval and its prepared polygon. */
+    private record Fence(org.uavta.model.NoFlyZone zone, org.locationtech.jts.geom.prep.PreparedGeometry area) {
+    }
+
+    private static final org.locationtech.jts.geom.GeometryFactory GEOMETRY = new org.locationtech.jts.geom.GeometryFactory();
 
     /** A simulator starting at time 0. */
     public FlightSimulator(Config config) {
@@ -172,6 +181,35 @@ public final class FlightSimulator implements Simulator {
         }
     }
 
+    /** Every step the simulator tells its listener of each vehicle that has entered an active zone. */
+    @Override
+    public void setNoFlyZones(List<org.uavta.model.NoFlyZone> zones) {
+        List<Fence> fs = new ArrayList<>();
+        for (org.uavta.model.NoFlyZone z : zones) {
+            fs.add(new Fence(z, org.locationtech.jts.geom.prep.PreparedGeometryFactory.prepare(z.polygon())));
+        }
+        this.fences = List.copyOf(fs);
+    }
+
+    private record Entry(String vehicleId, String zoneId, Point where) {
+    }
+
+    /** The zones a vehicle has entered this step (inside their interior while they are active). */
+    private void fence(String id, Body b, AbsoluteTime t, List<Entry> entries) {
+        if (fences.isEmpty()) {
+            return;
+        }
+        org.locationtech.jts.geom.Point at = GEOMETRY.createPoint(new org.locationtech.jts.geom.Coordinate(b.x, b.y));
+        for (Fence f : fences) {
+            boolean in = f.zone().activeAt(t) && f.area().containsProperly(at);
+            if (in && b.inZones.add(f.zone().id())) {
+                entries.add(new Entry(id, f.zone().id(), Point.of(b.x, b.y)));
+            } else if (!in) {
+                b.inZones.remove(f.zone().id());
+            }
+        }
+    }
+
     private void replace(Body b, List<WayPoint> wps) {
         b.plan.clear();
         b.plan.addAll(wps);
@@ -205,9 +243,18 @@ public final class FlightSimulator implements Simulator {
             }
             move(e.getKey(), b, dt, next, events);
         }
+        List<Entry> entries = new ArrayList<>();
+        for (Map.Entry<String, Body> e : bodies.entrySet()) {
+            if (e.getValue().spawned) {
+                fence(e.getKey(), e.getValue(), next, entries);
+            }
+        }
         now = next;
         for (WayPointEvent ev : events) {
             listener.wayPointReached(ev);
+        }
+        for (Entry en : entries) {
+            listener.incursion(en.vehicleId(), en.zoneId(), next, en.where());
         }
     }
 

@@ -60,6 +60,39 @@ public final class RunAssert {
         return this;
     }
 
+    /**
+     * No vehicle ever entered an active no-fly zone: the simulator reported no incursion, and no
+     * sample of any flown trajectory lies inside a zone while it was active (the scenario's zones,
+     * ended where its events end them).
+     */
+    public RunAssert neverInNoFlyZone() {
+        for (RunEvent e : run.record().events()) {
+            if (e instanceof RunEvent.Incursion i) {
+                throw fail("%s entered no-fly zone %s at %s (%s)", i.vehicleId(), i.zoneId(), i.where(), i.at());
+            }
+        }
+        java.util.Map<String, org.uavta.model.NoFlyZone> zones = new java.util.LinkedHashMap<>();
+        for (org.uavta.scenario.ScenarioEvent e : run.scenario().events()) {
+            if (e instanceof org.uavta.scenario.ScenarioEvent.AddZone a) {
+                zones.put(a.zone().id(), a.zone());
+            } else if (e instanceof org.uavta.scenario.ScenarioEvent.EndZone end) {
+                zones.computeIfPresent(end.zoneId(), (k, z) -> z.endingAt(end.at()));
+            }
+        }
+        for (org.uavta.model.NoFlyZone z : zones.values()) {
+            org.locationtech.jts.geom.Polygon poly = z.polygon();
+            run.record().trajectories().forEach((v, tr) -> {
+                for (RunRecord.Sample p : tr) {
+                    if (z.activeAt(p.at()) && poly.contains(poly.getFactory().createPoint(
+                            new org.locationtech.jts.geom.Coordinate(p.point().x(), p.point().y())))) {
+                        throw fail("%s flew inside no-fly zone %s at %s (%s)", v, z.id(), p.point(), p.at());
+                    }
+                }
+            });
+        }
+        return this;
+    }
+
     /** Every mission met its goal (as the summary judges it). */
     public RunAssert everyMissionMetItsGoal() {
         for (RunSummary.MissionLine m : run.summary().missions()) {

@@ -25,7 +25,7 @@ class Operation16IT {
 
     @Test
     void everyPlanIsValidAndTheBooksAgree() {
-        RunAssert.assertThat(RUN).everyPlanIsValid().booksAreStraight();
+        RunAssert.assertThat(RUN).everyPlanIsValid().booksAreStraight().neverInNoFlyZone();
         assertThat(RUN.record().tasks()).hasSizeGreaterThan(150);
     }
 

@@ -23,7 +23,7 @@ class PayloadScenarioIT {
     @Test
     void eachMissionIsFlownOnlyByCapableUavs() {
         RunResult r = ScenarioRuns.of(TestScenarios.path("payload")).seed(1).iterations(1500).run();
-        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().everyMissionMetItsGoal();
+        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone().everyMissionMetItsGoal();
         Map<String, Vehicle> fleet = new java.util.HashMap<>();
         r.scenario().fleet().forEach(f -> fleet.put(f.id(), f.vehicle()));
         Map<String, org.uavta.model.Mission> missions = new java.util.HashMap<>();
@@ -63,7 +63,7 @@ class PayloadScenarioIT {
                                               "duration": 5}}]}
                 """.formatted(TestScenarios.path("payload-types").toString().replace("\\\\", "/")));
         RunResult r = ScenarioRuns.of(f).iterations(300).run();
-        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight();
+        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone();
         RunSummary.MissionLine me1 = r.summary().missions().get(0);
         assertThat(me1.ok()).isFalse();
         assertThat(me1.note()).contains("no UAV that carries gas could take them");

@@ -43,7 +43,7 @@ class RandomOperationsProperties {
         Scenario s = operation(rnd, "random-" + seed);
         double tRep = 3 + rnd.nextDouble() * 17;
         RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(tRep).run();
-        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight();
+        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone();
         for (TaskOutcome o : TaskOutcome.values()) {
             Statistics.label(o.name()).collect(r.summary().tasks().stream().anyMatch(t -> t.outcome() == o));
         }

@@ -35,7 +35,8 @@ class ThesisScenariosIT {
                 .everyPlanIsValid()
                 .everyMissionMetItsGoal()
                 .everyTaskFlownAsPlanned()
-                .booksAreStraight();
+                .booksAreStraight()
+                .neverInNoFlyZone();
     }
 
     @Test

@@ -162,15 +162,14 @@ final class Instance {
             px[i] = points[i].x();
             py[i] = points[i].y();
         }
-        euclid = p.travel() == org.uavta.planning.TravelModel.STRAIGHT_LINE || turnAware;
+        euclid = p.travel().airspace().isEmpty() && (p.travel() == org.uavta.planning.TravelModel.STRAIGHT_LINE || turnAware);
         if (euclid) {
             dist = null;
         } else {
             dist = new double[nP * nP];
+            double[][] m = p.travel().distances(java.util.Arrays.asList(points));
             for (int i = 0; i < nP; i++) {
-                for (int j = 0; j < nP; j++) {
-                    dist[i * nP + j] = i == j ? 0.0 : p.travel().distance(points[i], points[j]);
-                }
+                System.arraycopy(m[i], 0, dist, i * nP, nP);
             }
         }
         neighbours = nearestToEachTask(nT, b -> entry[b][0], NEIGHBOURS);

@@ -120,7 +120,15 @@ public final class NativeBackend implements PlanningBackend {
         List<Unassigned> out = new ArrayList<>();
         List<ProblemTask> tasks = in.problem.tasks();
         List<ProblemVehicle> vs = in.problem.vehicles();
+        Map<String, Unassigned> airspace = new java.util.HashMap<>();
+        in.problem.leftOutByAirspace().forEach(u -> airspace.put(u.taskId(), u));
         for (int t = 0; t < in.nT; t++) {
+            Unassigned air = airspace.get(tasks.get(t).id());
+            if (air != null) {
+                excluded[t] = true;
+                out.add(air);
+                continue;
+            }
             boolean anyCapable = false;
             boolean windowOk = false;
             boolean feasible = false;

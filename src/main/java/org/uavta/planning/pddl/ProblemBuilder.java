@@ -1,11 +1,13 @@
 package org.uavta.planning.pddl;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
 
 import org.uavta.model.Point;
 import org.uavta.planning.PlanValidator;
@@ -55,7 +57,15 @@ public final class ProblemBuilder {
         Map<String, String[]> taskLoc = new LinkedHashMap<>();
         List<ProblemTask> tasks = new ArrayList<>();
         List<Unassigned> left = new ArrayList<>();
+        Set<String> forbidden = new HashSet<>();
+        for (Unassigned u : p.leftOutByAirspace()) {
+            left.add(u);
+            forbidden.add(u.taskId());
+        }
         for (ProblemTask t : p.tasks()) {
+            if (forbidden.contains(t.id())) {
+                continue;
+            }
             if (t.latest() <= 0) {
                 left.add(new Unassigned(t.id(), Unassigned.Reason.WINDOW_UNREACHABLE,
                         String.format(Locale.ROOT, "its deadline (%.3f s) lies before the plan starts", t.latest())));
@@ -162,8 +172,9 @@ public final class ProblemBuilder {
         }
         for (int i = 0; i < distinct.size(); i++) {
             for (int j = 0; j < distinct.size(); j++) {
-                if (i != j) {
-                    double d = p.travel().distance(distinct.get(i), distinct.get(j));
+                double d = i == j ? 0 : p.travel().distance(distinct.get(i), distinct.get(j));
+                // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
+                if (i != j && Double.isFinite(d)) {
                     sb.append("    (= (distance ").append(locNames.get(i)).append(' ').append(locNames.get(j)).append(") ")
                             .append(num(Math.max(d, SAME_PLACE))).append(")\n");
                 }

@@ -26,9 +26,9 @@ import org.locationtech.jts.geom.Location;
 import org.locationtech.jts.geom.Polygon;
 import org.locationtech.jts.geom.prep.PreparedGeometry;
 import org.locationtech.jts.geom.prep.PreparedGeometryFactory;
-import org.locationtech.jts.operation.buffer.BufferOp;
-import org.locationtech.jts.operation.buffer.BufferParameters;
 import org.locationtech.jts.operation.union.UnaryUnionOp;
+import org.uavta.model.NoFlyZone;
+import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 
 /**
@@ -40,9 +40,6 @@ import org.uavta.model.Point;
  * along an edge, so with clearance 0 a path grazes the zones (the reference implementation's
  * convention). Segments are tested by robust orientations per zone after an envelope check
  * (JTS's {@code relate} gives the same answers, {@link #blockedByRelate}, a hundred times slower).
- *
- * <p>Not yet used by the travel models, planners, validator or simulator: scenario zones are to
- * come (see docs/history.md).
  *
  * <p>The clearance grows each zone by a mitred buffer (bevelled beyond a mitre ratio of 2):
  * every edge of the grown zone lies exactly the clearance away from the zone, never closer.
@@ -75,7 +72,7 @@ public final class Airspace {
             if (!z.isValid()) {
                 throw new IllegalArgumentException("zone " + z + " is not a valid polygon");
             }
-            grown.add(clearance == 0 ? z : grow(z, clearance));
+            grown.add(NoFlyZone.grow(z, clearance));
         }
         this.obstacles = grown.isEmpty() ? GEOMETRY.createGeometryCollection() : UnaryUnionOp.union(grown);
         this.prepared = PreparedGeometryFactory.prepare(obstacles);
@@ -118,6 +115,14 @@ public final class Airspace {
         return zones.isEmpty() && clearance == 0 ? NONE : new Airspace(List.copyOf(zones), clearance);
     }
 
+    /**
+     * The airspace a plan made now in {@code model} must avoid: its zones active now or later,
+     * grown by its clearance ({@link OperationModel#zonesAhead()}, {@link OperationModel#clearance()}).
+     */
+    public static Airspace ahead(OperationModel model) {
+        return of(model.zonesAhead().stream().map(NoFlyZone::polygon).toList(), model.clearance());
+    }
+
     /** A polygon of local points, for {@link #of}; the ring is closed if it is not. */
     public static Polygon polygon(List<Point> ring) {
         List<Coordinate> cs = new ArrayList<>();
@@ -130,11 +135,9 @@ public final class Airspace {
         return GEOMETRY.createPolygon(cs.toArray(Coordinate[]::new));
     }
 
-    private static Geometry grow(Polygon z, double clearance) {
-        BufferParameters p = new BufferParameters();
-        p.setJoinStyle(BufferParameters.JOIN_MITRE);
-        p.setMitreLimit(2.0);
-        return BufferOp.bufferOp(z, clearance, p);
+    @Override
+    public String toString() {
+        return isEmpty() ? "no restricted airspace" : parts.length + " no-fly obstacles (clearance " + clearance + " m)";
     }
 
     /** The clearance the zones were grown by, metres. */
@@ -160,6 +163,28 @@ public final class Airspace {
     /** True if {@code p} lies in the interior of a grown zone. */
     public boolean inside(Point p) {
         return !isEmpty() && prepared.containsProperly(GEOMETRY.createPoint(new Coordinate(p.x(), p.y())));
+    }
+
+    /**
+     * {@code p} itself if it lies outside every grown zone, else the nearest point of their
+     * boundary, pushed a decimetre further out: where a vehicle inside is sent, and where a
+     * way-point inside is moved.
+     */
+    public Point outside(Point p) {
+        if (!inside(p)) {
+            return p;
+        }
+        Coordinate[] near = org.locationtech.jts.operation.distance.DistanceOp.nearestPoints(obstacles.getBoundary(),
+                GEOMETRY.createPoint(new Coordinate(p.x(), p.y())));
+        Point q = Point.of(near[0].x, near[0].y);
+        double d = p.distanceTo(q);
+        for (double push = 0.1; push < 10; push *= 2) {
+            Point r = d < 1e-9 ? q : Point.of(q.x() + (q.x() - p.x()) / d * push, q.y() + (q.y() - p.y()) / d * push);
+            if (!inside(r)) {
+                return r;
+            }
+        }
+        return q;
     }
 
     /** True if the straight segment from {@code a} to {@code b} meets the interior of a grown zone. */
@@ -400,6 +425,40 @@ public final class Airspace {
                 }
                 out[a][b] = d;
                 out[b][a] = d;
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Which of {@code targets} some path outside every grown zone joins to one of {@code sources}
+     * (the vehicles' starts and the tasks they might fly to): a target inside a zone, or in a
+     * part of the plane the zones close off from every source, is not.
+     */
+    public boolean[] reachable(List<Point> sources, List<Point> targets) {
+        boolean[] out = new boolean[targets.size()];
+        if (isEmpty()) {
+            Arrays.fill(out, !sources.isEmpty());
+            return out;
+        }
+        boolean[] node = new boolean[nodes.length];
+        List<Point> outside = sources.stream().filter(p -> !inside(p)).toList();
+        for (Point s : outside) {
+            double[] r = reach(seen(s));
+            for (int j = 0; j < nodes.length; j++) {
+                node[j] |= Double.isFinite(r[j]);
+            }
+        }
+        for (int t = 0; t < out.length; t++) {
+            Point p = targets.get(t);
+            if (inside(p)) {
+                continue;
+            }
+            for (int j = 0; j < nodes.length && !out[t]; j++) {
+                out[t] = node[j] && !blocked(p, nodes[j]);
+            }
+            for (int k = 0; k < outside.size() && !out[t]; k++) {
+                out[t] = !blocked(outside.get(k), p);
             }
         }
         return out;
