@@ -60,8 +60,8 @@ public final class InstanceGenerator {
      * The same instance in restricted airspace: {@code zones} random no-fly zones over its square
      * (boxes and concave L shapes, 3 to 8 % of the side across, some overlapping), grown by the
      * clearance an operation with its fleet keeps ({@link org.uavta.model.Constants#clearanceFor}:
-     * twice the fixed-wings' largest turn radius). Tasks that fall inside are left out by every
-     * backend with their reason.
+     * twice the fixed-wings' largest turn radius). Tasks that would fall inside are moved out, so
+     * every task can be planned and the travel between them goes round the zones.
      */
     public static PlanningProblem withZones(PlanningProblem p, int zones, long seed) {
         SplittableRandom r = new SplittableRandom(seed ^ 0x5A0E5L);
@@ -90,7 +90,29 @@ public final class InstanceGenerator {
         }
         double rho = p.vehicles().stream().mapToDouble(ProblemVehicle::turnRadius).max().orElse(0);
         double clearance = Math.max(org.uavta.model.Constants.NO_FLY_CLEARANCE, 2 * rho);
-        return p.toBuilder().travel(p.travel().avoiding(org.uavta.planning.travel.Airspace.of(polys, clearance))).build();
+        org.uavta.planning.travel.Airspace air = org.uavta.planning.travel.Airspace.of(polys, clearance);
+        // as an operator draws missions around the zones: a task the airspace forbids is moved (same kind,
+        // window and length) to a random place where it is allowed, so every task can still be planned
+        PlanningProblem.Builder b = PlanningProblem.builder(p.name(), p.timeline()).objective(p.objective())
+                .travel(p.travel().avoiding(air));
+        p.vehicles().forEach(b::vehicle);
+        java.util.Set<String> forbidden = new java.util.HashSet<>();
+        p.toBuilder().travel(p.travel().avoiding(air)).build().leftOutByAirspace().forEach(u -> forbidden.add(u.taskId()));
+        java.util.List<Point> starts = p.vehicles().stream().map(ProblemVehicle::start).toList();
+        for (ProblemTask t : p.tasks()) {
+            ProblemTask moved = t;
+            while (forbidden.contains(t.id()) && (moved == t || !allowed(air, moved, starts))) {
+                Point a = point(r, half);
+                moved = t.movedBy(a.x() - t.a().x(), a.y() - t.a().y());
+            }
+            b.task(moved);
+        }
+        return b.build();
+    }
+
+    private static boolean allowed(org.uavta.planning.travel.Airspace air, ProblemTask t, java.util.List<Point> starts) {
+        return !air.inside(t.a()) && !air.inside(t.b()) && !(t.kind() == org.uavta.planning.TaskKind.FLIGHT && air.blocked(t.a(), t.b()))
+                && air.reachable(starts, java.util.List.of(t.a()))[0];
     }
 
     private static Point point(SplittableRandom r, double half) {

@@ -219,7 +219,8 @@ final class BenchCommand implements Callable<Integer> {
         List<BenchInstance> out = new ArrayList<>();
         for (BenchInstance in : list) {
             for (org.uavta.planning.TravelModel t : travel) {
-                out.add(t.turnAware() ? new BenchInstance(in.name() + "+turns", in.problem().toBuilder().travel(t).build(),
+                out.add(t.turnAware() ? new BenchInstance(in.name() + "+turns", in.problem().toBuilder()
+                        .travel(t.avoiding(in.problem().travel().airspace())).build(),
                         java.util.OptionalDouble.empty()) : in);
             }
         }

@@ -125,6 +125,12 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
                 requires);
     }
 
+    /** The same task moved by (dx, dy) metres. */
+    public ProblemTask movedBy(double dx, double dy) {
+        return new ProblemTask(id, missionId, kind, Point.of(a.x() + dx, a.y() + dy), Point.of(b.x() + dx, b.y() + dy), reversible,
+                visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, priority, requires);
+    }
+
     /** The same task with another priority (&gt; 0). */
     public ProblemTask withPriority(double p) {
         return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed, p,

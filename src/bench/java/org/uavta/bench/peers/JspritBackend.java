@@ -57,7 +57,8 @@ public final class JspritBackend implements PeerBackend {
 
     @Override
     public boolean canExpress(PlanningProblem problem) {
-        return VisitsOnly.expressible(problem);
+        // its transport costs here are straight lines: not the paths around no-fly zones
+        return VisitsOnly.expressible(problem) && problem.travel().airspace().isEmpty();
     }
 
     @Override

@@ -138,10 +138,22 @@ public final class OrToolsBackend implements PeerBackend {
             exitPt[n + k] = vs.get(k).start();
             entryPt[n + k] = vs.get(k).start();
         }
+        // one travel matrix over the distinct places (around no-fly zones, one pass over the airspace per place)
+        java.util.Map<Point, Integer> placeIndex = new java.util.LinkedHashMap<>();
+        int[] exitAt = new int[end];
+        int[] entryAt = new int[end];
+        for (int i = 0; i < end; i++) {
+            exitAt[i] = placeIndex.computeIfAbsent(exitPt[i], q -> placeIndex.size());
+            entryAt[i] = placeIndex.computeIfAbsent(entryPt[i], q -> placeIndex.size());
+        }
+        double[][] between = p.travel().distances(new ArrayList<>(placeIndex.keySet()));
         double maxDist = 0;
         for (int i = 0; i < end; i++) {
             for (int j = 0; j < end; j++) {
-                maxDist = Math.max(maxDist, p.travel().distance(exitPt[i], entryPt[j]));
+                double dij = between[exitAt[i]][entryAt[j]];
+                if (Double.isFinite(dij)) {
+                    maxDist = Math.max(maxDist, dij);
+                }
             }
         }
         double slowest = speeds.stream().mapToDouble(Double::doubleValue).min().orElse(1);
@@ -177,7 +189,14 @@ public final class OrToolsBackend implements PeerBackend {
                         time[i][j] = i == end ? 0 : service;
                         continue;
                     }
-                    double tr = p.travel().distance(exitPt[i], entryPt[j]) / speed;
+                    double dij = between[exitAt[i]][entryAt[j]];
+                    if (!Double.isFinite(dij)) {
+                        // no path around the zones: an arc longer than the horizon, never taken
+                        cost[i][j] = horizon;
+                        time[i][j] = horizon + 1;
+                        continue;
+                    }
+                    double tr = dij / speed;
                     cost[i][j] = Math.round(tr * 1000);
                     time[i][j] = service + ms(tr);
                 }

@@ -71,7 +71,9 @@ public final class PlannerLocator {
         return Optional.empty();
     }
 
-    private static Location at(Path p, String how) {
+    /** A planner given by a path; a relative one is resolved now, against the working folder (planners run elsewhere). */
+    private static Location at(Path given, String how) {
+        Path p = given.toAbsolutePath().normalize();
         return new Location(p, Files.isRegularFile(p) && Files.isExecutable(p), how);
     }
 }

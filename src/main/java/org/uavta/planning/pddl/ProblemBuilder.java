@@ -170,9 +170,10 @@ public final class ProblemBuilder {
                 sb.append(' ').append(line).append('\n');
             }
         }
+        double[][] between = p.travel().distances(distinct);
         for (int i = 0; i < distinct.size(); i++) {
             for (int j = 0; j < distinct.size(); j++) {
-                double d = i == j ? 0 : p.travel().distance(distinct.get(i), distinct.get(j));
+                double d = between[i][j];
                 // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
                 if (i != j && Double.isFinite(d)) {
                     sb.append("    (= (distance ").append(locNames.get(i)).append(' ').append(locNames.get(j)).append(") ")
