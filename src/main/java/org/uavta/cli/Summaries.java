@@ -26,6 +26,12 @@ final class Summaries {
             o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s  carries %s%n", v.id(), v.type(), v.tasks(),
                     v.distanceM(), v.busyS(), v.payload());
         }
+        if (!s.fleet().isEmpty()) {
+            o.println("fleet:");
+            for (RunSummary.FleetLine f : s.fleet()) {
+                o.printf(Locale.ROOT, "  %6.1f s  %-6s %s%n", f.atMs() / 1000.0, f.vehicle(), f.what());
+            }
+        }
         o.println("drift (completion minus planned end):");
         for (org.uavta.report.Drift d : s.drift()) {
             o.printf(Locale.ROOT, "  %-10s %4d completions  median %6.1f s  p90 %6.1f s  max %6.1f s%n", d.type(), d.completions(),

@@ -48,7 +48,7 @@ public final class Controller implements SimulationListener {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
     private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
-                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int zonesVersion) {
+                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int worldVersion) {
     }
 
     private final OperationModel model;
@@ -70,10 +70,20 @@ public final class Controller implements SimulationListener {
     private long generation;
     private Pending pending;
     private final List<String> reasons = new ArrayList<>();
-    /** Counts the zones added: a plan made before the last one is not applied. */
-    private int zonesVersion;
+    /** Counts the zones added and the vehicles lost or sent home: a plan made before the last is not applied. */
+    private int worldVersion;
     /** Vehicles held out of a zone just added, until the next plan, and where. */
     private final Map<String, Point> holding = new LinkedHashMap<>();
+    /** Vehicles out of the operation (lost, link lost, gone home), with why. */
+    private final Map<String, String> out = new LinkedHashMap<>();
+    /** Vehicles taken as lost because nothing was heard from them, since when they were last heard. */
+    private final Map<String, AbsoluteTime> silent = new HashMap<>();
+    /** When each vehicle was last heard (only vehicles whose simulator reports telemetry). */
+    private final Map<String, AbsoluteTime> lastHeard = new HashMap<>();
+    /** Where each vehicle goes home to. */
+    private final Map<String, Point> homes = new HashMap<>();
+    /** Vehicles on their way home. */
+    private final Set<String> goingHome = new HashSet<>();
     /** Zones whose end has been recorded. */
     private final Set<String> zonesEnded = new HashSet<>();
     private List<org.uavta.model.NoFlyZone> airspaceZones = List.of();
@@ -116,6 +126,11 @@ public final class Controller implements SimulationListener {
         return Map.copyOf(tracking);
     }
 
+    /** Whether a vehicle is still on its way home. */
+    public boolean homeward() {
+        return !goingHome.isEmpty();
+    }
+
     /** Whether a replanning is under way or due. */
     public boolean busy() {
         return pending != null || !reasons.isEmpty();
@@ -125,16 +140,193 @@ public final class Controller implements SimulationListener {
 
     @Override
     public void vehicleRegistered(Vehicle description) {
-        registered.put(description.id(), description);
-        registeredAt.put(description.id(), sim.now());
+        String id = description.id();
+        boolean again = registered.containsKey(id);
+        registered.put(id, description);
+        registeredAt.put(id, sim.now());
         model.putVehicle(description);
-        recorder.event(new RunEvent.VehicleRegistered(sim.now(), description.id()));
+        homes.putIfAbsent(id, description.position());
+        if (!again) {
+            recorder.event(new RunEvent.VehicleRegistered(sim.now(), id));
+            return;
+        }
+        out.remove(id);
+        silent.remove(id);
+        goingHome.remove(id);
+        lastHeard.put(id, sim.now());
+        remaining.put(id, new ArrayList<>());
+        recorder.event(new RunEvent.VehicleRejoined(sim.now(), id, description.position()));
+        LOG.info("{} rejoined at {}", id, description.position());
+        if (!model.openTasks().isEmpty()) {
+            reasons.add(id + " rejoined");
+        }
+    }
+
+    /** Where a vehicle goes home to (default: where it registered first). */
+    public void setHome(String vehicleId, Point home) {
+        homes.put(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));
+    }
+
+    /** The vehicles out of the operation (lost, link lost, gone home), with why. */
+    public Map<String, String> outOfOperation() {
+        return Map.copyOf(out);
+    }
+
+    @Override
+    public void vehicleLost(String vehicleId, AbsoluteTime at) {
+        if (registered.containsKey(vehicleId) && !out.containsKey(vehicleId)) {
+            takeOut(vehicleId, at, "lost");
+        }
+    }
+
+    @Override
+    public void heard(String vehicleId, AbsoluteTime at) {
+        lastHeard.put(vehicleId, at);
+        AbsoluteTime since = silent.remove(vehicleId);
+        if (since != null && !goingHome.contains(vehicleId)) {
+            // back: it takes tasks again from where it is, with the endurance it has left
+            out.remove(vehicleId);
+            Vehicle v = registered.get(vehicleId);
+            double used = at.secondsSince(registeredAt.get(vehicleId));
+            model.putVehicle(v.at(sim.position(vehicleId)).withRemaining(Math.max(0, v.tRem() - used)));
+            remaining.put(vehicleId, new ArrayList<>());
+            double gap = at.secondsSince(since);
+            recorder.event(new RunEvent.LinkRestored(at, vehicleId, gap));
+            LOG.info("{} heard again after {} s", vehicleId, gap);
+            if (!model.openTasks().isEmpty()) {
+                reasons.add(vehicleId + " heard again");
+            }
+        }
+    }
+
+    /**
+     * Takes a vehicle out of the operation now: the tasks it was executing or was given go back
+     * to the next problem (one it was executing counts as not done), a tracking it held is handed
+     * over, a plan made before is not applied, and a replanning starts.
+     */
+    private List<String> release(String v, AbsoluteTime now) {
+        model.removeVehicle(v);
+        worldVersion++;
+        List<String> returned = new ArrayList<>();
+        for (var e : new ArrayList<>(executingBy.entrySet())) {
+            if (e.getValue().equals(v)) {
+                executingBy.remove(e.getKey());
+                visitHoldStart.remove(e.getKey());
+                if (model.task(e.getKey()).filter(Task::isOpen).isPresent()) {
+                    model.setState(e.getKey(), TaskState.PENDING);
+                    returned.add(e.getKey());
+                }
+            }
+        }
+        current.ifPresent(pl -> pl.taskSteps(v).forEach(s -> {
+            if (model.task(s.taskId()).filter(Task::isOpen).isPresent() && !returned.contains(s.taskId())) {
+                returned.add(s.taskId());
+            }
+        }));
+        String mission = tracking.remove(v);
+        Point target = trackTarget.remove(v);
+        if (mission != null && model.mission(mission).isPresent()) {
+            Task done = model.tasksOf(mission).stream().filter(t -> t instanceof TrackTask).reduce((a, b) -> b).orElseThrow();
+            Task fresh = model.handOverTracking(done.id(), target);
+            created(List.of(fresh));
+            recorder.event(new RunEvent.TrackingHandedOver(now, mission, v, fresh.id()));
+            LOG.info("tracking of {} held by {} handed over: new task {}", mission, v, fresh.id());
+        }
+        return returned;
+    }
+
+    private void takeOut(String v, AbsoluteTime now, String why) {
+        out.put(v, why);
+        List<String> returned = release(v, now);
+        remaining.put(v, new ArrayList<>());
+        recorder.event(new RunEvent.VehicleLost(now, v, why, returned));
+        LOG.warn("{} out of the operation ({}); {} tasks go back to the problem", v, why, returned.size());
+        reasons.add(v + " " + why);
+    }
+
+    /**
+     * Sends a vehicle home now, whatever the plan says (it lands, or its endurance is down to the
+     * flight home and the reserve): it takes no more tasks, flies home around the no-fly zones,
+     * lands there and leaves the operation.
+     *
+     * @throws IllegalArgumentException for a vehicle that is not in the operation
+     */
+    public void sendHome(String vehicleId, String why) {
+        if (!registered.containsKey(vehicleId) || out.containsKey(vehicleId)) {
+            throw new IllegalArgumentException("vehicle " + vehicleId + " is not in the operation");
+        }
+        AbsoluteTime now = sim.now();
+        goingHome.add(vehicleId);
+        out.put(vehicleId, "gone home: " + why);
+        List<String> returned = release(vehicleId, now);
+        Point home = homes.get(vehicleId);
+        org.uavta.planning.travel.Airspace air = airspace();
+        Point at = sim.position(vehicleId);
+        List<Point> path = air.path(at, home).orElse(List.of(at, home));
+        List<WayPoint> wps = new ArrayList<>();
+        for (Point q : path.subList(1, path.size() - 1)) {
+            wps.add(WayPoint.through(q, 100, Optional.empty()));
+        }
+        wps.add(WayPoint.through(home, 100, Optional.empty()).withEnd(Optional.of(HOME)));
+        remaining.put(vehicleId, new ArrayList<>(wps));
+        sim.replaceFlightPlan(vehicleId, now, wps);
+        recorder.event(new RunEvent.VehicleSentHome(now, vehicleId, why, home, returned));
+        LOG.info("{} sent home to {}: {}", vehicleId, home, why);
+        if (!model.openTasks().isEmpty() || pending != null) {
+            reasons.add(vehicleId + " sent home (" + why + ")");
+        }
+    }
+
+    /** The end marker of the way-point home: no task has this id. */
+    private static final String HOME = "#home";
+
+    /**
+     * The failsafe: a vehicle whose remaining endurance is down to its flight home (around the
+     * zones, at v_opt) plus its reserve goes home, whatever the plan says; and a vehicle heard
+     * from before that is not heard for the link timeout is taken as lost.
+     */
+    private void watchFleet(AbsoluteTime now) {
+        for (Vehicle v : List.copyOf(registered.values())) {
+            String id = v.id();
+            if (out.containsKey(id)) {
+                continue;
+            }
+            AbsoluteTime heard = lastHeard.get(id);
+            if (heard != null && now.secondsSince(heard) > config.linkTimeoutSeconds()) {
+                silent.put(id, heard);
+                takeOut(id, now, String.format(java.util.Locale.ROOT, "link lost: nothing heard for %.1f s", now.secondsSince(heard)));
+                continue;
+            }
+            double left = v.tRem() - now.secondsSince(registeredAt.get(id));
+            if (!Double.isFinite(left)) {
+                continue;
+            }
+            Point at = sim.position(id);
+            double home = airspace().distance(at, homes.get(id)).orElse(at.distanceTo(homes.get(id))) / v.vOpt();
+            double reserve = model.constants().enduranceReserve() * v.tRem();
+            if (left <= home + reserve) {
+                sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
+                        left, home, reserve));
+            }
+        }
     }
 
     @Override
     public void wayPointReached(WayPointEvent e) {
         String v = e.vehicleId();
         WayPoint wp = e.wayPoint();
+        if (goingHome.contains(v)) {
+            if (wp.endsTask().filter(HOME::equals).isPresent()) {
+                goingHome.remove(v);
+                sim.land(v);
+                recorder.event(new RunEvent.VehicleLanded(e.arrivedAt(), v, wp.point()));
+                LOG.info("{} landed at {}", v, wp.point());
+            }
+            return;
+        }
+        if (out.containsKey(v)) {
+            return;
+        }
         boolean visit = wp.startsTask().isPresent() && wp.startsTask().equals(wp.endsTask());
         if (e.phase() == WayPointEvent.Phase.ARRIVED) {
             // a flight or a track ends on arrival, even where the vehicle then holds
@@ -273,12 +465,12 @@ public final class Controller implements SimulationListener {
         AbsoluteTime now = sim.now();
         model.advanceTo(now);
         model.addZone(z);
-        zonesVersion++;
+        worldVersion++;
         sim.setNoFlyZones(model.zones());
         recorder.event(new RunEvent.ZoneAdded(now, z.id(), z.from(), z.until().orElse(null)));
         org.uavta.planning.travel.Airspace air = airspace();
         for (String v : registered.keySet()) {
-            if (tracking.containsKey(v)) {
+            if (tracking.containsKey(v) || out.containsKey(v)) {
                 continue;
             }
             Point at = sim.position(v);
@@ -417,6 +609,7 @@ public final class Controller implements SimulationListener {
             reasons.add(grown.size() + " tasks of new patrol periods");
         }
         dropExpired(now);
+        watchFleet(now);
         for (org.uavta.model.NoFlyZone z : model.zones()) {
             if (z.until().filter(u -> !u.isAfter(now)).isPresent() && zonesEnded.add(z.id())) {
                 recorder.event(new RunEvent.ZoneEnded(now, z.id()));
@@ -427,7 +620,7 @@ public final class Controller implements SimulationListener {
             }
         }
         // a plan is applied at its offset; in real time a late one as soon as it is there; never one made before a zone was added
-        if (pending != null && pending.zonesVersion() == zonesVersion && !pending.offset().isAfter(now)
+        if (pending != null && pending.worldVersion() == worldVersion && !pending.offset().isAfter(now)
                 && (config.waitForPlans() || pending.result().isDone())) {
             apply(pending, pending.result().join(), now);
             pending = null;
@@ -483,10 +676,15 @@ public final class Controller implements SimulationListener {
         return v != null && remaining.getOrDefault(v, List.of()).stream().anyMatch(w -> w.endsTask().filter(taskId::equals).isPresent());
     }
 
+    /** The vehicles in the operation where they are now, with the endurance they have left less their reserve. */
     private void refreshVehicles(AbsoluteTime now) {
         for (Vehicle v : registered.values()) {
+            if (out.containsKey(v.id())) {
+                continue;
+            }
             double used = now.secondsSince(registeredAt.get(v.id()));
-            model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used)));
+            double reserve = model.constants().enduranceReserve() * v.tRem();
+            model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used - reserve)));
         }
     }
 
@@ -515,7 +713,7 @@ public final class Controller implements SimulationListener {
         CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair,
                 config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel),
                 r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
-        pending = new Pending(gen, now, offset, reason, pair, cancel, f, zonesVersion);
+        pending = new Pending(gen, now, offset, reason, pair, cancel, f, worldVersion);
     }
 
     /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
@@ -574,7 +772,7 @@ public final class Controller implements SimulationListener {
         // a visit being measured that the new plan does not let its vehicle finish starts afresh when it is done again
         visitHoldStart.keySet().removeIf(t -> !keepExecuting.containsKey(t));
         for (String v : registered.keySet()) {
-            if (tracking.containsKey(v)) {
+            if (tracking.containsKey(v) || out.containsKey(v)) {
                 continue;
             }
             List<WayPoint> wps = new ArrayList<>();

@@ -18,9 +18,20 @@ import org.uavta.planning.TravelModel;
  * @param trackingRadius    auto-tracking: random way-points within this many metres of the target
  * @param waitLoopSeconds   a vehicle without a plan holds in loops of this length
  * @param seed              seed of the controller's own random choices (auto-tracking way-points)
+ * @param linkTimeoutSeconds a vehicle heard from before and then not for this long is taken as lost until it is heard again
  */
 public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
-                               boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed) {
+                               boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
+                               double linkTimeoutSeconds) {
+
+    /** Default {@link #linkTimeoutSeconds()}: 5 s, five missed telemetry messages at 1 Hz. */
+    public static final double LINK_TIMEOUT_S = 5;
+
+    /** A configuration with the default link timeout. */
+    public ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
+                            boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed) {
+        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, LINK_TIMEOUT_S);
+    }
 
     public ControllerConfig {
         Objects.requireNonNull(limits, "limits");
@@ -28,6 +39,9 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
         Objects.requireNonNull(travel, "travel");
         if (!(tRepSeconds >= 0) || !Double.isFinite(tRepSeconds)) {
             throw new IllegalArgumentException("tRepSeconds (" + tRepSeconds + ") must be >= 0");
+        }
+        if (!(linkTimeoutSeconds > 0) || !Double.isFinite(linkTimeoutSeconds)) {
+            throw new IllegalArgumentException("linkTimeoutSeconds (" + linkTimeoutSeconds + ") must be > 0");
         }
         if (!(trackingRadius > 0) || !(waitLoopSeconds > 0)) {
             throw new IllegalArgumentException("trackingRadius (" + trackingRadius + ") and waitLoopSeconds ("

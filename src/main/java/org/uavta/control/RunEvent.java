@@ -7,7 +7,8 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
         RunEvent.ReplanningStarted, RunEvent.PlanApplied, RunEvent.PlanDiscarded, RunEvent.TaskStarted,
         RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut,
         RunEvent.ZoneAdded, RunEvent.ZoneEnded, RunEvent.MissionClipped, RunEvent.VehicleHeld, RunEvent.WayPointMoved,
-        RunEvent.Incursion {
+        RunEvent.Incursion, RunEvent.VehicleLost, RunEvent.VehicleSentHome, RunEvent.VehicleLanded, RunEvent.VehicleRejoined,
+        RunEvent.LinkRestored, RunEvent.TrackingHandedOver {
 
     /** When. */
     AbsoluteTime at();
@@ -104,5 +105,40 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
 
     /** The simulator saw a vehicle enter an active no-fly zone. */
     record Incursion(AbsoluteTime at, String vehicleId, String zoneId, org.uavta.model.Point where) implements RunEvent {
+    }
+
+    /**
+     * A vehicle is out of the operation: lost, or its link lost (nothing heard for the link
+     * timeout). {@code returned} are the tasks it was executing or was planned to do, back in the
+     * next problem; {@code why} says what happened.
+     */
+    record VehicleLost(AbsoluteTime at, String vehicleId, String why, java.util.List<String> returned) implements RunEvent {
+        public VehicleLost {
+            returned = java.util.List.copyOf(returned);
+        }
+    }
+
+    /** The controller sent a vehicle home (its endurance, or it lands); it takes no more tasks. */
+    record VehicleSentHome(AbsoluteTime at, String vehicleId, String why, org.uavta.model.Point home,
+                           java.util.List<String> returned) implements RunEvent {
+        public VehicleSentHome {
+            returned = java.util.List.copyOf(returned);
+        }
+    }
+
+    /** A vehicle sent home reached it and landed. */
+    record VehicleLanded(AbsoluteTime at, String vehicleId, org.uavta.model.Point where) implements RunEvent {
+    }
+
+    /** A lost or landed vehicle registered again. */
+    record VehicleRejoined(AbsoluteTime at, String vehicleId, org.uavta.model.Point where) implements RunEvent {
+    }
+
+    /** A vehicle taken as lost for its silence was heard again. */
+    record LinkRestored(AbsoluteTime at, String vehicleId, double silentSeconds) implements RunEvent {
+    }
+
+    /** The vehicle tracking for a mission is gone: a new track task takes the tracking up again. */
+    record TrackingHandedOver(AbsoluteTime at, String missionId, String fromVehicle, String newTaskId) implements RunEvent {
     }
 }

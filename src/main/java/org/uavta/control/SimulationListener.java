@@ -19,4 +19,17 @@ public interface SimulationListener {
      */
     default void incursion(String vehicleId, String zoneId, org.uavta.model.AbsoluteTime at, org.uavta.model.Point where) {
     }
+
+    /** The vehicle is gone (crashed, shot down, switched off): it will never be heard again unless it rejoins. */
+    default void vehicleLost(String vehicleId, org.uavta.model.AbsoluteTime at) {
+    }
+
+    /**
+     * Telemetry: the vehicle was heard from at {@code at}. A simulator with links calls it at
+     * least once a second per vehicle whose link is up; the controller takes a vehicle it has
+     * heard from before and then hears nothing from for its link timeout as lost until it is
+     * heard again. A simulator that never calls it has no link losses.
+     */
+    default void heard(String vehicleId, org.uavta.model.AbsoluteTime at) {
+    }
 }

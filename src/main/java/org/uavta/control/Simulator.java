@@ -44,4 +44,8 @@ public interface Simulator {
      */
     default void setNoFlyZones(List<org.uavta.model.NoFlyZone> zones) {
     }
+
+    /** The vehicle lands where it is (at its home, when the controller sent it there) and leaves the operation. The default does nothing. */
+    default void land(String vehicleId) {
+    }
 }

@@ -11,9 +11,15 @@ package org.uavta.model;
  * @param maxTasksPerOperation  most tasks the operation may hold at once
  * @param noFlyClearance        how far every path keeps from a no-fly zone, metres; a fleet with fixed-wings keeps
  *                              at least twice their turn radius (see {@link #clearanceFor})
+ * @param enduranceReserve      the share of a vehicle's endurance (when it registers) it keeps for the way home:
+ *                              plans leave it out, and the controller sends a vehicle home when its remaining
+ *                              endurance falls to the flight home plus this reserve; in [0, 1)
  */
 public record Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation,
-                        double noFlyClearance) {
+                        double noFlyClearance, double enduranceReserve) {
+
+    /** Default {@link #enduranceReserve()}: a tenth of the endurance, as a rule of thumb of battery reserves. */
+    public static final double ENDURANCE_RESERVE = 0.10;
 
     /**
      * Default {@link #noFlyClearance()}: 20 m, four times the bundled simulator's capture radius, so a
@@ -34,9 +40,9 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
         this(flightLength, planAheadLimit, MAX_TASKS_PER_MISSION, MAX_TASKS_PER_OPERATION);
     }
 
-    /** The constants with the default no-fly clearance. */
+    /** The constants with the default no-fly clearance and endurance reserve. */
     public Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation) {
-        this(flightLength, planAheadLimit, maxTasksPerMission, maxTasksPerOperation, NO_FLY_CLEARANCE);
+        this(flightLength, planAheadLimit, maxTasksPerMission, maxTasksPerOperation, NO_FLY_CLEARANCE, ENDURANCE_RESERVE);
     }
 
     /**
@@ -66,6 +72,9 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
         }
         if (!(noFlyClearance >= 0) || !Double.isFinite(noFlyClearance)) {
             throw new IllegalArgumentException("noFlyClearance (" + noFlyClearance + ") must be >= 0 m");
+        }
+        if (!(enduranceReserve >= 0) || !(enduranceReserve < 1)) {
+            throw new IllegalArgumentException("enduranceReserve (" + enduranceReserve + ") must be in [0, 1)");
         }
     }
 }

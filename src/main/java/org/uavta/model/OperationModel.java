@@ -101,6 +101,39 @@ public final class OperationModel {
         vehicles.put(v.id(), Objects.requireNonNull(v, "vehicle"));
     }
 
+    /**
+     * Takes a vehicle out of the operation (lost, gone home): no plan gives it anything more.
+     *
+     * @return whether it was there
+     */
+    public synchronized boolean removeVehicle(String id) {
+        return vehicles.remove(id) != null;
+    }
+
+    /**
+     * A tracking whose vehicle is gone must be taken up again: a new track task of the same
+     * mission at {@code at} (where the target was last seen), with no deadline, open. Its id is
+     * the old one's with {@code .h1}, {@code .h2}, ... after it.
+     *
+     * @return the new task
+     * @throws IllegalArgumentException if {@code taskId} is no track task of the model
+     */
+    public synchronized Task handOverTracking(String taskId, Point at) {
+        Task t = tasks.get(taskId);
+        if (!(t instanceof TrackTask k)) {
+            throw new IllegalArgumentException("no track task " + taskId);
+        }
+        String base = taskId.replaceAll("\\.h\\d+$", "");
+        int n = 1;
+        while (tasks.containsKey(base + ".h" + n)) {
+            n++;
+        }
+        Task fresh = new TrackTask(base + ".h" + n, k.missionId(), at, k.targetMinSpeed(), k.targetMaxSpeed(), timeline,
+                TimeWindow.ALWAYS, TaskState.PENDING, k.requires());
+        tasks.put(fresh.id(), fresh);
+        return fresh;
+    }
+
     /** The vehicles, in the order they were added. */
     public synchronized List<Vehicle> vehicles() {
         return List.copyOf(vehicles.values());

@@ -66,6 +66,9 @@ public final class MapRenderer {
         y1 = by + m;
     }
 
+    /** Trajectory samples further apart than this are not joined (the vehicle was gone between), ms. */
+    static final long GAP_MS = 5_000;
+
     /** The scenario's no-fly zones, in the order they become known, each ending where an event ends it. */
     static List<org.uavta.model.NoFlyZone> zones(Scenario s) {
         Map<String, org.uavta.model.NoFlyZone> zs = new LinkedHashMap<>();
@@ -118,6 +121,69 @@ public final class MapRenderer {
                     z.until().map(u -> String.format(Locale.ROOT, "%.0f", u.millis() / 1000.0)).orElse(""))
                     : "";
             g.drawString("no-fly " + z.id() + when, (float) sx(c.x(), width) + 3, (float) sy(c.y(), width) - 3);
+        }
+    }
+
+    /** Where a vehicle was at {@code t}: its last trajectory sample up to then, if any. */
+    private java.util.Optional<Point> where(String vehicle, org.uavta.model.AbsoluteTime t) {
+        Point at = null;
+        for (RunRecord.Sample s : record.trajectories().getOrDefault(vehicle, List.of())) {
+            if (s.at().isAfter(t)) {
+                break;
+            }
+            at = s.point();
+        }
+        return java.util.Optional.ofNullable(at);
+    }
+
+    /** Losses (a cross), returns home (a square at home) and rejoins (a ring), in the vehicle's colour, labelled. */
+    private void drawFleetEvents(Graphics2D g, int width) {
+        List<FleetEntry> fleet = scenario.fleet();
+        for (org.uavta.control.RunEvent e : record.events()) {
+            String v;
+            Point p;
+            String label;
+            int shape;
+            if (e instanceof org.uavta.control.RunEvent.VehicleLost l) {
+                v = l.vehicleId();
+                p = where(v, l.at()).orElse(null);
+                label = l.why().startsWith("link") ? "link lost" : "lost";
+                shape = 0;
+            } else if (e instanceof org.uavta.control.RunEvent.VehicleLanded l) {
+                v = l.vehicleId();
+                p = l.where();
+                label = "landed";
+                shape = 1;
+            } else if (e instanceof org.uavta.control.RunEvent.VehicleRejoined j) {
+                v = j.vehicleId();
+                p = j.where();
+                label = "rejoined";
+                shape = 2;
+            } else {
+                continue;
+            }
+            if (p == null) {
+                continue;
+            }
+            int idx = 0;
+            for (int k = 0; k < fleet.size(); k++) {
+                if (fleet.get(k).id().equals(v)) {
+                    idx = k;
+                }
+            }
+            double x = sx(p.x(), width);
+            double y = sy(p.y(), width);
+            g.setColor(Palette.color(idx));
+            g.setStroke(new BasicStroke(2.2f));
+            if (shape == 0) {
+                g.draw(new Line2D.Double(x - 6, y - 6, x + 6, y + 6));
+                g.draw(new Line2D.Double(x - 6, y + 6, x + 6, y - 6));
+            } else if (shape == 1) {
+                g.draw(new Rectangle2D.Double(x - 5, y - 5, 10, 10));
+            } else {
+                g.draw(new java.awt.geom.Ellipse2D.Double(x - 6, y - 6, 12, 12));
+            }
+            g.drawString(String.format(Locale.ROOT, "%s %s %.0f s", v, label, e.at().millis() / 1000.0), (float) x + 8, (float) y + 4);
         }
     }
 
@@ -194,8 +260,15 @@ public final class MapRenderer {
             if (!tr.isEmpty()) {
                 Path2D path = new Path2D.Double();
                 path.moveTo(sx(tr.get(0).point().x(), width), sy(tr.get(0).point().y(), width));
-                for (RunRecord.Sample s : tr) {
-                    path.lineTo(sx(s.point().x(), width), sy(s.point().y(), width));
+                for (int k = 1; k < tr.size(); k++) {
+                    RunRecord.Sample s = tr.get(k);
+                    // a gap in the samples (the vehicle was lost or had landed): no line across it
+                    boolean gap = s.at().millis() - tr.get(k - 1).at().millis() > GAP_MS;
+                    if (gap) {
+                        path.moveTo(sx(s.point().x(), width), sy(s.point().y(), width));
+                    } else {
+                        path.lineTo(sx(s.point().x(), width), sy(s.point().y(), width));
+                    }
                 }
                 g.setColor(c);
                 g.setStroke(new BasicStroke(1.6f));
@@ -214,6 +287,7 @@ public final class MapRenderer {
             g.setColor(Color.BLACK);
             g.drawString(id, (float) px + 9, (float) py + 4);
         }
+        drawFleetEvents(g, width);
         legend(g, width, h, fleet);
     }
 

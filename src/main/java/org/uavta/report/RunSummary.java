@@ -25,9 +25,48 @@ import org.uavta.scenario.ScenarioEvent;
  * @param vehicles     per UAV
  * @param replannings  per replanning
  * @param drift        completion minus planned end: over all completions, then per UAV type
+ * @param fleet        what happened to the fleet: losses, link losses, returns home, landings, rejoins, hand-overs
  */
 public record RunSummary(String scenario, long endMs, List<MissionLine> missions, List<TaskLine> tasks, List<VehicleLine> vehicles,
-                         List<ReplanningLine> replannings, List<Drift> drift) {
+                         List<ReplanningLine> replannings, List<Drift> drift, List<FleetLine> fleet) {
+
+    /**
+     * One thing that happened to a vehicle.
+     *
+     * @param atMs    when
+     * @param vehicle the vehicle
+     * @param what    what, in words
+     */
+    public record FleetLine(long atMs, String vehicle, String what) {
+    }
+
+    /** The fleet's events of a run, in order. */
+    static List<FleetLine> fleet(RunRecord r) {
+        List<FleetLine> out = new ArrayList<>();
+        for (RunEvent e : r.events()) {
+            long t = e.at().millis();
+            if (e instanceof RunEvent.VehicleLost l) {
+                out.add(new FleetLine(t, l.vehicleId(), l.why() + (l.returned().isEmpty() ? "" : "; back to planning: "
+                        + String.join(", ", l.returned()))));
+            } else if (e instanceof RunEvent.VehicleSentHome h) {
+                out.add(new FleetLine(t, h.vehicleId(), "sent home to " + h.home() + ": " + h.why() + (h.returned().isEmpty() ? ""
+                        : "; back to planning: " + String.join(", ", h.returned()))));
+            } else if (e instanceof RunEvent.VehicleLanded l) {
+                out.add(new FleetLine(t, l.vehicleId(), "landed at " + l.where()));
+            } else if (e instanceof RunEvent.VehicleRejoined j) {
+                out.add(new FleetLine(t, j.vehicleId(), "rejoined at " + j.where()));
+            } else if (e instanceof RunEvent.LinkRestored k) {
+                out.add(new FleetLine(t, k.vehicleId(), String.format(java.util.Locale.ROOT, "heard again after %.1f s", k.silentSeconds())));
+            } else if (e instanceof RunEvent.TrackingHandedOver h) {
+                out.add(new FleetLine(t, h.fromVehicle(), "its tracking of " + h.missionId() + " handed over: new task " + h.newTaskId()));
+            } else if (e instanceof RunEvent.Incursion i) {
+                out.add(new FleetLine(t, i.vehicleId(), "entered no-fly zone " + i.zoneId() + " at " + i.where()));
+            } else if (e instanceof RunEvent.VehicleHeld h) {
+                out.add(new FleetLine(t, h.vehicleId(), "held at " + h.where() + ": its way crossed no-fly zone " + h.zoneId()));
+            }
+        }
+        return out;
+    }
 
     /**
      * A mission's outcome.
@@ -153,7 +192,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
                     rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size(), churn));
         }
-        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r));
+        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r), fleet(r));
     }
 
     /**

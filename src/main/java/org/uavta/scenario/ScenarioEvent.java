@@ -7,7 +7,7 @@ import org.uavta.model.Mission;
 
 /** A timed action of the operator in a scenario (the thesis' ScenarioPlayer). */
 public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission, ScenarioEvent.AddZone,
-        ScenarioEvent.EndZone {
+        ScenarioEvent.EndZone, ScenarioEvent.Lose, ScenarioEvent.Land, ScenarioEvent.LinkLoss, ScenarioEvent.Rejoin {
 
     /** When it happens, absolute. */
     AbsoluteTime at();
@@ -62,6 +62,38 @@ public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, Scenario
         public EndZone {
             Objects.requireNonNull(at, "at");
             Objects.requireNonNull(zoneId, "zoneId");
+        }
+    }
+
+    /** A vehicle is lost at once (the simulator drops it and tells the controller). */
+    record Lose(AbsoluteTime at, String vehicleId) implements ScenarioEvent {
+        public Lose {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(vehicleId, "vehicleId");
+        }
+    }
+
+    /** A vehicle must land: it flies home and leaves the operation. */
+    record Land(AbsoluteTime at, String vehicleId) implements ScenarioEvent {
+        public Land {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(vehicleId, "vehicleId");
+        }
+    }
+
+    /** A vehicle's link is down for {@code seconds}: nothing is heard from it, commands to it are lost. */
+    record LinkLoss(AbsoluteTime at, String vehicleId, double seconds) implements ScenarioEvent {
+        public LinkLoss {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(vehicleId, "vehicleId");
+        }
+    }
+
+    /** A vehicle lost or landed before joins again, at a position with an endurance. */
+    record Rejoin(AbsoluteTime at, org.uavta.model.Vehicle vehicle) implements ScenarioEvent {
+        public Rejoin {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(vehicle, "vehicle");
         }
     }
 }

@@ -100,7 +100,7 @@ public final class ScenarioLoader {
         List<ScenarioEvent> events = new ArrayList<>(zones);
         events.addAll(root.field("events", true)
                 .map(n -> events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, Vocabulary.of(catalog, fleet), crsOf,
-                        zonePaths))
+                        zonePaths, fleet, crs))
                 .orElse(List.of()));
         events.sort(Comparator.comparing(ScenarioEvent::at));
         root.done();
@@ -212,6 +212,7 @@ public final class ScenarioLoader {
             long perOperation = o.integer("maxTasksPerOperation", false, 1).orElse((long) Constants.MAX_TASKS_PER_OPERATION);
             double clearance = o.number("noFlyClearance", false, v -> v >= 0 && v <= 10_000, "in [0, 10000] m")
                     .orElse(Constants.NO_FLY_CLEARANCE);
+            double reserve = o.number("enduranceReserve", false, v -> v >= 0 && v < 1, "in [0, 1)").orElse(Constants.ENDURANCE_RESERVE);
             o.done();
             if (perMission > 1_000_000 || perOperation > 1_000_000) {
                 in.report(path, "maxTasksPerMission and maxTasksPerOperation must be at most 1000000, got " + perMission + " and "
@@ -219,7 +220,7 @@ public final class ScenarioLoader {
                 return Optional.empty();
             }
             try {
-                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation, clearance));
+                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation, clearance, reserve));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();
@@ -240,6 +241,7 @@ public final class ScenarioLoader {
                 Optional<String> id = o.text("id", true);
                 Optional<String> typeName = o.text("type", true);
                 Optional<Point> pos = o.field("position", true).flatMap(v -> point(in, v, o.path("position"), crs));
+                Optional<Point> home = o.field("home", false).flatMap(v -> point(in, v, o.path("home"), crs));
                 Optional<Double> endurance = o.number("endurance", false, v -> v >= 0, ">= 0 s");
                 boolean overrides = o.has("payload");
                 Optional<Payload> payload = o.field("payload", false).flatMap(v -> UavTypeCatalog.readPayload(in, v, o.path("payload")));
@@ -268,7 +270,7 @@ public final class ScenarioLoader {
                     if (overrides && payload.isEmpty()) {
                         return;
                     }
-                    out.add(new FleetEntry(t.name(), payload.map(v::withPayload).orElse(v)));
+                    out.add(new FleetEntry(t.name(), payload.map(v::withPayload).orElse(v), home.orElse(pos.get())));
                 }
             });
         }
@@ -276,8 +278,14 @@ public final class ScenarioLoader {
     }
 
     private static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths,
-                                              Vocabulary words, MissionCrs crsOf, Map<String, String> zonePaths) {
+                                              Vocabulary words, MissionCrs crsOf, Map<String, String> zonePaths, List<FleetEntry> fleet,
+                                              Crs crs) {
         List<ScenarioEvent> out = new ArrayList<>();
+        Map<String, FleetEntry> fleetIds = new java.util.LinkedHashMap<>();
+        fleet.forEach(f -> fleetIds.put(f.id(), f));
+        // vehicles lost or landed by the events so far (a rejoin needs one), by when
+        Map<String, Long> gone = new HashMap<>();
+        FaultContext fctx = new FaultContext(fleetIds, gone, crs);
         Map<String, Long> addedAt = new HashMap<>();
         Map<String, Integer> autoIds = new HashMap<>();
         List<JsonNode> items = in.array(n, path).orElse(List.of());
@@ -298,14 +306,20 @@ public final class ScenarioLoader {
                 boolean hasEnd = o.has("end");
                 boolean hasAddZone = o.has("addZone");
                 boolean hasRemoveZone = o.has("removeZone");
-                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0);
+                List<String> faults = List.of("lose", "land", "linkLoss", "rejoin");
+                long nFaults = faults.stream().filter(o::has).count();
+                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0) + (int) nFaults;
                 if (kinds != 1) {
-                    in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone)"
-                            + " or \"removeZone\" (a zone id)");
-                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority")) {
+                    in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone),"
+                            + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\" or \"rejoin\"");
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "lose", "land", "linkLoss", "rejoin")) {
                         o.field(k, false);
                     }
                     o.done();
+                    return;
+                }
+                if (nFaults == 1) {
+                    fault(in, o, at, fctx, out);
                     return;
                 }
                 if (hasAddZone) {
@@ -369,6 +383,77 @@ public final class ScenarioLoader {
             });
         }
         return out;
+    }
+
+    /** What a vehicle fault event is read against. */
+    private record FaultContext(Map<String, FleetEntry> fleet, Map<String, Long> gone, Crs crs) {
+    }
+
+    /**
+     * A vehicle fault: {@code "lose": id}, {@code "land": id}, {@code "linkLoss": {"vehicle": id,
+     * "seconds": s}}, {@code "rejoin": {"vehicle": id, "position": [x, y], "endurance": s}} (the
+     * vehicle's type and payload as in the fleet; endurance default its type's).
+     */
+    private static void fault(JsonInput in, JsonInput.Obj o, Optional<Long> at, FaultContext c, List<ScenarioEvent> out) {
+        Optional<String> lose = o.text("lose", false);
+        Optional<String> land = o.text("land", false);
+        Optional<JsonNode> link = o.field("linkLoss", false);
+        Optional<JsonNode> rejoin = o.field("rejoin", false);
+        o.done();
+        if (at.isEmpty()) {
+            return;
+        }
+        AbsoluteTime t = AbsoluteTime.ofMillis(at.get());
+        java.util.function.BiFunction<String, String, Optional<FleetEntry>> vehicle = (id, path) -> {
+            FleetEntry f = c.fleet().get(id);
+            if (f == null) {
+                in.report(path, "no vehicle \"" + id + "\" in the fleet (known: " + String.join(", ", c.fleet().keySet()) + ")");
+            }
+            return Optional.ofNullable(f);
+        };
+        if (lose.isPresent() || land.isPresent()) {
+            String key = lose.isPresent() ? "lose" : "land";
+            String id = lose.orElseGet(land::get);
+            vehicle.apply(id, o.path(key)).ifPresent(f -> {
+                if (c.gone().containsKey(id)) {
+                    in.report(o.path(key), "vehicle " + id + " is gone already (at " + c.gone().get(id) + " ms)");
+                    return;
+                }
+                c.gone().put(id, at.get());
+                out.add(lose.isPresent() ? new ScenarioEvent.Lose(t, id) : new ScenarioEvent.Land(t, id));
+            });
+            return;
+        }
+        if (link.isPresent()) {
+            in.object(link.get(), o.path("linkLoss")).ifPresent(l -> {
+                Optional<String> id = l.text("vehicle", true);
+                Optional<Double> secs = l.number("seconds", true, v -> v > 0 && v <= 86_400, "in (0, 86400] s");
+                l.done();
+                if (id.isPresent() && secs.isPresent() && vehicle.apply(id.get(), l.path("vehicle")).isPresent()) {
+                    out.add(new ScenarioEvent.LinkLoss(t, id.get(), secs.get()));
+                }
+            });
+            return;
+        }
+        in.object(rejoin.orElseThrow(), o.path("rejoin")).ifPresent(r -> {
+            Optional<String> id = r.text("vehicle", true);
+            Optional<Point> pos = r.field("position", true).flatMap(v -> point(in, v, r.path("position"), c.crs()));
+            Optional<Double> endurance = r.number("endurance", false, v -> v >= 0, ">= 0 s");
+            r.done();
+            if (id.isEmpty() || pos.isEmpty()) {
+                return;
+            }
+            vehicle.apply(id.get(), r.path("vehicle")).ifPresent(f -> {
+                if (!c.gone().containsKey(id.get())) {
+                    in.report(r.path("vehicle"), "vehicle " + id.get() + " is not lost or landed before " + at.get() + " ms; only such a vehicle rejoins");
+                    return;
+                }
+                c.gone().remove(id.get());
+                Vehicle v = f.vehicle();
+                out.add(new ScenarioEvent.Rejoin(t, new Vehicle(v.id(), pos.get(), endurance.orElse(v.tRem()), v.vMin(), v.vOpt(), v.vMax(),
+                        v.payload(), v.turnRateDegPerS())));
+            });
+        });
     }
 
     /**

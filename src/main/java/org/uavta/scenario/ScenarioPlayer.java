@@ -89,12 +89,22 @@ public final class ScenarioPlayer {
             controller.attach(sim);
             sim.setListener(controller);
             s.fleet().forEach(f -> sim.register(f.vehicle()));
+            s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
             try {
                 loop(s, o, sim, recorder, model, controller, end);
             } finally {
                 controller.finish();
             }
             return recorder.snapshot(sim.now(), model);
+        }
+    }
+
+    /** A fault that does not apply now (the vehicle is already gone, or still flying for a rejoin) is said and skipped. */
+    private static void play(ScenarioEvent e, Runnable r) {
+        try {
+            r.run();
+        } catch (IllegalArgumentException ex) {
+            LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
         }
     }
 
@@ -120,6 +130,14 @@ public final class ScenarioPlayer {
                     controller.addZone(z.zone());
                 } else if (e instanceof ScenarioEvent.EndZone z) {
                     controller.endZone(z.zoneId());
+                } else if (e instanceof ScenarioEvent.Lose l) {
+                    sim.lose(l.vehicleId());
+                } else if (e instanceof ScenarioEvent.Land l) {
+                    play(l, () -> controller.sendHome(l.vehicleId(), "it must land"));
+                } else if (e instanceof ScenarioEvent.LinkLoss l) {
+                    sim.cutLink(l.vehicleId(), l.seconds());
+                } else if (e instanceof ScenarioEvent.Rejoin r) {
+                    play(r, () -> sim.rejoin(r.vehicle()));
                 }
             }
             controller.tick(now);
@@ -127,14 +145,16 @@ public final class ScenarioPlayer {
                 lastSample = now.millis();
                 if (spawned) {
                     for (String v : sim.vehicles()) {
-                        recorder.sample(v, now, sim.position(v));
+                        if (!sim.gone(v)) {
+                            recorder.sample(v, now, sim.position(v));
+                        }
                     }
                 }
                 int total = model.tasks().size();
                 int done = total - model.openTasks().size();
                 o.progress().update(now, done, total, recorder.replanningCount());
             }
-            if (events.isEmpty() && !controller.busy() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
+            if (events.isEmpty() && !controller.busy() && !controller.homeward() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
                     && !model.missions().isEmpty()) {
                 LOG.info("everything done at {}", now);
                 break;

@@ -75,6 +75,10 @@ public final class FlightSimulator implements Simulator {
         Point idleAt;
         /** The no-fly zones it is inside. */
         final java.util.Set<String> inZones = new java.util.HashSet<>();
+        /** Lost or landed: it no longer flies, is never heard, and takes no command. */
+        boolean gone;
+        /** Its link is down until then (null: up): nothing is heard from it, and commands to it are lost. */
+        AbsoluteTime linkDownUntil;
 
         Body(Vehicle v) {
             spec = v;
@@ -124,6 +128,56 @@ public final class FlightSimulator implements Simulator {
         listener.vehicleRegistered(v);
     }
 
+    /** The vehicle is lost at once: it stops, and the listener is told. */
+    public void lose(String id) {
+        Body b = body(id);
+        if (!b.gone) {
+            b.gone = true;
+            listener.vehicleLost(id, now);
+        }
+    }
+
+    /**
+     * The vehicle's link is down for {@code seconds} from now: it flies on with the way-points it
+     * has, nothing is heard from it, and way-points sent to it are lost.
+     */
+    public void cutLink(String id, double seconds) {
+        body(id).linkDownUntil = now.plusSeconds(seconds);
+    }
+
+    /** Whether the vehicle's link is down now. */
+    public boolean linkDown(String id) {
+        Body b = body(id);
+        return b.linkDownUntil != null && now.isBefore(b.linkDownUntil);
+    }
+
+    /** Whether the vehicle is lost or has landed. */
+    public boolean gone(String id) {
+        return body(id).gone;
+    }
+
+    /**
+     * A vehicle that was lost or has landed joins again, as described (its position, its
+     * endurance): it is spawned at once and registers with the listener again.
+     *
+     * @throws IllegalArgumentException if the vehicle is unknown or still flying
+     */
+    public void rejoin(Vehicle v) {
+        Body old = body(v.id());
+        if (!old.gone) {
+            throw new IllegalArgumentException("vehicle " + v.id() + " is still flying; only a lost or landed vehicle rejoins");
+        }
+        Body b = new Body(v);
+        b.spawned = true;
+        bodies.put(v.id(), b);
+        listener.vehicleRegistered(v);
+    }
+
+    @Override
+    public void land(String vehicleId) {
+        body(vehicleId).gone = true;
+    }
+
     /** Spawns a registered vehicle: it starts to fly (holding where it is until it gets way-points). */
     public void spawn(String id) {
         body(id).spawned = true;
@@ -163,6 +217,9 @@ public final class FlightSimulator implements Simulator {
     @Override
     public void replaceFlightPlan(String vehicleId, AbsoluteTime from, List<WayPoint> wayPoints) {
         Body b = body(vehicleId);
+        if (b.gone || linkDown(vehicleId)) {
+            return;
+        }
         if (!from.isAfter(now)) {
             replace(b, wayPoints);
         } else {
@@ -174,6 +231,9 @@ public final class FlightSimulator implements Simulator {
     @Override
     public void appendWayPoints(String vehicleId, List<WayPoint> wayPoints) {
         Body b = body(vehicleId);
+        if (b.gone || linkDown(vehicleId)) {
+            return;
+        }
         if (b.replacement != null) {
             b.replacement.addAll(wayPoints);
         } else {
@@ -235,7 +295,7 @@ public final class FlightSimulator implements Simulator {
         List<WayPointEvent> events = new ArrayList<>();
         for (Map.Entry<String, Body> e : bodies.entrySet()) {
             Body b = e.getValue();
-            if (!b.spawned) {
+            if (!b.spawned || b.gone) {
                 continue;
             }
             if (b.replaceFrom != null && !b.replaceFrom.isAfter(now)) {
@@ -244,14 +304,26 @@ public final class FlightSimulator implements Simulator {
             move(e.getKey(), b, dt, next, events);
         }
         List<Entry> entries = new ArrayList<>();
+        List<String> heard = new ArrayList<>();
         for (Map.Entry<String, Body> e : bodies.entrySet()) {
-            if (e.getValue().spawned) {
-                fence(e.getKey(), e.getValue(), next, entries);
+            Body b = e.getValue();
+            if (b.spawned && !b.gone) {
+                fence(e.getKey(), b, next, entries);
+                if (b.linkDownUntil == null || !next.isBefore(b.linkDownUntil)) {
+                    b.linkDownUntil = null;
+                    heard.add(e.getKey());
+                }
             }
         }
         now = next;
         for (WayPointEvent ev : events) {
-            listener.wayPointReached(ev);
+            // what a vehicle whose link is down does is not heard
+            if (heard.contains(ev.vehicleId())) {
+                listener.wayPointReached(ev);
+            }
+        }
+        for (String id : heard) {
+            listener.heard(id, next);
         }
         for (Entry en : entries) {
             listener.incursion(en.vehicleId(), en.zoneId(), next, en.where());

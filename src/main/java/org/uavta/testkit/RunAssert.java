@@ -93,6 +93,80 @@ public final class RunAssert {
         return this;
     }
 
+    /**
+     * No applied plan gives a task to a vehicle that was out of the operation when it was
+     * applied (lost, its link lost, sent home, landed, and not back since).
+     */
+    public RunAssert nothingPlannedForVehiclesOut() {
+        Map<String, Boolean> out = new java.util.HashMap<>();
+        for (RunEvent e : run.record().events()) {
+            if (e instanceof RunEvent.VehicleLost l) {
+                out.put(l.vehicleId(), true);
+            } else if (e instanceof RunEvent.VehicleSentHome h) {
+                out.put(h.vehicleId(), true);
+            } else if (e instanceof RunEvent.VehicleRejoined j) {
+                out.put(j.vehicleId(), false);
+            } else if (e instanceof RunEvent.LinkRestored k) {
+                out.put(k.vehicleId(), false);
+            } else if (e instanceof RunEvent.PlanApplied a) {
+                RunRecord.Replanning rp = run.record().replannings().stream().filter(x -> x.generation() == a.generation()).findFirst()
+                        .orElseThrow();
+                for (String v : rp.plan().orElseThrow().routes().keySet()) {
+                    if (out.getOrDefault(v, false) && !rp.plan().get().taskSteps(v).isEmpty()) {
+                        throw fail("plan %d applied at %s gives tasks to %s, which was out of the operation", a.generation(), a.at(), v);
+                    }
+                }
+            }
+        }
+        return this;
+    }
+
+    /**
+     * No vehicle flies below its endurance reserve ({@code constants.enduranceReserve} of the
+     * endurance it registered with) unless it has been sent home: at every trajectory sample,
+     * the endurance it has left is at least the reserve, within a second.
+     */
+    public RunAssert neverBelowReserve() {
+        double share = run.scenario().constants().enduranceReserve();
+        Map<String, double[]> since = new java.util.HashMap<>();
+        run.scenario().fleet().forEach(f -> since.put(f.id(), new double[]{0, f.vehicle().tRem()}));
+        Map<String, List<double[]>> rejoins = new java.util.HashMap<>();
+        for (org.uavta.scenario.ScenarioEvent e : run.scenario().events()) {
+            if (e instanceof org.uavta.scenario.ScenarioEvent.Rejoin r) {
+                rejoins.computeIfAbsent(r.vehicle().id(), k -> new java.util.ArrayList<>())
+                        .add(new double[]{r.at().millis() / 1000.0, r.vehicle().tRem()});
+            }
+        }
+        Map<String, Double> home = new java.util.HashMap<>();
+        for (RunEvent e : run.record().events()) {
+            if (e instanceof RunEvent.VehicleSentHome h) {
+                home.merge(h.vehicleId(), h.at().millis() / 1000.0, Math::min);
+            } else if (e instanceof RunEvent.VehicleLost l) {
+                home.merge(l.vehicleId(), l.at().millis() / 1000.0, Math::min);
+            }
+        }
+        run.record().trajectories().forEach((v, tr) -> {
+            for (RunRecord.Sample p : tr) {
+                double t = p.at().millis() / 1000.0;
+                double[] reg = since.get(v);
+                for (double[] r : rejoins.getOrDefault(v, List.of())) {
+                    if (r[0] <= t) {
+                        reg = r;
+                    }
+                }
+                if (reg == null || !Double.isFinite(reg[1]) || home.getOrDefault(v, Double.POSITIVE_INFINITY) <= t && reg[0] <= home.get(v)) {
+                    continue;
+                }
+                double left = reg[1] - (t - reg[0]);
+                if (left < share * reg[1] - 1.0) {
+                    throw fail("%s has %.1f s of endurance left at %.1f s, below its reserve of %.1f s, and was not sent home", v, left, t,
+                            share * reg[1]);
+                }
+            }
+        });
+        return this;
+    }
+
     /** Every mission met its goal (as the summary judges it). */
     public RunAssert everyMissionMetItsGoal() {
         for (RunSummary.MissionLine m : run.summary().missions()) {

@@ -54,6 +54,56 @@ class RandomOperationsProperties {
         }
     }
 
+    /**
+     * The same with faults at random times: vehicles lost (some rejoining later), sent home to
+     * land, links down for 2-30 s, and some with an endurance short enough to run out. Besides
+     * the books: no applied plan gives a task to a vehicle out of the operation, and no vehicle
+     * flies below its reserve unless it was sent home.
+     */
+    @Property(tries = 15, seed = "20261217")
+    void faultsKeepTheBooksStraight(@ForAll @LongRange(min = 1, max = 1_000_000) long seed) {
+        SplittableRandom rnd = new SplittableRandom(seed);
+        Scenario base = operation(rnd, "faults-" + seed);
+        List<FleetEntry> fleet = new ArrayList<>();
+        for (FleetEntry f : base.fleet()) {
+            // one vehicle in four runs out of endurance during the run
+            double endurance = rnd.nextInt(4) == 0 ? 60 + rnd.nextInt(240) : f.vehicle().tRem();
+            fleet.add(new FleetEntry(f.type(), f.vehicle().withRemaining(endurance)));
+        }
+        List<ScenarioEvent> events = new ArrayList<>(base.events());
+        long end = base.endAt().orElseThrow().millis();
+        int faults = 1 + rnd.nextInt(4);
+        java.util.Set<String> used = new java.util.HashSet<>();
+        for (int k = 0; k < faults; k++) {
+            FleetEntry f = fleet.get(rnd.nextInt(fleet.size()));
+            if (!used.add(f.id())) {
+                continue;
+            }
+            long at = 10_000 + rnd.nextLong(end / 2);
+            switch (rnd.nextInt(3)) {
+                case 0 -> {
+                    events.add(new ScenarioEvent.Lose(AbsoluteTime.ofMillis(at), f.id()));
+                    if (rnd.nextBoolean()) {
+                        events.add(new ScenarioEvent.Rejoin(AbsoluteTime.ofMillis(at + 5_000 + rnd.nextLong(60_000)),
+                                f.vehicle().at(point(rnd, 0))));
+                    }
+                }
+                case 1 -> events.add(new ScenarioEvent.Land(AbsoluteTime.ofMillis(at), f.id()));
+                default -> events.add(new ScenarioEvent.LinkLoss(AbsoluteTime.ofMillis(at), f.id(), 2 + rnd.nextInt(29)));
+            }
+        }
+        events.sort(java.util.Comparator.comparing(ScenarioEvent::at));
+        Scenario s = new Scenario(base.name(), "random operation with faults", WORLD, Constants.DEFAULT, base.spawnAt(), fleet, events,
+                base.endAt());
+        RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).run();
+        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut()
+                .neverBelowReserve();
+        Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
+        Statistics.label("sent home").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleSentHome));
+        Statistics.label("lost").coverage(c -> c.check(true).percentage(p -> p > 0));
+        Statistics.label("sent home").coverage(c -> c.check(true).percentage(p -> p > 0));
+    }
+
     static Scenario operation(SplittableRandom rnd, String name) {
         UavTypeCatalog types = UavTypeCatalog.bundled();
         List<FleetEntry> fleet = new ArrayList<>();
