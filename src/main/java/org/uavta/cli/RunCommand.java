@@ -48,6 +48,18 @@ final class RunCommand extends ScenarioCommand {
     @Option(names = "--no-reports", description = "do not write the reports")
     boolean noReports;
 
+    @Option(names = "--speed", paramLabel = "N", description = "with --realtime: N simulated seconds per wall-clock second (default: 1)")
+    double speed = 1;
+
+    @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines, appended) to FILE")
+    Path journalFile;
+
+    @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
+    long fsyncMillis = org.uavta.control.Journal.FSYNC_MILLIS;
+
+    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the run of SCENARIO that JOURNAL records (after a crash or a kill), appending to it unless --journal names another file")
+    Path resume;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
@@ -71,6 +83,37 @@ final class RunCommand extends ScenarioCommand {
                 return Main.EXIT_BAD_INPUT;
             }
         }
+        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
+            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (speed != 1 && !realtime) {
+            err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (fsyncMillis < 0) {
+            err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
+            return Main.EXIT_BAD_INPUT;
+        }
+        org.uavta.control.Journal.Read restored = null;
+        if (resume != null) {
+            try {
+                restored = org.uavta.control.Journal.read(resume);
+            } catch (java.nio.file.NoSuchFileException e) {
+                err.println(resume + ": no such journal");
+                return Main.EXIT_BAD_INPUT;
+            } catch (IOException e) {
+                err.println(resume + ": cannot read the journal: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            } catch (IllegalArgumentException e) {
+                err.println(e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+            o.println("resume: " + restored.entries().size() + " entries of " + resume + " up to "
+                    + String.format(Locale.ROOT, "%.1f s", restored.lastMillis() / 1000.0)
+                    + (restored.cutLine() > 0 ? "; line " + restored.cutLine() + " was cut short (a crash mid-write) and is skipped" : ""));
+        }
+        Path journalPath = journalFile != null ? journalFile : resume;
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
@@ -91,8 +134,28 @@ final class RunCommand extends ScenarioCommand {
             }
         };
         ScenarioPlayer.Options opts = new ScenarioPlayer.Options(sel.backend(), cc, FlightSimulator.Config.DEFAULT,
-                Optional.ofNullable(until).map(d -> AbsoluteTime.ofMillis(d.toMillis())), realtime, 1000, progress);
-        RunRecord record = ScenarioPlayer.play(s, opts);
+                Optional.ofNullable(until).map(d -> AbsoluteTime.ofMillis(d.toMillis())), realtime, 1000, progress, speed);
+        RunRecord record;
+        org.uavta.control.Journal journal = null;
+        try {
+            if (journalPath != null) {
+                journal = org.uavta.control.Journal.open(journalPath, fsyncMillis, System::nanoTime);
+            }
+            record = restored == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(s, opts, restored, journal);
+        } catch (IOException e) {
+            err.println(journalPath + ": cannot write the journal: " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        } catch (IllegalArgumentException e) {
+            if (restored == null) {
+                throw e;
+            }
+            err.println(resume + ": " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        } finally {
+            if (journal != null) {
+                journal.close();
+            }
+        }
         if (terminal) {
             o.println();
         }

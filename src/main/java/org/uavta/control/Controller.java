@@ -162,6 +162,39 @@ public final class Controller implements SimulationListener {
         }
     }
 
+    /**
+     * Takes over a model rebuilt from a journal (a resumed run): every task of the model gets its
+     * record, the vehicles listed track for their missions as they did, and a replanning starts
+     * at the next tick, from where the vehicles are.
+     *
+     * @param trackers vehicle id to the tracking mission it holds, and the target it tracks
+     * @param why      the replanning's reason
+     */
+    public void adopt(Map<String, Map.Entry<String, Point>> trackers, String why) {
+        created(model.tasks());
+        trackers.forEach((v, t) -> {
+            tracking.put(v, t.getKey());
+            trackTarget.put(v, t.getValue());
+        });
+        reasons.add(why);
+    }
+
+    /**
+     * A vehicle that was out of the operation when the run stopped is out again in the resumed
+     * run (recorded as lost, with {@code why}).
+     *
+     * @throws IllegalArgumentException for a vehicle that is not registered
+     */
+    public void outBeforeRestart(String vehicleId, String why) {
+        if (!registered.containsKey(vehicleId)) {
+            throw new IllegalArgumentException("no vehicle " + vehicleId);
+        }
+        if (!out.containsKey(vehicleId)) {
+            sim.land(vehicleId);
+            takeOut(vehicleId, sim.now(), why);
+        }
+    }
+
     /** Where a vehicle goes home to (default: where it registered first). */
     public void setHome(String vehicleId, Point home) {
         homes.put(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));

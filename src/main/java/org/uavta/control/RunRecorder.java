@@ -16,10 +16,22 @@ public final class RunRecorder {
     private final Map<String, RunRecord.TaskRecord> tasks = new LinkedHashMap<>();
     private final Map<String, List<RunRecord.Sample>> trajectories = new LinkedHashMap<>();
     private final List<RunEvent> events = new ArrayList<>();
+    private Journal journal;
+
+    /** Writes everything recorded from now on to {@code j} as well (the operation journal). */
+    public synchronized void journal(Journal j) {
+        this.journal = j;
+    }
 
     /** Records an event. */
     public synchronized void event(RunEvent e) {
         events.add(e);
+        if (journal != null) {
+            journal.event(e);
+            if (e instanceof RunEvent.PlanApplied a) {
+                replanningOf(a.generation()).flatMap(RunRecord.Replanning::plan).ifPresent(p -> journal.plan(a.at(), a.generation(), p));
+            }
+        }
     }
 
     /** Records a replanning (or replaces the one of the same generation). */
@@ -61,6 +73,9 @@ public final class RunRecorder {
      */
     public synchronized void completed(String taskId, String vehicleId, AbsoluteTime at, TaskOutcome how, String why) {
         tasks.computeIfPresent(taskId, (k, t) -> once(t).completed(vehicleId, at, how, why));
+        if (journal != null && tasks.containsKey(taskId)) {
+            journal.taskEnded(taskId, vehicleId, how, at, why);
+        }
     }
 
     /**
@@ -70,6 +85,9 @@ public final class RunRecorder {
      */
     public synchronized void ended(String taskId, TaskOutcome how, AbsoluteTime at, String why) {
         tasks.computeIfPresent(taskId, (k, t) -> once(t).ended(how, at, why));
+        if (journal != null && tasks.containsKey(taskId)) {
+            journal.taskEnded(taskId, null, how, at, why);
+        }
     }
 
     /** The tasks that have not ended yet. */

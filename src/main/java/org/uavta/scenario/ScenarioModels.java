@@ -34,17 +34,22 @@ public final class ScenarioModels {
             if (e.at().isAfter(model.now())) {
                 model.advanceTo(e.at());
             }
-            if (e instanceof ScenarioEvent.AddMission a) {
-                model.addMission(a.mission(), a.priority());
-            } else if (e instanceof ScenarioEvent.EndMission end) {
-                model.removeMission(end.missionId());
-            } else if (e instanceof ScenarioEvent.AddZone z) {
-                model.addZone(z.zone());
-            } else if (e instanceof ScenarioEvent.EndZone z) {
-                model.endZone(z.zoneId());
-            }
+            apply(model, e);
         }
         return model;
+    }
+
+    /** An operator action on the model, without flying: a mission or zone added or ended (vehicle faults do nothing here). */
+    static void apply(OperationModel model, ScenarioEvent e) {
+        if (e instanceof ScenarioEvent.AddMission a) {
+            model.addMission(a.mission(), a.priority());
+        } else if (e instanceof ScenarioEvent.EndMission end) {
+            model.removeMission(end.missionId());
+        } else if (e instanceof ScenarioEvent.AddZone z) {
+            model.addZone(z.zone());
+        } else if (e instanceof ScenarioEvent.EndZone z) {
+            model.endZone(z.zoneId());
+        }
     }
 
     /**

@@ -110,8 +110,13 @@ public final class FlightSimulator implements Simulator {
 
     /** A simulator starting at time 0. */
     public FlightSimulator(Config config) {
+        this(config, AbsoluteTime.ZERO);
+    }
+
+    /** A simulator whose clock starts at {@code start} (a run resumed from its journal). */
+    public FlightSimulator(Config config, AbsoluteTime start) {
         this.config = Objects.requireNonNull(config, "config");
-        this.now = AbsoluteTime.ZERO;
+        this.now = Objects.requireNonNull(start, "start");
     }
 
     /** The listener told of registrations and way-points (the controller). */

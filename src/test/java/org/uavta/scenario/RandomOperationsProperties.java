@@ -63,7 +63,55 @@ class RandomOperationsProperties {
     @Property(tries = 15, seed = "20261217")
     void faultsKeepTheBooksStraight(@ForAll @LongRange(min = 1, max = 1_000_000) long seed) {
         SplittableRandom rnd = new SplittableRandom(seed);
-        Scenario base = operation(rnd, "faults-" + seed);
+        Scenario s = withFaults(rnd, operation(rnd, "faults-" + seed));
+        RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).run();
+        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut()
+                .neverBelowReserve();
+        Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
+        Statistics.label("sent home").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleSentHome));
+        Statistics.label("lost").coverage(c -> c.check(true).percentage(p -> p > 0));
+        Statistics.label("sent home").coverage(c -> c.check(true).percentage(p -> p > 0));
+    }
+
+    /**
+     * A random operation with faults stopped at a random moment (as by a crash: nothing more is
+     * written) and resumed from its journal: the resumed run's plans are valid, its books
+     * straight (what was done before counted once), no task done before is done again.
+     */
+    @Property(tries = 8, seed = "20261218")
+    void aRestartAnywhereKeepsTheBooks(@ForAll @LongRange(min = 1, max = 1_000_000) long seed) throws Exception {
+        SplittableRandom rnd = new SplittableRandom(seed);
+        Scenario s = withFaults(rnd, operation(rnd, "restart-" + seed));
+        long stop = 6_000 + rnd.nextLong(s.endAt().orElseThrow().millis() - 6_000);
+        java.nio.file.Path j = java.nio.file.Files.createTempFile("journal-" + seed, ".jsonl");
+        try {
+            ScenarioPlayer.Options o = new ScenarioPlayer.Options(new org.uavta.planning.lns.NativeBackend(),
+                    org.uavta.control.ControllerConfig.thesis(org.uavta.planning.SolveLimits.iterations(150, seed)),
+                    org.uavta.sim.FlightSimulator.Config.DEFAULT, Optional.of(AbsoluteTime.ofMillis(stop)), false, 1000,
+                    ScenarioPlayer.Progress.NONE);
+            try (org.uavta.control.Journal w = org.uavta.control.Journal.open(j, 1000, System::nanoTime)) {
+                ScenarioPlayer.play(s, o, w);
+            }
+            org.uavta.control.Journal.Read before = org.uavta.control.Journal.read(j);
+            java.util.Set<String> done = new java.util.HashSet<>();
+            before.ofType("TaskEnded").stream().filter(e -> e.path("outcome").asText().startsWith("DONE"))
+                    .forEach(e -> done.add(e.path("taskId").asText()));
+            ScenarioPlayer.Options rest = new ScenarioPlayer.Options(o.backend(), o.controller(), o.simulator(), Optional.empty(), false,
+                    1000, ScenarioPlayer.Progress.NONE);
+            org.uavta.control.RunRecord resumed = ScenarioPlayer.resume(s, rest, before, null);
+            RunAssert.assertThat(new RunResult(s, resumed)).booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut();
+            if (!resumed.replannings().isEmpty()) {
+                RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid();
+            }
+            org.assertj.core.api.Assertions.assertThat(resumed.events().stream().filter(e -> e instanceof RunEvent.TaskCompleted c
+                    && done.contains(c.taskId()) && c.at().millis() > before.lastMillis())).as("done twice").isEmpty();
+        } finally {
+            java.nio.file.Files.deleteIfExists(j);
+        }
+    }
+
+    /** The operation with faults at random times, and one vehicle in four short of endurance. */
+    static Scenario withFaults(SplittableRandom rnd, Scenario base) {
         List<FleetEntry> fleet = new ArrayList<>();
         for (FleetEntry f : base.fleet()) {
             // one vehicle in four runs out of endurance during the run
@@ -93,15 +141,8 @@ class RandomOperationsProperties {
             }
         }
         events.sort(java.util.Comparator.comparing(ScenarioEvent::at));
-        Scenario s = new Scenario(base.name(), "random operation with faults", WORLD, Constants.DEFAULT, base.spawnAt(), fleet, events,
+        return new Scenario(base.name(), "random operation with faults", WORLD, Constants.DEFAULT, base.spawnAt(), fleet, events,
                 base.endAt());
-        RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).run();
-        RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut()
-                .neverBelowReserve();
-        Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
-        Statistics.label("sent home").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleSentHome));
-        Statistics.label("lost").coverage(c -> c.check(true).percentage(p -> p > 0));
-        Statistics.label("sent home").coverage(c -> c.check(true).percentage(p -> p > 0));
     }
 
     static Scenario operation(SplittableRandom rnd, String name) {

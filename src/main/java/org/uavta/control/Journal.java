@@ -1,0 +1,243 @@
+package org.uavta.control;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.function.LongSupplier;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.JsonSerializer;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializerProvider;
+import com.fasterxml.jackson.databind.module.SimpleModule;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanJson;
+
+/**
+ * The operation journal: an append-only file of JSON lines, one per thing that happened, in
+ * order, each with its absolute time {@code at} (ms) and its {@code type}: every {@link RunEvent}
+ * (registrations, operator commands, faults, task starts, plans applied...) under its own name,
+ * {@code TaskEnded} for how each task ended, {@code Plan} with the plan applied, {@code Position}
+ * for where each vehicle is (once a second), {@code Resumed} where a resumed run goes on.
+ *
+ * <p>Each entry is written and flushed as one line; the file is forced to the disk (fsync) at
+ * most every {@code fsyncMillis} of wall time (0: after every entry). A crash loses at most the
+ * entries since the last force, and may cut the last line, which {@link #read} skips.
+ *
+ * <p>Thread-safe.
+ */
+public final class Journal implements AutoCloseable {
+
+    private static final ObjectMapper JSON = new ObjectMapper()
+            .registerModule(new SimpleModule().addSerializer(AbsoluteTime.class, new JsonSerializer<>() {
+                @Override
+                public void serialize(AbsoluteTime t, JsonGenerator g, SerializerProvider p) throws IOException {
+                    g.writeNumber(t.millis());
+                }
+            }));
+
+    /** Default fsync period, ms: a crash loses at most the last second. */
+    public static final long FSYNC_MILLIS = 1000;
+
+    private final Path file;
+    private final FileChannel channel;
+    private final long fsyncNanos;
+    private final LongSupplier wallNanos;
+    private long lastForce;
+
+    private Journal(Path file, FileChannel channel, long fsyncMillis, LongSupplier wallNanos) {
+        this.file = file;
+        this.channel = channel;
+        this.fsyncNanos = fsyncMillis * 1_000_000L;
+        this.wallNanos = wallNanos;
+        this.lastForce = wallNanos.getAsLong();
+    }
+
+    /**
+     * Opens a journal for appending (created if missing).
+     *
+     * @param fsyncMillis force to the disk at most this often, ms (0: after every entry)
+     * @param wallNanos   the wall clock the period is measured on
+     * @throws IOException if the file cannot be opened
+     */
+    public static Journal open(Path file, long fsyncMillis, LongSupplier wallNanos) throws IOException {
+        if (fsyncMillis < 0) {
+            throw new IllegalArgumentException("fsyncMillis (" + fsyncMillis + ") must be >= 0");
+        }
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE, StandardOpenOption.APPEND);
+        // a line cut by a crash is ended, so that what follows starts a line of its own
+        long size = ch.size();
+        if (size > 0) {
+            try (FileChannel r = FileChannel.open(file, StandardOpenOption.READ)) {
+                ByteBuffer last = ByteBuffer.allocate(1);
+                r.read(last, size - 1);
+                if (last.get(0) != '\n') {
+                    ch.write(ByteBuffer.wrap(new byte[]{'\n'}));
+                }
+            }
+        }
+        return new Journal(file, ch, fsyncMillis, Objects.requireNonNull(wallNanos, "wallNanos"));
+    }
+
+    /** The file. */
+    public Path file() {
+        return file;
+    }
+
+    /** Appends an event under its record name. */
+    public void event(RunEvent e) {
+        ObjectNode n = JSON.valueToTree(e);
+        ObjectNode out = JSON.createObjectNode();
+        out.put("type", e.getClass().getSimpleName());
+        out.setAll(n);
+        write(out);
+    }
+
+    /** Appends how a task ended. */
+    public void taskEnded(String taskId, String vehicleId, TaskOutcome outcome, AbsoluteTime at, String why) {
+        ObjectNode n = entry("TaskEnded", at);
+        n.put("taskId", taskId);
+        if (vehicleId != null) {
+            n.put("vehicleId", vehicleId);
+        }
+        n.put("outcome", outcome.name());
+        n.put("why", why);
+        write(n);
+    }
+
+    /** Appends an applied plan. */
+    public void plan(AbsoluteTime at, long generation, Plan plan) {
+        ObjectNode n = entry("Plan", at);
+        n.put("generation", generation);
+        n.set("plan", PlanJson.toTree(plan));
+        write(n);
+    }
+
+    /** Appends where the vehicles are. */
+    public void positions(AbsoluteTime at, Map<String, Point> where) {
+        ObjectNode n = entry("Position", at);
+        ObjectNode ps = n.putObject("vehicles");
+        where.forEach((v, p) -> ps.putArray(v).add(p.x()).add(p.y()));
+        write(n);
+    }
+
+    /** Appends the mark of a resumed run going on from {@code at}. */
+    public void resumed(AbsoluteTime at, String from) {
+        ObjectNode n = entry("Resumed", at);
+        n.put("journal", from);
+        write(n);
+    }
+
+    private static ObjectNode entry(String type, AbsoluteTime at) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("type", type);
+        n.put("at", at.millis());
+        return n;
+    }
+
+    private synchronized void write(ObjectNode n) {
+        try {
+            byte[] line = (JSON.writeValueAsString(n) + "\n").getBytes(StandardCharsets.UTF_8);
+            ByteBuffer b = ByteBuffer.wrap(line);
+            while (b.hasRemaining()) {
+                channel.write(b);
+            }
+            long now = wallNanos.getAsLong();
+            if (now - lastForce >= fsyncNanos) {
+                channel.force(false);
+                lastForce = now;
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(file + ": cannot append to the journal: " + e.getMessage(), e);
+        }
+    }
+
+    @Override
+    public synchronized void close() throws IOException {
+        if (channel.isOpen()) {
+            channel.force(false);
+            channel.close();
+        }
+    }
+
+    /**
+     * A journal as read back.
+     *
+     * @param entries   the whole entries, in order
+     * @param cutLine   the number (1-based) of a last line cut by a crash and skipped, 0 if none
+     */
+    public record Read(List<JsonNode> entries, int cutLine) {
+
+        /** The time of the last entry, ms (0 for an empty journal). */
+        public long lastMillis() {
+            return entries.isEmpty() ? 0 : entries.get(entries.size() - 1).path("at").asLong();
+        }
+
+        /** The entries of a type, in order. */
+        public List<JsonNode> ofType(String type) {
+            return entries.stream().filter(e -> e.path("type").asText().equals(type)).toList();
+        }
+    }
+
+    /**
+     * Reads a journal up to its last whole entry: a last line that does not parse (cut by a
+     * crash mid-write) is skipped and said in {@link Read#cutLine()}.
+     *
+     * @throws IOException            if the file cannot be read
+     * @throws IllegalArgumentException naming the file and line, for a line before the last that
+     *                                is no JSON object with {@code type} and {@code at}
+     */
+    public static Read read(Path file) throws IOException {
+        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        List<JsonNode> out = new ArrayList<>();
+        int cut = 0;
+        for (int i = 0; i < lines.size(); i++) {
+            String l = lines.get(i);
+            if (l.isBlank()) {
+                continue;
+            }
+            JsonNode n;
+            String why = null;
+            try {
+                n = JSON.readTree(l);
+                if (!n.isObject() || !n.path("type").isTextual() || !n.path("at").isIntegralNumber()) {
+                    why = "expected an object with \"type\" and \"at\" (ms)";
+                    n = null;
+                }
+            } catch (JsonProcessingException e) {
+                n = null;
+                why = e.getOriginalMessage();
+            }
+            if (n == null) {
+                boolean last = lines.subList(i + 1, lines.size()).stream().allMatch(String::isBlank);
+                // a line a crash cut short is the last one, or the last before a resumed run's entries
+                boolean beforeResume = i + 1 < lines.size() && lines.get(i + 1).contains("\"type\":\"Resumed\"");
+                if (last || beforeResume) {
+                    cut = i + 1;
+                    continue;
+                }
+                throw new IllegalArgumentException(file + ":" + (i + 1) + ": not a journal entry: " + why);
+            }
+            out.add(n);
+        }
+        return new Read(List.copyOf(out), cut);
+    }
+}

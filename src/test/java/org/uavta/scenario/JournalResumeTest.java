@@ -1,0 +1,100 @@
+package org.uavta.scenario;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.Optional;
+import java.util.Set;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.uavta.TestScenarios;
+import org.uavta.control.ControllerConfig;
+import org.uavta.control.Journal;
+import org.uavta.control.RunEvent;
+import org.uavta.control.RunRecord;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.lns.NativeBackend;
+import org.uavta.sim.FlightSimulator;
+import org.uavta.testkit.RunAssert;
+import org.uavta.testkit.RunResult;
+
+/** The operation journal: what it holds, how a cut one reads, and a run resumed from it at any point. */
+class JournalResumeTest {
+
+    @TempDir
+    Path dir;
+
+    private static ScenarioPlayer.Options options(Optional<AbsoluteTime> until) {
+        return new ScenarioPlayer.Options(new NativeBackend(), ControllerConfig.thesis(SolveLimits.iterations(300, 7)),
+                FlightSimulator.Config.DEFAULT, until, false, 1000, ScenarioPlayer.Progress.NONE);
+    }
+
+    @Test
+    void aLastLineCutByACrashIsSkippedAndABrokenLineBeforeItIsAnError() throws Exception {
+        Path j = dir.resolve("j.jsonl");
+        Files.writeString(j, "{\"type\":\"VehicleRegistered\",\"at\":0,\"vehicleId\":\"U1\"}\n{\"type\":\"TaskStarted\",\"at\":1200,\"ta");
+        Journal.Read r = Journal.read(j);
+        assertThat(r.entries()).hasSize(1);
+        assertThat(r.cutLine()).isEqualTo(2);
+        assertThat(r.lastMillis()).isZero();
+        // appending after a cut line starts a line of its own
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            w.resumed(AbsoluteTime.ofMillis(5000), "j.jsonl");
+        }
+        assertThat(Journal.read(j).ofType("Resumed")).hasSize(1);
+        Files.writeString(j, "{\"type\":\"VehicleRegistered\",\"at\":0}\nnot json\n{\"type\":\"VehicleRegistered\",\"at\":0}\n");
+        assertThatThrownBy(() -> Journal.read(j)).isInstanceOf(IllegalArgumentException.class).hasMessageStartingWith(j + ":2: not a journal entry");
+    }
+
+    @Test
+    void theJournalHoldsRegistrationsCommandsFaultsTasksPlansAndPositions() throws Exception {
+        Path j = dir.resolve("attrition.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(TestScenarios.load("attrition"), options(Optional.of(AbsoluteTime.ofMillis(170_000))), w);
+        }
+        Journal.Read r = Journal.read(j);
+        for (String type : new String[]{"VehicleRegistered", "MissionAdded", "ReplanningStarted", "PlanApplied", "Plan", "TaskStarted",
+                "TaskCompleted", "TaskEnded", "VehicleLost", "VehicleSentHome", "VehicleRejoined", "Position"}) {
+            assertThat(r.ofType(type)).as(type).isNotEmpty();
+        }
+        long last = -1;
+        for (JsonNode e : r.entries()) {
+            assertThat(e.path("at").asLong()).as("in time order: %s", e).isGreaterThanOrEqualTo(last - 15_000);
+            last = Math.max(last, e.path("at").asLong());
+        }
+    }
+
+    /** A run stopped at any point goes on from its journal: its books are straight, nothing is done twice, every goal is met. */
+    @ParameterizedTest
+    @ValueSource(longs = {30_000, 70_000, 125_000, 160_000})
+    void aRunStoppedAnywhereGoesOnFromItsJournal(long stopMs) throws Exception {
+        Scenario s = TestScenarios.load("attrition");
+        Path j = dir.resolve("j.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(stopMs))), w);
+        }
+        Journal.Read before = Journal.read(j);
+        Set<String> done = new HashSet<>();
+        before.ofType("TaskEnded").stream().filter(e -> e.path("outcome").asText().startsWith("DONE"))
+                .forEach(e -> done.add(e.path("taskId").asText()));
+        RunRecord resumed;
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            resumed = ScenarioPlayer.resume(s, options(Optional.empty()), before, w);
+        }
+        RunResult run = new RunResult(s, resumed);
+        RunAssert.assertThat(run).everyPlanIsValid().booksAreStraight().everyMissionMetItsGoal().neverInNoFlyZone()
+                .nothingPlannedForVehiclesOut();
+        long again = resumed.events().stream().filter(e -> e instanceof RunEvent.TaskCompleted c && done.contains(c.taskId())
+                && c.at().millis() > before.lastMillis()).count();
+        assertThat(again).as("tasks done before the stop and again after").isZero();
+        assertThat(resumed.replannings().get(0).reason()).startsWith("resumed from the journal");
+    }
+}
