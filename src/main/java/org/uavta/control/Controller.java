@@ -145,7 +145,9 @@ public final class Controller implements SimulationListener {
         registered.put(id, description);
         registeredAt.put(id, sim.now());
         model.putVehicle(description);
-        homes.putIfAbsent(id, description.position());
+        if (homes.putIfAbsent(id, description.position()) == null) {
+            model.setHome(id, description.position());
+        }
         if (!again) {
             recorder.event(new RunEvent.VehicleRegistered(sim.now(), id));
             return;
@@ -155,6 +157,8 @@ public final class Controller implements SimulationListener {
         goingHome.remove(id);
         lastHeard.put(id, sim.now());
         remaining.put(id, new ArrayList<>());
+        // the plan being flown knows nothing of it: the next one starts it where it is
+        holding.put(id, description.position());
         recorder.event(new RunEvent.VehicleRejoined(sim.now(), id, description.position()));
         LOG.info("{} rejoined at {}", id, description.position());
         if (!model.openTasks().isEmpty()) {
@@ -198,6 +202,7 @@ public final class Controller implements SimulationListener {
     /** Where a vehicle goes home to (default: where it registered first). */
     public void setHome(String vehicleId, Point home) {
         homes.put(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));
+        model.setHome(vehicleId, home);
     }
 
     /** The vehicles out of the operation (lost, link lost, gone home), with why. */
@@ -221,8 +226,13 @@ public final class Controller implements SimulationListener {
             out.remove(vehicleId);
             Vehicle v = registered.get(vehicleId);
             double used = at.secondsSince(registeredAt.get(vehicleId));
-            model.putVehicle(v.at(sim.position(vehicleId)).withRemaining(Math.max(0, v.tRem() - used)));
-            remaining.put(vehicleId, new ArrayList<>());
+            Point where = sim.position(vehicleId);
+            model.putVehicle(v.at(where).withRemaining(Math.max(0, v.tRem() - used)));
+            // what it flew while unheard is not known to the plan: it holds where it is until the next plan
+            WayPoint hold = WayPoint.waitAt(where, 100, at.plusSeconds(config.waitLoopSeconds()));
+            remaining.put(vehicleId, new ArrayList<>(List.of(hold)));
+            sim.replaceFlightPlan(vehicleId, at, List.of(hold));
+            holding.put(vehicleId, where);
             double gap = at.secondsSince(since);
             recorder.event(new RunEvent.LinkRestored(at, vehicleId, gap));
             LOG.info("{} heard again after {} s", vehicleId, gap);

@@ -36,6 +36,7 @@ public final class OperationModel {
     private final Map<String, Task> tasks = new LinkedHashMap<>();
     private final java.util.Set<String> ended = new java.util.HashSet<>();
     private final Map<String, NoFlyZone> zones = new LinkedHashMap<>();
+    private final Map<String, Point> homes = new LinkedHashMap<>();
     private final Map<String, List<String>> notes = new LinkedHashMap<>();
     private AbsoluteTime now = AbsoluteTime.ZERO;
     private Timeline timeline = Timeline.SIMULATION;
@@ -132,6 +133,16 @@ public final class OperationModel {
                 TimeWindow.ALWAYS, TaskState.PENDING, k.requires());
         tasks.put(fresh.id(), fresh);
         return fresh;
+    }
+
+    /** Where a vehicle goes home to; plans keep the flight home within its endurance. */
+    public synchronized void setHome(String vehicleId, Point home) {
+        homes.put(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));
+    }
+
+    /** A vehicle's home, if it has one. */
+    public synchronized Optional<Point> home(String vehicleId) {
+        return Optional.ofNullable(homes.get(vehicleId));
     }
 
     /** The vehicles, in the order they were added. */

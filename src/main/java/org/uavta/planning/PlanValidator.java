@@ -109,6 +109,16 @@ public final class PlanValidator {
             at = e.to();
             heading = headingAfter(problem, e);
         }
+        // with a home, the flight home from where the route ends must end before the endurance does
+        if (v.home().isPresent() && !route.isEmpty() && Double.isFinite(v.enduranceEnd())) {
+            double end = route.stream().filter(x -> !(x instanceof PlanElement.Wait)).mapToDouble(PlanElement::end).max().orElse(lastEnd);
+            double back = problem.travel().distance(v, at, heading, v.home().get(), Double.NaN) / v.vOpt();
+            if (end + back > v.enduranceEnd() + WINDOW_SLACK) {
+                out.add(new Violation(Violation.Rule.ENDURANCE, v.id(), null, String.format(Locale.ROOT,
+                        "the route ends at %.3f s at %s; flying home to %s takes %.3f s more, past the endurance at %.3f s",
+                        end, at, v.home().get(), back, v.enduranceEnd())));
+            }
+        }
     }
 
     /**

@@ -96,15 +96,16 @@ public final class ProblemFactory {
                 trackingTasks.add(e.trackingTask);
                 continue;
             }
+            java.util.Optional<Point> home = model.home(v.id());
             intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
-                    v.turnRadius(), e.heading));
+                    v.turnRadius(), e.heading, home));
             if (e.executing != null) {
                 executing.put(e.executing, v.id());
                 non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax(),
-                        v.payload(), v.turnRadius(), e.executingHeading));
+                        v.payload(), v.turnRadius(), e.executingHeading, home));
             } else {
                 non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
-                        v.turnRadius(), e.heading));
+                        v.turnRadius(), e.heading, home));
             }
         }
         for (Task t : model.openTasks()) {

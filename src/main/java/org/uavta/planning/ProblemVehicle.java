@@ -19,9 +19,26 @@ import org.uavta.model.Point;
  * @param payload        what it carries (tasks may require some of it)
  * @param turnRadius     radius of the turns it flies, metres; 0 for a vehicle that can hover
  * @param startHeading   its heading at {@code start}, radians counter-clockwise from east; NaN for any
+ * @param home           where it must be able to fly back to: with a home, its last task must end early
+ *                       enough that the flight home (at v_opt, by the travel model) ends by
+ *                       {@code enduranceEnd}; the flight home is not part of the plan or its cost
+ *                       (a vehicle done with its tasks holds, available for new ones)
  */
 public record ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd,
-                             double vMin, double vOpt, double vMax, Payload payload, double turnRadius, double startHeading) {
+                             double vMin, double vOpt, double vMax, Payload payload, double turnRadius, double startHeading,
+                             java.util.Optional<Point> home) {
+
+    /** A vehicle without a home: its endurance bounds its last action only. */
+    public ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd, double vMin, double vOpt, double vMax,
+                          Payload payload, double turnRadius, double startHeading) {
+        this(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, payload, turnRadius, startHeading, java.util.Optional.empty());
+    }
+
+    /** The same vehicle with a home. */
+    public ProblemVehicle withHome(Point h) {
+        return new ProblemVehicle(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, payload, turnRadius, startHeading,
+                java.util.Optional.of(h));
+    }
 
     /** A vehicle that carries nothing a task could require. */
     public ProblemVehicle(String id, Point start, double availableFrom, double enduranceEnd, double vMin, double vOpt, double vMax) {
@@ -41,6 +58,7 @@ public record ProblemVehicle(String id, Point start, double availableFrom, doubl
             throw new IllegalArgumentException("turnRadius (" + turnRadius + ") of vehicle " + id + " must be >= 0");
         }
         Objects.requireNonNull(start, "start of vehicle " + id);
+        Objects.requireNonNull(home, "home of vehicle " + id);
         if (!(availableFrom >= 0) || !Double.isFinite(availableFrom)) {
             throw new IllegalArgumentException("availableFrom (" + availableFrom + ") of vehicle " + id + " must be >= 0");
         }

@@ -26,7 +26,10 @@ public final class ScenarioModels {
     public static OperationModel at(Scenario s, AbsoluteTime upTo) {
         OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
         model.advanceTo(s.spawnAt().isAfter(upTo) ? upTo : s.spawnAt());
-        s.fleet().forEach(f -> model.putVehicle(f.vehicle()));
+        s.fleet().forEach(f -> {
+            model.putVehicle(f.vehicle());
+            model.setHome(f.id(), f.home());
+        });
         for (ScenarioEvent e : s.events()) {
             if (e.at().isAfter(upTo)) {
                 break;

@@ -213,7 +213,10 @@ public final class ScenarioPlayer {
          */
         static Restored of(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
             model.advanceTo(s.spawnAt().isAfter(t) ? t : s.spawnAt());
-            s.fleet().forEach(f -> model.putVehicle(f.vehicle()));
+            s.fleet().forEach(f -> {
+                model.putVehicle(f.vehicle());
+                model.setHome(f.id(), f.home());
+            });
             List<ScenarioEvent> played = s.events().stream().filter(e -> !e.at().isAfter(t)).toList();
             List<JsonNode> journal = read.entries().stream()
                     .filter(e -> List.of("TaskEnded", "TrackingHandedOver").contains(e.path("type").asText())).toList();

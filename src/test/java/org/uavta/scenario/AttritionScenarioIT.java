@@ -14,9 +14,8 @@ import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
 
 /**
- * scenarios/attrition.json: a tracking and a mapping while UAV_1 is lost at 60 s and rejoins at
- * 120 s, UAV_3 runs short of endurance and goes home, and UAV_1's link is down for 12 s while
- * it tracks.
+ * scenarios/attrition.json: a tracking and a mapping while UAV_1, tracking, is lost at 60 s and
+ * rejoins at 120 s, UAV_3 runs short of endurance and goes home, and UAV_4's link is down for 12 s.
  */
 class AttritionScenarioIT {
 
@@ -38,11 +37,13 @@ class AttritionScenarioIT {
     }
 
     @Test
-    void theLostVehiclesTasksGoBackAndAreDoneByOthers() {
+    void theLostTrackersTrackingIsHandedOverAndItsTasksAreDoneByOthers() {
         RunEvent.VehicleLost lost = events(RunEvent.VehicleLost.class).get(0);
         assertThat(lost.vehicleId()).isEqualTo("UAV_1");
         assertThat(lost.at().millis()).isEqualTo(60_000);
-        assertThat(lost.returned()).isNotEmpty();
+        assertThat(events(RunEvent.TrackingHandedOver.class)).singleElement()
+                .matches(h -> h.fromVehicle().equals("UAV_1") && h.missionId().equals("T1") && h.at().millis() == 60_000);
+        assertThat(run.record().tasks().get("T1.track.h1").doneBy()).isPresent();
         assertThat(run.record().events()).filteredOn(e -> e instanceof RunEvent.ReplanningStarted r && r.reason().contains("UAV_1 lost"))
                 .singleElement().matches(e -> e.at().millis() == 60_000);
         for (String t : lost.returned()) {
@@ -62,18 +63,16 @@ class AttritionScenarioIT {
     }
 
     @Test
-    void theRejoinedVehicleTracksAndItsLinkLossHandsTheTrackingOver() {
+    void theLostVehicleRejoinsAndALinkLossTakesAVehicleOutUntilItIsHeardAgain() {
         assertThat(events(RunEvent.VehicleRejoined.class)).singleElement().matches(j -> j.at().millis() == 120_000);
-        assertThat(events(RunEvent.TrackingHandedOver.class)).singleElement()
-                .matches(h -> h.fromVehicle().equals("UAV_1") && h.missionId().equals("T1"));
         List<RunEvent.VehicleLost> lost = events(RunEvent.VehicleLost.class);
         assertThat(lost).hasSize(2);
+        assertThat(lost.get(1).vehicleId()).isEqualTo("UAV_4");
         assertThat(lost.get(1).why()).startsWith("link lost");
         // 5 s of silence after the link went down at 150 s, within a step
         assertThat(lost.get(1).at().millis()).isBetween(155_000L, 155_200L);
-        assertThat(events(RunEvent.LinkRestored.class)).singleElement().matches(k -> k.at().millis() == 162_000);
-        assertThat(events(RunEvent.TrackingStarted.class)).extracting(RunEvent.TrackingStarted::vehicleId).hasSize(2)
-                .last().isNotEqualTo("UAV_1");
+        assertThat(events(RunEvent.LinkRestored.class)).singleElement().matches(k -> k.vehicleId().equals("UAV_4")
+                && k.at().millis() == 162_000);
     }
 
     @Test

@@ -107,7 +107,7 @@ final class Insertion {
             double dMove;
             double tOut = 0.0;
             if (p == n) {
-                if (e > in.vEndCap[v] + Route.EPS) {
+                if (e + in.homeTime(v, ex) > in.vEndCap[v] + Route.EPS) {
                     continue;
                 }
                 newEnd = e;

@@ -35,6 +35,8 @@ final class Instance {
     final double[] dist;
     final double[] vAvail;
     final double[] vEndCap;
+    /** Each vehicle's home, as a place index; -1 for none (its endurance bounds its last task's end). */
+    final int[] vHome;
     final double[] vInvSpeed;
     /** The heading of each place, NaN for any (all NaN without a turn-aware travel model). */
     final double[] heading;
@@ -78,12 +80,14 @@ final class Instance {
         vEndCap = new double[nV];
         vInvSpeed = new double[nV];
         vStart = new int[nV];
+        vHome = new int[nV];
         for (int v = 0; v < nV; v++) {
             ProblemVehicle pv = vs.get(v);
             vAvail[v] = pv.availableFrom();
             vEndCap[v] = pv.enduranceEnd();
             vInvSpeed[v] = 1.0 / pv.vOpt();
             vStart[v] = indexOf(pv.start(), turnAware && pv.turnRadius() > 0 ? pv.startHeading() : Double.NaN, index, pts, hds);
+            vHome[v] = pv.home().map(h -> indexOf(h, Double.NaN, index, pts, hds)).orElse(-1);
         }
         modeCount = new int[nT];
         entry = new int[nT][];
@@ -174,6 +178,11 @@ final class Instance {
         }
         neighbours = nearestToEachTask(nT, b -> entry[b][0], NEIGHBOURS);
         nearestStarts = nearestToEachTask(nV, v -> vStart[v], NEAREST_STARTS);
+    }
+
+    /** Seconds vehicle {@code v} needs to fly home from place {@code at}; 0 without a home. */
+    double homeTime(int v, int at) {
+        return vHome[v] < 0 ? 0.0 : travel(v, at, vHome[v]);
     }
 
     /** Distance in metres between two places. */

@@ -144,7 +144,7 @@ public final class NativeBackend implements PlanningBackend {
                     bestEnd = Math.min(bestEnd, e);
                     boolean w = e <= in.latest[t] + Route.EPS;
                     windowOk |= w;
-                    feasible |= w && e <= in.vEndCap[v] + Route.EPS;
+                    feasible |= w && e + in.homeTime(v, in.exit[t][m]) <= in.vEndCap[v] + Route.EPS;
                 }
             }
             if (feasible) {
@@ -159,7 +159,7 @@ public final class NativeBackend implements PlanningBackend {
                         "the earliest any capable vehicle can end it is %.2f s; its deadline is %.2f s", bestEnd, pt.latest())));
             } else {
                 out.add(new Unassigned(pt.id(), Unassigned.Reason.ENDURANCE,
-                        "every capable vehicle that can meet the window runs out of endurance first"));
+                        "every capable vehicle that can meet the window runs out of endurance first (with the flight home, where it has one)"));
             }
         }
         if (!out.isEmpty()) {

@@ -196,7 +196,7 @@ final class Route {
             at = in.exit[k][mode[i]];
         }
         endTime = n == 0 ? 0.0 : t;
-        if (n > 0 && t > in.vEndCap[v] + EPS) {
+        if (n > 0 && t + in.homeTime(v, at) > in.vEndCap[v] + EPS) {
             ok = false;
         }
         moveTime = moves;
@@ -211,7 +211,7 @@ final class Route {
             double d = dur + link;
             fa[i] = d + fa[i + 1];
             fb[i] = Math.max(in.earliest[k] + d + fa[i + 1], fb[i + 1]);
-            double ls = i == n - 1 ? Math.min(in.latest[k], in.vEndCap[v]) - dur
+            double ls = i == n - 1 ? Math.min(in.latest[k], in.vEndCap[v] - in.homeTime(v, exitPt[i])) - dur
                     : Math.min(in.latest[k] - dur, nextLs - link - dur);
             latestStart[i] = ls;
             nextLs = ls;

@@ -151,7 +151,7 @@ final class TailExchange {
             t = e;
             at = src.exitPt[k];
         }
-        return t > in.vEndCap[v] + Route.EPS ? Double.NaN : t;
+        return t + in.homeTime(v, at) > in.vEndCap[v] + Route.EPS ? Double.NaN : t;
     }
 
     /** Makes the exchange; false (and nothing changed) if a schedule turns out infeasible. */

@@ -121,7 +121,15 @@ public final class ProblemBuilder {
             }
             sb.append(" (has-endurance ").append(n).append(')');
             if (Double.isFinite(v.enduranceEnd())) {
-                sb.append(" (at ").append(num(Math.max(0.001, v.enduranceEnd()) + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
+                // with a home: early enough to fly home from the farthest place a route may end at (a timed literal cannot follow the route)
+                double back = 0;
+                if (v.home().isPresent()) {
+                    for (Point q : distinct) {
+                        back = Math.max(back, p.travel().distance(q, v.home().get()) / v.vOpt());
+                    }
+                }
+                double end = Math.max(0.001, v.enduranceEnd() - (Double.isFinite(back) ? back : 0));
+                sb.append(" (at ").append(num(end + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
             }
             sb.append(" (= (speed ").append(n).append(") ").append(num(v.vOpt())).append(')');
             sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin())).append(')');
