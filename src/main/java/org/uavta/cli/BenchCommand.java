@@ -86,12 +86,16 @@ final class BenchCommand implements Callable<Integer> {
             "plans: completion minus planned end, median, 90th percentile and maximum, over all completions and per UAV type"})
     boolean drift;
 
+    @Option(names = "--replan", description = {"instead of the planners' table: fly scenarios/operation-16.json replanning",
+            "from scratch, with warm start, with stability weights and both; print churn and its price in the thesis' metric"})
+    boolean replan;
+
     @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
             "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
     boolean airspace;
 
     @Option(names = "--drift-iterations", paramLabel = "N", defaultValue = "3000",
-            description = "with --drift: iteration budget of each planning (default: ${DEFAULT-VALUE})")
+            description = "with --drift or --replan: iteration budget of each planning (default: ${DEFAULT-VALUE})")
     long driftIterations;
 
     @Override
@@ -103,6 +107,15 @@ final class BenchCommand implements Callable<Integer> {
         }
         if (airspace) {
             return org.uavta.bench.AirspaceBench.table(out, seed) ? 0 : Main.EXIT_FAILED;
+        }
+        if (replan) {
+            var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
+            if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
+                rej.problems().forEach(err::println);
+                return Main.EXIT_BAD_INPUT;
+            }
+            return org.uavta.bench.ReplanBench.table(((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value(),
+                    driftIterations, seed, out) ? 0 : Main.EXIT_FAILED;
         }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {

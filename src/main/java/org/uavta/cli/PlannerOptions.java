@@ -191,7 +191,7 @@ final class PlannerOptions {
                         + sel.how());
             }
             return new Backends.Selection(new org.uavta.planning.lns.NativeBackend(
-                    org.uavta.planning.lns.NativeOptions.builder().warmStart(true).build(), System::nanoTime), sel.how() + ", warm start", true);
+                    org.uavta.planning.lns.NativeOptions.DEFAULT.toBuilder().warmStart(true).build(), System::nanoTime), sel.how() + ", warm start", true);
         }
         return sel;
     }

@@ -51,6 +51,12 @@ final class RunCommand extends ScenarioCommand {
     @Option(names = "--speed", paramLabel = "N", description = "with --realtime: N simulated seconds per wall-clock second (default: 1)")
     double speed = 1;
 
+    @Option(names = "--stability", paramLabel = "W", description = "charge each replanning W s per task it gives another vehicle than the plan being flown, for tasks that plan starts within --stability-horizon (default: 0, none)")
+    double stabilityWeight;
+
+    @Option(names = "--stability-horizon", paramLabel = "SECONDS", description = "how far after a new plan's start the stability term looks (default: 60)")
+    double stabilityHorizon = ControllerConfig.STABILITY_HORIZON_S;
+
     @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines, appended) to FILE")
     Path journalFile;
 
@@ -91,6 +97,14 @@ final class RunCommand extends ScenarioCommand {
             err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
             return Main.EXIT_BAD_INPUT;
         }
+        if (!(stabilityWeight >= 0) || !Double.isFinite(stabilityWeight) || stabilityWeight > 1e6) {
+            err.println("--stability: value " + stabilityWeight + " out of range: must be in [0, 1000000] s per task");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (!(stabilityHorizon >= 0) || !Double.isFinite(stabilityHorizon)) {
+            err.println("--stability-horizon: value " + stabilityHorizon + " out of range: must be >= 0 s");
+            return Main.EXIT_BAD_INPUT;
+        }
         if (fsyncMillis < 0) {
             err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
@@ -118,7 +132,7 @@ final class RunCommand extends ScenarioCommand {
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
-                !realtime, 40, 30, po.seed);
+                !realtime, 40, 30, po.seed).withStability(stabilityWeight, stabilityHorizon);
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
         long[] lastLine = {-30_000};

@@ -735,8 +735,10 @@ public final class Controller implements SimulationListener {
         refreshVehicles(now);
         long gen = ++generation;
         AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
-        ProblemPair pair = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
+        ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
                 "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
+        ProblemPair pair = current.map(c -> ProblemFactory.withStability(built, c, config.stabilityWeight(),
+                config.stabilityHorizonSeconds())).orElse(built);
         recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
         LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
         if (pending != null) {

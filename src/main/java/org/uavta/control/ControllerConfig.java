@@ -19,10 +19,29 @@ import org.uavta.planning.TravelModel;
  * @param waitLoopSeconds   a vehicle without a plan holds in loops of this length
  * @param seed              seed of the controller's own random choices (auto-tracking way-points)
  * @param linkTimeoutSeconds a vehicle heard from before and then not for this long is taken as lost until it is heard again
+ * @param stabilityWeight   seconds of the objective each replanning's search charges per task it gives another vehicle
+ *                          than the plan being flown does, for tasks that plan starts within the horizon (0: none)
+ * @param stabilityHorizonSeconds how far after a new plan's start the stability term looks
  */
 public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
                                boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
-                               double linkTimeoutSeconds) {
+                               double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds) {
+
+    /** Default {@link #stabilityHorizonSeconds()}: a minute past a plan's start. */
+    public static final double STABILITY_HORIZON_S = 60;
+
+    /** A configuration without a stability term. */
+    public ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
+                            boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed, double linkTimeoutSeconds) {
+        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds, 0,
+                STABILITY_HORIZON_S);
+    }
+
+    /** The same with a stability term. */
+    public ControllerConfig withStability(double weight, double horizonSeconds) {
+        return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,
+                linkTimeoutSeconds, weight, horizonSeconds);
+    }
 
     /** Default {@link #linkTimeoutSeconds()}: 5 s, five missed telemetry messages at 1 Hz. */
     public static final double LINK_TIMEOUT_S = 5;
@@ -39,6 +58,10 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
         Objects.requireNonNull(travel, "travel");
         if (!(tRepSeconds >= 0) || !Double.isFinite(tRepSeconds)) {
             throw new IllegalArgumentException("tRepSeconds (" + tRepSeconds + ") must be >= 0");
+        }
+        if (!(stabilityWeight >= 0) || !Double.isFinite(stabilityWeight) || !(stabilityHorizonSeconds >= 0)) {
+            throw new IllegalArgumentException("stabilityWeight (" + stabilityWeight + ") and stabilityHorizonSeconds ("
+                    + stabilityHorizonSeconds + ") must be >= 0");
         }
         if (!(linkTimeoutSeconds > 0) || !Double.isFinite(linkTimeoutSeconds)) {
             throw new IllegalArgumentException("linkTimeoutSeconds (" + linkTimeoutSeconds + ") must be > 0");

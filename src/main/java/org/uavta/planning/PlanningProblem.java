@@ -34,6 +34,8 @@ public final class PlanningProblem {
     private final Map<String, ProblemVehicle> vehicleById;
     private final Map<String, ProblemTask> taskById;
     private final Map<String, List<String>> initialRoutes;
+    private final double stabilityWeight;
+    private final Map<String, String> keepWith;
     private List<Unassigned> airspaceLeftOut;
 
     private PlanningProblem(Builder b) {
@@ -53,6 +55,22 @@ public final class PlanningProblem {
         Map<String, List<String>> ir = new LinkedHashMap<>();
         b.initialRoutes.forEach((k, v) -> ir.put(k, List.copyOf(v)));
         this.initialRoutes = java.util.Collections.unmodifiableMap(ir);
+        this.stabilityWeight = b.stabilityWeight;
+        this.keepWith = Map.copyOf(b.keepWith);
+    }
+
+    /**
+     * The stability term: what the embedded planner's search charges, in seconds of the
+     * objective, for each task of {@link #keepWith()} it gives to another vehicle than that one
+     * (0: none, the objective alone). Plans are still compared and reported by the objective.
+     */
+    public double stabilityWeight() {
+        return stabilityWeight;
+    }
+
+    /** The vehicle the plan being flown gives each task that starts soon (see {@link #stabilityWeight()}). */
+    public Map<String, String> keepWith() {
+        return keepWith;
     }
 
     /**
@@ -126,7 +144,8 @@ public final class PlanningProblem {
         }
         Set<String> gone = new HashSet<>();
         out.forEach(u -> gone.add(u.taskId()));
-        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes);
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
+                .stability(stabilityWeight, keepWith);
         vehicles.forEach(b::vehicle);
         tasks.stream().filter(t -> !gone.contains(t.id())).forEach(b::task);
         return b.build();
@@ -151,7 +170,8 @@ public final class PlanningProblem {
 
     /** A builder holding this problem's contents. */
     public Builder toBuilder() {
-        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes);
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
+                .stability(stabilityWeight, keepWith);
         vehicles.forEach(b::vehicle);
         tasks.forEach(b::task);
         return b;
@@ -175,6 +195,8 @@ public final class PlanningProblem {
         private Objective objective = Objective.THESIS;
         private TravelModel travel = TravelModel.STRAIGHT_LINE;
         private Map<String, List<String>> initialRoutes = Map.of();
+        private double stabilityWeight;
+        private Map<String, String> keepWith = Map.of();
 
         private Builder(String name, Timeline timeline) {
             this.name = Objects.requireNonNull(name, "name");
@@ -193,13 +215,28 @@ public final class PlanningProblem {
             return this;
         }
 
-        /** Sets the travel model (default straight lines). */
         /** A plan to start from: per vehicle id, task ids in order (see {@link PlanningProblem#initialRoutes()}). */
         public Builder initialRoutes(Map<String, List<String>> routes) {
             this.initialRoutes = Objects.requireNonNull(routes, "routes");
             return this;
         }
 
+        /**
+         * Sets the stability term (see {@link PlanningProblem#stabilityWeight()}).
+         *
+         * @param weight   seconds per task moved to another vehicle, &ge; 0
+         * @param keepWith task id to the vehicle the plan being flown gives it
+         */
+        public Builder stability(double weight, Map<String, String> keepWith) {
+            if (!(weight >= 0) || !Double.isFinite(weight)) {
+                throw new IllegalArgumentException("stability weight (" + weight + ") must be >= 0");
+            }
+            this.stabilityWeight = weight;
+            this.keepWith = Objects.requireNonNull(keepWith, "keepWith");
+            return this;
+        }
+
+        /** Sets the travel model (default straight lines). */
         public Builder travel(TravelModel t) {
             this.travel = Objects.requireNonNull(t, "travel");
             return this;

@@ -135,6 +135,30 @@ public final class ProblemFactory {
         return new ProblemPair(intr.build(), non.build(), done, executing);
     }
 
+    /**
+     * The same problems with a stability term: each open task that {@code current} plans to
+     * start within {@code horizonSeconds} of the new plan's start is to stay with the vehicle
+     * {@code current} gives it, at a charge of {@code weight} s otherwise.
+     */
+    public static ProblemPair withStability(ProblemPair pair, Plan current, double weight, double horizonSeconds) {
+        if (weight <= 0) {
+            return pair;
+        }
+        Timeline tl = pair.interrupting().timeline();
+        Map<String, String> keep = new java.util.LinkedHashMap<>();
+        for (String v : current.routes().keySet()) {
+            for (PlanElement.TaskStep s : current.taskSteps(v)) {
+                double start = tl.toPlan(current.timeline().toAbsolute(org.uavta.model.PlanTime.ofSeconds(s.start()))).seconds();
+                if (start <= horizonSeconds) {
+                    keep.put(s.taskId(), v);
+                }
+            }
+        }
+        PlanningProblem i = pair.interrupting().toBuilder().stability(weight, keep).build();
+        PlanningProblem n = pair.identical() ? i : pair.nonInterrupting().toBuilder().stability(weight, keep).build();
+        return new ProblemPair(i, n, pair.doneByOffset(), pair.executingAtOffset());
+    }
+
     /** One task on the timeline {@code tl}. */
     public static ProblemTask toProblemTask(Task t, Timeline tl, double priority) {
         TimeWindow w = t.window().rebase(t.timeline(), tl);

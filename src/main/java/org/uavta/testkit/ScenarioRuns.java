@@ -57,6 +57,9 @@ public final class ScenarioRuns {
         return new ScenarioRuns(s);
     }
 
+    private double stabilityWeight;
+    private double stabilityHorizon = ControllerConfig.STABILITY_HORIZON_S;
+
     /** The seed of the planner and the controller (default 1). */
     public ScenarioRuns seed(long s) {
         this.seed = s;
@@ -105,6 +108,13 @@ public final class ScenarioRuns {
         return this;
     }
 
+    /** A stability term for every replanning after the first (default none; see {@link ControllerConfig#stabilityWeight()}). */
+    public ScenarioRuns stability(double weight, double horizonSeconds) {
+        this.stabilityWeight = weight;
+        this.stabilityHorizon = horizonSeconds;
+        return this;
+    }
+
     /** Stop at this simulated time (default the scenario's endAt). */
     public ScenarioRuns until(Duration d) {
         this.until = Optional.of(AbsoluteTime.ofMillis(d.toMillis()));
@@ -115,7 +125,7 @@ public final class ScenarioRuns {
     public RunResult run() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
         ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
-                true, 40, 30, seed);
+                true, 40, 30, seed).withStability(stabilityWeight, stabilityHorizon);
         ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
                 ScenarioPlayer.Progress.NONE);
         return new RunResult(scenario, ScenarioPlayer.play(scenario, o));

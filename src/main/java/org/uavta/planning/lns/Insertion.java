@@ -121,6 +121,7 @@ final class Insertion {
                 newEnd = Math.max(arr + r.fa[p], r.fb[p]);
                 dMove = tIn + tOut - oldLink;
             }
+            dMove += in.keepCost(v, u);
             double dW = in.wc ? in.priority[u] * e + suffixShift(in, r, p, e + tOut) : 0.0;
             double score;
             double term = 0.0;

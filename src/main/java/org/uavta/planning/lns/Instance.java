@@ -35,6 +35,9 @@ final class Instance {
     final double[] dist;
     final double[] vAvail;
     final double[] vEndCap;
+    /** The vehicle each task stays with for free under the stability term (-1: any), and the charge otherwise. */
+    final int[] keepWith;
+    final double stabilityWeight;
     /** Each vehicle's home, as a place index; -1 for none (its endurance bounds its last task's end). */
     final int[] vHome;
     final double[] vInvSpeed;
@@ -130,6 +133,13 @@ final class Instance {
         for (int v = 0; v < nV; v++) {
             vehicleIndex.put(vs.get(v).id(), v);
         }
+        stabilityWeight = p.stabilityWeight();
+        keepWith = new int[nT];
+        for (int t = 0; t < nT; t++) {
+            String v = p.keepWith().get(ts.get(t).id());
+            Integer vi = v == null ? null : vehicleIndex.get(v);
+            keepWith[t] = stabilityWeight > 0 && vi != null ? vi : -1;
+        }
         nP = pts.size();
         points = pts.toArray(new Point[0]);
         heading = new double[nP];
@@ -178,6 +188,12 @@ final class Instance {
         }
         neighbours = nearestToEachTask(nT, b -> entry[b][0], NEIGHBOURS);
         nearestStarts = nearestToEachTask(nV, v -> vStart[v], NEAREST_STARTS);
+    }
+
+    /** What the stability term charges for task {@code t} on vehicle {@code v}: its weight if the plan flown gives t to another. */
+    double keepCost(int v, int t) {
+        int k = keepWith[t];
+        return k >= 0 && k != v ? stabilityWeight : 0.0;
     }
 
     /** Seconds vehicle {@code v} needs to fly home from place {@code at}; 0 without a home. */

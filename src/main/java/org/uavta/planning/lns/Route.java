@@ -169,7 +169,7 @@ final class Route {
         double wsum = 0;
         boolean ok = true;
         for (int i = 0; i < from; i++) {
-            moves += linkIn[i];
+            moves += linkIn[i] + in.keepCost(v, task[i]);
             wsum += in.priority[task[i]] * end[i];
         }
         if (from > 0) {
@@ -183,7 +183,8 @@ final class Route {
             exitPt[i] = in.exit[k][mode[i]];
             double tr = in.travel(v, at, e);
             linkIn[i] = tr;
-            moves += tr;
+            // the stability term rides on the move time (a task moved from the vehicle the flown plan gave it)
+            moves += tr + in.keepCost(v, k);
             double s = Math.max(t + tr, in.earliest[k]);
             double f = s + in.duration(v, k);
             if (f > in.latest[k] + EPS) {

@@ -1,0 +1,152 @@
+package org.uavta.bench;
+
+import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+import org.uavta.control.RunRecord;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningBackend;
+import org.uavta.planning.PlanningOutcome;
+import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.lns.NativeBackend;
+import org.uavta.planning.lns.NativeOptions;
+import org.uavta.report.Churn;
+import org.uavta.scenario.Scenario;
+import org.uavta.testkit.RunResult;
+import org.uavta.testkit.ScenarioRuns;
+
+/**
+ * Replanning that keeps what works, measured: a scenario flown in virtual time with each way of
+ * replanning (from scratch, warm start, a stability weight, both), the churn between consecutive
+ * applied plans, and the price in the thesis' metric. The price is measured on the same
+ * problems: every problem the run solves is solved a second time from scratch without the
+ * stability term, with the same iteration budget, and the two plans' thesis metrics compared.
+ */
+public final class ReplanBench {
+
+    /** The targets: churn at most this share of the tasks two consecutive plans hold, at most this metric price. */
+    public static final double TARGET_CHURN = 0.05;
+    public static final double TARGET_PRICE = 0.01;
+
+    /**
+     * One way of replanning.
+     *
+     * @param name      for the table
+     * @param warmStart the embedded planner starts from the plan being flown
+     * @param weight    the stability weight, s per task moved (0: none)
+     * @param horizon   how far after a plan's start the stability term looks, s
+     */
+    public record Variant(String name, boolean warmStart, double weight, double horizon) {
+    }
+
+    /** The variants of the table. */
+    public static final List<Variant> VARIANTS = List.of(new Variant("from scratch", false, 0, 60), new Variant("warm start", true, 0, 60),
+            new Variant("stab. 20 / 60 s", false, 20, 60), new Variant("warm + 20 / 60 s", true, 20, 60),
+            new Variant("warm + 1 / 900 s", true, 1, 900), new Variant("warm + 2 / 900 s", true, 2, 900),
+            new Variant("warm + 5 / 900 s", true, 5, 900), new Variant("warm + 20 / 900 s", true, 20, 900));
+
+    private ReplanBench() {
+    }
+
+    /** A backend that solves each problem as told and, aside, from scratch without the stability term, keeping both metrics. */
+    static final class Paired implements PlanningBackend {
+        final PlanningBackend used;
+        final PlanningBackend scratch;
+        final List<double[]> pairs = new ArrayList<>();
+
+        Paired(PlanningBackend used, PlanningBackend scratch) {
+            this.used = used;
+            this.scratch = scratch;
+        }
+
+        @Override
+        public String name() {
+            return used.name();
+        }
+
+        @Override
+        public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
+            PlanningOutcome o = used.solve(p, limits);
+            if (limits.cancellation().isCancelled()) {
+                // superseded: its search was cut short, nothing to compare
+                return o;
+            }
+            PlanningProblem plain = p.toBuilder().stability(0, java.util.Map.of()).initialRoutes(java.util.Map.of()).build();
+            PlanningOutcome s = scratch.solve(plain, limits.withCancellation(org.uavta.planning.Cancellation.NEVER));
+            if (o instanceof PlanningOutcome.Solved a && s instanceof PlanningOutcome.Solved b && !p.tasks().isEmpty()
+                    && !limits.cancellation().isCancelled()) {
+                synchronized (pairs) {
+                    pairs.add(new double[]{a.plan().thesisMetric(), b.plan().thesisMetric(), a.plan().unassigned().size(),
+                            b.plan().unassigned().size()});
+                }
+            }
+            return o;
+        }
+    }
+
+    /**
+     * Prints the table for a scenario; true when some variant meets both targets.
+     *
+     * @param iterations iteration budget of every planning
+     */
+    public static boolean table(Scenario s, long iterations, long seed, PrintWriter out) {
+        out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, seed %d; price: thesis metric over the"
+                + " from-scratch plan of the same problem%n", s.name(), iterations, seed);
+        out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %-6s |%n", "variant", "plans", "common", "moved",
+                "shifted", "price mean", "price max", "target");
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
+                "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(8));
+        boolean met = false;
+        for (Variant v : VARIANTS) {
+            NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
+            Paired paired = new Paired(used, new NativeBackend());
+            RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired)
+                    .stability(v.weight(), v.horizon()).run();
+            int common = 0;
+            int moved = 0;
+            int shifted = 0;
+            int plans = 0;
+            Plan before = null;
+            for (RunRecord.Replanning rp : r.record().replannings()) {
+                if (!rp.applied() || rp.plan().isEmpty()) {
+                    continue;
+                }
+                plans++;
+                if (before != null) {
+                    Churn c = Churn.between(before, rp.plan().get());
+                    common += c.common();
+                    moved += c.moved();
+                    shifted += c.shifted();
+                }
+                before = rp.plan().get();
+            }
+            double sum = 0;
+            double max = 0;
+            int n = 0;
+            boolean worseCoverage = false;
+            for (double[] p : paired.pairs) {
+                worseCoverage |= p[2] > p[3];
+                if (p[1] > 0) {
+                    double price = p[0] / p[1] - 1;
+                    sum += price;
+                    max = Math.max(max, price);
+                    n++;
+                }
+            }
+            double churn = common == 0 ? 0 : (double) moved / common;
+            double mean = n == 0 ? 0 : sum / n;
+            boolean ok = churn <= TARGET_CHURN && mean <= TARGET_PRICE && !worseCoverage;
+            met |= ok;
+            out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %-6s |%n", v.name(), plans, common,
+                    100.0 * churn, common == 0 ? 0 : 100.0 * shifted / common, 100 * mean, 100 * max,
+                    ok ? "met" : worseCoverage ? "leaves" : "");
+            out.flush();
+        }
+        out.printf(Locale.ROOT, "target: moved <= %.0f %% of the tasks two consecutive plans hold, mean price <= %.0f %%,"
+                + " no problem with more tasks left out than from scratch%n", 100 * TARGET_CHURN, 100 * TARGET_PRICE);
+        return met;
+    }
+}
