@@ -8,7 +8,7 @@ import picocli.CommandLine.Command;
 /** Entry point of the {@code uavta} command. */
 @Command(name = "uavta", mixinStandardHelpOptions = true, version = "uavta 0.1.0",
         description = "Mission decomposition, task allocation and replanning for a team of heterogeneous UAVs.",
-        subcommands = {RunCommand.class, DecomposeCommand.class, PlanCommand.class, PddlCommand.class, ValidateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {RunCommand.class, ServeCommand.class, DecomposeCommand.class, PlanCommand.class, PddlCommand.class, ValidateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
 
     /** Exit code: the run finished but a mission failed or a problem was unsolvable. */

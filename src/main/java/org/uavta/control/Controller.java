@@ -53,7 +53,7 @@ public final class Controller implements SimulationListener {
 
     private final OperationModel model;
     private final Planner planner;
-    private final ControllerConfig config;
+    private ControllerConfig config;
     private final RunRecorder recorder;
     private final SplittableRandom rng;
     private Simulator sim;
@@ -104,6 +104,19 @@ public final class Controller implements SimulationListener {
         this.config = Objects.requireNonNull(config, "config");
         this.recorder = Objects.requireNonNull(recorder, "recorder");
         this.rng = new SplittableRandom(config.seed());
+    }
+
+    /**
+     * Changes how the controller replans from the next replanning on (t_rep, the planner's
+     * limits, ...), e.g. at the operator's request; one under way finishes as it started.
+     */
+    public void reconfigure(ControllerConfig c) {
+        this.config = Objects.requireNonNull(c, "config");
+    }
+
+    /** How the controller replans now. */
+    public ControllerConfig config() {
+        return config;
     }
 
     /** Connects the simulator the controller commands. */

@@ -37,6 +37,12 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
                 STABILITY_HORIZON_S);
     }
 
+    /** The same with another t_rep and other planning limits. */
+    public ControllerConfig with(double tRep, SolveLimits l) {
+        return new ControllerConfig(tRep, l, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
+                stabilityWeight, stabilityHorizonSeconds);
+    }
+
     /** The same with a stability term. */
     public ControllerConfig withStability(double weight, double horizonSeconds) {
         return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,

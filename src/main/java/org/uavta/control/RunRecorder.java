@@ -17,6 +17,12 @@ public final class RunRecorder {
     private final Map<String, List<RunRecord.Sample>> trajectories = new LinkedHashMap<>();
     private final List<RunEvent> events = new ArrayList<>();
     private Journal journal;
+    private final List<java.util.function.Consumer<RunEvent>> listeners = new java.util.concurrent.CopyOnWriteArrayList<>();
+
+    /** Tells {@code l} of every event recorded from now on, on the recording thread (it must not block). */
+    public void listen(java.util.function.Consumer<RunEvent> l) {
+        listeners.add(l);
+    }
 
     /** Writes everything recorded from now on to {@code j} as well (the operation journal). */
     public synchronized void journal(Journal j) {
@@ -26,6 +32,7 @@ public final class RunRecorder {
     /** Records an event. */
     public synchronized void event(RunEvent e) {
         events.add(e);
+        listeners.forEach(l -> l.accept(e));
         if (journal != null) {
             journal.event(e);
             if (e instanceof RunEvent.PlanApplied a) {

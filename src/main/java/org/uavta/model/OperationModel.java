@@ -177,6 +177,10 @@ public final class OperationModel {
         if (missions.containsKey(mission.id())) {
             throw new IllegalArgumentException("mission " + mission.id() + " exists already");
         }
+        if (ended.contains(mission.id())) {
+            // its tasks are in the model for the record, under the same ids
+            throw new IllegalArgumentException("mission " + mission.id() + " was ended; a new mission needs a new id");
+        }
         MissionEntry entry = new MissionEntry(mission, now, priority);
         List<Task> added = addTasks(entry, true);
         missions.put(mission.id(), entry);
@@ -237,6 +241,13 @@ public final class OperationModel {
             return t;
         });
         return dropped;
+    }
+
+    /** The ids of the missions the operation has or had (a new mission may use none of them). */
+    public synchronized java.util.Set<String> usedMissionIds() {
+        java.util.Set<String> out = new java.util.TreeSet<>(missions.keySet());
+        out.addAll(ended);
+        return out;
     }
 
     /** Whether the operator ended the mission. */

@@ -385,6 +385,59 @@ public final class ScenarioLoader {
         return out;
     }
 
+    /**
+     * A mission given on its own, as in a scenario's {@code add} (and its own {@code crs}), read
+     * against a scenario's fleet and origin: what the operator console receives. Errors name
+     * {@code source} and the JSON path from {@code $}.
+     *
+     * @param existing the ids of the missions the operation has (an id given again is refused)
+     */
+    public static LoadResult<Mission> mission(String source, JsonNode node, Scenario s, java.util.Set<String> existing) {
+        JsonInput in = new JsonInput(source);
+        Crs crs = Crs.LOCAL;
+        Map<String, Integer> autoIds = new HashMap<>();
+        for (String id : existing) {
+            // automatic ids (M1, ME2, ...) go on after those taken
+            java.util.regex.Matcher m = java.util.regex.Pattern.compile("^([A-Z]+)(\\d+)$").matcher(id);
+            if (m.matches()) {
+                autoIds.merge(m.group(1), Integer.parseInt(m.group(2)), Math::max);
+            }
+        }
+        Optional<Mission> m = mission(in, node, "$", autoIds, Vocabulary.of(null, s.fleet()), new MissionCrs(crs, s.origin(), s.origin().isPresent()));
+        if (m.isPresent() && existing.contains(m.get().id())) {
+            in.report("$.id", "duplicate mission id \"" + m.get().id() + "\"");
+        }
+        if (in.hasProblems() || m.isEmpty()) {
+            return new LoadResult.Rejected<>(in.problems().isEmpty() ? List.of(new InputProblem(source, "$", "no mission")) : in.problems());
+        }
+        return new LoadResult.Loaded<>(m.get());
+    }
+
+    /**
+     * A no-fly zone given on its own, as in a scenario's {@code addZone}, read against a
+     * scenario's origin; active from {@code now} at the earliest. Errors name {@code source} and the JSON path.
+     *
+     * @param existing the ids of the zones the operation has
+     */
+    public static LoadResult<NoFlyZone> zone(String source, JsonNode node, Scenario s, java.util.Set<String> existing, AbsoluteTime now) {
+        JsonInput in = new JsonInput(source);
+        Map<String, String> paths = new HashMap<>();
+        existing.forEach(id -> paths.put(id, "the operation"));
+        Optional<NoFlyZone> z = zone(in, node, "$", new MissionCrs(Crs.LOCAL, s.origin(), s.origin().isPresent()), paths);
+        if (in.hasProblems() || z.isEmpty()) {
+            return new LoadResult.Rejected<>(in.problems().isEmpty() ? List.of(new InputProblem(source, "$", "no zone")) : in.problems());
+        }
+        NoFlyZone zone = z.get();
+        if (zone.from().isBefore(now)) {
+            if (zone.until().isPresent() && !zone.until().get().isAfter(now)) {
+                return new LoadResult.Rejected<>(List.of(new InputProblem(source, "$.until", "value " + zone.until().get().millis()
+                        + " ms lies in the past (now " + now.millis() + " ms)")));
+            }
+            zone = new NoFlyZone(zone.id(), zone.ring(), now, zone.until());
+        }
+        return new LoadResult.Loaded<>(zone);
+    }
+
     /** What a vehicle fault event is read against. */
     private record FaultContext(Map<String, FleetEntry> fleet, Map<String, Long> gone, Crs crs) {
     }

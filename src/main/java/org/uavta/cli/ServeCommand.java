@@ -1,0 +1,87 @@
+package org.uavta.cli;
+
+import java.io.PrintWriter;
+import java.util.Optional;
+import java.util.concurrent.CountDownLatch;
+
+import org.uavta.control.ControllerConfig;
+import org.uavta.planning.backends.Backends;
+import org.uavta.scenario.Scenario;
+import org.uavta.serve.ConsoleServer;
+import org.uavta.serve.LiveOperation;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code uavta serve SCENARIO}: fly an operation live and serve the operator console. */
+@Command(name = "serve", mixinStandardHelpOptions = true,
+        description = {"Fly the scenario's operation live in the bundled simulator (its fleet and timed events) and serve the",
+                "operator console: a web page and a JSON API (docs/api.md) to add and end missions and zones while it flies.",
+                "Binds 127.0.0.1 unless --host says otherwise; then every request needs the token printed at start."})
+final class ServeCommand extends ScenarioCommand {
+
+    @Mixin
+    PlannerOptionsMixin options;
+
+    @Mixin
+    TRepOption tRep;
+
+    @Option(names = "--port", paramLabel = "PORT", description = "port to serve (default: 8080; 0: any free one)")
+    int port = 8080;
+
+    @Option(names = "--host", paramLabel = "ADDRESS", description = "address to bind (default: 127.0.0.1, this machine only)")
+    String host = "127.0.0.1";
+
+    @Option(names = "--token", paramLabel = "TOKEN", description = "the token requests from off this machine must carry (default: a random one)")
+    String token;
+
+    @Option(names = "--speed", paramLabel = "N", description = "simulated seconds per wall-clock second (default: 1)")
+    double speed = 1;
+
+    @Override
+    public Integer call() throws Exception {
+        PrintWriter o = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
+            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (port < 0 || port > 65535) {
+            err.println("--port: value " + port + " out of range: must be in [0, 65535]");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (token != null && token.length() < 16) {
+            err.println("--token: a token of at least 16 characters, got " + token.length());
+            return Main.EXIT_BAD_INPUT;
+        }
+        Optional<Scenario> loaded = scenario(tRep);
+        if (loaded.isEmpty()) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        PlannerOptions po = options.options;
+        Backends.Selection sel = po.backend(spec.commandLine());
+        o.println("planner: " + sel.how());
+        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed);
+        try (LiveOperation op = new LiveOperation(loaded.get(), sel.backend(), cc, speed)) {
+            ConsoleServer server;
+            try {
+                server = new ConsoleServer(op, host, port, token);
+            } catch (RuntimeException e) {
+                err.println("--host " + host + " --port " + port + ": cannot serve there: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+            try (server) {
+                o.printf("console: http://%s:%d/%n", host.contains(":") ? "[" + host + "]" : host, server.port());
+                if (server.needsToken()) {
+                    o.println("token: " + server.token() + "  (Authorization: Bearer TOKEN, or ?token=TOKEN)");
+                }
+                o.println("Ctrl-C stops it.");
+                o.flush();
+                CountDownLatch stop = new CountDownLatch(1);
+                Runtime.getRuntime().addShutdownHook(new Thread(stop::countDown));
+                stop.await();
+            }
+        }
+        return 0;
+    }
+}

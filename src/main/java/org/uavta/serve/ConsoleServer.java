@@ -1,0 +1,428 @@
+package org.uavta.serve;
+
+import java.security.SecureRandom;
+import java.util.HexFormat;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Set;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.ConcurrentLinkedQueue;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Executors;
+import java.util.concurrent.ScheduledExecutorService;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.javalin.Javalin;
+import io.javalin.http.Context;
+import io.javalin.http.sse.SseClient;
+import io.javalin.http.staticfiles.Location;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.uavta.control.RunEvent;
+import org.uavta.model.NoFlyZone;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Task;
+import org.uavta.planning.PlanJson;
+import org.uavta.scenario.InputProblem;
+import org.uavta.scenario.LoadResult;
+import org.uavta.scenario.ScenarioLoader;
+
+/**
+ * The operator console: an HTTP API and a web page over a {@link LiveOperation} (Javalin).
+ * Binds 127.0.0.1 unless told otherwise; on any other address every request must carry the
+ * token ({@code Authorization: Bearer TOKEN}, or {@code ?token=TOKEN} for the event stream).
+ * Request bodies are limited to {@link #MAX_BODY} bytes. Nothing a client sends reaches a shell
+ * or a file path: bodies are JSON read by the scenario reader, ids are looked up.
+ *
+ * <p>Routes (docs/api.md): {@code GET /api/world}, {@code /api/fleet}, {@code /api/missions}, {@code /api/tasks},
+ * {@code /api/plan}, {@code /api/zones}, {@code /api/events} (server-sent events: the run's events
+ * as they happen and the vehicles' positions at {@link #STREAM_HZ} Hz); {@code POST /api/missions}
+ * (a mission as in a scenario's {@code add}; {@code ?priority=}), {@code DELETE /api/missions/{id}},
+ * {@code POST /api/zones}, {@code DELETE /api/zones/{id}}, {@code POST /api/vehicles/{id}/lose},
+ * {@code POST /api/vehicles/{id}/home}, {@code GET} and {@code PUT /api/settings} (t_rep, planning budget).
+ */
+public final class ConsoleServer implements AutoCloseable {
+
+    private static final Logger LOG = LoggerFactory.getLogger(ConsoleServer.class);
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    /** Largest request body accepted, bytes. */
+    public static final long MAX_BODY = 64 * 1024;
+    /** How often vehicle positions are streamed, per second. */
+    public static final int STREAM_HZ = 5;
+    /** How long a request waits for the operation's thread, ms. */
+    static final long CALL_TIMEOUT_MS = 10_000;
+
+    private final LiveOperation op;
+    private final Javalin app;
+    private final String token;
+    private final boolean local;
+    private final ConcurrentLinkedQueue<SseClient> clients = new ConcurrentLinkedQueue<>();
+    private final ConcurrentLinkedQueue<ObjectNode> pendingEvents = new ConcurrentLinkedQueue<>();
+    private final ScheduledExecutorService streamer = Executors.newSingleThreadScheduledExecutor(r -> {
+        Thread t = new Thread(r, "uavta-stream");
+        t.setDaemon(true);
+        return t;
+    });
+
+    /**
+     * Starts serving.
+     *
+     * @param host  the address to bind (127.0.0.1 for this machine only)
+     * @param port  the port (0: any free one)
+     * @param token the token required off this machine (null: a fresh random one)
+     */
+    public ConsoleServer(LiveOperation op, String host, int port, String token) {
+        this.op = Objects.requireNonNull(op, "op");
+        this.local = host.equals("127.0.0.1") || host.equals("localhost") || host.equals("::1");
+        this.token = token != null ? token : HexFormat.of().formatHex(new SecureRandom().generateSeed(16));
+        op.listen(e -> pendingEvents.add(event(e)));
+        this.app = Javalin.create(config -> {
+            config.jetty.host = host;
+            config.jetty.port = port;
+            config.http.maxRequestSize = MAX_BODY;
+            config.startup.showJavalinBanner = false;
+            config.staticFiles.add("/console", Location.CLASSPATH);
+            config.routes.before("/api/*", this::checkToken);
+            config.routes.get("/api/world", ctx -> ctx.json(call(w -> {
+                ObjectNode n = JSON.createObjectNode();
+                n.put("scenario", w.scenario().name());
+                n.put("now", w.sim().now().millis());
+                n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
+                n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
+                return n;
+            })));
+            config.routes.get("/api/fleet", ctx -> ctx.json(call(w -> fleet(w))));
+            config.routes.get("/api/missions", ctx -> ctx.json(call(w -> missions(w.model()))));
+            config.routes.get("/api/tasks", ctx -> ctx.json(call(w -> tasks(w.model()))));
+            config.routes.get("/api/zones", ctx -> ctx.json(call(w -> zones(w.model()))));
+            config.routes.get("/api/plan", ctx -> ctx.json(call(w -> w.controller().currentPlan()
+                    .<JsonNode>map(PlanJson::toTree).orElse(JSON.nullNode()))));
+            config.routes.post("/api/missions", this::addMission);
+            config.routes.delete("/api/missions/{id}", ctx -> {
+                String id = ctx.pathParam("id");
+                ctx.json(call(w -> {
+                    if (w.model().mission(id).isEmpty()) {
+                        throw new BadRequest("$", "no mission \"" + id + "\" in the operation");
+                    }
+                    w.controller().endMission(id);
+                    return Map.of("ended", id);
+                }));
+            });
+            config.routes.post("/api/zones", this::addZone);
+            config.routes.delete("/api/zones/{id}", ctx -> {
+                String id = ctx.pathParam("id");
+                ctx.json(call(w -> {
+                    if (w.model().zones().stream().noneMatch(z -> z.id().equals(id))) {
+                        throw new BadRequest("$", "no no-fly zone \"" + id + "\"");
+                    }
+                    w.controller().endZone(id);
+                    return Map.of("ended", id);
+                }));
+            });
+            config.routes.get("/api/settings", ctx -> ctx.json(call(w -> settings(w.controller().config()))));
+            config.routes.put("/api/settings", this::settings);
+            config.routes.post("/api/vehicles/{id}/lose", ctx -> vehicle(ctx, "lose"));
+            config.routes.post("/api/vehicles/{id}/home", ctx -> vehicle(ctx, "home"));
+            config.routes.sse("/api/events", client -> {
+                client.keepAlive();
+                clients.add(client);
+                client.onClose(() -> clients.remove(client));
+            });
+            config.routes.exception(BadRequest.class, (e, ctx) -> ctx.status(400).json(Map.of("errors", e.errors)));
+            config.routes.exception(Unauthorized.class, (e, ctx) -> ctx.status(401).json(Map.of("errors", List.of(e.getMessage()))));
+        }).start();
+        streamer.scheduleAtFixedRate(this::stream, 0, 1000 / STREAM_HZ, TimeUnit.MILLISECONDS);
+        LOG.info("console on http://{}:{}/ ({})", host, port(), local ? "this machine only" : "token required");
+    }
+
+    /** The port served. */
+    public int port() {
+        return app.port();
+    }
+
+    /** The token required of requests from off this machine. */
+    public String token() {
+        return token;
+    }
+
+    /** Whether requests need the token (the server binds an address other than this machine's). */
+    public boolean needsToken() {
+        return !local;
+    }
+
+    /** A request the client got wrong: 400 with one line per problem (JSON path, value). */
+    static final class BadRequest extends RuntimeException {
+        final List<String> errors;
+
+        BadRequest(List<String> errors) {
+            super(String.join("; ", errors));
+            this.errors = List.copyOf(errors);
+        }
+
+        BadRequest(String path, String message) {
+            this(List.of(path + ": " + message));
+        }
+    }
+
+    static final class Unauthorized extends RuntimeException {
+        Unauthorized(String m) {
+            super(m);
+        }
+    }
+
+    private void checkToken(Context ctx) {
+        if (local) {
+            return;
+        }
+        String given = ctx.header("Authorization");
+        String q = ctx.queryParam("token");
+        boolean ok = given != null && given.equals("Bearer " + token) || q != null && q.equals(token);
+        if (!ok) {
+            throw new Unauthorized("this console needs its token: Authorization: Bearer TOKEN (printed when it started)");
+        }
+    }
+
+    private <T> T call(java.util.function.Function<LiveOperation.World, T> f) {
+        try {
+            return op.call(f).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
+        } catch (ExecutionException | CompletionException e) {
+            if (e.getCause() instanceof BadRequest b) {
+                throw b;
+            }
+            if (e.getCause() instanceof IllegalArgumentException i) {
+                throw new BadRequest("$", i.getMessage());
+            }
+            throw new IllegalStateException(e.getCause());
+        } catch (TimeoutException e) {
+            throw new IllegalStateException("the operation did not answer within " + CALL_TIMEOUT_MS + " ms");
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException(e);
+        }
+    }
+
+    private static JsonNode body(Context ctx) {
+        try {
+            JsonNode n = JSON.readTree(ctx.body());
+            if (n == null || !n.isObject()) {
+                throw new BadRequest("$", "expected a JSON object");
+            }
+            return n;
+        } catch (JsonProcessingException e) {
+            throw new BadRequest("$", "not JSON: " + e.getOriginalMessage());
+        }
+    }
+
+    private void addMission(Context ctx) {
+        JsonNode n = body(ctx);
+        double priority;
+        String p = ctx.queryParam("priority");
+        try {
+            priority = p == null ? Double.NaN : Double.parseDouble(p);
+        } catch (NumberFormatException e) {
+            throw new BadRequest("?priority", "value \"" + p + "\" is no number");
+        }
+        if (p != null && !(priority > 0 && Double.isFinite(priority))) {
+            throw new BadRequest("?priority", "value " + p + " out of range: must be > 0");
+        }
+        ctx.status(201).json(call(w -> {
+            Set<String> ids = w.model().usedMissionIds();
+            LoadResult<org.uavta.model.Mission> r = ScenarioLoader.mission("request", n, w.scenario(), ids);
+            if (r instanceof LoadResult.Rejected<org.uavta.model.Mission> rej) {
+                throw new BadRequest(rej.problems().stream().map(x -> x.path() + ": " + x.message()).toList());
+            }
+            org.uavta.model.Mission m = ((LoadResult.Loaded<org.uavta.model.Mission>) r).value();
+            try {
+                w.controller().addMission(m, Double.isNaN(priority) ? m.defaultPriority() : priority);
+            } catch (org.uavta.model.MissionTooLargeException e) {
+                throw new BadRequest("$", e.getMessage());
+            }
+            return Map.of("added", m.id(), "tasks", w.model().tasksOf(m.id()).size());
+        }));
+    }
+
+    private void addZone(Context ctx) {
+        JsonNode n = body(ctx);
+        ctx.status(201).json(call(w -> {
+            LoadResult<NoFlyZone> r = ScenarioLoader.zone("request", n, w.scenario(),
+                    w.model().zones().stream().map(NoFlyZone::id).collect(java.util.stream.Collectors.toSet()), w.sim().now());
+            if (r instanceof LoadResult.Rejected<NoFlyZone> rej) {
+                throw new BadRequest(rej.problems().stream().map(x -> x.path() + ": " + x.message()).toList());
+            }
+            NoFlyZone z = ((LoadResult.Loaded<NoFlyZone>) r).value();
+            w.controller().addZone(z);
+            return Map.of("added", z.id());
+        }));
+    }
+
+    private static ObjectNode settings(org.uavta.control.ControllerConfig c) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("tRep", c.tRepSeconds());
+        n.put("budgetMs", c.limits().wallClock().toMillis());
+        n.put("iterations", c.limits().maxIterations());
+        return n;
+    }
+
+    /** {@code {"tRep": s, "budgetMs": ms}}, either or both: t_rep in [0, 600] s, the planning budget in [10, 600000] ms. */
+    private void settings(Context ctx) {
+        JsonNode n = body(ctx);
+        List<String> errors = new java.util.ArrayList<>();
+        n.fieldNames().forEachRemaining(f -> {
+            if (!f.equals("tRep") && !f.equals("budgetMs")) {
+                errors.add("$." + f + ": unknown field (known: tRep, budgetMs)");
+            }
+        });
+        JsonNode t = n.get("tRep");
+        JsonNode b = n.get("budgetMs");
+        if (t != null && !(t.isNumber() && t.asDouble() >= 0 && t.asDouble() <= 600)) {
+            errors.add("$.tRep: value " + t + " out of range: must be a number in [0, 600] s");
+        }
+        if (b != null && !(b.canConvertToLong() && b.isIntegralNumber() && b.asLong() >= 10 && b.asLong() <= 600_000)) {
+            errors.add("$.budgetMs: value " + b + " out of range: must be an integer in [10, 600000] ms");
+        }
+        if (!errors.isEmpty()) {
+            throw new BadRequest(errors);
+        }
+        ctx.json(call(w -> {
+            var c = w.controller().config();
+            var limits = b == null ? c.limits() : new org.uavta.planning.SolveLimits(java.time.Duration.ofMillis(b.asLong()),
+                    c.limits().maxIterations(), c.limits().stallIterations(), c.limits().seed(), c.limits().threads());
+            w.controller().reconfigure(c.with(t == null ? c.tRepSeconds() : t.asDouble(), limits));
+            return settings(w.controller().config());
+        }));
+    }
+
+    private void vehicle(Context ctx, String what) {
+        String id = ctx.pathParam("id");
+        ctx.json(call(w -> {
+            if (!w.sim().vehicles().contains(id)) {
+                throw new BadRequest("$", "no vehicle \"" + id + "\" in the fleet");
+            }
+            if (w.sim().gone(id) || w.controller().outOfOperation().containsKey(id)) {
+                throw new BadRequest("$", "vehicle " + id + " is out of the operation already");
+            }
+            if (what.equals("lose")) {
+                w.sim().lose(id);
+            } else {
+                w.controller().sendHome(id, "the operator sends it home");
+            }
+            return Map.of(what, id);
+        }));
+    }
+
+    private static ArrayNode fleet(LiveOperation.World w) {
+        ArrayNode out = JSON.createArrayNode();
+        Map<String, String> gone = w.controller().outOfOperation();
+        for (var f : w.scenario().fleet()) {
+            ObjectNode v = out.addObject();
+            v.put("id", f.id());
+            v.put("type", f.type());
+            Point p = w.sim().position(f.id());
+            v.put("x", p.x());
+            v.put("y", p.y());
+            v.put("tracking", w.controller().tracking().getOrDefault(f.id(), null));
+            v.put("out", gone.getOrDefault(f.id(), null));
+            v.put("vOpt", f.vehicle().vOpt());
+        }
+        return out;
+    }
+
+    private static ArrayNode missions(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (var e : m.missions()) {
+            ObjectNode n = out.addObject();
+            n.put("id", e.mission().id());
+            n.put("kind", e.mission().kind());
+            List<Task> ts = m.tasksOf(e.mission().id());
+            n.put("tasks", ts.size());
+            n.put("done", ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count());
+            ArrayNode g = n.putArray("geometry");
+            e.mission().geometry().forEach(p -> g.addArray().add(p.x()).add(p.y()));
+        }
+        return out;
+    }
+
+    private static ArrayNode tasks(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (Task t : m.tasks()) {
+            ObjectNode n = out.addObject();
+            n.put("id", t.id());
+            n.put("mission", t.missionId());
+            n.put("state", t.state().name());
+            n.put("x", t.start().x());
+            n.put("y", t.start().y());
+        }
+        return out;
+    }
+
+    private static ArrayNode zones(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (NoFlyZone z : m.zones()) {
+            ObjectNode n = out.addObject();
+            n.put("id", z.id());
+            n.put("active", z.activeAt(m.now()));
+            ArrayNode r = n.putArray("ring");
+            z.ring().forEach(p -> r.addArray().add(p.x()).add(p.y()));
+        }
+        return out;
+    }
+
+    private static ObjectNode event(RunEvent e) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("type", e.getClass().getSimpleName());
+        n.put("at", e.at().millis());
+        n.put("text", e.toString());
+        return n;
+    }
+
+    /** Sends what happened since the last time and where the vehicles are to every open page. */
+    private void stream() {
+        try {
+            if (clients.isEmpty()) {
+                pendingEvents.clear();
+                return;
+            }
+            List<ObjectNode> evs = new java.util.ArrayList<>();
+            for (ObjectNode e; (e = pendingEvents.poll()) != null; ) {
+                evs.add(e);
+            }
+            ObjectNode pos = JSON.createObjectNode();
+            ArrayNode fl = op.call(ConsoleServer::fleet).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
+            pos.set("fleet", fl);
+            String positions = JSON.writeValueAsString(pos);
+            for (SseClient c : clients) {
+                if (c.terminated()) {
+                    clients.remove(c);
+                    continue;
+                }
+                for (ObjectNode e : evs) {
+                    c.sendEvent("run", JSON.writeValueAsString(e));
+                }
+                c.sendEvent("positions", positions);
+            }
+        } catch (Exception e) {
+            LOG.debug("stream: {}", e.toString());
+        }
+    }
+
+    /** Stops serving (the operation goes on; close it apart). */
+    @Override
+    public void close() {
+        streamer.shutdownNow();
+        clients.forEach(SseClient::close);
+        app.stop();
+    }
+
+    static String problems(List<InputProblem> ps) {
+        return String.join("; ", ps.stream().map(InputProblem::toString).toList());
+    }
+}

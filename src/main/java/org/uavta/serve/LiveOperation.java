@@ -1,0 +1,192 @@
+package org.uavta.serve;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.function.Function;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.uavta.control.Controller;
+import org.uavta.control.ControllerConfig;
+import org.uavta.control.RunEvent;
+import org.uavta.control.RunRecorder;
+import org.uavta.decompose.StandardDecomposer;
+import org.uavta.model.OperationModel;
+import org.uavta.planning.Planner;
+import org.uavta.planning.PlanningBackend;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
+import org.uavta.sim.FlightSimulator;
+
+/**
+ * An operation flown live in the bundled simulator, in real time or {@code speed} times faster:
+ * the scenario's fleet, its timed events, and whatever the operator asks on the way. Everything
+ * that touches the controller, the simulator or the model runs on the operation's own thread:
+ * {@link #call} queues a function there and completes with its result after the current step.
+ */
+public final class LiveOperation implements AutoCloseable {
+
+    private static final Logger LOG = LoggerFactory.getLogger(LiveOperation.class);
+
+    /** What the operation's thread holds; only functions given to {@link #call} see it. */
+    public record World(Scenario scenario, FlightSimulator sim, Controller controller, OperationModel model, RunRecorder recorder) {
+    }
+
+    private final World world;
+    private final Planner planner;
+    private final double speed;
+    private final BlockingQueue<Runnable> commands = new LinkedBlockingQueue<>();
+    private final Thread thread;
+    private volatile boolean running = true;
+
+    /**
+     * Starts the operation.
+     *
+     * @param speed simulated seconds per wall-clock second, &gt; 0
+     */
+    public LiveOperation(Scenario s, PlanningBackend backend, ControllerConfig config, double speed) {
+        if (!(speed > 0) || !Double.isFinite(speed)) {
+            throw new IllegalArgumentException("speed (" + speed + ") must be > 0");
+        }
+        this.speed = speed;
+        FlightSimulator.Config d = FlightSimulator.Config.DEFAULT;
+        FlightSimulator sim = new FlightSimulator(new FlightSimulator.Config(d.stepMillis(), d.turnRateDegPerS(), d.acceptRadius(),
+                d.loiterRadius(), s.world().xMin(), s.world().xMax(), s.world().yMin(), s.world().yMax()));
+        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
+        RunRecorder recorder = new RunRecorder();
+        this.planner = new Planner(backend);
+        Controller controller = new Controller(model, planner, config, recorder);
+        controller.attach(sim);
+        sim.setListener(controller);
+        s.fleet().forEach(f -> sim.register(f.vehicle()));
+        s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
+        this.world = new World(s, sim, controller, model, recorder);
+        this.thread = new Thread(this::loop, "uavta-operation");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Tells {@code l} of every run event, on the operation's thread (it must not block). */
+    public void listen(java.util.function.Consumer<RunEvent> l) {
+        world.recorder().listen(l);
+    }
+
+    /** Runs {@code f} on the operation's thread after the current step; its result or its exception completes the future. */
+    public <T> CompletableFuture<T> call(Function<World, T> f) {
+        CompletableFuture<T> out = new CompletableFuture<>();
+        if (!running) {
+            out.completeExceptionally(new IllegalStateException("the operation has stopped"));
+            return out;
+        }
+        commands.add(() -> {
+            try {
+                out.complete(f.apply(world));
+            } catch (RuntimeException e) {
+                out.completeExceptionally(e);
+            }
+        });
+        return out;
+    }
+
+    private void loop() {
+        Scenario s = world.scenario();
+        FlightSimulator sim = world.sim();
+        Controller controller = world.controller();
+        List<ScenarioEvent> events = new ArrayList<>(s.events());
+        boolean spawned = false;
+        long wall0 = System.nanoTime();
+        long lastSample = -1000;
+        try {
+            while (running) {
+                var now = sim.now();
+                if (!spawned && !now.isBefore(s.spawnAt())) {
+                    s.fleet().forEach(f -> sim.spawn(f.id()));
+                    spawned = true;
+                }
+                while (!events.isEmpty() && !events.get(0).at().isAfter(now)) {
+                    play(events.remove(0));
+                }
+                for (Runnable r; (r = commands.poll()) != null; ) {
+                    r.run();
+                }
+                controller.tick(now);
+                if (spawned && now.millis() - lastSample >= 1000) {
+                    lastSample = now.millis();
+                    for (String v : sim.vehicles()) {
+                        if (!sim.gone(v)) {
+                            world.recorder().sample(v, now, sim.position(v));
+                        }
+                    }
+                }
+                sim.step();
+                long due = wall0 + (long) (sim.now().millis() * 1_000_000L / speed);
+                long wait = due - System.nanoTime();
+                if (wait > 0) {
+                    Thread.sleep(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        } catch (RuntimeException e) {
+            LOG.error("the operation stopped", e);
+        } finally {
+            running = false;
+            controller.stop();
+            for (Runnable r; (r = commands.poll()) != null; ) {
+                r.run();
+            }
+        }
+    }
+
+    private void play(ScenarioEvent e) {
+        Controller c = world.controller();
+        try {
+            if (e instanceof ScenarioEvent.AddMission a) {
+                c.addMission(a.mission(), a.priority());
+            } else if (e instanceof ScenarioEvent.EndMission m) {
+                c.endMission(m.missionId());
+            } else if (e instanceof ScenarioEvent.AddZone z) {
+                c.addZone(z.zone());
+            } else if (e instanceof ScenarioEvent.EndZone z) {
+                c.endZone(z.zoneId());
+            } else if (e instanceof ScenarioEvent.Lose l) {
+                world.sim().lose(l.vehicleId());
+            } else if (e instanceof ScenarioEvent.Land l) {
+                c.sendHome(l.vehicleId(), "it must land");
+            } else if (e instanceof ScenarioEvent.LinkLoss l) {
+                world.sim().cutLink(l.vehicleId(), l.seconds());
+            } else if (e instanceof ScenarioEvent.Rejoin r) {
+                world.sim().rejoin(r.vehicle());
+            }
+        } catch (IllegalArgumentException ex) {
+            LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
+        }
+    }
+
+    /** Whether the operation still runs. */
+    public boolean running() {
+        return running;
+    }
+
+    /** Stops the operation (its planning too) and waits for its thread. */
+    @Override
+    public void close() {
+        running = false;
+        thread.interrupt();
+        try {
+            thread.join(10_000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        planner.close();
+    }
+
+    /** For messages. */
+    @Override
+    public String toString() {
+        return "LiveOperation[" + world.scenario().name() + ", x" + speed + "]";
+    }
+}

@@ -1,0 +1,146 @@
+package org.uavta.serve;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.BufferedReader;
+import java.io.InputStreamReader;
+import java.net.URI;
+import java.net.http.HttpClient;
+import java.net.http.HttpRequest;
+import java.net.http.HttpResponse;
+import java.time.Duration;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.uavta.TestScenarios;
+import org.uavta.control.ControllerConfig;
+import org.uavta.planning.SolveLimits;
+import org.uavta.planning.lns.NativeBackend;
+
+/** The console's API on this machine: every route, bad bodies, the token, the event stream. */
+class ConsoleServerTest {
+
+    static final ObjectMapper JSON = new ObjectMapper();
+    static final HttpClient HTTP = HttpClient.newBuilder().connectTimeout(Duration.ofSeconds(5)).build();
+    static LiveOperation op;
+    static ConsoleServer local;
+    static ConsoleServer guarded;
+
+    @BeforeAll
+    static void start() {
+        ControllerConfig cc = new ControllerConfig(15, SolveLimits.iterations(300, 1), org.uavta.planning.Objective.THESIS,
+                org.uavta.planning.TravelModel.STRAIGHT_LINE, false, 40, 30, 1);
+        op = new LiveOperation(TestScenarios.load("replan"), new NativeBackend(), cc, 20);
+        local = new ConsoleServer(op, "127.0.0.1", 0, null);
+        // another loopback address: not "this machine only" to the server, so the token is required
+        guarded = new ConsoleServer(op, "127.0.0.2", 0, "0123456789abcdef0123");
+    }
+
+    @AfterAll
+    static void stop() {
+        guarded.close();
+        local.close();
+        op.close();
+    }
+
+    static HttpResponse<String> send(String method, String path, String body) throws Exception {
+        return send(local, method, path, body, null);
+    }
+
+    static HttpResponse<String> send(ConsoleServer s, String method, String path, String body, String token) throws Exception {
+        String host = s == local ? "127.0.0.1" : "127.0.0.2";
+        HttpRequest.Builder b = HttpRequest.newBuilder(URI.create("http://" + host + ":" + s.port() + path)).timeout(Duration.ofSeconds(15))
+                .method(method, body == null ? HttpRequest.BodyPublishers.noBody() : HttpRequest.BodyPublishers.ofString(body));
+        if (token != null) {
+            b.header("Authorization", "Bearer " + token);
+        }
+        return HTTP.send(b.build(), HttpResponse.BodyHandlers.ofString());
+    }
+
+    @Test
+    void everyReadRouteAnswersJson() throws Exception {
+        for (String r : new String[]{"world", "fleet", "missions", "tasks", "plan", "zones"}) {
+            HttpResponse<String> res = send("GET", "/api/" + r, null);
+            assertThat(res.statusCode()).as(r).isEqualTo(200);
+            JSON.readTree(res.body());
+        }
+        JsonNode fleet = JSON.readTree(send("GET", "/api/fleet", null).body());
+        assertThat(fleet).hasSize(2);
+        assertThat(fleet.get(0).path("id").asText()).isEqualTo("UAV_1");
+        assertThat(send("GET", "/", null).body()).contains("uavta console");
+    }
+
+    @Test
+    void aMissionIsAddedAndEndedAndBadOnesGetTheirJsonPath() throws Exception {
+        HttpResponse<String> bad = send("POST", "/api/missions", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": -1}");
+        assertThat(bad.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(bad.body()).path("errors").get(0).asText()).isEqualTo("$.rez: value -1 out of range: must be > 0");
+        assertThat(send("POST", "/api/missions", "not json").statusCode()).isEqualTo(400);
+        assertThat(send("POST", "/api/missions", "[1, 2]").statusCode()).isEqualTo(400);
+        assertThat(send("POST", "/api/missions?priority=-3", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
+                .statusCode()).isEqualTo(400);
+        String big = "{\"type\": \"patrol\", \"route\": [" + "[1, 1], ".repeat(20_000) + "[2, 2]], \"period\": 60, \"height\": 100}";
+        assertThat(send("POST", "/api/missions", big).statusCode()).isEqualTo(413);
+        HttpResponse<String> ok = send("POST", "/api/missions", "{\"id\": \"W1\", \"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}");
+        assertThat(ok.statusCode()).as(ok.body()).isEqualTo(201);
+        assertThat(JSON.readTree(ok.body()).path("tasks").asInt()).isPositive();
+        assertThat(send("GET", "/api/missions", null).body()).contains("\"W1\"");
+        assertThat(send("POST", "/api/missions", "{\"id\": \"W1\", \"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
+                .body()).contains("duplicate mission id");
+        assertThat(send("DELETE", "/api/missions/W1", null).statusCode()).isEqualTo(200);
+        assertThat(send("DELETE", "/api/missions/nope", null).statusCode()).isEqualTo(400);
+    }
+
+    @Test
+    void zonesAndVehicleFaults() throws Exception {
+        assertThat(send("POST", "/api/zones", "{\"id\": \"ZX\", \"area\": [[0, 0], [100, 100], [100, 0], [0, 100]]}").statusCode())
+                .isEqualTo(400);
+        assertThat(send("POST", "/api/zones", "{\"id\": \"ZA\", \"area\": [-900, 400, -800, 500]}").statusCode()).isEqualTo(201);
+        assertThat(send("GET", "/api/zones", null).body()).contains("\"ZA\"");
+        assertThat(send("DELETE", "/api/zones/ZA", null).statusCode()).isEqualTo(200);
+        assertThat(send("POST", "/api/vehicles/U9/lose", null).statusCode()).isEqualTo(400);
+    }
+
+    @Test
+    void tRepAndTheBudgetChangeWhileItFlies() throws Exception {
+        HttpResponse<String> ok = send("PUT", "/api/settings", "{\"tRep\": 10, \"budgetMs\": 800}");
+        assertThat(ok.statusCode()).as(ok.body()).isEqualTo(200);
+        JsonNode s = JSON.readTree(send("GET", "/api/settings", null).body());
+        assertThat(s.path("tRep").asDouble()).isEqualTo(10);
+        assertThat(s.path("budgetMs").asLong()).isEqualTo(800);
+        HttpResponse<String> bad = send("PUT", "/api/settings", "{\"tRep\": -1, \"speed\": 3}");
+        assertThat(bad.statusCode()).isEqualTo(400);
+        assertThat(bad.body()).contains("$.speed: unknown field").contains("$.tRep: value -1 out of range");
+        send("PUT", "/api/settings", "{\"tRep\": 15}");
+    }
+
+    @Test
+    void offThisMachineEveryRequestNeedsTheToken() throws Exception {
+        assertThat(send(guarded, "GET", "/api/fleet", null, null).statusCode()).isEqualTo(401);
+        assertThat(send(guarded, "GET", "/api/fleet", null, "wrong-token-wrong-token").statusCode()).isEqualTo(401);
+        assertThat(send(guarded, "GET", "/api/fleet", null, guarded.token()).statusCode()).isEqualTo(200);
+        assertThat(send(guarded, "GET", "/api/fleet?token=" + guarded.token(), null, null).statusCode()).isEqualTo(200);
+        assertThat(local.needsToken()).isFalse();
+        assertThat(guarded.needsToken()).isTrue();
+    }
+
+    @Test
+    void theEventStreamSendsPositions() throws Exception {
+        HttpRequest req = HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + local.port() + "/api/events"))
+                .header("Accept", "text/event-stream").timeout(Duration.ofSeconds(10)).build();
+        HttpResponse<java.io.InputStream> res = HTTP.send(req, HttpResponse.BodyHandlers.ofInputStream());
+        assertThat(res.statusCode()).isEqualTo(200);
+        try (BufferedReader r = new BufferedReader(new InputStreamReader(res.body()))) {
+            String line;
+            boolean positions = false;
+            long until = System.currentTimeMillis() + 5_000;
+            while (!positions && System.currentTimeMillis() < until && (line = r.readLine()) != null) {
+                positions = line.equals("event: positions");
+            }
+            assertThat(positions).as("a positions event within 5 s").isTrue();
+        }
+    }
+}
