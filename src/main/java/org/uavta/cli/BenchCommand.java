@@ -90,6 +90,10 @@ final class BenchCommand implements Callable<Integer> {
             "from scratch, with warm start, with stability weights and both; print churn and its price in the thesis' metric"})
     boolean replan;
 
+    @Option(names = "--console", description = {"instead of the planners' table: the operator console under load (20 UAVs,",
+            "5 pages, 60 s at 10x on 127.0.0.1); print how far its loops fell behind"})
+    boolean console;
+
     @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
             "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
     boolean airspace;
@@ -107,6 +111,9 @@ final class BenchCommand implements Callable<Integer> {
         }
         if (airspace) {
             return org.uavta.bench.AirspaceBench.table(out, seed) ? 0 : Main.EXIT_FAILED;
+        }
+        if (console) {
+            return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
         }
         if (replan) {
             var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));

@@ -48,6 +48,11 @@ public final class RunRecorder {
         replannings.sort(java.util.Comparator.comparingLong(RunRecord.Replanning::generation));
     }
 
+    /** The replannings recorded so far, in order. */
+    public synchronized List<RunRecord.Replanning> replannings() {
+        return List.copyOf(replannings);
+    }
+
     /** How many replannings are recorded. */
     public synchronized int replanningCount() {
         return replannings.size();

@@ -47,7 +47,7 @@ import org.uavta.scenario.ScenarioLoader;
  * as they happen and the vehicles' positions at {@link #STREAM_HZ} Hz); {@code POST /api/missions}
  * (a mission as in a scenario's {@code add}; {@code ?priority=}), {@code DELETE /api/missions/{id}},
  * {@code POST /api/zones}, {@code DELETE /api/zones/{id}}, {@code POST /api/vehicles/{id}/lose},
- * {@code POST /api/vehicles/{id}/home}, {@code GET} and {@code PUT /api/settings} (t_rep, planning budget).
+ * {@code POST /api/vehicles/{id}/home}, {@code GET /api/replannings}, {@code GET} and {@code PUT /api/settings} (t_rep, planning budget).
  */
 public final class ConsoleServer implements AutoCloseable {
 
@@ -128,6 +128,7 @@ public final class ConsoleServer implements AutoCloseable {
                     return Map.of("ended", id);
                 }));
             });
+            config.routes.get("/api/replannings", ctx -> ctx.json(call(w -> replannings(w))));
             config.routes.get("/api/settings", ctx -> ctx.json(call(w -> settings(w.controller().config()))));
             config.routes.put("/api/settings", this::settings);
             config.routes.post("/api/vehicles/{id}/lose", ctx -> vehicle(ctx, "lose"));
@@ -262,6 +263,24 @@ public final class ConsoleServer implements AutoCloseable {
             w.controller().addZone(z);
             return Map.of("added", z.id());
         }));
+    }
+
+    private static ArrayNode replannings(LiveOperation.World w) {
+        ArrayNode out = JSON.createArrayNode();
+        for (var r : w.recorder().replannings()) {
+            ObjectNode n = out.addObject();
+            n.put("generation", r.generation());
+            n.put("at", r.requestedAt().millis());
+            n.put("reason", r.reason());
+            n.put("backend", r.backend());
+            n.put("variant", r.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT)).orElse("none"));
+            n.put("metric", r.plan().map(org.uavta.planning.Plan::thesisMetric).orElse(Double.NaN));
+            n.put("planningMs", r.planningTime().toMillis());
+            n.put("applied", r.applied());
+            n.put("superseded", r.superseded());
+            n.put("leftOut", r.unassigned().size());
+        }
+        return out;
     }
 
     private static ObjectNode settings(org.uavta.control.ControllerConfig c) {

@@ -41,6 +41,8 @@ public final class LiveOperation implements AutoCloseable {
     private final BlockingQueue<Runnable> commands = new LinkedBlockingQueue<>();
     private final Thread thread;
     private volatile boolean running = true;
+    private volatile long maxLagNanos;
+    private volatile long maxLagAtMillis;
 
     /**
      * Starts the operation.
@@ -126,6 +128,9 @@ public final class LiveOperation implements AutoCloseable {
                 long wait = due - System.nanoTime();
                 if (wait > 0) {
                     Thread.sleep(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                } else if (-wait > maxLagNanos) {
+                    maxLagNanos = -wait;
+                    maxLagAtMillis = sim.now().millis();
                 }
             }
         } catch (InterruptedException e) {
@@ -164,6 +169,16 @@ public final class LiveOperation implements AutoCloseable {
         } catch (IllegalArgumentException ex) {
             LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
         }
+    }
+
+    /** How far behind the wall clock the operation's loop has been at worst, ms (0: never late). */
+    public double maxLagMillis() {
+        return maxLagNanos / 1e6;
+    }
+
+    /** The simulated time at which the loop was furthest behind, ms. */
+    public long maxLagAtMillis() {
+        return maxLagAtMillis;
     }
 
     /** Whether the operation still runs. */

@@ -104,6 +104,27 @@ class ConsoleServerTest {
         assertThat(send("POST", "/api/vehicles/U9/lose", null).statusCode()).isEqualTo(400);
     }
 
+    /** docs/api.md names every route, and every route it names is served (not 404 or 405). */
+    @Test
+    void theApiDocumentNamesTheRoutesServed() throws Exception {
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("\\| `(GET|POST|PUT|DELETE) (/api/[^`\\[ ]*)")
+                .matcher(java.nio.file.Files.readString(TestScenarios.root().resolve("docs/api.md")));
+        java.util.Set<String> documented = new java.util.TreeSet<>();
+        while (m.find()) {
+            documented.add(m.group(1) + " " + m.group(2));
+        }
+        assertThat(documented).contains("GET /api/fleet", "POST /api/missions", "DELETE /api/missions/{id}", "PUT /api/settings",
+                "GET /api/events", "GET /api/replannings");
+        for (String route : documented) {
+            String[] mp = route.split(" ");
+            if (mp[1].equals("/api/events")) {
+                continue;
+            }
+            HttpResponse<String> r = send(mp[0], mp[1].replace("{id}", "NO-SUCH-ID"), mp[0].equals("GET") || mp[0].equals("DELETE") ? null : "{}");
+            assertThat(r.statusCode()).as(route + ": " + r.body()).isNotIn(404, 405);
+        }
+    }
+
     @Test
     void tRepAndTheBudgetChangeWhileItFlies() throws Exception {
         HttpResponse<String> ok = send("PUT", "/api/settings", "{\"tRep\": 10, \"budgetMs\": 800}");
