@@ -537,13 +537,13 @@ public final class Controller implements SimulationListener {
                 prev = w.point();
             }
             if (crosses) {
-                Point out = air.outside(at);
-                WayPoint hold = WayPoint.waitAt(out, 100, now.plusSeconds(config.waitLoopSeconds()));
+                Point safe = air.outside(at);
+                WayPoint hold = WayPoint.waitAt(safe, 100, now.plusSeconds(config.waitLoopSeconds()));
                 remaining.put(v, new ArrayList<>(List.of(hold)));
                 sim.replaceFlightPlan(v, now, List.of(hold));
-                holding.put(v, out);
-                recorder.event(new RunEvent.VehicleHeld(now, v, z.id(), out));
-                LOG.info("{} held at {}: its way ahead crosses no-fly zone {}", v, out, z.id());
+                holding.put(v, safe);
+                recorder.event(new RunEvent.VehicleHeld(now, v, z.id(), safe));
+                LOG.info("{} held at {}: its way ahead crosses no-fly zone {}", v, safe, z.id());
             }
         }
         if (!model.openTasks().isEmpty() || pending != null) {

@@ -316,11 +316,35 @@ public final class ScenarioPlayer {
         }
     }
 
-    /** A fault that does not apply now (the vehicle is already gone, or still flying for a rejoin) is said and skipped. */
-    private static void play(ScenarioEvent e, Runnable r) {
+    /**
+     * Plays one timed event of a scenario on the controller and the simulator, on the simulation
+     * thread. A fault that does not apply now (the vehicle is already gone, or still flying for a
+     * rejoin) is said and skipped.
+     */
+    public static void play(ScenarioEvent e, Controller controller, FlightSimulator sim) {
         try {
-            r.run();
+            if (e instanceof ScenarioEvent.AddMission a) {
+                controller.addMission(a.mission(), a.priority());
+            } else if (e instanceof ScenarioEvent.EndMission m) {
+                controller.endMission(m.missionId());
+            } else if (e instanceof ScenarioEvent.AddZone z) {
+                controller.addZone(z.zone());
+            } else if (e instanceof ScenarioEvent.EndZone z) {
+                controller.endZone(z.zoneId());
+            } else if (e instanceof ScenarioEvent.Lose l) {
+                sim.lose(l.vehicleId());
+            } else if (e instanceof ScenarioEvent.Land l) {
+                controller.sendHome(l.vehicleId(), "it must land");
+            } else if (e instanceof ScenarioEvent.LinkLoss l) {
+                sim.cutLink(l.vehicleId(), l.seconds());
+            } else if (e instanceof ScenarioEvent.Rejoin r) {
+                sim.rejoin(r.vehicle());
+            }
         } catch (IllegalArgumentException ex) {
+            if (e instanceof ScenarioEvent.AddMission || e instanceof ScenarioEvent.EndMission || e instanceof ScenarioEvent.AddZone
+                    || e instanceof ScenarioEvent.EndZone) {
+                throw ex;
+            }
             LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
         }
     }
@@ -339,24 +363,7 @@ public final class ScenarioPlayer {
                 spawned = true;
             }
             while (!events.isEmpty() && !events.peekFirst().at().isAfter(now)) {
-                ScenarioEvent e = events.pollFirst();
-                if (e instanceof ScenarioEvent.AddMission a) {
-                    controller.addMission(a.mission(), a.priority());
-                } else if (e instanceof ScenarioEvent.EndMission m) {
-                    controller.endMission(m.missionId());
-                } else if (e instanceof ScenarioEvent.AddZone z) {
-                    controller.addZone(z.zone());
-                } else if (e instanceof ScenarioEvent.EndZone z) {
-                    controller.endZone(z.zoneId());
-                } else if (e instanceof ScenarioEvent.Lose l) {
-                    sim.lose(l.vehicleId());
-                } else if (e instanceof ScenarioEvent.Land l) {
-                    play(l, () -> controller.sendHome(l.vehicleId(), "it must land"));
-                } else if (e instanceof ScenarioEvent.LinkLoss l) {
-                    sim.cutLink(l.vehicleId(), l.seconds());
-                } else if (e instanceof ScenarioEvent.Rejoin r) {
-                    play(r, () -> sim.rejoin(r.vehicle()));
-                }
+                play(events.pollFirst(), controller, sim);
             }
             controller.tick(now);
             if (now.millis() - lastSample >= o.sampleMillis()) {

@@ -146,26 +146,10 @@ public final class LiveOperation implements AutoCloseable {
         }
     }
 
+    /** A scenario event; one the operator's actions made impossible (a mission id taken, say) is said and skipped. */
     private void play(ScenarioEvent e) {
-        Controller c = world.controller();
         try {
-            if (e instanceof ScenarioEvent.AddMission a) {
-                c.addMission(a.mission(), a.priority());
-            } else if (e instanceof ScenarioEvent.EndMission m) {
-                c.endMission(m.missionId());
-            } else if (e instanceof ScenarioEvent.AddZone z) {
-                c.addZone(z.zone());
-            } else if (e instanceof ScenarioEvent.EndZone z) {
-                c.endZone(z.zoneId());
-            } else if (e instanceof ScenarioEvent.Lose l) {
-                world.sim().lose(l.vehicleId());
-            } else if (e instanceof ScenarioEvent.Land l) {
-                c.sendHome(l.vehicleId(), "it must land");
-            } else if (e instanceof ScenarioEvent.LinkLoss l) {
-                world.sim().cutLink(l.vehicleId(), l.seconds());
-            } else if (e instanceof ScenarioEvent.Rejoin r) {
-                world.sim().rejoin(r.vehicle());
-            }
+            org.uavta.scenario.ScenarioPlayer.play(e, world.controller(), world.sim());
         } catch (IllegalArgumentException ex) {
             LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
         }
