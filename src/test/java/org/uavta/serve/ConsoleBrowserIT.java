@@ -27,8 +27,9 @@ import org.uavta.planning.lns.NativeBackend;
 
 /**
  * The console's page in a real headless Chromium: it shows the fleet, an operator draws a
- * mapping area with the mouse and adds it, a replanning gives its strips to the UAVs, the
- * operator ends it. Screenshots go to {@code target/}.
+ * mapping area with the mouse and adds it, a replanning gives its strips to the UAVs (on the map
+ * and the plan's timeline), a measurement over a clicked polygon is added, the operator ends
+ * them. Screenshots go to {@code target/}.
  */
 class ConsoleBrowserIT {
 
@@ -72,7 +73,20 @@ class ConsoleBrowserIT {
                 // a replanning gives the new strips to the UAVs: the plan holds M2's tasks, drawn on the map
                 wait.until(b -> plan(base).toString().contains("\"M2."));
                 wait.until(b -> !b.findElements(By.cssSelector("#plan line")).isEmpty());
+                wait.until(b -> !b.findElements(By.cssSelector("#timeline rect")).isEmpty());
                 shot(browser, "console-planned.png");
+                // a measurement over a polygon clicked corner by corner
+                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("measurement");
+                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("shape"))).selectByValue("poly");
+                int[][] corners = {{w / 10, -h / 10}, {w / 4, -h / 10}, {w / 4, h / 10}, {w / 6, h / 6}};
+                for (int[] c : corners) {
+                    new Actions(browser).moveToElement(map, c[0], c[1]).click().perform();
+                }
+                browser.findElement(By.id("add")).click();
+                wait.until(b -> b.findElement(By.id("missionList")).getText().contains("ME1"));
+                assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
+                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("mapping");
+                endMission(browser, "ME1");
                 endMission(browser, "M2");
                 wait.until(b -> !b.findElement(By.id("missionList")).getText().contains("M2"));
                 // a bad mission's errors come back beside the form
@@ -87,14 +101,21 @@ class ConsoleBrowserIT {
         }
     }
 
-    private static void endMission(WebDriver b, String id) {
-        for (WebElement li : b.findElements(By.cssSelector("#missionList li"))) {
-            if (li.getText().startsWith(id + " ")) {
-                li.findElement(By.tagName("button")).click();
-                return;
+    /** Clicks a mission's end button; the list is redrawn as events come, so a button gone stale is looked up again. */
+    private static void endMission(WebDriver browser, String id) {
+        new WebDriverWait(browser, Duration.ofSeconds(10)).until(b -> {
+            try {
+                for (WebElement li : b.findElements(By.cssSelector("#missionList li"))) {
+                    if (li.getText().startsWith(id + " ")) {
+                        li.findElement(By.tagName("button")).click();
+                        return true;
+                    }
+                }
+                return false;
+            } catch (org.openqa.selenium.StaleElementReferenceException e) {
+                return false;
             }
-        }
-        throw new AssertionError("no mission " + id + " in the list");
+        });
     }
 
     private static JsonNode plan(String base) {
