@@ -31,7 +31,6 @@ import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
 import org.uavta.planning.PlanJson;
-import org.uavta.scenario.InputProblem;
 import org.uavta.scenario.LoadResult;
 import org.uavta.scenario.ScenarioLoader;
 
@@ -439,9 +438,5 @@ public final class ConsoleServer implements AutoCloseable {
         streamer.shutdownNow();
         clients.forEach(SseClient::close);
         app.stop();
-    }
-
-    static String problems(List<InputProblem> ps) {
-        return String.join("; ", ps.stream().map(InputProblem::toString).toList());
     }
 }
