@@ -14,7 +14,16 @@ class StabilityTest {
 
     @Test
     void aHeavyWeightKeepsEveryTaskWithItsVehicleAndAZeroWeightChangesNothing() {
-        PlanningProblem p = InstanceGenerator.generate("g", 60, 4, 60);
+        keepsEveryTask(InstanceGenerator.generate("g", 60, 4, 60));
+    }
+
+    /** Above 200 tasks the tail exchange runs too: it must price the term as well. */
+    @Test
+    void theTailExchangeOfLargeProblemsKeepsThemToo() {
+        keepsEveryTask(InstanceGenerator.generate("g", 240, 6, 240));
+    }
+
+    private static void keepsEveryTask(PlanningProblem p) {
         Plan free = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 1)));
         // the "flown" plan: every task with the vehicle of a plan made with another seed
         Plan other = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 99)));

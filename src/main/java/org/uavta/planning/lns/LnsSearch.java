@@ -84,9 +84,7 @@ final class LnsSearch {
         double firstMakespan = cur.makespan();
         sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
                 ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
-        // the tail exchange prices moved tails by their travel alone: not with a stability term
-        tails = !polishing && opt.tailNeighbours() > 0 && !in.wc && in.stabilityWeight == 0
-                ? new TailExchange(in, clock, opt.tailNeighbours()) : null;
+        tails = !polishing && opt.tailNeighbours() > 0 && !in.wc ? new TailExchange(in, clock, opt.tailNeighbours()) : null;
         long firstNanos = clock.getAsLong() - t0;
         Solution best = cur.copy();
         double curCost = searchCost(cur);

@@ -27,6 +27,8 @@ final class Route {
     double[] linkIn;
     double endTime;
     double moveTime;
+    /** The part of {@link #moveTime} that is the stability term's charge (0 without one). */
+    double keep;
     double weighted;
 
     Route(int v, int capacity) {
@@ -59,6 +61,7 @@ final class Route {
         System.arraycopy(linkIn, 0, r.linkIn, 0, n);
         r.endTime = endTime;
         r.moveTime = moveTime;
+        r.keep = keep;
         r.weighted = weighted;
         return r;
     }
@@ -81,6 +84,7 @@ final class Route {
         System.arraycopy(o.linkIn, 0, linkIn, 0, n);
         endTime = o.endTime;
         moveTime = o.moveTime;
+        keep = o.keep;
         weighted = o.weighted;
     }
 
@@ -166,10 +170,13 @@ final class Route {
         double t = in.vAvail[v];
         int at = in.vStart[v];
         double moves = 0;
+        double keeps = 0;
         double wsum = 0;
         boolean ok = true;
         for (int i = 0; i < from; i++) {
-            moves += linkIn[i] + in.keepCost(v, task[i]);
+            double kc = in.keepCost(v, task[i]);
+            moves += linkIn[i] + kc;
+            keeps += kc;
             wsum += in.priority[task[i]] * end[i];
         }
         if (from > 0) {
@@ -184,7 +191,9 @@ final class Route {
             double tr = in.travel(v, at, e);
             linkIn[i] = tr;
             // the stability term rides on the move time (a task moved from the vehicle the flown plan gave it)
-            moves += tr + in.keepCost(v, k);
+            double kc = in.keepCost(v, k);
+            moves += tr + kc;
+            keeps += kc;
             double s = Math.max(t + tr, in.earliest[k]);
             double f = s + in.duration(v, k);
             if (f > in.latest[k] + EPS) {
@@ -201,6 +210,7 @@ final class Route {
             ok = false;
         }
         moveTime = moves;
+        keep = keeps;
         weighted = wsum;
         fa[n] = 0.0;
         fb[n] = Double.NEGATIVE_INFINITY;

@@ -98,14 +98,18 @@ final class TailExchange {
             int vb = b.v;
             double ratioAB = in.vInvSpeed[va] / in.vInvSpeed[vb];
             // A' = a[0..i] + b[p..], B' = b[0..p-1] + a[i+1..]
+            // travel only: the stability term's charge (in moveTime) does not scale with speed, it is priced apart
             double moveA = prefix[ra][i + 1] + in.travel(va, a.exitPt[i], b.entryPt[p])
-                    + (b.moveTime - prefix[rb][p + 1]) * ratioAB;
+                    + (b.moveTime - b.keep - prefix[rb][p + 1]) * ratioAB;
             double moveB = prefix[rb][p];
             if (i + 1 < a.n) {
                 moveB += in.travel(vb, b.exitPoint(in, p - 1), a.entryPt[i + 1])
-                        + (a.moveTime - prefix[ra][i + 2]) / ratioAB;
+                        + (a.moveTime - a.keep - prefix[ra][i + 2]) / ratioAB;
             }
             double move = moveAll - a.moveTime - b.moveTime + moveA + moveB;
+            if (in.stabilityWeight > 0) {
+                move += keepOf(va, a, 0, i + 1) + keepOf(va, b, p, b.n) + keepOf(vb, b, 0, p) + keepOf(vb, a, i + 1, a.n);
+            }
             double other = s.makespanWithout(ra, rb);
             double lbEnd = Math.max(other, Math.max(a.end[i], p > 0 ? b.end[p - 1] : 0.0));
             if (in.objective.cost(lbEnd, move, 0.0) + penalty >= cur - 1e-9) {
@@ -130,6 +134,15 @@ final class TailExchange {
             }
         }
         return false;
+    }
+
+    /** The stability term's charge for vehicle {@code v} flying tasks {@code from} to {@code to} (excluded) of {@code r}. */
+    private double keepOf(int v, Route r, int from, int to) {
+        double k = 0;
+        for (int j = from; j < to; j++) {
+            k += in.keepCost(v, r.task[j]);
+        }
+        return k;
     }
 
     /**
