@@ -159,11 +159,8 @@ final class RunCommand extends ScenarioCommand {
         } catch (IOException e) {
             err.println(journalPath + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
-        } catch (IllegalArgumentException e) {
-            if (restored == null) {
-                throw e;
-            }
-            err.println(resume + ": " + e.getMessage());
+        } catch (org.uavta.scenario.InvalidInputException e) {
+            e.problems().forEach(x -> err.println(resume + ": " + x.message()));
             return Main.EXIT_BAD_INPUT;
         } finally {
             if (journal != null) {

@@ -80,8 +80,6 @@ public final class Controller implements SimulationListener {
     private final Map<String, AbsoluteTime> silent = new HashMap<>();
     /** When each vehicle was last heard (only vehicles whose simulator reports telemetry). */
     private final Map<String, AbsoluteTime> lastHeard = new HashMap<>();
-    /** Where each vehicle goes home to. */
-    private final Map<String, Point> homes = new HashMap<>();
     /** Vehicles on their way home. */
     private final Set<String> goingHome = new HashSet<>();
     /** Zones whose end has been recorded. */
@@ -158,7 +156,7 @@ public final class Controller implements SimulationListener {
         registered.put(id, description);
         registeredAt.put(id, sim.now());
         model.putVehicle(description);
-        if (homes.putIfAbsent(id, description.position()) == null) {
+        if (model.home(id).isEmpty()) {
             model.setHome(id, description.position());
         }
         if (!again) {
@@ -214,8 +212,7 @@ public final class Controller implements SimulationListener {
 
     /** Where a vehicle goes home to (default: where it registered first). */
     public void setHome(String vehicleId, Point home) {
-        homes.put(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));
-        model.setHome(vehicleId, home);
+        model.setHome(Objects.requireNonNull(vehicleId, "vehicleId"), Objects.requireNonNull(home, "home"));
     }
 
     /** The vehicles out of the operation (lost, link lost, gone home), with why. */
@@ -315,7 +312,7 @@ public final class Controller implements SimulationListener {
         goingHome.add(vehicleId);
         out.put(vehicleId, "gone home: " + why);
         List<String> returned = release(vehicleId, now);
-        Point home = homes.get(vehicleId);
+        Point home = model.home(vehicleId).orElseThrow();
         org.uavta.planning.travel.Airspace air = airspace();
         Point at = sim.position(vehicleId);
         List<Point> path = air.path(at, home).orElse(List.of(at, home));
@@ -358,7 +355,8 @@ public final class Controller implements SimulationListener {
                 continue;
             }
             Point at = sim.position(id);
-            double home = airspace().distance(at, homes.get(id)).orElse(at.distanceTo(homes.get(id))) / v.vOpt();
+            Point h = model.home(id).orElseThrow();
+            double home = airspace().distance(at, h).orElse(at.distanceTo(h)) / v.vOpt();
             double reserve = model.constants().enduranceReserve() * v.tRem();
             if (left <= home + reserve) {
                 sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",

@@ -144,9 +144,7 @@ public final class PlanningProblem {
         }
         Set<String> gone = new HashSet<>();
         out.forEach(u -> gone.add(u.taskId()));
-        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
-                .stability(stabilityWeight, keepWith);
-        vehicles.forEach(b::vehicle);
+        Builder b = withoutTasks();
         tasks.stream().filter(t -> !gone.contains(t.id())).forEach(b::task);
         return b.build();
     }
@@ -170,10 +168,16 @@ public final class PlanningProblem {
 
     /** A builder holding this problem's contents. */
     public Builder toBuilder() {
+        Builder b = withoutTasks();
+        tasks.forEach(b::task);
+        return b;
+    }
+
+    /** A builder holding everything of this problem but its tasks. */
+    private Builder withoutTasks() {
         Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
                 .stability(stabilityWeight, keepWith);
         vehicles.forEach(b::vehicle);
-        tasks.forEach(b::task);
         return b;
     }
 

@@ -128,9 +128,13 @@ public final class ScenarioPlayer {
     }
 
     private static FlightSimulator.Config simulatorConfig(Scenario s, Options o) {
-        return new FlightSimulator.Config(o.simulator().stepMillis(), o.simulator().turnRateDegPerS(),
-                o.simulator().acceptRadius(), o.simulator().loiterRadius(), s.world().xMin(), s.world().xMax(),
-                s.world().yMin(), s.world().yMax());
+        return simulatorConfig(s, o.simulator());
+    }
+
+    /** The simulator's settings {@code c} with the scenario's world as its world. */
+    public static FlightSimulator.Config simulatorConfig(Scenario s, FlightSimulator.Config c) {
+        return new FlightSimulator.Config(c.stepMillis(), c.turnRateDegPerS(), c.acceptRadius(), c.loiterRadius(), s.world().xMin(),
+                s.world().xMax(), s.world().yMin(), s.world().yMax());
     }
 
     /**
@@ -142,12 +146,17 @@ public final class ScenarioPlayer {
      * scenario's later events are played. What the resumed run records goes to {@code journal}
      * (null for none), after a {@code Resumed} entry.
      *
-     * @throws IllegalArgumentException if the journal is of no run of this scenario (a task or vehicle it names is unknown)
+     * @throws InvalidInputException if the journal is of no run of this scenario (a task or vehicle it names is unknown)
      */
-    public static RunRecord resume(Scenario s, Options o, Journal.Read read, Journal journal) {
+    public static RunRecord resume(Scenario s, Options o, Journal.Read read, Journal journal) throws InvalidInputException {
         AbsoluteTime t = AbsoluteTime.ofMillis(Math.max(read.lastMillis(), s.spawnAt().millis()));
         OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
-        Restored r = Restored.of(s, read, model, t);
+        Restored r;
+        try {
+            r = Restored.of(s, read, model, t);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException(List.of(new InputProblem("journal", "$", e.getMessage())));
+        }
         FlightSimulator sim = new FlightSimulator(simulatorConfig(s, o), t);
         RunRecorder recorder = new RunRecorder();
         AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));

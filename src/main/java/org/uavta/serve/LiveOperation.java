@@ -54,9 +54,7 @@ public final class LiveOperation implements AutoCloseable {
             throw new IllegalArgumentException("speed (" + speed + ") must be > 0");
         }
         this.speed = speed;
-        FlightSimulator.Config d = FlightSimulator.Config.DEFAULT;
-        FlightSimulator sim = new FlightSimulator(new FlightSimulator.Config(d.stepMillis(), d.turnRateDegPerS(), d.acceptRadius(),
-                d.loiterRadius(), s.world().xMin(), s.world().xMax(), s.world().yMin(), s.world().yMax()));
+        FlightSimulator sim = new FlightSimulator(org.uavta.scenario.ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT));
         OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
         RunRecorder recorder = new RunRecorder();
         this.planner = new Planner(backend);
