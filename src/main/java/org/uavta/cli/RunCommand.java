@@ -15,6 +15,7 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.backends.Backends;
 import org.uavta.report.ReportWriter;
 import org.uavta.report.RunSummary;
+import org.uavta.scenario.Restoration;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioPlayer;
 import org.uavta.sim.FlightSimulator;
@@ -63,18 +64,19 @@ final class RunCommand extends ScenarioCommand {
     @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
     long fsyncMillis = org.uavta.control.Journal.FSYNC_MILLIS;
 
-    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the run of SCENARIO that JOURNAL records (after a crash or a kill), appending to it unless --journal names another file")
+    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the run that JOURNAL records (after a crash or a kill), appending to it unless --journal names another file; SCENARIO may be left out (the journal holds it)")
     Path resume;
 
     @Override
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        Optional<Scenario> loaded = scenario(tRep);
-        if (loaded.isEmpty()) {
+        Optional<JournalArgs.Start> start = JournalArgs.start(this, tRep, resume, journalFile, o, err);
+        if (start.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
-        Scenario s = loaded.get();
+        Scenario s = start.get().scenario();
+        Restoration restoration = start.get().restoration();
         Path dir = out != null ? out : Path.of("runs", s.name() + "-"
                 + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
         if (!noReports) {
@@ -109,24 +111,6 @@ final class RunCommand extends ScenarioCommand {
             err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
         }
-        org.uavta.control.Journal.Read restored = null;
-        if (resume != null) {
-            try {
-                restored = org.uavta.control.Journal.read(resume);
-            } catch (java.nio.file.NoSuchFileException e) {
-                err.println(resume + ": no such journal");
-                return Main.EXIT_BAD_INPUT;
-            } catch (IOException e) {
-                err.println(resume + ": cannot read the journal: " + e.getMessage());
-                return Main.EXIT_BAD_INPUT;
-            } catch (IllegalArgumentException e) {
-                err.println(e.getMessage());
-                return Main.EXIT_BAD_INPUT;
-            }
-            o.println("resume: " + restored.entries().size() + " entries of " + resume + " up to "
-                    + String.format(Locale.ROOT, "%.1f s", restored.lastMillis() / 1000.0)
-                    + (restored.cutLine() > 0 ? "; line " + restored.cutLine() + " was cut short (a crash mid-write) and is skipped" : ""));
-        }
         Path journalPath = journalFile != null ? journalFile : resume;
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
@@ -155,12 +139,9 @@ final class RunCommand extends ScenarioCommand {
             if (journalPath != null) {
                 journal = org.uavta.control.Journal.open(journalPath, fsyncMillis, System::nanoTime);
             }
-            record = restored == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(s, opts, restored, journal);
+            record = restoration == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(restoration, opts, start.get().read(), journal);
         } catch (IOException e) {
             err.println(journalPath + ": cannot write the journal: " + e.getMessage());
-            return Main.EXIT_BAD_INPUT;
-        } catch (org.uavta.scenario.InvalidInputException e) {
-            e.problems().forEach(x -> err.println(resume + ": " + x.message()));
             return Main.EXIT_BAD_INPUT;
         } finally {
             if (journal != null) {

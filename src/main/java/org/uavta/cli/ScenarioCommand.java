@@ -18,7 +18,8 @@ abstract class ScenarioCommand implements Callable<Integer> {
     @Spec
     picocli.CommandLine.Model.CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "SCENARIO", description = "scenario file (JSON)")
+    // optional for picocli so that `run --resume JOURNAL` can go without it; required by scenario() otherwise
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", description = "scenario file (JSON)")
     Path scenarioFile;
 
     PrintWriter out() {
@@ -43,6 +44,10 @@ abstract class ScenarioCommand implements Callable<Integer> {
      */
     Optional<Scenario> scenario(TRepOption tRep) {
         if (tRep != null && !tRep.valid(err())) {
+            return Optional.empty();
+        }
+        if (scenarioFile == null) {
+            err().println("Missing required parameter: 'SCENARIO' (the scenario file, JSON)");
             return Optional.empty();
         }
         return ScenarioInput.load(scenarioFile, err());

@@ -38,6 +38,15 @@ final class ServeCommand extends ScenarioCommand {
     @Option(names = "--speed", paramLabel = "N", description = "simulated seconds per wall-clock second (default: 1)")
     double speed = 1;
 
+    @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines) to FILE, a new file")
+    java.nio.file.Path journalFile;
+
+    @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
+    long fsyncMillis = org.uavta.control.Journal.FSYNC_MILLIS;
+
+    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the operation JOURNAL records (the console or its machine restarted), appending to it unless --journal names another file; SCENARIO may be left out")
+    java.nio.file.Path resume;
+
     @Override
     public Integer call() throws Exception {
         PrintWriter o = spec.commandLine().getOut();
@@ -54,15 +63,34 @@ final class ServeCommand extends ScenarioCommand {
             err.println("--token: a token of at least 16 characters, got " + token.length());
             return Main.EXIT_BAD_INPUT;
         }
-        Optional<Scenario> loaded = scenario(tRep);
-        if (loaded.isEmpty()) {
+        if (fsyncMillis < 0) {
+            err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
         }
+        Optional<JournalArgs.Start> start = JournalArgs.start(this, tRep, resume, journalFile, o, err);
+        if (start.isEmpty()) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        Scenario scenario = start.get().scenario();
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed);
-        try (LiveOperation op = new LiveOperation(loaded.get(), sel.backend(), cc, speed)) {
+        java.nio.file.Path journalPath = journalFile != null ? journalFile : resume;
+        org.uavta.control.Journal journal = null;
+        if (journalPath != null) {
+            try {
+                journal = org.uavta.control.Journal.open(journalPath, fsyncMillis, System::nanoTime);
+            } catch (java.io.IOException e) {
+                err.println(journalPath + ": cannot write the journal: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+            o.println("journal: " + journalPath);
+        }
+        JournalArgs.Start st = start.get();
+        try (org.uavta.control.Journal closing = journal;
+             LiveOperation op = st.restoration() == null ? new LiveOperation(scenario, sel.backend(), cc, speed, journal)
+                     : new LiveOperation(st.restoration(), st.read(), sel.backend(), cc, speed, journal)) {
             ConsoleServer server;
             try {
                 server = new ConsoleServer(op, host, port, token);

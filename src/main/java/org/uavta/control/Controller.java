@@ -59,6 +59,7 @@ public final class Controller implements SimulationListener {
     private Simulator sim;
     private final Map<String, Vehicle> registered = new LinkedHashMap<>();
     private final Map<String, AbsoluteTime> registeredAt = new HashMap<>();
+    private final Map<String, Double> fullEndurance = new HashMap<>();
     private final Map<String, List<WayPoint>> remaining = new HashMap<>();
     private final Map<String, String> tracking = new HashMap<>();
     private final Map<String, Point> trackTarget = new HashMap<>();
@@ -163,6 +164,7 @@ public final class Controller implements SimulationListener {
             recorder.event(new RunEvent.VehicleRegistered(sim.now(), id));
             return;
         }
+        fullEndurance.remove(id);
         out.remove(id);
         silent.remove(id);
         goingHome.remove(id);
@@ -208,6 +210,28 @@ public final class Controller implements SimulationListener {
             sim.land(vehicleId);
             takeOut(vehicleId, sim.now(), why);
         }
+    }
+
+    /**
+     * The endurance a resumed run's vehicle had when it took off, s: its reserve is a share of
+     * that, not of the endurance it has left when it registers again after the restart.
+     */
+    public void setFullEndurance(String vehicleId, double seconds) {
+        if (!(seconds >= 0)) {
+            throw new IllegalArgumentException("endurance (" + seconds + ") of " + vehicleId + " must be >= 0");
+        }
+        fullEndurance.put(Objects.requireNonNull(vehicleId, "vehicleId"), seconds);
+    }
+
+    /** The endurance a vehicle keeps in reserve, s: the scenario's share of its endurance at take-off. */
+    private double reserve(Vehicle v) {
+        return model.constants().enduranceReserve() * fullEndurance.getOrDefault(v.id(), v.tRem());
+    }
+
+    /** The endurance a vehicle has left at {@code now}, s (NaN for one not registered). */
+    public double enduranceLeft(String vehicleId, AbsoluteTime now) {
+        Vehicle v = registered.get(vehicleId);
+        return v == null ? Double.NaN : Math.max(0, v.tRem() - now.secondsSince(registeredAt.get(vehicleId)));
     }
 
     /** Where a vehicle goes home to (default: where it registered first). */
@@ -357,7 +381,7 @@ public final class Controller implements SimulationListener {
             Point at = sim.position(id);
             Point h = model.home(id).orElseThrow();
             double home = airspace().distance(at, h).orElse(at.distanceTo(h)) / v.vOpt();
-            double reserve = model.constants().enduranceReserve() * v.tRem();
+            double reserve = reserve(v);
             if (left <= home + reserve) {
                 sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
                         left, home, reserve));
@@ -737,7 +761,7 @@ public final class Controller implements SimulationListener {
                 continue;
             }
             double used = now.secondsSince(registeredAt.get(v.id()));
-            double reserve = model.constants().enduranceReserve() * v.tRem();
+            double reserve = reserve(v);
             model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used - reserve)));
         }
     }

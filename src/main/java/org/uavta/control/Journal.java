@@ -29,10 +29,13 @@ import org.uavta.planning.PlanJson;
 
 /**
  * The operation journal: an append-only file of JSON lines, one per thing that happened, in
- * order, each with its absolute time {@code at} (ms) and its {@code type}: every {@link RunEvent}
- * (registrations, operator commands, faults, task starts, plans applied...) under its own name,
- * {@code TaskEnded} for how each task ended, {@code Plan} with the plan applied, {@code Position}
- * for where each vehicle is (once a second), {@code Resumed} where a resumed run goes on.
+ * order, each with its absolute time {@code at} (ms) and its {@code type}: first {@code Operation}
+ * with the scenario that was flown (self-contained JSON: what a restart needs, with no other
+ * file), then every {@link RunEvent} (registrations, faults, task starts, plans applied...) under
+ * its own name, {@code Command} for an operator's command that is not in the scenario (one from
+ * the console: a scenario event, in the scenario's format), {@code TaskEnded} for how each task
+ * ended, {@code Plan} with the plan applied, {@code Position} for where each vehicle is and the
+ * endurance it has left (once a second), {@code Resumed} where a resumed run goes on.
  *
  * <p>Each entry is written and flushed as one line; the file is forced to the disk (fsync) at
  * most every {@code fsyncMillis} of wall time (0: after every entry). A crash loses at most the
@@ -54,13 +57,15 @@ public final class Journal implements AutoCloseable {
     public static final long FSYNC_MILLIS = 1000;
 
     private final Path file;
+    private final boolean wasEmpty;
     private final FileChannel channel;
     private final long fsyncNanos;
     private final LongSupplier wallNanos;
     private long lastForce;
 
-    private Journal(Path file, FileChannel channel, long fsyncMillis, LongSupplier wallNanos) {
+    private Journal(Path file, boolean wasEmpty, FileChannel channel, long fsyncMillis, LongSupplier wallNanos) {
         this.file = file;
+        this.wasEmpty = wasEmpty;
         this.channel = channel;
         this.fsyncNanos = fsyncMillis * 1_000_000L;
         this.wallNanos = wallNanos;
@@ -94,12 +99,52 @@ public final class Journal implements AutoCloseable {
                 }
             }
         }
-        return new Journal(file, ch, fsyncMillis, Objects.requireNonNull(wallNanos, "wallNanos"));
+        return new Journal(file, size == 0, ch, fsyncMillis, Objects.requireNonNull(wallNanos, "wallNanos"));
     }
 
     /** The file. */
     public Path file() {
         return file;
+    }
+
+    /** Whether the file was empty (or new) when opened: a journal of no run yet. */
+    public boolean wasEmpty() {
+        return wasEmpty;
+    }
+
+    /** Whether this journal writes to the file {@code other} names. */
+    public boolean writesTo(Path other) {
+        try {
+            return Files.exists(other) && Files.isSameFile(file, other);
+        } catch (IOException e) {
+            return file.toAbsolutePath().normalize().equals(other.toAbsolutePath().normalize());
+        }
+    }
+
+    /** Appends the operation flown: its scenario, as self-contained JSON. */
+    public void operation(AbsoluteTime at, JsonNode scenario) {
+        ObjectNode n = entry("Operation", at);
+        n.set("scenario", scenario);
+        write(n);
+    }
+
+    /**
+     * Appends an operator's command given while the operation flies (not in its scenario):
+     * {@code event} is a scenario event ({@code add}, {@code end}, {@code addZone},
+     * {@code removeZone}, {@code lose}, {@code land}) with its {@code at}.
+     */
+    public void command(ObjectNode event) {
+        if (!event.path("at").isIntegralNumber()) {
+            throw new IllegalArgumentException("a command needs its time \"at\" (ms): " + event);
+        }
+        ObjectNode n = entry("Command", AbsoluteTime.ofMillis(event.path("at").asLong()));
+        n.set("event", event);
+        write(n);
+    }
+
+    /** Appends entries read from another journal as they were (a resumed run written to a new file). */
+    public void copy(List<JsonNode> entries) {
+        entries.forEach(e -> write((ObjectNode) e));
     }
 
     /** Appends an event under its record name. */
@@ -131,11 +176,17 @@ public final class Journal implements AutoCloseable {
         write(n);
     }
 
-    /** Appends where the vehicles are. */
-    public void positions(AbsoluteTime at, Map<String, Point> where) {
+    /** Appends where the vehicles are, and the endurance each has left (s; NaN: not known, left out). */
+    public void positions(AbsoluteTime at, Map<String, Point> where, Map<String, Double> enduranceLeft) {
         ObjectNode n = entry("Position", at);
         ObjectNode ps = n.putObject("vehicles");
-        where.forEach((v, p) -> ps.putArray(v).add(p.x()).add(p.y()));
+        where.forEach((v, p) -> {
+            var a = ps.putArray(v).add(p.x()).add(p.y());
+            double left = enduranceLeft.getOrDefault(v, Double.NaN);
+            if (Double.isFinite(left)) {
+                a.add(Math.round(left * 10) / 10.0);
+            }
+        });
         write(n);
     }
 
@@ -181,14 +232,20 @@ public final class Journal implements AutoCloseable {
     /**
      * A journal as read back.
      *
+     * @param file      the file read
      * @param entries   the whole entries, in order
      * @param cutLine   the number (1-based) of a last line cut by a crash and skipped, 0 if none
      */
-    public record Read(List<JsonNode> entries, int cutLine) {
+    public record Read(Path file, List<JsonNode> entries, int cutLine) {
 
         /** The time of the last entry, ms (0 for an empty journal). */
         public long lastMillis() {
             return entries.isEmpty() ? 0 : entries.get(entries.size() - 1).path("at").asLong();
+        }
+
+        /** The scenario of the {@code Operation} entry, if the journal has one. */
+        public java.util.Optional<JsonNode> operation() {
+            return entries.stream().filter(e -> e.path("type").asText().equals("Operation")).findFirst().map(e -> e.get("scenario"));
         }
 
         /** The entries of a type, in order. */
@@ -238,6 +295,6 @@ public final class Journal implements AutoCloseable {
             }
             out.add(n);
         }
-        return new Read(List.copyOf(out), cut);
+        return new Read(file, List.copyOf(out), cut);
     }
 }

@@ -27,7 +27,9 @@ import org.uavta.scenario.Scenario;
 
 /**
  * The Gantt chart of a run (JFreeChart), like the thesis' Figures 8.4 and 8.6: one row per
- * UAV, tasks coloured by mission, moves and waits apart, each applied plan's start marked.
+ * UAV, tasks coloured by mission, moves and waits apart, each applied plan's start marked, and
+ * on each UAV's row what happened to it: lost, link lost and back, sent home, landed, rejoined,
+ * its tracking handed over.
  */
 public final class TimelineChart {
 
@@ -101,7 +103,88 @@ public final class TimelineChart {
             m.setLabelOffset(new org.jfree.chart.ui.RectangleInsets(2, 2, 2, 2));
             plot.addDomainMarker(m);
         }
+        // the time axis shows the marks too (a fault after the last task)
+        List<Mark> marks = marks(r, row);
+        org.jfree.data.Range bars = org.jfree.data.general.DatasetUtils.findDomainBounds(data);
+        double lo = bars == null ? Double.NaN : bars.getLowerBound();
+        double hi = bars == null ? Double.NaN : bars.getUpperBound();
+        for (Mark m : marks) {
+            lo = Double.isNaN(lo) ? m.atS() : Math.min(lo, m.atS());
+            hi = Double.isNaN(hi) ? m.atS() : Math.max(hi, m.atS());
+        }
+        if (!Double.isNaN(lo) && hi > lo) {
+            double pad = (hi - lo) * 0.04;
+            time.setRange(lo - pad, hi + pad * 3);
+        }
+        fleetMarks(marks, Double.isNaN(lo) ? 1 : Math.max(1, hi - lo)).forEach(plot::addAnnotation);
         chart.setBackgroundPaint(Color.WHITE);
         return chart;
+    }
+
+    /** A mark on a UAV's row: when, and what. */
+    record Mark(double atS, int row, String label, Color colour) {
+    }
+
+    /** What happened to the vehicles, as marks on their rows, in time order. */
+    static List<Mark> marks(RunRecord r, Map<String, Integer> row) {
+        List<Mark> out = new java.util.ArrayList<>();
+        for (org.uavta.control.RunEvent e : r.events()) {
+            double t = e.at().millis() / 1000.0;
+            if (e instanceof org.uavta.control.RunEvent.VehicleLost l && row.containsKey(l.vehicleId())) {
+                boolean link = l.why().startsWith("link");
+                out.add(new Mark(t, row.get(l.vehicleId()), link ? "link lost" : "lost", link ? new Color(0xF28E2B) : new Color(0xE15759)));
+            } else if (e instanceof org.uavta.control.RunEvent.LinkRestored l && row.containsKey(l.vehicleId())) {
+                out.add(new Mark(t, row.get(l.vehicleId()), "link back", new Color(0x59A14F)));
+            } else if (e instanceof org.uavta.control.RunEvent.VehicleSentHome h && row.containsKey(h.vehicleId())) {
+                out.add(new Mark(t, row.get(h.vehicleId()), "sent home", new Color(0x4E79A7)));
+            } else if (e instanceof org.uavta.control.RunEvent.VehicleLanded l && row.containsKey(l.vehicleId())) {
+                out.add(new Mark(t, row.get(l.vehicleId()), "landed", new Color(0x4E79A7)));
+            } else if (e instanceof org.uavta.control.RunEvent.VehicleRejoined j && row.containsKey(j.vehicleId())) {
+                out.add(new Mark(t, row.get(j.vehicleId()), "rejoined", new Color(0x59A14F)));
+            } else if (e instanceof org.uavta.control.RunEvent.TrackingHandedOver h && row.containsKey(h.fromVehicle())) {
+                out.add(new Mark(t, row.get(h.fromVehicle()), h.missionId() + " handed over (" + h.newTaskId() + ")", new Color(0xB07AA1)));
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The marks as pointers from above their row to their moment: marks of a row at the same time
+     * share one label; a mark close to the one before on its row points from below the row, the
+     * next from higher up, so that labels do not cover each other.
+     */
+    private static List<org.jfree.chart.annotations.XYAnnotation> fleetMarks(List<Mark> marks, double spanS) {
+        List<Mark> merged = new java.util.ArrayList<>();
+        for (Mark m : marks) {
+            Mark last = merged.isEmpty() ? null : merged.get(merged.size() - 1);
+            if (last != null && last.row() == m.row() && Math.abs(last.atS() - m.atS()) < 0.05) {
+                // a loss comes first, in its colour
+                boolean lossFirst = m.label().endsWith("lost") && !last.label().endsWith("lost");
+                merged.set(merged.size() - 1, lossFirst ? new Mark(m.atS(), m.row(), m.label() + ", " + last.label(), m.colour())
+                        : new Mark(last.atS(), last.row(), last.label() + ", " + m.label(), last.colour()));
+            } else {
+                merged.add(m);
+            }
+        }
+        Map<Integer, double[]> lastOnRow = new java.util.HashMap<>();
+        List<org.jfree.chart.annotations.XYAnnotation> out = new java.util.ArrayList<>();
+        for (Mark m : merged) {
+            double[] last = lastOnRow.get(m.row());
+            int level = last != null && m.atS() - last[0] < spanS / 8 ? (int) last[1] + 1 : 0;
+            lastOnRow.put(m.row(), new double[]{m.atS(), level % 3});
+            // level 0 from above the row, 1 from below it, 2 from further above
+            boolean below = level % 3 == 1;
+            var a = new org.jfree.chart.annotations.XYPointerAnnotation(m.label(), m.atS(), m.row(), below ? Math.PI / 3 : -Math.PI / 3);
+            a.setPaint(m.colour());
+            a.setArrowPaint(m.colour());
+            a.setArrowStroke(new BasicStroke(1.5f));
+            a.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 10));
+            a.setTipRadius(2);
+            a.setBaseRadius(level % 3 == 2 ? 40 : 26);
+            a.setLabelOffset(3);
+            a.setTextAnchor(below ? TextAnchor.TOP_LEFT : TextAnchor.BOTTOM_LEFT);
+            out.add(a);
+        }
+        return out;
     }
 }

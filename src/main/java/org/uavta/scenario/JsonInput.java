@@ -23,6 +23,10 @@ final class JsonInput {
         this.file = file;
     }
 
+    String file() {
+        return file;
+    }
+
     List<InputProblem> problems() {
         return List.copyOf(problems);
     }

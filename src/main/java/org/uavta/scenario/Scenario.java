@@ -20,9 +20,18 @@ import org.uavta.model.Constants;
  * @param events      the operator's actions, in time order
  * @param endAt       when the run stops at the latest; empty: when every task is done
  * @param origin      where the local frame's origin is on the Earth, if the scenario says
+ * @param source      the JSON it was read from, self-contained (its {@code uavTypes} written in
+ *                    place), if it was read from JSON: what an operation journal records of it
  */
 public record Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
-                       List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt, Optional<GeoFrame> origin) {
+                       List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt, Optional<GeoFrame> origin,
+                       Optional<com.fasterxml.jackson.databind.JsonNode> source) {
+
+    /** A scenario made in code, not read from JSON. */
+    public Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
+                    List<FleetEntry> fleet, List<ScenarioEvent> events, Optional<AbsoluteTime> endAt, Optional<GeoFrame> origin) {
+        this(name, description, world, constants, spawnAt, fleet, events, endAt, origin, Optional.empty());
+    }
 
     /** A scenario placed nowhere in particular ({@link GeoFrame#DEFAULT} for its maps). */
     public Scenario(String name, String description, WorldBounds world, Constants constants, AbsoluteTime spawnAt,
@@ -45,5 +54,12 @@ public record Scenario(String name, String description, WorldBounds world, Const
         events = List.copyOf(events);
         Objects.requireNonNull(endAt, "endAt");
         Objects.requireNonNull(origin, "origin");
+        source = source.map(com.fasterxml.jackson.databind.JsonNode::deepCopy);
+    }
+
+    /** The JSON it was read from (a copy), if any. */
+    @Override
+    public Optional<com.fasterxml.jackson.databind.JsonNode> source() {
+        return source.map(com.fasterxml.jackson.databind.JsonNode::deepCopy);
     }
 }

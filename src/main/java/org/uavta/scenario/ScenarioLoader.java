@@ -74,7 +74,8 @@ public final class ScenarioLoader {
         JsonInput.Obj root = rootOpt.get();
         Optional<String> name = root.text("name", true);
         String description = root.text("description", false).orElse("");
-        UavTypeCatalog catalog = catalog(in, root, folder);
+        JsonNode[] typesTree = {null};
+        UavTypeCatalog catalog = catalog(in, root, folder, typesTree);
         WorldBounds world = root.field("world", false).flatMap(n -> world(in, n, root.path("world"))).orElse(WorldBounds.THESIS);
         Optional<GeoFrame> origin = root.field("origin", false).flatMap(n -> origin(in, n, root.path("origin")));
         boolean originGiven = root.has("origin");
@@ -129,8 +130,13 @@ public final class ScenarioLoader {
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
         }
+        com.fasterxml.jackson.databind.node.ObjectNode source = (com.fasterxml.jackson.databind.node.ObjectNode) tree.deepCopy();
+        if (typesTree[0] != null) {
+            source.set("uavTypes", typesTree[0]);
+        }
         Scenario scenario = new Scenario(name.orElseThrow(), description, world, constants,
-                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis), origin);
+                AbsoluteTime.ofMillis(spawnAt.orElseThrow()), fleet, events, endAt.map(AbsoluteTime::ofMillis), origin,
+                Optional.of(source));
         sizeCheck(in, scenario, missionPaths);
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
@@ -155,17 +161,37 @@ public final class ScenarioLoader {
         }
     }
 
-    private static UavTypeCatalog catalog(JsonInput in, JsonInput.Obj root, Path folder) {
+    /**
+     * The scenario's UAV types: the bundled catalogue, the catalogue file {@code uavTypes} names
+     * (relative to {@code folder}), or one written in place as an object; {@code tree[0]} gets
+     * a file's JSON, so that the scenario's source can hold it in place.
+     */
+    private static UavTypeCatalog catalog(JsonInput in, JsonInput.Obj root, Path folder, JsonNode[] tree) {
+        if (!root.has("uavTypes")) {
+            return UavTypeCatalog.bundled();
+        }
+        JsonNode given = root.field("uavTypes", false).orElseThrow();
+        if (given.isObject()) {
+            // written in place: its problems under the scenario's own paths
+            LoadResult<UavTypeCatalog> r = UavTypeCatalog.read(in.file(), given);
+            if (r instanceof LoadResult.Rejected<UavTypeCatalog> rej) {
+                rej.problems().forEach(q -> in.report(root.path("uavTypes") + q.path().substring(1), q.message()));
+                return null;
+            }
+            return ((LoadResult.Loaded<UavTypeCatalog>) r).value();
+        }
         Optional<String> ref = root.text("uavTypes", false);
         if (ref.isEmpty()) {
-            return UavTypeCatalog.bundled();
+            return null;
         }
         Path p = folder == null ? Path.of(ref.get()) : folder.resolve(ref.get()).normalize();
         if (!Files.isRegularFile(p)) {
             in.report(root.path("uavTypes"), "no such file \"" + ref.get() + "\" (looked for " + p + ")");
             return null;
         }
-        LoadResult<UavTypeCatalog> r = UavTypeCatalog.load(p);
+        Json.Tree t = Json.readTree(p);
+        tree[0] = t.node();
+        LoadResult<UavTypeCatalog> r = t.node() == null ? new LoadResult.Rejected<>(t.problems()) : UavTypeCatalog.read(p.toString(), t.node());
         if (r instanceof LoadResult.Rejected<UavTypeCatalog> rej) {
             for (InputProblem q : rej.problems()) {
                 in.report(root.path("uavTypes"), "in " + q);

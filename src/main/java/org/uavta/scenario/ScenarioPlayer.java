@@ -8,24 +8,17 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
 
-import com.fasterxml.jackson.databind.JsonNode;
-
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.uavta.control.Controller;
 import org.uavta.control.ControllerConfig;
 import org.uavta.control.Journal;
 import org.uavta.control.RunRecord;
-import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecorder;
-import org.uavta.control.TaskOutcome;
 import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
-import org.uavta.model.Task;
-import org.uavta.model.TaskState;
-import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
 import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningBackend;
@@ -107,9 +100,7 @@ public final class ScenarioPlayer {
     public static RunRecord play(Scenario s, Options o, Journal journal) {
         FlightSimulator sim = new FlightSimulator(simulatorConfig(s, o));
         RunRecorder recorder = new RunRecorder();
-        if (journal != null) {
-            recorder.journal(journal);
-        }
+        startJournal(s, recorder, journal);
         OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
         AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
         try (Planner planner = new Planner(o.backend())) {
@@ -127,6 +118,54 @@ public final class ScenarioPlayer {
         }
     }
 
+    /**
+     * Starts the journal of a fresh run of {@code s} (null: none): the run's events go to it,
+     * after an {@code Operation} entry with the scenario when it was read from JSON.
+     *
+     * @throws IllegalArgumentException if the journal holds entries already (an earlier run's)
+     */
+    public static void startJournal(Scenario s, RunRecorder recorder, Journal journal) {
+        if (journal == null) {
+            return;
+        }
+        if (!journal.wasEmpty()) {
+            throw new IllegalArgumentException(journal.file() + " holds the journal of an earlier run: resume it, or journal to a new file");
+        }
+        recorder.journal(journal);
+        s.source().ifPresent(tree -> journal.operation(AbsoluteTime.ZERO, tree));
+    }
+
+    /**
+     * Connects the bundled simulator to the controller of a restored run and puts the fleet in
+     * the air again: each vehicle where the journal last saw it, with the endurance it had left
+     * (for a journal without it: the fleet's endurance less the time flown).
+     */
+    public static void connect(Restoration r, FlightSimulator sim, Controller c) {
+        sim.setListener(c);
+        for (FleetEntry f : r.scenario().fleet()) {
+            Vehicle v = f.vehicle();
+            double left = r.endurance().getOrDefault(f.id(), Math.max(0, v.tRem() - r.at().millis() / 1000.0));
+            sim.register(v.at(r.positions().getOrDefault(f.id(), v.position())).withRemaining(left));
+            sim.spawn(f.id());
+        }
+    }
+
+    /** Once a second: the flown tracks into {@code recorder}, and the positions and endurance left into {@code journal} (null: none). */
+    public static void sample(FlightSimulator sim, Controller controller, RunRecorder recorder, Journal journal, AbsoluteTime now) {
+        Map<String, Point> where = new LinkedHashMap<>();
+        Map<String, Double> left = new LinkedHashMap<>();
+        for (String v : sim.vehicles()) {
+            if (!sim.gone(v)) {
+                recorder.sample(v, now, sim.position(v));
+                where.put(v, sim.position(v));
+                left.put(v, controller.enduranceLeft(v, now));
+            }
+        }
+        if (journal != null) {
+            journal.positions(now, where, left);
+        }
+    }
+
     private static FlightSimulator.Config simulatorConfig(Scenario s, Options o) {
         return simulatorConfig(s, o.simulator());
     }
@@ -138,190 +177,41 @@ public final class ScenarioPlayer {
     }
 
     /**
-     * Goes on with a run of {@code s} that stopped (a crash, a kill) from what its journal says:
-     * the operation as it was at the journal's last entry (the missions, ends and zones of the
-     * scenario up to then; the tasks done, missed or dropped by then stay so, with their times and
-     * vehicles; trackings go on), the vehicles where they last were with the endurance they had
-     * left, those out of the operation out again; then the controller replans from there and the
-     * scenario's later events are played. What the resumed run records goes to {@code journal}
-     * (null for none), after a {@code Resumed} entry.
+     * Goes on with a run that stopped (a crash, a kill) from what its journal says, with the
+     * journal alone: see {@link Restoration}. The scenario's later events are played; what the
+     * resumed run records goes to {@code journal} (null for none), after a {@code Resumed} entry.
      *
-     * @throws InvalidInputException if the journal is of no run of this scenario (a task or vehicle it names is unknown)
+     * @throws InvalidInputException if the journal holds no scenario, or its entries do not fit it
+     */
+    public static RunRecord resume(Options o, Journal.Read read, Journal journal) throws InvalidInputException {
+        return resume(Restoration.of(read), o, read, journal);
+    }
+
+    /**
+     * Goes on with a run of {@code s} that stopped, from what its journal says (see
+     * {@link Restoration}); the journal must be of a run of {@code s}.
+     *
+     * @throws InvalidInputException if the journal is of no run of this scenario (another scenario, a task or vehicle it does not have)
      */
     public static RunRecord resume(Scenario s, Options o, Journal.Read read, Journal journal) throws InvalidInputException {
-        AbsoluteTime t = AbsoluteTime.ofMillis(Math.max(read.lastMillis(), s.spawnAt().millis()));
-        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
-        Restored r;
-        try {
-            r = Restored.of(s, read, model, t);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException(List.of(new InputProblem("journal", "$", e.getMessage())));
-        }
+        return resume(Restoration.of(read, Optional.of(s)), o, read, journal);
+    }
+
+    /** Goes on with the restored run {@code r} of the journal {@code read} in the bundled simulator. */
+    public static RunRecord resume(Restoration r, Options o, Journal.Read read, Journal journal) {
+        Scenario s = r.scenario();
+        AbsoluteTime t = r.at();
         FlightSimulator sim = new FlightSimulator(simulatorConfig(s, o), t);
         RunRecorder recorder = new RunRecorder();
         AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
         try (Planner planner = new Planner(o.backend())) {
-            Controller controller = new Controller(model, planner, o.controller(), recorder);
-            controller.attach(sim);
-            sim.setListener(controller);
-            sim.setNoFlyZones(model.zones());
-            for (FleetEntry f : s.fleet()) {
-                Vehicle v = f.vehicle();
-                double left = Math.max(0, v.tRem() - t.millis() / 1000.0);
-                sim.register(v.at(r.positions().getOrDefault(f.id(), v.position())).withRemaining(left));
-                controller.setHome(f.id(), f.home());
-                sim.spawn(f.id());
-            }
-            controller.adopt(r.trackers(), "resumed from the journal at " + t);
-            // what was done, missed and dropped before goes into this run's record, with its events
-            r.outcomes().forEach(e -> {
-                String id = e.path("taskId").asText();
-                TaskOutcome how = TaskOutcome.valueOf(e.path("outcome").asText());
-                AbsoluteTime at = AbsoluteTime.ofMillis(e.path("at").asLong());
-                String v = e.path("vehicleId").asText();
-                if (how == TaskOutcome.DONE || how == TaskOutcome.DONE_LATE) {
-                    recorder.started(id, at);
-                    recorder.completed(id, v, at, how, e.path("why").asText());
-                    recorder.event(new RunEvent.TaskStarted(at, id, v));
-                    recorder.event(new RunEvent.TaskCompleted(at, id, v, how == TaskOutcome.DONE_LATE));
-                } else {
-                    recorder.ended(id, how, at, e.path("why").asText());
-                    if (how == TaskOutcome.MISSED) {
-                        recorder.event(new RunEvent.TasksMissed(at, List.of(id), e.path("why").asText()));
-                    }
-                }
-            });
-            for (JsonNode e : read.ofType("MissionEnded")) {
-                List<String> dropped = new java.util.ArrayList<>();
-                e.path("droppedTaskIds").forEach(x -> dropped.add(x.asText()));
-                recorder.event(new RunEvent.MissionEnded(AbsoluteTime.ofMillis(e.path("at").asLong()), e.path("missionId").asText(), dropped));
-            }
-            if (journal != null) {
-                recorder.journal(journal);
-                journal.resumed(t, journal.file().toString());
-            }
-            r.out().forEach(controller::outBeforeRestart);
-            List<ScenarioEvent> later = s.events().stream().filter(e -> e.at().isAfter(t)).toList();
+            Controller controller = r.controller(sim, planner, o.controller(), recorder, journal, read, c -> connect(r, sim, c));
             try {
-                loop(s, later, true, o, sim, recorder, model, controller, end, journal);
+                loop(s, r.later(), true, o, sim, recorder, r.model(), controller, end, journal);
             } finally {
                 controller.finish();
             }
-            return recorder.snapshot(sim.now(), model);
-        }
-    }
-
-    /** What a journal says the operation was when it stopped. */
-    record Restored(Map<String, Point> positions, List<JsonNode> outcomes, Map<String, Map.Entry<String, Point>> trackers,
-                    Map<String, String> out) {
-
-        /**
-         * Builds {@code model} as it was at {@code t}: the scenario's missions, ends and zones up to
-         * then and, in time order between them, the journal's task endings and hand-overs (a task
-         * done before its mission was ended stays done).
-         */
-        static Restored of(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
-            model.advanceTo(s.spawnAt().isAfter(t) ? t : s.spawnAt());
-            s.fleet().forEach(f -> {
-                model.putVehicle(f.vehicle());
-                model.setHome(f.id(), f.home());
-            });
-            List<ScenarioEvent> played = s.events().stream().filter(e -> !e.at().isAfter(t)).toList();
-            List<JsonNode> journal = read.entries().stream()
-                    .filter(e -> List.of("TaskEnded", "TrackingHandedOver").contains(e.path("type").asText())).toList();
-            Map<String, JsonNode> ended = new LinkedHashMap<>();
-            int k = 0;
-            for (int i = 0; i <= played.size(); i++) {
-                long until = i < played.size() ? played.get(i).at().millis() : Long.MAX_VALUE;
-                for (; k < journal.size() && journal.get(k).path("at").asLong() <= until; k++) {
-                    apply(s, journal.get(k), model, ended);
-                }
-                if (i < played.size()) {
-                    ScenarioEvent e = played.get(i);
-                    if (e.at().isAfter(model.now())) {
-                        model.advanceTo(e.at());
-                    }
-                    ScenarioModels.apply(model, e);
-                }
-            }
-            if (t.isAfter(model.now())) {
-                model.advanceTo(t);
-            }
-            return of(s, read, model, List.copyOf(ended.values()));
-        }
-
-        /** One journal entry applied to the model: a task's end, or the track task a hand-over made. */
-        private static void apply(Scenario s, JsonNode e, OperationModel model, Map<String, JsonNode> ended) {
-            if (e.path("type").asText().equals("TrackingHandedOver")) {
-                String mission = e.path("missionId").asText();
-                Task last = model.tasksOf(mission).stream().filter(k -> k instanceof TrackTask).reduce((a, b) -> b)
-                        .orElseThrow(() -> new IllegalArgumentException("the journal hands over a tracking of " + mission
-                                + ", which the scenario " + s.name() + " has no track task of"));
-                Task fresh = model.handOverTracking(last.id(), last.start());
-                if (!fresh.id().equals(e.path("newTaskId").asText())) {
-                    throw new IllegalArgumentException("the journal's hand-over made task " + e.path("newTaskId").asText()
-                            + "; made again it is " + fresh.id());
-                }
-                return;
-            }
-            String id = e.path("taskId").asText();
-            if (e.path("outcome").asText().equals(TaskOutcome.LEFT_OUT.name())) {
-                // left out when a run stopped (its end, --until): open again in the run that goes on
-                return;
-            }
-            Task task = model.task(id).orElseThrow(() -> new IllegalArgumentException("the journal names task " + id
-                    + ", which the scenario " + s.name() + " does not make by then: a journal of another run?"));
-            ended.putIfAbsent(id, e);
-            TaskOutcome how = TaskOutcome.valueOf(e.path("outcome").asText());
-            if (task.isOpen() && (how == TaskOutcome.DONE || how == TaskOutcome.DONE_LATE)) {
-                model.setState(id, TaskState.COMPLETED);
-            } else if (task.isOpen() && how == TaskOutcome.MISSED) {
-                model.dropTasks(List.of(id));
-            }
-        }
-
-        private static Restored of(Scenario s, Journal.Read read, OperationModel model, List<JsonNode> outcomes) {
-            Map<String, Point> positions = new LinkedHashMap<>();
-            for (JsonNode p : read.ofType("Position")) {
-                p.path("vehicles").fields().forEachRemaining(f -> positions.put(f.getKey(),
-                        Point.of(f.getValue().get(0).asDouble(), f.getValue().get(1).asDouble())));
-            }
-            Map<String, Map.Entry<String, Point>> trackers = new LinkedHashMap<>();
-            Map<String, String> out = new LinkedHashMap<>();
-            for (JsonNode e : read.entries()) {
-                String type = e.path("type").asText();
-                String v = e.path("vehicleId").asText();
-                switch (type) {
-                    case "TrackingStarted" -> {
-                        String mission = e.path("missionId").asText();
-                        Point at = model.tasksOf(mission).stream().filter(k -> k instanceof TrackTask).map(Task::start)
-                                .reduce((a, b) -> b).orElse(positions.getOrDefault(v, Point.of(0, 0)));
-                        trackers.put(v, Map.entry(mission, at));
-                    }
-                    case "TrackingHandedOver" -> trackers.remove(e.path("fromVehicle").asText());
-                    case "MissionEnded" -> trackers.values().removeIf(m -> m.getKey().equals(e.path("missionId").asText()));
-                    case "VehicleLost" -> {
-                        // one whose link was down is heard again after the restart, or taken out again by its silence
-                        if (!e.path("why").asText().startsWith("link lost")) {
-                            out.put(v, "out before the restart: " + e.path("why").asText());
-                        }
-                        trackers.remove(v);
-                    }
-                    case "VehicleSentHome" -> {
-                        out.put(v, "out before the restart: sent home (" + e.path("why").asText() + ")");
-                        trackers.remove(v);
-                    }
-                    case "VehicleRejoined", "LinkRestored" -> out.remove(v);
-                    default -> {
-                    }
-                }
-            }
-            for (String v : out.keySet()) {
-                if (s.fleet().stream().noneMatch(f -> f.id().equals(v))) {
-                    throw new IllegalArgumentException("the journal names vehicle " + v + ", which is not in the fleet of " + s.name());
-                }
-            }
-            return new Restored(positions, outcomes, trackers, out);
+            return recorder.snapshot(sim.now(), r.model());
         }
     }
 
@@ -378,16 +268,7 @@ public final class ScenarioPlayer {
             if (now.millis() - lastSample >= o.sampleMillis()) {
                 lastSample = now.millis();
                 if (spawned) {
-                    Map<String, Point> where = new LinkedHashMap<>();
-                    for (String v : sim.vehicles()) {
-                        if (!sim.gone(v)) {
-                            recorder.sample(v, now, sim.position(v));
-                            where.put(v, sim.position(v));
-                        }
-                    }
-                    if (journal != null) {
-                        journal.positions(now, where);
-                    }
+                    sample(sim, controller, recorder, journal, now);
                 }
                 int total = model.tasks().size();
                 int done = total - model.openTasks().size();

@@ -113,6 +113,7 @@ public final class ConsoleServer implements AutoCloseable {
                         throw new BadRequest("$", "no mission \"" + id + "\" in the operation");
                     }
                     w.controller().endMission(id);
+                    w.journalCommand(command(w).put("end", id));
                     return Map.of("ended", id);
                 }));
             });
@@ -124,6 +125,7 @@ public final class ConsoleServer implements AutoCloseable {
                         throw new BadRequest("$", "no no-fly zone \"" + id + "\"");
                     }
                     w.controller().endZone(id);
+                    w.journalCommand(command(w).put("removeZone", id));
                     return Map.of("ended", id);
                 }));
             });
@@ -241,11 +243,17 @@ public final class ConsoleServer implements AutoCloseable {
                 throw new BadRequest(rej.problems().stream().map(x -> x.path() + ": " + x.message()).toList());
             }
             org.uavta.model.Mission m = ((LoadResult.Loaded<org.uavta.model.Mission>) r).value();
+            if (w.sim().now().isBefore(w.scenario().spawnAt())) {
+                throw new BadRequest("$", "the fleet is not in the air yet (it spawns at " + w.scenario().spawnAt().millis()
+                        + " ms, now " + w.sim().now().millis() + " ms): a mission needs it");
+            }
+            double prio = Double.isNaN(priority) ? m.defaultPriority() : priority;
             try {
-                w.controller().addMission(m, Double.isNaN(priority) ? m.defaultPriority() : priority);
+                w.controller().addMission(m, prio);
             } catch (org.uavta.model.MissionTooLargeException e) {
                 throw new BadRequest("$", e.getMessage());
             }
+            w.journalCommand(command(w).<ObjectNode>set("add", asGiven(n, m.id())).put("priority", prio));
             return Map.of("added", m.id(), "tasks", w.model().tasksOf(m.id()).size());
         }));
     }
@@ -260,8 +268,24 @@ public final class ConsoleServer implements AutoCloseable {
             }
             NoFlyZone z = ((LoadResult.Loaded<NoFlyZone>) r).value();
             w.controller().addZone(z);
+            w.journalCommand(command(w).set("addZone", asGiven(n, z.id())));
             return Map.of("added", z.id());
         }));
+    }
+
+    /** A command for the journal: a scenario event at the operation's time. */
+    private static ObjectNode command(LiveOperation.World w) {
+        return JSON.createObjectNode().put("at", w.sim().now().millis());
+    }
+
+    /** A mission or zone as the operator gave it, with the id it got and its frame said (local metres unless it said). */
+    private static ObjectNode asGiven(JsonNode request, String id) {
+        ObjectNode n = (ObjectNode) request.deepCopy();
+        n.put("id", id);
+        if (!n.has("crs")) {
+            n.put("crs", "local");
+        }
+        return n;
     }
 
     private static ArrayNode replannings(LiveOperation.World w) {
@@ -330,8 +354,10 @@ public final class ConsoleServer implements AutoCloseable {
             }
             if (what.equals("lose")) {
                 w.sim().lose(id);
+                w.journalCommand(command(w).put("lose", id));
             } else {
                 w.controller().sendHome(id, "the operator sends it home");
+                w.journalCommand(command(w).put("land", id));
             }
             return Map.of(what, id);
         }));

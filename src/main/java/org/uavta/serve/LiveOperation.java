@@ -7,18 +7,22 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.function.Function;
 
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.uavta.control.Controller;
 import org.uavta.control.ControllerConfig;
+import org.uavta.control.Journal;
 import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecorder;
 import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.OperationModel;
 import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningBackend;
+import org.uavta.scenario.Restoration;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
+import org.uavta.scenario.ScenarioPlayer;
 import org.uavta.sim.FlightSimulator;
 
 /**
@@ -31,8 +35,23 @@ public final class LiveOperation implements AutoCloseable {
 
     private static final Logger LOG = LoggerFactory.getLogger(LiveOperation.class);
 
-    /** What the operation's thread holds; only functions given to {@link #call} see it. */
-    public record World(Scenario scenario, FlightSimulator sim, Controller controller, OperationModel model, RunRecorder recorder) {
+    /**
+     * What the operation's thread holds; only functions given to {@link #call} see it.
+     *
+     * @param journal the operation journal, or null for none
+     */
+    public record World(Scenario scenario, FlightSimulator sim, Controller controller, OperationModel model, RunRecorder recorder,
+                        Journal journal) {
+
+        /**
+         * Journals an operator's command just carried out (a scenario event with its {@code at}),
+         * so that a restart does it again at its time.
+         */
+        public void journalCommand(ObjectNode event) {
+            if (journal != null) {
+                journal.command(event);
+            }
+        }
     }
 
     private final World world;
@@ -40,6 +59,9 @@ public final class LiveOperation implements AutoCloseable {
     private final double speed;
     private final BlockingQueue<Runnable> commands = new LinkedBlockingQueue<>();
     private final Thread thread;
+    private final List<ScenarioEvent> toPlay;
+    private boolean spawned;
+    private final Object wake = new Object();
     private volatile boolean running = true;
     private volatile long maxLagNanos;
     private volatile long maxLagAtMillis;
@@ -50,23 +72,63 @@ public final class LiveOperation implements AutoCloseable {
      * @param speed simulated seconds per wall-clock second, &gt; 0
      */
     public LiveOperation(Scenario s, PlanningBackend backend, ControllerConfig config, double speed) {
-        if (!(speed > 0) || !Double.isFinite(speed)) {
-            throw new IllegalArgumentException("speed (" + speed + ") must be > 0");
-        }
-        this.speed = speed;
-        FlightSimulator sim = new FlightSimulator(org.uavta.scenario.ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT));
+        this(s, backend, config, speed, null);
+    }
+
+    /**
+     * Starts the operation, journaling it to {@code journal} (null for none; else a journal of no run yet).
+     *
+     * @param speed simulated seconds per wall-clock second, &gt; 0
+     */
+    public LiveOperation(Scenario s, PlanningBackend backend, ControllerConfig config, double speed, Journal journal) {
+        this.speed = checked(speed);
+        FlightSimulator sim = new FlightSimulator(ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT));
         OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
         RunRecorder recorder = new RunRecorder();
+        ScenarioPlayer.startJournal(s, recorder, journal);
         this.planner = new Planner(backend);
         Controller controller = new Controller(model, planner, config, recorder);
         controller.attach(sim);
         sim.setListener(controller);
         s.fleet().forEach(f -> sim.register(f.vehicle()));
         s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
-        this.world = new World(s, sim, controller, model, recorder);
-        this.thread = new Thread(this::loop, "uavta-operation");
-        thread.setDaemon(true);
-        thread.start();
+        this.world = new World(s, sim, controller, model, recorder, journal);
+        this.toPlay = new ArrayList<>(s.events());
+        this.spawned = false;
+        this.thread = start();
+    }
+
+    /**
+     * Goes on with the operation a journal records (a restart of the console): see
+     * {@link Restoration}; it journals on to {@code journal} (null for none).
+     *
+     * @param speed simulated seconds per wall-clock second, &gt; 0
+     */
+    public LiveOperation(Restoration r, Journal.Read read, PlanningBackend backend, ControllerConfig config, double speed, Journal journal) {
+        this.speed = checked(speed);
+        Scenario s = r.scenario();
+        FlightSimulator sim = new FlightSimulator(ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT), r.at());
+        RunRecorder recorder = new RunRecorder();
+        this.planner = new Planner(backend);
+        Controller controller = r.controller(sim, planner, config, recorder, journal, read, c -> ScenarioPlayer.connect(r, sim, c));
+        this.world = new World(s, sim, controller, r.model(), recorder, journal);
+        this.toPlay = new ArrayList<>(r.later());
+        this.spawned = true;
+        this.thread = start();
+    }
+
+    private static double checked(double speed) {
+        if (!(speed > 0) || !Double.isFinite(speed)) {
+            throw new IllegalArgumentException("speed (" + speed + ") must be > 0");
+        }
+        return speed;
+    }
+
+    private Thread start() {
+        Thread t = new Thread(this::loop, "uavta-operation");
+        t.setDaemon(true);
+        t.start();
+        return t;
     }
 
     /** Tells {@code l} of every run event, on the operation's thread (it must not block). */
@@ -95,9 +157,9 @@ public final class LiveOperation implements AutoCloseable {
         Scenario s = world.scenario();
         FlightSimulator sim = world.sim();
         Controller controller = world.controller();
-        List<ScenarioEvent> events = new ArrayList<>(s.events());
-        boolean spawned = false;
+        List<ScenarioEvent> events = toPlay;
         long wall0 = System.nanoTime();
+        long sim0 = sim.now().millis();
         long lastSample = -1000;
         try {
             while (running) {
@@ -115,17 +177,18 @@ public final class LiveOperation implements AutoCloseable {
                 controller.tick(now);
                 if (spawned && now.millis() - lastSample >= 1000) {
                     lastSample = now.millis();
-                    for (String v : sim.vehicles()) {
-                        if (!sim.gone(v)) {
-                            world.recorder().sample(v, now, sim.position(v));
-                        }
-                    }
+                    ScenarioPlayer.sample(sim, controller, world.recorder(), world.journal(), now);
                 }
                 sim.step();
-                long due = wall0 + (long) (sim.now().millis() * 1_000_000L / speed);
+                long due = wall0 + (long) ((sim.now().millis() - sim0) * 1_000_000L / speed);
                 long wait = due - System.nanoTime();
                 if (wait > 0) {
-                    Thread.sleep(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                    // woken by close(), not interrupted: an interrupt would close the journal's channel mid-write
+                    synchronized (wake) {
+                        if (running) {
+                            wake.wait(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                        }
+                    }
                 } else if (-wait > maxLagNanos) {
                     maxLagNanos = -wait;
                     maxLagAtMillis = sim.now().millis();
@@ -147,7 +210,7 @@ public final class LiveOperation implements AutoCloseable {
     /** A scenario event; one the operator's actions made impossible (a mission id taken, say) is said and skipped. */
     private void play(ScenarioEvent e) {
         try {
-            org.uavta.scenario.ScenarioPlayer.play(e, world.controller(), world.sim());
+            ScenarioPlayer.play(e, world.controller(), world.sim());
         } catch (IllegalArgumentException ex) {
             LOG.warn("{} at {} skipped: {}", e.getClass().getSimpleName(), e.at(), ex.getMessage());
         }
@@ -172,9 +235,15 @@ public final class LiveOperation implements AutoCloseable {
     @Override
     public void close() {
         running = false;
-        thread.interrupt();
+        synchronized (wake) {
+            wake.notifyAll();
+        }
         try {
             thread.join(10_000);
+            if (thread.isAlive()) {
+                thread.interrupt();
+                thread.join(10_000);
+            }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }

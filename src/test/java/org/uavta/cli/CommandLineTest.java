@@ -46,6 +46,30 @@ class CommandLineTest {
         return p;
     }
 
+    /** A journal resumes alone; a journal of no scenario, an earlier run's journal named for a fresh run, or no SCENARIO at all: exit 2. */
+    @Test
+    void runResumesFromTheJournalAloneAndRefusesWhatItCannotResume() throws Exception {
+        Path j = dir.resolve("j.jsonl");
+        Run first = run("run", TestScenarios.path("mapping").toString(), "--iterations", "300", "--until", "40s", "--journal", j.toString(),
+                "--no-reports");
+        assertThat(first.err()).doesNotContain("Exception");
+        Run again = run("run", TestScenarios.path("mapping").toString(), "--iterations", "300", "--journal", j.toString(), "--no-reports");
+        assertThat(again.code()).isEqualTo(2);
+        assertThat(again.err()).contains("--journal: " + j + " holds the journal of an earlier run: go on with it by --resume " + j);
+        Run resumed = run("run", "--resume", j.toString(), "--iterations", "300", "--no-reports");
+        assertThat(resumed.code()).as(resumed.err()).isZero();
+        assertThat(resumed.out()).contains("resume: ").contains("M1     mapping      12 / 12  tasks  done at");
+        Path bare = dir.resolve("bare.jsonl");
+        Files.writeString(bare, "{\"type\":\"VehicleRegistered\",\"at\":0,\"vehicleId\":\"UAV_1\"}\n");
+        Run none = run("run", "--resume", bare.toString(), "--no-reports");
+        assertThat(none.code()).isEqualTo(2);
+        assertThat(none.err()).contains(bare + ": $: the journal holds no \"Operation\" entry");
+        Run missing = run("run", "--no-reports");
+        assertThat(missing.code()).isEqualTo(2);
+        assertThat(missing.err()).contains("Missing required parameter: 'SCENARIO'");
+        assertThat(run("pddl", "--out", dir.resolve("p").toString()).err()).contains("Missing required parameter: 'SCENARIO'");
+    }
+
     @Test
     void runMappingExitsZeroAndWritesReportsWhoseNumbersMatchTheRecord() throws Exception {
         Path out = dir.resolve("reports");

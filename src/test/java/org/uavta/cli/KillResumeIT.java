@@ -70,8 +70,13 @@ class KillResumeIT {
         }
 
         Path out = dir.resolve("resumed");
-        Process second = start("second", List.of("run", scenario.toString(), "--resume", journal.toString(), "--iterations", "300",
+        // odd seeds resume with the journal alone (it holds the scenario), even ones with the scenario file beside it
+        List<String> resume = new ArrayList<>(List.of("run", "--resume", journal.toString(), "--iterations", "300",
                 "--seed", Long.toString(seed), "--out", out.toString()));
+        if (seed % 2 == 0) {
+            resume.add(1, scenario.toString());
+        }
+        Process second = start("second", resume);
         assertThat(second.waitFor(180, TimeUnit.SECONDS)).as("the resumed run ends").isTrue();
         String log = Files.readString(dir.resolve("second.log"));
         assertThat(second.exitValue()).as("exit code of the resumed run:%n%s", log).isZero();

@@ -82,4 +82,17 @@ class AttritionScenarioIT {
                 .anyMatch(w -> w.startsWith("sent home")).anyMatch(w -> w.startsWith("landed")).anyMatch(w -> w.startsWith("rejoined"))
                 .anyMatch(w -> w.contains("handed over")).anyMatch(w -> w.startsWith("heard again"));
     }
+
+    /** The reports show it too: the timeline marks each fault on its UAV's row, the map where it happened. */
+    @Test
+    void theTimelineAndTheMapMarkTheFaults(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+        org.uavta.report.ReportWriter.write(dir, run.scenario(), run.record(), run.summary());
+        String timeline = java.nio.file.Files.readString(dir.resolve("timeline.svg"));
+        for (String mark : List.of(">link lost<", ">link back<", ">sent home<", ">landed<", ">rejoined<",
+                ">lost, T1 handed over (T1.track.h1)<")) {
+            assertThat(timeline).as("timeline mark %s", mark).contains(mark);
+        }
+        String map = java.nio.file.Files.readString(dir.resolve("map.svg"));
+        assertThat(map).contains(">UAV_1 lost 60 s<").contains(">UAV_3 landed ").contains(">UAV_1 rejoined 120 s<");
+    }
 }

@@ -97,4 +97,75 @@ class JournalResumeTest {
         assertThat(again).as("tasks done before the stop and again after").isZero();
         assertThat(resumed.replannings().get(0).reason()).startsWith("resumed from the journal");
     }
+
+    /** The journal alone is enough: it holds the scenario, and a run resumed into a new file can be resumed from that file alone. */
+    @Test
+    void theJournalAloneIsEnoughAndTheEnduranceLeftGoesOn() throws Exception {
+        Scenario s = TestScenarios.load("attrition");
+        Path j = dir.resolve("j.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(70_000))), w);
+        }
+        Journal.Read first = Journal.read(j);
+        assertThat(first.operation()).contains(s.source().orElseThrow());
+        Restoration r = Restoration.of(first);
+        assertThat(r.scenario().fleet()).isEqualTo(s.fleet());
+        assertThat(r.scenario().events()).isEqualTo(s.events());
+        // UAV_3 has 120 s of endurance from its registration at 0, journaled once a second up to 70 s
+        assertThat(r.endurance().get("UAV_3")).isBetween(120 - 70.0, 120 - 68.0);
+        Path j2 = dir.resolve("j2.jsonl");
+        try (Journal w = Journal.open(j2, 0, System::nanoTime)) {
+            ScenarioPlayer.resume(ScenarioPlayer.Options.virtual(new NativeBackend(), ControllerConfig.thesis(SolveLimits.iterations(300, 7))),
+                    first, w);
+        }
+        // stopped again? no: the second run went to the scenario's end; resume its journal once more from its own last entry
+        Journal.Read second = Journal.read(j2);
+        assertThat(second.operation()).isPresent();
+        assertThat(second.ofType("Resumed")).hasSize(1);
+        assertThat(second.entries().size()).isGreaterThan(first.entries().size());
+        Set<String> done = new HashSet<>();
+        second.ofType("TaskEnded").stream().filter(e -> e.path("outcome").asText().startsWith("DONE"))
+                .forEach(e -> assertThat(done.add(e.path("taskId").asText())).as("done once: %s", e).isTrue());
+        RunRecord again = ScenarioPlayer.resume(options(Optional.empty()), second, null);
+        RunAssert.assertThat(new RunResult(s, again)).everyPlanIsValid().booksAreStraight().everyMissionMetItsGoal();
+    }
+
+    @Test
+    void aJournalOfAnotherScenarioOrOfAnEarlierRunIsRefused() throws Exception {
+        Path j = dir.resolve("j.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(TestScenarios.load("attrition"), options(Optional.of(AbsoluteTime.ofMillis(20_000))), w);
+        }
+        Journal.Read read = Journal.read(j);
+        assertThatThrownBy(() -> ScenarioPlayer.resume(TestScenarios.load("tracking"), options(Optional.empty()), read, null))
+                .isInstanceOf(InvalidInputException.class).hasMessageContaining(j + ": $: the journal records a run of scenario \"attrition\"");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            assertThatThrownBy(() -> ScenarioPlayer.play(TestScenarios.load("attrition"), options(Optional.of(AbsoluteTime.ofMillis(9_000))), w))
+                    .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("holds the journal of an earlier run");
+        }
+        Path bare = dir.resolve("bare.jsonl");
+        Files.writeString(bare, "{\"type\":\"VehicleRegistered\",\"at\":0,\"vehicleId\":\"UAV_1\"}\n");
+        assertThatThrownBy(() -> Restoration.of(Journal.read(bare))).isInstanceOf(InvalidInputException.class)
+                .hasMessageContaining("holds no \"Operation\" entry");
+    }
+
+    /** A vehicle on its way home when the run stopped flies home and lands in the resumed run. */
+    @Test
+    void aVehicleOnItsWayHomeGoesOnHomeAfterTheRestart() throws Exception {
+        Scenario s = TestScenarios.load("attrition");
+        Path j = dir.resolve("j.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(107_000))), w);
+        }
+        Journal.Read before = Journal.read(j);
+        assertThat(before.ofType("VehicleSentHome")).as("UAV_3 sent home before the stop").isNotEmpty();
+        assertThat(before.ofType("VehicleLanded")).as("and not landed yet").isEmpty();
+        Restoration r = Restoration.of(before);
+        assertThat(r.homeward()).containsOnlyKeys("UAV_3");
+        RunRecord resumed = ScenarioPlayer.resume(options(Optional.empty()), before, null);
+        assertThat(resumed.events()).filteredOn(e -> e instanceof RunEvent.VehicleSentHome h && h.vehicleId().equals("UAV_3")
+                && h.why().endsWith("again after the restart")).hasSize(1);
+        assertThat(resumed.events()).filteredOn(e -> e instanceof RunEvent.VehicleLanded l && l.vehicleId().equals("UAV_3")).hasSize(1);
+        RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid().booksAreStraight().nothingPlannedForVehiclesOut();
+    }
 }

@@ -30,13 +30,15 @@ class ConsoleServerTest {
     static ConsoleServer guarded;
 
     @BeforeAll
-    static void start() {
+    static void start() throws Exception {
         ControllerConfig cc = new ControllerConfig(15, SolveLimits.iterations(300, 1), org.uavta.planning.Objective.THESIS,
                 org.uavta.planning.TravelModel.STRAIGHT_LINE, false, 40, 30, 1);
         op = new LiveOperation(TestScenarios.load("replan"), new NativeBackend(), cc, 20);
         local = new ConsoleServer(op, "127.0.0.1", 0, null);
         // another loopback address: not "this machine only" to the server, so the token is required
         guarded = new ConsoleServer(op, "127.0.0.2", 0, "0123456789abcdef0123");
+        // missions need the fleet in the air
+        ConsoleJournalTest.until(op, op.call(w -> w.scenario().spawnAt().millis()).join());
     }
 
     @AfterAll

@@ -1,0 +1,84 @@
+package org.uavta.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.Optional;
+
+import org.uavta.control.Journal;
+import org.uavta.scenario.InvalidInputException;
+import org.uavta.scenario.Restoration;
+import org.uavta.scenario.Scenario;
+
+/** What {@code run} and {@code serve} share of {@code --journal} and {@code --resume}: the scenario, fresh or restored. */
+final class JournalArgs {
+
+    /**
+     * How a run starts.
+     *
+     * @param scenario    the scenario (as played, for a resumed run)
+     * @param read        the journal read, null for a fresh run
+     * @param restoration the run restored from it, null for a fresh run
+     */
+    record Start(Scenario scenario, Journal.Read read, Restoration restoration) {
+    }
+
+    private JournalArgs() {
+    }
+
+    /**
+     * The scenario of {@code command} (or of the journal, when it resumes without one), the
+     * journal read and the run restored from it; empty after printing what is wrong.
+     */
+    static Optional<Start> start(ScenarioCommand command, TRepOption tRep, Path resume, Path journalFile, PrintWriter o, PrintWriter err)
+            throws IOException {
+        Journal.Read read = null;
+        if (resume != null) {
+            try {
+                read = Journal.read(resume);
+            } catch (NoSuchFileException e) {
+                err.println(resume + ": no such journal");
+                return Optional.empty();
+            } catch (IOException e) {
+                err.println(resume + ": cannot read the journal: " + e.getMessage());
+                return Optional.empty();
+            } catch (IllegalArgumentException e) {
+                err.println(e.getMessage());
+                return Optional.empty();
+            }
+        }
+        Scenario s = null;
+        if (command.scenarioFile != null || read == null) {
+            Optional<Scenario> loaded = command.scenario(tRep);
+            if (loaded.isEmpty()) {
+                return Optional.empty();
+            }
+            s = loaded.get();
+        } else if (!tRep.valid(err)) {
+            return Optional.empty();
+        }
+        if (journalFile != null && Files.isRegularFile(journalFile) && Files.size(journalFile) > 0
+                && (resume == null || !Files.isSameFile(journalFile, resume))) {
+            err.println("--journal: " + journalFile + " holds the journal of an earlier run: go on with it by --resume "
+                    + journalFile + ", or name a new file");
+            return Optional.empty();
+        }
+        if (read == null) {
+            return Optional.of(new Start(s, null, null));
+        }
+        Restoration r;
+        try {
+            r = Restoration.of(read, Optional.ofNullable(s));
+        } catch (InvalidInputException e) {
+            e.problems().forEach(err::println);
+            return Optional.empty();
+        }
+        o.println("resume: " + read.entries().size() + " entries of " + resume + " up to "
+                + String.format(Locale.ROOT, "%.1f s", read.lastMillis() / 1000.0)
+                + (read.cutLine() > 0 ? "; line " + read.cutLine() + " was cut short (a crash mid-write) and is skipped" : ""));
+        return Optional.of(new Start(r.scenario(), read, r));
+    }
+}

@@ -1,0 +1,313 @@
+package org.uavta.scenario;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.function.Consumer;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.uavta.control.Controller;
+import org.uavta.control.ControllerConfig;
+import org.uavta.control.Journal;
+import org.uavta.control.RunEvent;
+import org.uavta.control.RunRecorder;
+import org.uavta.control.Simulator;
+import org.uavta.control.TaskOutcome;
+import org.uavta.decompose.StandardDecomposer;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Task;
+import org.uavta.model.TaskState;
+import org.uavta.model.TrackTask;
+import org.uavta.planning.Planner;
+
+/**
+ * An operation as its journal says it was when it stopped (a crash, a kill): the restart of the
+ * controller. The journal alone is enough: its {@code Operation} entry holds the scenario flown
+ * and its {@code Command} entries what the operator did beside it.
+ *
+ * <p>{@link #of} rebuilds the operation model at the journal's last entry: the missions, ends
+ * and zones up to then; the tasks done, missed or dropped by then stay so, with their times and
+ * vehicles (a task done before its mission was ended stays done); hand-overs made again with the
+ * same task ids; the vehicles' last positions and endurance left; who tracks what; who is out.
+ * {@link #controller} then builds a controller on it for any {@link Simulator} and replans from
+ * where the vehicles are; {@link #later} are the scenario's events still to play.
+ *
+ * @param scenario    the scenario as played: its events and the operator's commands from the journal
+ * @param at          when the run stopped (the journal's last entry), where the restored run goes on
+ * @param model       the operation model at {@code at}
+ * @param positions   each vehicle's last journaled position
+ * @param endurance   each vehicle's last journaled endurance left, s (none for a journal that has none)
+ * @param outcomes    how each task that ended had ended (the journal's {@code TaskEnded} entries)
+ * @param trackers    vehicle id to the tracking mission it holds and the target's last known place
+ * @param out         the vehicles out of the operation at {@code at} (lost, landed), with why
+ * @param homeward    the vehicles on their way home at {@code at} (sent home, not landed yet), with why: sent home again
+ * @param missionEnds the journal's {@code MissionEnded} entries
+ */
+public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel model, Map<String, Point> positions,
+                          Map<String, Double> endurance, List<JsonNode> outcomes, Map<String, Map.Entry<String, Point>> trackers,
+                          Map<String, String> out, Map<String, String> homeward, List<JsonNode> missionEnds) {
+
+    /**
+     * The restoration of the run a journal records, from the journal alone.
+     *
+     * @throws InvalidInputException naming the journal: it has no {@code Operation} entry (a journal of
+     *                               a scenario made in code), or its entries do not fit the scenario
+     */
+    public static Restoration of(Journal.Read read) throws InvalidInputException {
+        return of(read, Optional.empty());
+    }
+
+    /**
+     * The restoration of the run of {@code given} (or, if empty, of the scenario the journal
+     * holds) that {@code read} records.
+     *
+     * @throws InvalidInputException naming the journal: it records another scenario than {@code given},
+     *                               or names a task or vehicle the scenario does not have
+     */
+    public static Restoration of(Journal.Read read, Optional<Scenario> given) throws InvalidInputException {
+        String name = read.file().toString();
+        Scenario s = asPlayed(read, given);
+        AbsoluteTime t = AbsoluteTime.ofMillis(Math.max(read.lastMillis(), s.spawnAt().millis()));
+        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
+        try {
+            return rebuild(s, read, model, t);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException(List.of(new InputProblem(name, "$", e.getMessage())));
+        }
+    }
+
+    /**
+     * The scenario as it was played: the journal's own (or {@code given}, which must be the
+     * same), with the operator's commands of the journal among its events.
+     */
+    static Scenario asPlayed(Journal.Read read, Optional<Scenario> given) throws InvalidInputException {
+        String name = read.file().toString();
+        Optional<JsonNode> recorded = read.operation();
+        List<JsonNode> commands = read.ofType("Command");
+        if (recorded.isEmpty() && given.isEmpty()) {
+            throw new InvalidInputException(List.of(new InputProblem(name, "$", "the journal holds no \"Operation\" entry"
+                    + " (the scenario flown): give the scenario it is of")));
+        }
+        if (recorded.isPresent() && given.isPresent() && given.get().source().isPresent()
+                && !recorded.get().equals(given.get().source().get())) {
+            throw new InvalidInputException(List.of(new InputProblem(name, "$", "the journal records a run of scenario \""
+                    + recorded.get().path("name").asText() + "\" as it was when that run started, not the scenario \"" + given.get().name()
+                    + "\" given (or it was changed since): resume with the journal alone")));
+        }
+        if (recorded.isEmpty() && commands.isEmpty()) {
+            return given.get();
+        }
+        JsonNode base = recorded.or(() -> given.get().source()).orElseThrow(() -> new InvalidInputException(List.of(new InputProblem(name,
+                "$", "the journal holds operator commands, but the scenario given was made in code: its events cannot take them"))));
+        if (commands.isEmpty() && given.isPresent() && given.get().source().isPresent()) {
+            return given.get();
+        }
+        ObjectNode tree = (ObjectNode) base.deepCopy();
+        ArrayNode events = tree.withArray("events");
+        commands.forEach(c -> events.add(c.get("event")));
+        LoadResult<Scenario> r = ScenarioLoader.read(name + " (its scenario and commands)", tree, null);
+        if (r instanceof LoadResult.Rejected<Scenario> rej) {
+            throw new InvalidInputException(rej.problems());
+        }
+        return ((LoadResult.Loaded<Scenario>) r).value();
+    }
+
+    /** The scenario's events after the restart, still to play. */
+    public List<ScenarioEvent> later() {
+        return scenario.events().stream().filter(e -> e.at().isAfter(at)).toList();
+    }
+
+    /**
+     * A controller that goes on with the operation on {@code sim}: it takes over the rebuilt
+     * model, the records of what was done go into {@code recorder} (with their events and the
+     * tracks flown), the vehicles that tracked track again, those that were out are out again,
+     * those on their way home are sent home again, and a replanning starts at the next tick.
+     * What happens from then on goes to {@code journal} (null for none) after its
+     * {@code Resumed} entry; a journal other than the one read first gets the entries read, so
+     * that it can be resumed from alone.
+     *
+     * @param connect connects the simulator to the controller (its listener) and registers every
+     *                vehicle of the fleet where it is now, with the endurance it has left
+     */
+    public Controller controller(Simulator sim, Planner planner, ControllerConfig config, RunRecorder recorder, Journal journal,
+                                 Journal.Read read, Consumer<Controller> connect) {
+        Controller controller = new Controller(model, planner, config, recorder);
+        controller.attach(sim);
+        // the reserve stays a share of the endurance at take-off (the fleet's, or a rejoin's)
+        scenario.fleet().forEach(f -> controller.setFullEndurance(f.id(), f.vehicle().tRem()));
+        scenario.events().stream().filter(e -> !e.at().isAfter(at) && e instanceof ScenarioEvent.Rejoin)
+                .map(e -> ((ScenarioEvent.Rejoin) e).vehicle()).forEach(v -> controller.setFullEndurance(v.id(), v.tRem()));
+        connect.accept(controller);
+        scenario.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
+        sim.setNoFlyZones(model.zones());
+        controller.adopt(trackers, "resumed from the journal at " + at);
+        outcomes.forEach(e -> {
+            String id = e.path("taskId").asText();
+            TaskOutcome how = TaskOutcome.valueOf(e.path("outcome").asText());
+            AbsoluteTime when = AbsoluteTime.ofMillis(e.path("at").asLong());
+            String v = e.path("vehicleId").asText();
+            if (how == TaskOutcome.DONE || how == TaskOutcome.DONE_LATE) {
+                recorder.started(id, when);
+                recorder.completed(id, v, when, how, e.path("why").asText());
+                recorder.event(new RunEvent.TaskStarted(when, id, v));
+                recorder.event(new RunEvent.TaskCompleted(when, id, v, how == TaskOutcome.DONE_LATE));
+            } else {
+                recorder.ended(id, how, when, e.path("why").asText());
+                if (how == TaskOutcome.MISSED) {
+                    recorder.event(new RunEvent.TasksMissed(when, List.of(id), e.path("why").asText()));
+                }
+            }
+        });
+        // the tracks flown before the restart, as the journal saw them once a second
+        for (JsonNode p : read.ofType("Position")) {
+            AbsoluteTime when = AbsoluteTime.ofMillis(p.path("at").asLong());
+            p.path("vehicles").properties().forEach(f -> recorder.sample(f.getKey(), when,
+                    Point.of(f.getValue().get(0).asDouble(), f.getValue().get(1).asDouble())));
+        }
+        for (JsonNode e : missionEnds) {
+            List<String> dropped = new ArrayList<>();
+            e.path("droppedTaskIds").forEach(x -> dropped.add(x.asText()));
+            recorder.event(new RunEvent.MissionEnded(AbsoluteTime.ofMillis(e.path("at").asLong()), e.path("missionId").asText(), dropped));
+        }
+        if (journal != null) {
+            if (!journal.writesTo(read.file())) {
+                journal.copy(read.entries());
+            }
+            recorder.journal(journal);
+            journal.resumed(at, read.file().toString());
+        }
+        out.forEach(controller::outBeforeRestart);
+        homeward.forEach((v, why) -> controller.sendHome(v, why + ", again after the restart"));
+        return controller;
+    }
+
+    /**
+     * Builds {@code model} as it was at {@code t}: the scenario's missions, ends and zones up to
+     * then and, in time order between them, the journal's task endings and hand-overs.
+     */
+    private static Restoration rebuild(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
+        model.advanceTo(s.spawnAt().isAfter(t) ? t : s.spawnAt());
+        s.fleet().forEach(f -> {
+            model.putVehicle(f.vehicle());
+            model.setHome(f.id(), f.home());
+        });
+        List<ScenarioEvent> played = s.events().stream().filter(e -> !e.at().isAfter(t)).toList();
+        List<JsonNode> journal = read.entries().stream()
+                .filter(e -> List.of("TaskEnded", "TrackingHandedOver").contains(e.path("type").asText())).toList();
+        Map<String, JsonNode> ended = new LinkedHashMap<>();
+        int k = 0;
+        for (int i = 0; i <= played.size(); i++) {
+            long until = i < played.size() ? played.get(i).at().millis() : Long.MAX_VALUE;
+            for (; k < journal.size() && journal.get(k).path("at").asLong() <= until; k++) {
+                apply(s, journal.get(k), model, ended);
+            }
+            if (i < played.size()) {
+                ScenarioEvent e = played.get(i);
+                if (e.at().isAfter(model.now())) {
+                    model.advanceTo(e.at());
+                }
+                ScenarioModels.apply(model, e);
+            }
+        }
+        if (t.isAfter(model.now())) {
+            model.advanceTo(t);
+        }
+        Map<String, Point> positions = new LinkedHashMap<>();
+        Map<String, Double> endurance = new LinkedHashMap<>();
+        for (JsonNode p : read.ofType("Position")) {
+            p.path("vehicles").properties().forEach(f -> {
+                positions.put(f.getKey(), Point.of(f.getValue().get(0).asDouble(), f.getValue().get(1).asDouble()));
+                if (f.getValue().size() > 2) {
+                    endurance.put(f.getKey(), f.getValue().get(2).asDouble());
+                }
+            });
+        }
+        Map<String, Map.Entry<String, Point>> trackers = new LinkedHashMap<>();
+        Map<String, String> out = new LinkedHashMap<>();
+        Map<String, String> homeward = new LinkedHashMap<>();
+        for (JsonNode e : read.entries()) {
+            String v = e.path("vehicleId").asText();
+            switch (e.path("type").asText()) {
+                case "TrackingStarted" -> {
+                    String mission = e.path("missionId").asText();
+                    Point where = model.tasksOf(mission).stream().filter(x -> x instanceof TrackTask).map(Task::start)
+                            .reduce((a, b) -> b).orElse(positions.getOrDefault(v, Point.of(0, 0)));
+                    trackers.put(v, Map.entry(mission, where));
+                }
+                case "TrackingHandedOver" -> trackers.remove(e.path("fromVehicle").asText());
+                case "MissionEnded" -> trackers.values().removeIf(m -> m.getKey().equals(e.path("missionId").asText()));
+                case "VehicleLost" -> {
+                    // one whose link was down is heard again after the restart, or taken out again by its silence
+                    if (!e.path("why").asText().startsWith("link lost")) {
+                        out.put(v, "out before the restart: " + e.path("why").asText());
+                        homeward.remove(v);
+                    }
+                    trackers.remove(v);
+                }
+                case "VehicleSentHome" -> {
+                    homeward.put(v, e.path("why").asText());
+                    trackers.remove(v);
+                }
+                case "VehicleLanded" -> {
+                    homeward.remove(v);
+                    out.put(v, "out before the restart: landed at home");
+                }
+                case "VehicleRejoined", "LinkRestored" -> {
+                    out.remove(v);
+                    homeward.remove(v);
+                }
+                default -> {
+                }
+            }
+        }
+        for (String v : concat(out.keySet(), homeward.keySet())) {
+            if (s.fleet().stream().noneMatch(f -> f.id().equals(v))) {
+                throw new IllegalArgumentException("the journal names vehicle " + v + ", which is not in the fleet of " + s.name());
+            }
+        }
+        return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
+                read.ofType("MissionEnded"));
+    }
+
+    private static List<String> concat(java.util.Collection<String> a, java.util.Collection<String> b) {
+        List<String> all = new ArrayList<>(a);
+        all.addAll(b);
+        return all;
+    }
+
+    /** One journal entry applied to the model: a task's end, or the track task a hand-over made. */
+    private static void apply(Scenario s, JsonNode e, OperationModel model, Map<String, JsonNode> ended) {
+        if (e.path("type").asText().equals("TrackingHandedOver")) {
+            String mission = e.path("missionId").asText();
+            Task last = model.tasksOf(mission).stream().filter(k -> k instanceof TrackTask).reduce((a, b) -> b)
+                    .orElseThrow(() -> new IllegalArgumentException("the journal hands over a tracking of " + mission
+                            + ", which the scenario " + s.name() + " has no track task of"));
+            Task fresh = model.handOverTracking(last.id(), last.start());
+            if (!fresh.id().equals(e.path("newTaskId").asText())) {
+                throw new IllegalArgumentException("the journal's hand-over made task " + e.path("newTaskId").asText()
+                        + "; made again it is " + fresh.id());
+            }
+            return;
+        }
+        String id = e.path("taskId").asText();
+        if (e.path("outcome").asText().equals(TaskOutcome.LEFT_OUT.name())) {
+            // left out when a run stopped (its end, --until): open again in the run that goes on
+            return;
+        }
+        Task task = model.task(id).orElseThrow(() -> new IllegalArgumentException("the journal names task " + id
+                + ", which the scenario " + s.name() + " does not make by then: a journal of another run?"));
+        ended.putIfAbsent(id, e);
+        TaskOutcome how = TaskOutcome.valueOf(e.path("outcome").asText());
+        if (task.isOpen() && (how == TaskOutcome.DONE || how == TaskOutcome.DONE_LATE)) {
+            model.setState(id, TaskState.COMPLETED);
+        } else if (task.isOpen() && how == TaskOutcome.MISSED) {
+            model.dropTasks(List.of(id));
+        }
+    }
+}
