@@ -43,6 +43,23 @@ class ScenarioLoaderTest {
         assertThat(((ScenarioEvent.AddMission) mapping.events().get(0)).mission()).isInstanceOf(MappingMission.class);
     }
 
+    /** A scenario's source holds its type file in place, and reads back to the same scenario with no file beside it. */
+    @Test
+    void uavTypesWrittenInPlaceReadLikeTheirFile() throws IOException {
+        Scenario payload = TestScenarios.load("payload");
+        com.fasterxml.jackson.databind.JsonNode source = payload.source().orElseThrow();
+        assertThat(source.get("uavTypes").isObject()).isTrue();
+        Scenario again = ((LoadResult.Loaded<Scenario>) ScenarioLoader.read("copy", source, null)).value();
+        assertThat(again.fleet()).isEqualTo(payload.fleet());
+        assertThat(again.events()).isEqualTo(payload.events());
+        Path bad = write("bad-types.json", """
+                {"name": "x", "spawnAt": 5000, "uavTypes": {"types": {"odd": {"vMin": 5, "vOpt": -1, "vMax": 10, "endurance": 100,
+                 "sensor": {"kind": "camera"}}}},
+                 "fleet": [{"id": "UAV_1", "type": "odd", "position": [0, 0]}], "events": []}
+                """);
+        assertThat(problems(ScenarioLoader.load(bad))).anyMatch(m -> m.startsWith(bad + ": $.uavTypes.types.odd.vOpt: "));
+    }
+
     @Test
     void threeMistakesGiveThreeMessagesWithFilePathAndValue() throws IOException {
         Path p = write("x.json", """
