@@ -29,6 +29,25 @@ final class JournalArgs {
     private JournalArgs() {
     }
 
+    /** A fresh run of a scenario already loaded (empty: not loaded), journaled to {@code journalFile} (null: none). */
+    static Optional<Start> fresh(Optional<Scenario> s, Path journalFile, PrintWriter err) throws IOException {
+        if (s.isEmpty() || !newJournal(journalFile, null, err)) {
+            return Optional.empty();
+        }
+        return Optional.of(new Start(s.get(), null, null));
+    }
+
+    /** Whether {@code journalFile} may take a journal: none named, a new or empty file, or the journal resumed. */
+    private static boolean newJournal(Path journalFile, Path resume, PrintWriter err) throws IOException {
+        if (journalFile != null && Files.isRegularFile(journalFile) && Files.size(journalFile) > 0
+                && (resume == null || !Files.isSameFile(journalFile, resume))) {
+            err.println("--journal: " + journalFile + " holds the journal of an earlier run: go on with it by --resume "
+                    + journalFile + ", or name a new file");
+            return false;
+        }
+        return true;
+    }
+
     /**
      * The scenario of {@code command} (or of the journal, when it resumes without one), the
      * journal read and the run restored from it; empty after printing what is wrong.
@@ -60,10 +79,7 @@ final class JournalArgs {
         } else if (!tRep.valid(err)) {
             return Optional.empty();
         }
-        if (journalFile != null && Files.isRegularFile(journalFile) && Files.size(journalFile) > 0
-                && (resume == null || !Files.isSameFile(journalFile, resume))) {
-            err.println("--journal: " + journalFile + " holds the journal of an earlier run: go on with it by --resume "
-                    + journalFile + ", or name a new file");
+        if (!newJournal(journalFile, resume, err)) {
             return Optional.empty();
         }
         if (read == null) {

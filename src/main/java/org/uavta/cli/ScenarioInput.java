@@ -17,7 +17,15 @@ final class ScenarioInput {
 
     /** The scenario, or empty after printing its problems to {@code err}. */
     static Optional<Scenario> load(Path file, PrintWriter err) {
-        LoadResult<Scenario> r = ScenarioLoader.load(file);
+        return loaded(file, ScenarioLoader.load(file), err);
+    }
+
+    /** The empty operation of a fleet file, or empty after printing its problems to {@code err}. */
+    static Optional<Scenario> loadFleet(Path file, PrintWriter err) {
+        return loaded(file, ScenarioLoader.loadFleet(file), err);
+    }
+
+    private static Optional<Scenario> loaded(Path file, LoadResult<Scenario> r, PrintWriter err) {
         if (r instanceof LoadResult.Loaded<Scenario> l) {
             return Optional.of(l.value());
         }

@@ -38,6 +38,13 @@ final class ServeCommand extends ScenarioCommand {
     @Option(names = "--speed", paramLabel = "N", description = "simulated seconds per wall-clock second (default: 1)")
     double speed = 1;
 
+    @Option(names = "--tiles", paramLabel = "URL", description = {"the map's background tiles for a scenario with an origin: a URL template with {z}, {x}, {y},",
+            "fetched by the browser (default: OpenStreetMap's, " + org.uavta.serve.Tiles.OSM + "); none: no map"})
+    String tiles = org.uavta.serve.Tiles.OSM;
+
+    @Option(names = "--fleet", paramLabel = "FILE", description = "serve an empty operation of this fleet instead of a SCENARIO: a scenario without events (its fleet, and its world, origin, uavTypes... if any)")
+    java.nio.file.Path fleetFile;
+
     @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines) to FILE, a new file")
     java.nio.file.Path journalFile;
 
@@ -63,11 +70,26 @@ final class ServeCommand extends ScenarioCommand {
             err.println("--token: a token of at least 16 characters, got " + token.length());
             return Main.EXIT_BAD_INPUT;
         }
+        String tileUrl = tiles.equals("none") ? null : tiles;
+        if (tileUrl != null) {
+            try {
+                org.uavta.serve.Tiles.checkTemplate(tileUrl);
+            } catch (IllegalArgumentException e) {
+                err.println("--tiles: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+        }
         if (fsyncMillis < 0) {
             err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
         }
-        Optional<JournalArgs.Start> start = JournalArgs.start(this, tRep, resume, journalFile, o, err);
+        if (fleetFile != null && (scenarioFile != null || resume != null)) {
+            err.println("--fleet: an empty operation of a fleet, or a SCENARIO, or --resume: one of them");
+            return Main.EXIT_BAD_INPUT;
+        }
+        Optional<JournalArgs.Start> start = fleetFile != null
+                ? JournalArgs.fresh(ScenarioInput.loadFleet(fleetFile, err), journalFile, err)
+                : JournalArgs.start(this, tRep, resume, journalFile, o, err);
         if (start.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
@@ -93,7 +115,7 @@ final class ServeCommand extends ScenarioCommand {
                      : new LiveOperation(st.restoration(), st.read(), sel.backend(), cc, speed, journal)) {
             ConsoleServer server;
             try {
-                server = new ConsoleServer(op, host, port, token);
+                server = new ConsoleServer(op, host, port, token, tileUrl);
             } catch (RuntimeException e) {
                 err.println("--host " + host + " --port " + port + ": cannot serve there: " + e.getMessage());
                 return Main.EXIT_BAD_INPUT;

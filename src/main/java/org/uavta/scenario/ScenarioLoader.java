@@ -59,6 +59,37 @@ public final class ScenarioLoader {
     }
 
     /**
+     * Reads a fleet file: an empty operation, to which an operator adds missions live. It is a
+     * scenario without its events: {@code fleet} and, as in a scenario, {@code uavTypes},
+     * {@code world}, {@code origin}, {@code crs}, {@code constants}, {@code noFlyZones},
+     * {@code description}; {@code name} defaults to the file's name and {@code spawnAt} to 0.
+     */
+    public static LoadResult<Scenario> loadFleet(Path file) {
+        String name = file.toString();
+        Json.Tree tree = Json.readTree(file);
+        if (tree.node() == null) {
+            return new LoadResult.Rejected<>(tree.problems());
+        }
+        if (!tree.node().isObject()) {
+            return new LoadResult.Rejected<>(List.of(new InputProblem(name, "$", "expected an object with \"fleet\", got "
+                    + JsonInput.show(tree.node()))));
+        }
+        if (tree.node().has("events")) {
+            return new LoadResult.Rejected<>(List.of(new InputProblem(name, "$.events",
+                    "a fleet file has no events (a scenario has: serve it as SCENARIO)")));
+        }
+        com.fasterxml.jackson.databind.node.ObjectNode n = (com.fasterxml.jackson.databind.node.ObjectNode) tree.node().deepCopy();
+        if (!n.has("name")) {
+            n.put("name", file.getFileName().toString().replaceFirst("\\.json$", ""));
+        }
+        if (!n.has("spawnAt")) {
+            n.put("spawnAt", 0);
+        }
+        n.putArray("events");
+        return read(name, n, file.toAbsolutePath().getParent());
+    }
+
+    /**
      * Reads a scenario from a JSON tree.
      *
      * @param file   the file name used in messages

@@ -41,7 +41,7 @@ import org.uavta.scenario.ScenarioLoader;
  * Request bodies are limited to {@link #MAX_BODY} bytes. Nothing a client sends reaches a shell
  * or a file path: bodies are JSON read by the scenario reader, ids are looked up.
  *
- * <p>Routes (docs/api.md): {@code GET /api/world}, {@code /api/fleet}, {@code /api/missions}, {@code /api/tasks},
+ * <p>Routes (docs/api.md): {@code GET /api/world}, {@code /api/tiles}, {@code /api/fleet}, {@code /api/missions}, {@code /api/tasks},
  * {@code /api/plan}, {@code /api/zones}, {@code /api/events} (server-sent events: the run's events
  * as they happen and the vehicles' positions at {@link #STREAM_HZ} Hz); {@code POST /api/missions}
  * (a mission as in a scenario's {@code add}; {@code ?priority=}), {@code DELETE /api/missions/{id}},
@@ -61,6 +61,7 @@ public final class ConsoleServer implements AutoCloseable {
     static final long CALL_TIMEOUT_MS = 10_000;
 
     private final LiveOperation op;
+    private final String tiles;
     private final Javalin app;
     private final String token;
     private final boolean local;
@@ -80,7 +81,20 @@ public final class ConsoleServer implements AutoCloseable {
      * @param token the token required off this machine (null: a fresh random one)
      */
     public ConsoleServer(LiveOperation op, String host, int port, String token) {
+        this(op, host, port, token, Tiles.OSM);
+    }
+
+    /**
+     * Starts serving, with the map's background tiles from {@code tiles} (a URL template with
+     * {@code {z}}, {@code {x}}, {@code {y}}; null: none) when the scenario has a geographic origin.
+     *
+     * @param host  the address to bind (127.0.0.1 for this machine only)
+     * @param port  the port (0: any free one)
+     * @param token the token required off this machine (null: a fresh random one)
+     */
+    public ConsoleServer(LiveOperation op, String host, int port, String token, String tiles) {
         this.op = Objects.requireNonNull(op, "op");
+        this.tiles = tiles == null ? null : Tiles.checkTemplate(tiles);
         this.local = host.equals("127.0.0.1") || host.equals("localhost") || host.equals("::1");
         this.token = token != null ? token : HexFormat.of().formatHex(new SecureRandom().generateSeed(16));
         op.listen(e -> pendingEvents.add(event(e)));
@@ -97,9 +111,26 @@ public final class ConsoleServer implements AutoCloseable {
                 n.put("now", w.sim().now().millis());
                 n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
                 n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
+                w.scenario().origin().ifPresent(o -> {
+                    n.putObject("origin").put("lat", o.latitude()).put("lon", o.longitude());
+                    if (tiles != null) {
+                        n.putObject("tiles").put("attribution", tiles.equals(Tiles.OSM) ? Tiles.OSM_ATTRIBUTION : "map tiles: "
+                                + tiles.replaceAll("^(https?://[^/]+).*$", "$1"));
+                    }
+                });
                 return n;
             })));
             config.routes.get("/api/fleet", ctx -> ctx.json(call(w -> fleet(w))));
+            config.routes.get("/api/tiles", ctx -> ctx.json(call(w -> {
+                ArrayNode out = JSON.createArrayNode();
+                if (tiles != null && w.scenario().origin().isPresent()) {
+                    for (Tiles.Tile t : Tiles.covering(w.scenario().world(), w.scenario().origin().get(), tiles)) {
+                        out.addObject().put("url", t.url()).put("z", t.z()).put("x", t.x()).put("y", t.y())
+                                .put("west", t.nw().x()).put("north", t.nw().y()).put("east", t.se().x()).put("south", t.se().y());
+                    }
+                }
+                return out;
+            })));
             config.routes.get("/api/missions", ctx -> ctx.json(call(w -> missions(w.model()))));
             config.routes.get("/api/tasks", ctx -> ctx.json(call(w -> tasks(w.model()))));
             config.routes.get("/api/zones", ctx -> ctx.json(call(w -> zones(w.model()))));

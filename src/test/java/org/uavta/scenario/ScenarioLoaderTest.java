@@ -43,6 +43,25 @@ class ScenarioLoaderTest {
         assertThat(((ScenarioEvent.AddMission) mapping.events().get(0)).mission()).isInstanceOf(MappingMission.class);
     }
 
+    /** A fleet file is an empty operation: the fleet and its world, no events; events in one are refused. */
+    @Test
+    void aFleetFileIsAnEmptyOperation() throws IOException {
+        Scenario s = ((LoadResult.Loaded<Scenario>) ScenarioLoader.loadFleet(TestScenarios.root().resolve("config/fleet.json"))).value();
+        assertThat(s.name()).isEqualTo("fleet");
+        assertThat(s.fleet()).hasSize(4);
+        assertThat(s.events()).isEmpty();
+        assertThat(s.spawnAt().millis()).isZero();
+        assertThat(s.origin()).isPresent();
+        Path bad = write("with-events.json", """
+                {"fleet": [{"id": "UAV_1", "type": "fast", "position": [0, 0]}], "events": []}
+                """);
+        assertThat(problems(ScenarioLoader.loadFleet(bad))).containsExactly(bad + ": $.events: a fleet file has no events (a scenario has: serve it as SCENARIO)");
+        Path wrong = write("wrong.json", """
+                {"fleet": [{"id": "UAV_1", "type": "jet", "position": [0, 0]}]}
+                """);
+        assertThat(problems(ScenarioLoader.loadFleet(wrong))).anyMatch(m -> m.startsWith(wrong + ": $.fleet[0].type: "));
+    }
+
     /** A scenario's source holds its type file in place, and reads back to the same scenario with no file beside it. */
     @Test
     void uavTypesWrittenInPlaceReadLikeTheirFile() throws IOException {

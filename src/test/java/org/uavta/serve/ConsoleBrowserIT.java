@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.Optional;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -24,6 +25,8 @@ import org.uavta.TestScenarios;
 import org.uavta.control.ControllerConfig;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.lns.NativeBackend;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
 
 /**
  * The console's page in a real headless Chromium: it shows the fleet, an operator draws a
@@ -39,66 +42,186 @@ class ConsoleBrowserIT {
 
     @Test
     void anOperatorDrawsAMappingAreaSeesItPlannedAndEndsIt() throws Exception {
-        if (!Files.isExecutable(CHROMIUM) || !Files.isExecutable(DRIVER)) {
-            if (System.getenv("CI") != null) {
-                throw new AssertionError("chromium and chromium-driver are not installed: .ci/run must install them");
+        browse(TestScenarios.load("mapping"), null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
+            wait.until(b -> b.findElements(By.cssSelector("circle[data-vehicle]")).size() == 3);
+            // the scenario's own mission M1 comes at 6 s: end it, so that the drawn one is what the UAVs fly
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
+            endMission(browser, "M1");
+            shot(browser, "console-fleet.png");
+            WebElement map = browser.findElement(By.id("map"));
+            // drag a rectangle in the map's upper left quarter
+            int w = map.getSize().getWidth();
+            int h = map.getSize().getHeight();
+            new Actions(browser).moveToElement(map, -w / 4, -h / 4).clickAndHold().moveByOffset(w / 8, h / 8).release().perform();
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M2"));
+            assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
+            // a replanning gives the new strips to the UAVs: the plan holds M2's tasks, drawn on the map
+            wait.until(b -> plan(base).toString().contains("\"M2."));
+            wait.until(b -> !b.findElements(By.cssSelector("#plan line")).isEmpty());
+            wait.until(b -> !b.findElements(By.cssSelector("#timeline rect")).isEmpty());
+            shot(browser, "console-planned.png");
+            // a measurement over a polygon clicked corner by corner
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("measurement");
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("shape"))).selectByValue("poly");
+            int[][] corners = {{w / 10, -h / 10}, {w / 4, -h / 10}, {w / 4, h / 10}, {w / 6, h / 6}};
+            for (int[] c : corners) {
+                new Actions(browser).moveToElement(map, c[0], c[1]).click().perform();
             }
-            Assumptions.abort("chromium and chromium-driver not installed (apt-get install chromium chromium-driver)");
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("ME1"));
+            assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("mapping");
+            endMission(browser, "ME1");
+            endMission(browser, "M2");
+            wait.until(b -> !b.findElement(By.id("missionList")).getText().contains("M2"));
+            // a bad mission's errors come back beside the form
+            browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
+            browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("-1");
+            new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(40, 40).release().perform();
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("errors")).getText().contains("$.rez"));
+        });
+    }
+
+    /**
+     * The thesis' replan experiment by hand: the patrol of scenarios/replan.json flies, and the
+     * operator adds the tracking T1 by clicking its target on the map (where the scenario puts it,
+     * with its speeds and 40 s to reach it): a replanning gives it to a UAV, which reaches the
+     * target and tracks it.
+     */
+    @Test
+    void theReplanExperimentByHandAddsTheTrackingByAClick() throws Exception {
+        Scenario replan = TestScenarios.load("replan");
+        Scenario patrolOnly = new Scenario(replan.name(), replan.description(), replan.world(), replan.constants(), replan.spawnAt(),
+                replan.fleet(), replan.events().stream().filter(e -> !(e instanceof ScenarioEvent.AddMission a
+                        && a.mission().id().equals("T1"))).toList(), Optional.empty(), replan.origin());
+        browse(patrolOnly, null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("P1"));
+            wait.until(b -> plan(base).toString().contains("\"P1."));
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("tracking");
+            // as the thesis' T1: 15 m/s, to be reached within 40 s
+            for (String[] f : new String[][]{{"vMin", "15"}, {"vMax", "15"}, {"deadline in s", "40"}}) {
+                WebElement in = browser.findElement(By.cssSelector("#fields input[data-name='" + f[0] + "']"));
+                in.clear();
+                in.sendKeys(f[1]);
+            }
+            click(browser, 300, -200);
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("tracking"));
+            assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
+            JsonNode missions = get(base, "/api/missions");
+            JsonNode tracking = null;
+            for (JsonNode m : missions) {
+                if (m.path("kind").asText().equals("tracking")) {
+                    tracking = m;
+                }
+            }
+            assertThat(tracking).isNotNull();
+            // the click lands within a pixel or two of the target
+            assertThat(tracking.path("geometry").get(0).get(0).asDouble()).isCloseTo(300, org.assertj.core.data.Offset.offset(8.0));
+            assertThat(tracking.path("geometry").get(0).get(1).asDouble()).isCloseTo(-200, org.assertj.core.data.Offset.offset(8.0));
+            String id = tracking.path("id").asText();
+            wait.until(b -> b.findElement(By.id("replans")).getText().lines().count() >= 2);
+            try {
+                wait.until(b -> b.findElement(By.id("fleetList")).getText().contains("tracking " + id));
+            } catch (org.openqa.selenium.TimeoutException e) {
+                shot(browser, "console-replan-by-hand-failed.png");
+                throw new AssertionError("no UAV tracks " + id + ": fleet " + get(base, "/api/fleet") + ", replannings "
+                        + get(base, "/api/replannings") + ", tasks " + get(base, "/api/tasks"), e);
+            }
+            shot(browser, "console-replan-by-hand.png");
+        });
+    }
+
+    /** A scenario placed on the Earth shows its map: the page draws the tiles (from a tile server on this machine) and their attribution. */
+    @Test
+    void aScenarioOnTheEarthShowsItsMapTiles() throws Exception {
+        java.util.concurrent.atomic.AtomicInteger served = new java.util.concurrent.atomic.AtomicInteger();
+        com.sun.net.httpserver.HttpServer tiles = com.sun.net.httpserver.HttpServer.create(
+                new java.net.InetSocketAddress("127.0.0.1", 0), 0);
+        byte[] png = tilePng();
+        tiles.createContext("/t/", ex -> {
+            served.incrementAndGet();
+            ex.getResponseHeaders().add("Content-Type", "image/png");
+            ex.sendResponseHeaders(200, png.length);
+            try (var out = ex.getResponseBody()) {
+                out.write(png);
+            }
+        });
+        tiles.start();
+        try {
+            String template = "http://127.0.0.1:" + tiles.getAddress().getPort() + "/t/{z}/{x}/{y}.png";
+            browse(TestScenarios.load("prague"), template, (browser, base) -> {
+                WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
+                wait.until(b -> !b.findElements(By.cssSelector("#tiles image")).isEmpty());
+                int drawn = browser.findElements(By.cssSelector("#tiles image")).size();
+                assertThat(drawn).isEqualTo(get(base, "/api/tiles").size());
+                wait.until(b -> served.get() >= drawn);
+                assertThat(browser.findElement(By.id("attribution")).getText()).startsWith("map tiles: http://127.0.0.1:");
+                shot(browser, "console-tiles.png");
+            });
+        } finally {
+            tiles.stop(0);
         }
+    }
+
+    /** Runs {@code body} against a live operation of {@code s} and its console (tiles from {@code tiles}, null: none) in headless Chromium. */
+    private static void browse(Scenario s, String tiles, BrowserBody body) throws Exception {
+        requireChromium();
         ControllerConfig cc = new ControllerConfig(15, SolveLimits.iterations(300, 1), org.uavta.planning.Objective.THESIS,
                 org.uavta.planning.TravelModel.STRAIGHT_LINE, false, 40, 30, 1);
-        ChromeOptions opts = new ChromeOptions().setBinary(CHROMIUM.toString())
-                .addArguments("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,900");
-        ChromeDriverService service = new ChromeDriverService.Builder().usingDriverExecutable(DRIVER.toFile()).usingAnyFreePort().build();
-        try (LiveOperation op = new LiveOperation(TestScenarios.load("mapping"), new NativeBackend(), cc, 10);
-             ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null)) {
-            WebDriver browser = new ChromeDriver(service, opts);
+        try (LiveOperation op = new LiveOperation(s, new NativeBackend(), cc, 10);
+             ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null, tiles)) {
+            WebDriver browser = new ChromeDriver(service(), options());
             try {
                 String base = "http://127.0.0.1:" + server.port();
-                WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
                 browser.get(base + "/");
-                wait.until(b -> b.findElements(By.cssSelector("circle[data-vehicle]")).size() == 3);
-                // the scenario's own mission M1 comes at 6 s: end it, so that the drawn one is what the UAVs fly
-                wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
-                endMission(browser, "M1");
-                shot(browser, "console-fleet.png");
-                WebElement map = browser.findElement(By.id("map"));
-                // drag a rectangle in the map's upper left quarter
-                int w = map.getSize().getWidth();
-                int h = map.getSize().getHeight();
-                new Actions(browser).moveToElement(map, -w / 4, -h / 4).clickAndHold().moveByOffset(w / 8, h / 8).release().perform();
-                browser.findElement(By.id("add")).click();
-                wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M2"));
-                assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
-                // a replanning gives the new strips to the UAVs: the plan holds M2's tasks, drawn on the map
-                wait.until(b -> plan(base).toString().contains("\"M2."));
-                wait.until(b -> !b.findElements(By.cssSelector("#plan line")).isEmpty());
-                wait.until(b -> !b.findElements(By.cssSelector("#timeline rect")).isEmpty());
-                shot(browser, "console-planned.png");
-                // a measurement over a polygon clicked corner by corner
-                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("measurement");
-                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("shape"))).selectByValue("poly");
-                int[][] corners = {{w / 10, -h / 10}, {w / 4, -h / 10}, {w / 4, h / 10}, {w / 6, h / 6}};
-                for (int[] c : corners) {
-                    new Actions(browser).moveToElement(map, c[0], c[1]).click().perform();
-                }
-                browser.findElement(By.id("add")).click();
-                wait.until(b -> b.findElement(By.id("missionList")).getText().contains("ME1"));
-                assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
-                new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("mapping");
-                endMission(browser, "ME1");
-                endMission(browser, "M2");
-                wait.until(b -> !b.findElement(By.id("missionList")).getText().contains("M2"));
-                // a bad mission's errors come back beside the form
-                browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
-                browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("-1");
-                new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(40, 40).release().perform();
-                browser.findElement(By.id("add")).click();
-                wait.until(b -> b.findElement(By.id("errors")).getText().contains("$.rez"));
+                new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector("circle[data-vehicle]")).isEmpty());
+                body.run(browser, base);
             } finally {
                 browser.quit();
             }
         }
+    }
+
+    @FunctionalInterface
+    interface BrowserBody {
+        void run(WebDriver browser, String base) throws Exception;
+    }
+
+    /** Clicks the map at a point of the world (local metres), through the page's own projection. */
+    private static void click(WebDriver browser, double x, double y) {
+        WebElement map = browser.findElement(By.id("map"));
+        @SuppressWarnings("unchecked")
+        java.util.List<Number> px = (java.util.List<Number>) ((org.openqa.selenium.JavascriptExecutor) browser)
+                .executeScript("return [sx(arguments[0]), sy(arguments[1])];", x, y);
+        int dx = (int) Math.round(px.get(0).doubleValue() - map.getSize().getWidth() / 2.0);
+        int dy = (int) Math.round(px.get(1).doubleValue() - map.getSize().getHeight() / 2.0);
+        new Actions(browser).moveToElement(map, dx, dy).click().perform();
+    }
+
+    private static JsonNode get(String base, String path) {
+        try (var in = new java.net.URL(base + path).openStream()) {
+            return JSON.readTree(in);
+        } catch (java.io.IOException e) {
+            return JSON.nullNode();
+        }
+    }
+
+    private static byte[] tilePng() throws java.io.IOException {
+        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(256, 256, java.awt.image.BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = img.createGraphics();
+        g.setColor(new java.awt.Color(0xDDE8D0));
+        g.fillRect(0, 0, 256, 256);
+        g.setColor(new java.awt.Color(0x9AB08A));
+        g.drawRect(0, 0, 255, 255);
+        g.dispose();
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        javax.imageio.ImageIO.write(img, "png", out);
+        return out.toByteArray();
     }
 
     /** Clicks a mission's end button; the list is redrawn as events come, so a button gone stale is looked up again. */
@@ -119,11 +242,25 @@ class ConsoleBrowserIT {
     }
 
     private static JsonNode plan(String base) {
-        try (var in = new java.net.URL(base + "/api/plan").openStream()) {
-            return JSON.readTree(in);
-        } catch (java.io.IOException e) {
-            return JSON.nullNode();
+        return get(base, "/api/plan");
+    }
+
+    private static void requireChromium() {
+        if (!Files.isExecutable(CHROMIUM) || !Files.isExecutable(DRIVER)) {
+            if (System.getenv("CI") != null) {
+                throw new AssertionError("chromium and chromium-driver are not installed: .ci/run must install them");
+            }
+            Assumptions.abort("chromium and chromium-driver not installed (apt-get install chromium chromium-driver)");
         }
+    }
+
+    private static ChromeOptions options() {
+        return new ChromeOptions().setBinary(CHROMIUM.toString())
+                .addArguments("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--window-size=1400,900");
+    }
+
+    private static ChromeDriverService service() {
+        return new ChromeDriverService.Builder().usingDriverExecutable(DRIVER.toFile()).usingAnyFreePort().build();
     }
 
     private static void shot(WebDriver b, String name) throws java.io.IOException {

@@ -106,6 +106,31 @@ class ConsoleServerTest {
         assertThat(send("POST", "/api/vehicles/U9/lose", null).statusCode()).isEqualTo(400);
     }
 
+    /** A scenario placed on the Earth lists the tiles under it; one that is not, or a server without tiles, lists none. */
+    @Test
+    void theTilesOfAScenarioWithAnOrigin() throws Exception {
+        assertThat(JSON.readTree(send("GET", "/api/tiles", null).body())).isEmpty();
+        assertThat(JSON.readTree(send("GET", "/api/world", null).body()).has("origin")).isFalse();
+        ControllerConfig cc = new ControllerConfig(15, SolveLimits.iterations(300, 1), org.uavta.planning.Objective.THESIS,
+                org.uavta.planning.TravelModel.STRAIGHT_LINE, false, 40, 30, 1);
+        try (LiveOperation prague = new LiveOperation(TestScenarios.load("prague"), new NativeBackend(), cc, 1);
+             ConsoleServer osm = new ConsoleServer(prague, "127.0.0.1", 0, null);
+             ConsoleServer bare = new ConsoleServer(prague, "127.0.0.1", 0, null, null)) {
+            HttpRequest.Builder b = HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + osm.port() + "/api/world"));
+            JsonNode world = JSON.readTree(HTTP.send(b.build(), HttpResponse.BodyHandlers.ofString()).body());
+            assertThat(world.path("origin").path("lat").asDouble()).isEqualTo(50.131);
+            assertThat(world.path("tiles").path("attribution").asText()).isEqualTo(Tiles.OSM_ATTRIBUTION);
+            JsonNode tiles = JSON.readTree(HTTP.send(HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + osm.port() + "/api/tiles"))
+                    .build(), HttpResponse.BodyHandlers.ofString()).body());
+            assertThat(tiles).isNotEmpty();
+            assertThat(tiles.get(0).path("url").asText()).startsWith("https://tile.openstreetmap.org/");
+            assertThat(tiles.get(0).path("west").asDouble()).isLessThan(tiles.get(0).path("east").asDouble());
+            JsonNode none = JSON.readTree(HTTP.send(HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + bare.port() + "/api/tiles"))
+                    .build(), HttpResponse.BodyHandlers.ofString()).body());
+            assertThat(none).isEmpty();
+        }
+    }
+
     /** docs/api.md names every route, and every route it names is served (not 404 or 405). */
     @Test
     void theApiDocumentNamesTheRoutesServed() throws Exception {
