@@ -86,6 +86,13 @@
       <artifactId>jgrapht-core</artifactId>
       <version>1.5.2</version>
     </dependency>
+    <!-- the lower bound of the thesis' metric (LowerBound): a small linear program, solved by its
+         simplex solver rather than one of ours -->
+    <dependency>
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-math3</artifactId>
+      <version>3.6.1</version>
+    </dependency>
     <!-- the operator console (uavta serve): a small HTTP server with server-sent events; optional, so
          that it is in the shaded uavta.jar but not on the class path of a project using the library -->
     <dependency>

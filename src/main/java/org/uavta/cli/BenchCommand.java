@@ -94,6 +94,11 @@ final class BenchCommand implements Callable<Integer> {
             "5 pages, 60 s at 10x on 127.0.0.1); print how far its loops fell behind"})
     boolean console;
 
+    @Option(names = "--bounds", description = {"instead of the planners' table: the proven lower bound of the thesis' metric on the",
+            "grids and the thesis' scenarios (or --instances), the best known plan and the embedded planner's of this run",
+            "(--budget, --seed), the gap and whether the best is proven optimal (docs/bounds.md)"})
+    boolean bounds;
+
     @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
             "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
     boolean airspace;
@@ -123,6 +128,22 @@ final class BenchCommand implements Callable<Integer> {
             }
             return org.uavta.bench.ReplanBench.table(((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value(),
                     driftIterations, seed, out) ? 0 : Main.EXIT_FAILED;
+        }
+        if (bounds) {
+            List<BenchInstance> which;
+            try {
+                which = BenchInstances.load(scenarios, instances == null ? org.uavta.bench.BoundsBench.INSTANCES : instances);
+            } catch (InvalidInputException e) {
+                e.problems().forEach(err::println);
+                return Main.EXIT_BAD_INPUT;
+            } catch (IllegalArgumentException e) {
+                err.println("--instances: " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+            out.printf(Locale.ROOT, "machine: %d cores, Java %s; embedded planner %d ms per instance, seed %d%n",
+                    Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"), budget.toMillis(), seed);
+            return org.uavta.bench.BoundsBench.table(which, new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads), out)
+                    ? 0 : Main.EXIT_FAILED;
         }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {
