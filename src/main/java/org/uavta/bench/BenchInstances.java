@@ -33,7 +33,7 @@ public final class BenchInstances {
 
     /** Names of the standard instances, in table order. */
     public static final List<String> NAMES = List.of("grid-25", "grid-36", "grid-49", "grid-64", "grid-81", "mapping", "patrol",
-            "replan", "gen-200-10", "gen-500-20", "gen-500-20-zones", "gen-1000-50");
+            "replan", "gen-200-10", "gen-500-20", "gen-500-20-zones", "gen-1000-50", "gen-3000-100");
 
     /**
      * The instances of those names.
@@ -58,6 +58,7 @@ public final class BenchInstances {
                 case "gen-500-20-zones" -> new BenchInstance(n, InstanceGenerator.withZones(
                         InstanceGenerator.generate(n, 500, 20, 500), 20, 500), OptionalDouble.empty());
                 case "gen-1000-50" -> new BenchInstance(n, InstanceGenerator.generate(n, 1000, 50, 1000), OptionalDouble.empty());
+                case "gen-3000-100" -> new BenchInstance(n, InstanceGenerator.generate(n, 3000, 100, 3000), OptionalDouble.empty());
                 default -> throw new IllegalArgumentException("unknown instance \"" + n + "\" (known: " + String.join(", ", NAMES) + ")");
             });
         }

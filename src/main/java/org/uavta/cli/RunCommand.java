@@ -36,6 +36,9 @@ final class RunCommand extends ScenarioCommand {
     @Mixin
     TRepOption tRep;
 
+    @Mixin
+    CommitOption commit;
+
     @Option(names = "--until", paramLabel = "TIME", converter = DurationConverter.class,
             description = "stop the simulation at this simulated time, e.g. 300s (default: the scenario's endAt)")
     Duration until;
@@ -107,6 +110,10 @@ final class RunCommand extends ScenarioCommand {
             err.println("--stability-horizon: value " + stabilityHorizon + " out of range: must be >= 0 s");
             return Main.EXIT_BAD_INPUT;
         }
+        double commitSeconds = commit.seconds(err);
+        if (Double.isNaN(commitSeconds)) {
+            return Main.EXIT_BAD_INPUT;
+        }
         if (fsyncMillis < 0) {
             err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
@@ -116,7 +123,7 @@ final class RunCommand extends ScenarioCommand {
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
-                !realtime, 40, 30, po.seed).withStability(stabilityWeight, stabilityHorizon);
+                !realtime, 40, 30, po.seed).withStability(stabilityWeight, stabilityHorizon).withCommitment(commitSeconds);
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
         long[] lastLine = {-30_000};

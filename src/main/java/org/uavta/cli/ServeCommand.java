@@ -26,6 +26,9 @@ final class ServeCommand extends ScenarioCommand {
     @Mixin
     TRepOption tRep;
 
+    @Mixin
+    CommitOption commit;
+
     @Option(names = "--port", paramLabel = "PORT", description = "port to serve (default: 8080; 0: any free one)")
     int port = 8080;
 
@@ -79,6 +82,10 @@ final class ServeCommand extends ScenarioCommand {
                 return Main.EXIT_BAD_INPUT;
             }
         }
+        double commitSeconds = commit.seconds(err);
+        if (Double.isNaN(commitSeconds)) {
+            return Main.EXIT_BAD_INPUT;
+        }
         if (fsyncMillis < 0) {
             err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
             return Main.EXIT_BAD_INPUT;
@@ -97,7 +104,8 @@ final class ServeCommand extends ScenarioCommand {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed);
+        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed)
+                .withCommitment(commitSeconds);
         java.nio.file.Path journalPath = journalFile != null ? journalFile : resume;
         org.uavta.control.Journal journal = null;
         if (journalPath != null) {

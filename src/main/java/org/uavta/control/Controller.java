@@ -48,7 +48,8 @@ public final class Controller implements SimulationListener {
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
     private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
-                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int worldVersion) {
+                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int worldVersion,
+                           Set<String> brokenPromises) {
     }
 
     private final OperationModel model;
@@ -60,6 +61,8 @@ public final class Controller implements SimulationListener {
     private final Map<String, Vehicle> registered = new LinkedHashMap<>();
     private final Map<String, AbsoluteTime> registeredAt = new HashMap<>();
     private final Map<String, Double> fullEndurance = new HashMap<>();
+    /** Per task without a deadline, the end the first plan that held it promised (see {@link ControllerConfig#commitSeconds()}). */
+    private final Map<String, AbsoluteTime> promised = new HashMap<>();
     private final Map<String, List<WayPoint>> remaining = new HashMap<>();
     private final Map<String, String> tracking = new HashMap<>();
     private final Map<String, Point> trackTarget = new HashMap<>();
@@ -309,6 +312,8 @@ public final class Controller implements SimulationListener {
             recorder.event(new RunEvent.TrackingHandedOver(now, mission, v, fresh.id()));
             LOG.info("tracking of {} held by {} handed over: new task {}", mission, v, fresh.id());
         }
+        // what it was to do is promised anew by the plan that gives it to another
+        promised.keySet().removeAll(returned);
         return returned;
     }
 
@@ -772,8 +777,12 @@ public final class Controller implements SimulationListener {
         AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
         ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
                 "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
-        ProblemPair pair = current.map(c -> ProblemFactory.withStability(built, c, config.stabilityWeight(),
+        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stabilityWeight(),
                 config.stabilityHorizonSeconds())).orElse(built);
+        // promises: a promise past its slack is renewed by the next plan
+        promised.values().removeIf(at -> at.plusSeconds(config.commitSeconds()).isBefore(offset));
+        Set<String> committed = new HashSet<>();
+        ProblemPair pair = ProblemFactory.withPromises(free, Map.copyOf(promised), config.commitSeconds(), committed);
         recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
         LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
         if (pending != null) {
@@ -790,10 +799,41 @@ public final class Controller implements SimulationListener {
             pending = null;
         }
         Cancellation cancel = Cancellation.create();
-        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair,
-                config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel),
-                r -> LOG.debug("plan {} is ready after {} ms", r.generation(), r.planningTime().toMillis()));
-        pending = new Pending(gen, now, offset, reason, pair, cancel, f, worldVersion);
+        org.uavta.planning.SolveLimits limits = config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel);
+        java.util.function.Consumer<Planner.Result> ready = r -> LOG.debug("plan {} is ready after {} ms", r.generation(),
+                r.planningTime().toMillis());
+        Set<String> broken = java.util.concurrent.ConcurrentHashMap.newKeySet();
+        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, limits, ready).thenCompose(r -> {
+            // a promise no plan kept: planned again without the promises, each task it leaves promised anew
+            Set<String> left = new HashSet<>(committed);
+            left.retainAll(r.plan().map(pl -> pl.unassigned().stream().map(org.uavta.planning.Unassigned::taskId).toList())
+                    .orElse(List.copyOf(committed)));
+            if (left.isEmpty() || cancel.isCancelled()) {
+                return CompletableFuture.completedFuture(r);
+            }
+            broken.addAll(left);
+            LOG.warn("replanning {}: no plan keeps the promises of {}; planned without promises", gen, left);
+            return planner.planAsync(gen, free, limits, ready);
+        });
+        pending = new Pending(gen, now, offset, reason, pair, cancel, f, worldVersion, broken);
+    }
+
+    /**
+     * The promises of an applied plan: each task without a deadline that it plans, and that has
+     * no promise yet (or one no plan could keep), is promised to end when this plan says.
+     */
+    private void promise(Plan plan, Set<String> broken) {
+        promised.keySet().removeAll(broken);
+        if (!Double.isFinite(config.commitSeconds())) {
+            return;
+        }
+        for (String v : plan.routes().keySet()) {
+            for (PlanElement.TaskStep s : plan.taskSteps(v)) {
+                model.task(s.taskId()).filter(t -> !t.window().hasDeadline()).ifPresent(t -> promised.putIfAbsent(t.id(),
+                        plan.timeline().toAbsolute(org.uavta.model.PlanTime.ofSeconds(s.end()))));
+            }
+        }
+        promised.keySet().removeIf(id -> model.task(id).map(t -> !t.isOpen()).orElse(true));
     }
 
     /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
@@ -824,6 +864,10 @@ public final class Controller implements SimulationListener {
         Plan plan = r.plan().get();
         Variant variant = r.chosen().orElseThrow();
         current = Optional.of(plan);
+        if (!p.brokenPromises().isEmpty()) {
+            recorder.event(new RunEvent.PromisesBroken(now, p.generation(), p.brokenPromises().stream().sorted().toList()));
+        }
+        promise(plan, p.brokenPromises());
         holding.clear();
         model.rebaseTo(plan.timeline());
         Set<String> planned = new HashSet<>();

@@ -22,10 +22,26 @@ import org.uavta.planning.TravelModel;
  * @param stabilityWeight   seconds of the objective each replanning's search charges per task it gives another vehicle
  *                          than the plan being flown does, for tasks that plan starts within the horizon (0: none)
  * @param stabilityHorizonSeconds how far after a new plan's start the stability term looks
+ * @param commitSeconds     a task without a deadline must end at most this long after the end the first plan that
+ *                          held it promised (its planned end, as a deadline of the later problems), so that no
+ *                          replanning postpones it for ever; when no plan can keep a promise, the task is planned
+ *                          without it and promised anew. {@code +inf}: no promises (the thesis' controller)
  */
 public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
                                boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
-                               double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds) {
+                               double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds,
+                               double commitSeconds) {
+
+    /** Default {@link #commitSeconds()}: two minutes past the first promise. */
+    public static final double COMMIT_S = 120;
+
+    /** A configuration with the default promise. */
+    public ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
+                            boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
+                            double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds) {
+        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
+                stabilityWeight, stabilityHorizonSeconds, COMMIT_S);
+    }
 
     /** Default {@link #stabilityHorizonSeconds()}: a minute past a plan's start. */
     public static final double STABILITY_HORIZON_S = 60;
@@ -40,13 +56,19 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
     /** The same with another t_rep and other planning limits. */
     public ControllerConfig with(double tRep, SolveLimits l) {
         return new ControllerConfig(tRep, l, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
-                stabilityWeight, stabilityHorizonSeconds);
+                stabilityWeight, stabilityHorizonSeconds, commitSeconds);
     }
 
     /** The same with a stability term. */
     public ControllerConfig withStability(double weight, double horizonSeconds) {
         return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,
-                linkTimeoutSeconds, weight, horizonSeconds);
+                linkTimeoutSeconds, weight, horizonSeconds, commitSeconds);
+    }
+
+    /** The same with another promise ({@code +inf}: none). */
+    public ControllerConfig withCommitment(double seconds) {
+        return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,
+                linkTimeoutSeconds, stabilityWeight, stabilityHorizonSeconds, seconds);
     }
 
     /** Default {@link #linkTimeoutSeconds()}: 5 s, five missed telemetry messages at 1 Hz. */
@@ -68,6 +90,9 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
         if (!(stabilityWeight >= 0) || !Double.isFinite(stabilityWeight) || !(stabilityHorizonSeconds >= 0)) {
             throw new IllegalArgumentException("stabilityWeight (" + stabilityWeight + ") and stabilityHorizonSeconds ("
                     + stabilityHorizonSeconds + ") must be >= 0");
+        }
+        if (!(commitSeconds >= 0)) {
+            throw new IllegalArgumentException("commitSeconds (" + commitSeconds + ") must be >= 0 (+inf: no promises)");
         }
         if (!(linkTimeoutSeconds > 0) || !Double.isFinite(linkTimeoutSeconds)) {
             throw new IllegalArgumentException("linkTimeoutSeconds (" + linkTimeoutSeconds + ") must be > 0");

@@ -8,7 +8,7 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
         RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut,
         RunEvent.ZoneAdded, RunEvent.ZoneEnded, RunEvent.MissionClipped, RunEvent.VehicleHeld, RunEvent.WayPointMoved,
         RunEvent.Incursion, RunEvent.VehicleLost, RunEvent.VehicleSentHome, RunEvent.VehicleLanded, RunEvent.VehicleRejoined,
-        RunEvent.LinkRestored, RunEvent.TrackingHandedOver {
+        RunEvent.LinkRestored, RunEvent.TrackingHandedOver, RunEvent.PromisesBroken {
 
     /** When. */
     AbsoluteTime at();
@@ -140,5 +140,16 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
 
     /** The vehicle tracking for a mission is gone: a new track task takes the tracking up again. */
     record TrackingHandedOver(AbsoluteTime at, String missionId, String fromVehicle, String newTaskId) implements RunEvent {
+    }
+
+    /**
+     * No plan of replanning {@code generation} kept the promised ends of these tasks (see
+     * {@link ControllerConfig#commitSeconds()}): the plan applied was made without promises, and
+     * promises these tasks anew.
+     */
+    record PromisesBroken(AbsoluteTime at, long generation, java.util.List<String> taskIds) implements RunEvent {
+        public PromisesBroken {
+            taskIds = java.util.List.copyOf(taskIds);
+        }
     }
 }

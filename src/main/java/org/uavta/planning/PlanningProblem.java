@@ -166,6 +166,13 @@ public final class PlanningProblem {
         return b.build();
     }
 
+    /** A copy of this problem with each task replaced by {@code f} of it (same ids). */
+    public PlanningProblem withTasks(java.util.function.UnaryOperator<ProblemTask> f) {
+        Builder b = withoutTasks();
+        tasks.forEach(t -> b.task(f.apply(t)));
+        return b.build();
+    }
+
     /** A builder holding this problem's contents. */
     public Builder toBuilder() {
         Builder b = withoutTasks();

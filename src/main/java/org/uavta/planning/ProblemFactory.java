@@ -159,6 +159,37 @@ public final class ProblemFactory {
         return new ProblemPair(i, n, pair.doneByOffset(), pair.executingAtOffset());
     }
 
+    /**
+     * The same problems with promises kept: each task without a deadline that {@code promised}
+     * holds must end by its promised end plus {@code slackSeconds} (a deadline of the problem,
+     * not of the task: a plan that cannot keep it leaves the task out, and the controller then
+     * plans without the promise). A promise already past is no deadline.
+     *
+     * @param committed gets the ids of the tasks given a deadline
+     */
+    public static ProblemPair withPromises(ProblemPair pair, Map<String, org.uavta.model.AbsoluteTime> promised, double slackSeconds,
+                                           Set<String> committed) {
+        if (promised.isEmpty() || !Double.isFinite(slackSeconds)) {
+            return pair;
+        }
+        Timeline tl = pair.interrupting().timeline();
+        java.util.function.UnaryOperator<ProblemTask> keep = t -> {
+            org.uavta.model.AbsoluteTime at = promised.get(t.id());
+            if (at == null || Double.isFinite(t.latest())) {
+                return t;
+            }
+            double latest = tl.toPlan(at).seconds() + slackSeconds;
+            if (latest <= Math.max(0, t.earliest())) {
+                return t;
+            }
+            committed.add(t.id());
+            return t.withWindow(t.earliest(), latest);
+        };
+        PlanningProblem i = pair.interrupting().withTasks(keep);
+        PlanningProblem n = pair.identical() ? i : pair.nonInterrupting().withTasks(keep);
+        return new ProblemPair(i, n, pair.doneByOffset(), pair.executingAtOffset());
+    }
+
     /** One task on the timeline {@code tl}. */
     public static ProblemTask toProblemTask(Task t, Timeline tl, double priority) {
         TimeWindow w = t.window().rebase(t.timeline(), tl);

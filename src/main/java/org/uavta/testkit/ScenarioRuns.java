@@ -34,6 +34,7 @@ public final class ScenarioRuns {
     private TravelModel travel = TravelModel.STRAIGHT_LINE;
     private PlanningBackend backend = new NativeBackend();
     private Optional<AbsoluteTime> until = Optional.empty();
+    private double commitSeconds = ControllerConfig.COMMIT_S;
 
     private ScenarioRuns(Scenario s) {
         this.scenario = Objects.requireNonNull(s, "scenario");
@@ -115,6 +116,12 @@ public final class ScenarioRuns {
         return this;
     }
 
+    /** How long past its first promise a task without a deadline may end ({@code +inf}: no promises; default {@link ControllerConfig#COMMIT_S}). */
+    public ScenarioRuns commit(double seconds) {
+        this.commitSeconds = seconds;
+        return this;
+    }
+
     /** Stop at this simulated time (default the scenario's endAt). */
     public ScenarioRuns until(Duration d) {
         this.until = Optional.of(AbsoluteTime.ofMillis(d.toMillis()));
@@ -125,7 +132,7 @@ public final class ScenarioRuns {
     public RunResult run() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
         ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
-                true, 40, 30, seed).withStability(stabilityWeight, stabilityHorizon);
+                true, 40, 30, seed).withStability(stabilityWeight, stabilityHorizon).withCommitment(commitSeconds);
         ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
                 ScenarioPlayer.Progress.NONE);
         return new RunResult(scenario, ScenarioPlayer.play(scenario, o));
