@@ -48,7 +48,15 @@ public final class ReplanBench {
             new Variant("warm + 1 / 900 s", true, 1, 900), new Variant("warm + 2 / 900 s", true, 2, 900),
             new Variant("warm + 5 / 900 s", true, 5, 900), new Variant("warm + 20 / 900 s", true, 20, 900));
 
+    /** The variants of the 50-UAV table: the ones that bear on the targets. */
+    public static final List<Variant> LARGE = List.of(VARIANTS.get(0), VARIANTS.get(1), VARIANTS.get(5), VARIANTS.get(6));
+
     private ReplanBench() {
+    }
+
+    /** operation-16 three times side by side, 2 100 m apart, with two more fast UAVs: 50 in all. */
+    public static Scenario operation50(Scenario operation16) {
+        return TiledOperation.of(operation16, "operation-50", 3, 2100, 50);
     }
 
     /** A backend that solves each problem as told and, aside, from scratch without the stability term, keeping both metrics. */
@@ -93,6 +101,15 @@ public final class ReplanBench {
      * @param iterations iteration budget of every planning
      */
     public static boolean table(Scenario s, long iterations, long seed, PrintWriter out) {
+        return table(s, VARIANTS, iterations, seed, out);
+    }
+
+    /**
+     * Prints the table of these variants for a scenario; true when some variant meets both targets.
+     *
+     * @param iterations iteration budget of every planning
+     */
+    public static boolean table(Scenario s, List<Variant> variants, long iterations, long seed, PrintWriter out) {
         out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, seed %d; price: thesis metric over the"
                 + " from-scratch plan of the same problem%n", s.name(), iterations, seed);
         out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %-6s |%n", "variant", "plans", "common", "moved",
@@ -100,7 +117,7 @@ public final class ReplanBench {
         out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
                 "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(8));
         boolean met = false;
-        for (Variant v : VARIANTS) {
+        for (Variant v : variants) {
             NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
             Paired paired = new Paired(used, new NativeBackend());
             RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired)

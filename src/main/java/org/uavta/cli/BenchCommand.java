@@ -90,6 +90,10 @@ final class BenchCommand implements Callable<Integer> {
             "from scratch, with warm start, with stability weights and both; print churn and its price in the thesis' metric"})
     boolean replan;
 
+    @Option(names = "--replan-50", description = {"like --replan, on operation-50 (operation-16 three times side by side and two",
+            "more UAVs: 50), from scratch, with warm start and with the two stability weights that came nearest the target"})
+    boolean replanLarge;
+
     @Option(names = "--console", description = {"instead of the planners' table: the operator console under load (20 UAVs,",
             "5 pages, 60 s at 10x on 127.0.0.1); print how far its loops fell behind"})
     boolean console;
@@ -120,24 +124,26 @@ final class BenchCommand implements Callable<Integer> {
         if (console) {
             return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
         }
-        if (replan) {
+        if (replan || replanLarge) {
             var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
             if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
                 rej.problems().forEach(err::println);
                 return Main.EXIT_BAD_INPUT;
             }
-            return org.uavta.bench.ReplanBench.table(((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value(),
-                    driftIterations, seed, out) ? 0 : Main.EXIT_FAILED;
+            org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
+            boolean met = true;
+            if (replan) {
+                met = org.uavta.bench.ReplanBench.table(op16, driftIterations, seed, out);
+            }
+            if (replanLarge) {
+                met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,
+                        driftIterations, seed, out);
+            }
+            return met ? 0 : Main.EXIT_FAILED;
         }
         if (bounds) {
-            List<BenchInstance> which;
-            try {
-                which = BenchInstances.load(scenarios, instances == null ? org.uavta.bench.BoundsBench.INSTANCES : instances);
-            } catch (InvalidInputException e) {
-                e.problems().forEach(err::println);
-                return Main.EXIT_BAD_INPUT;
-            } catch (IllegalArgumentException e) {
-                err.println("--instances: " + e.getMessage());
+            List<BenchInstance> which = instances(org.uavta.bench.BoundsBench.INSTANCES, err);
+            if (which == null) {
                 return Main.EXIT_BAD_INPUT;
             }
             out.printf(Locale.ROOT, "machine: %d cores, Java %s; embedded planner %d ms per instance, seed %d%n",
@@ -149,14 +155,8 @@ final class BenchCommand implements Callable<Integer> {
                 || !atLeastOne("--threads", threads, err)) {
             return Main.EXIT_BAD_INPUT;
         }
-        List<BenchInstance> list;
-        try {
-            list = BenchInstances.load(scenarios, instances == null ? BenchInstances.NAMES : instances);
-        } catch (InvalidInputException e) {
-            e.problems().forEach(err::println);
-            return Main.EXIT_BAD_INPUT;
-        } catch (IllegalArgumentException e) {
-            err.println("--instances: " + e.getMessage());
+        List<BenchInstance> list = instances(BenchInstances.NAMES, err);
+        if (list == null) {
             return Main.EXIT_BAD_INPUT;
         }
         List<PlanningBackend> bs = new ArrayList<>();
@@ -245,6 +245,19 @@ final class BenchCommand implements Callable<Integer> {
 
     /** The target: after 10 s within this many per cent of what the same search reaches in 60 s. */
     static final double TARGET_GAP_PERCENT = 2.0;
+
+    /** The instances --instances names (else {@code defaults}), or null after printing why they cannot be had. */
+    private List<BenchInstance> instances(List<String> defaults, PrintWriter err) {
+        try {
+            return BenchInstances.load(scenarios, instances == null ? defaults : instances);
+        } catch (InvalidInputException e) {
+            e.problems().forEach(err::println);
+            return null;
+        } catch (IllegalArgumentException e) {
+            err.println("--instances: " + e.getMessage());
+            return null;
+        }
+    }
 
     /** Whether a count option is at least 1; prints the problem otherwise. */
     private static boolean atLeastOne(String option, int value, PrintWriter err) {

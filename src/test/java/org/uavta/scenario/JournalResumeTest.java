@@ -72,16 +72,21 @@ class JournalResumeTest {
         }
     }
 
+    /** attrition.json played to {@code stopMs} with its journal in {@code j}, and the journal read back. */
+    private static Journal.Read stoppedAt(Path j, long stopMs) throws java.io.IOException {
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(TestScenarios.load("attrition"), options(Optional.of(AbsoluteTime.ofMillis(stopMs))), w);
+        }
+        return Journal.read(j);
+    }
+
     /** A run stopped at any point goes on from its journal: its books are straight, nothing is done twice, every goal is met. */
     @ParameterizedTest
     @ValueSource(longs = {30_000, 70_000, 125_000, 160_000})
     void aRunStoppedAnywhereGoesOnFromItsJournal(long stopMs) throws Exception {
         Scenario s = TestScenarios.load("attrition");
         Path j = dir.resolve("j.jsonl");
-        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
-            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(stopMs))), w);
-        }
-        Journal.Read before = Journal.read(j);
+        Journal.Read before = stoppedAt(j, stopMs);
         Set<String> done = new HashSet<>();
         before.ofType("TaskEnded").stream().filter(e -> e.path("outcome").asText().startsWith("DONE"))
                 .forEach(e -> done.add(e.path("taskId").asText()));
@@ -103,10 +108,7 @@ class JournalResumeTest {
     void theJournalAloneIsEnoughAndTheEnduranceLeftGoesOn() throws Exception {
         Scenario s = TestScenarios.load("attrition");
         Path j = dir.resolve("j.jsonl");
-        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
-            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(70_000))), w);
-        }
-        Journal.Read first = Journal.read(j);
+        Journal.Read first = stoppedAt(j, 70_000);
         assertThat(first.operation()).contains(s.source().orElseThrow());
         Restoration r = Restoration.of(first);
         assertThat(r.scenario().fleet()).isEqualTo(s.fleet());
@@ -133,10 +135,7 @@ class JournalResumeTest {
     @Test
     void aJournalOfAnotherScenarioOrOfAnEarlierRunIsRefused() throws Exception {
         Path j = dir.resolve("j.jsonl");
-        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
-            ScenarioPlayer.play(TestScenarios.load("attrition"), options(Optional.of(AbsoluteTime.ofMillis(20_000))), w);
-        }
-        Journal.Read read = Journal.read(j);
+        Journal.Read read = stoppedAt(j, 20_000);
         assertThatThrownBy(() -> ScenarioPlayer.resume(TestScenarios.load("tracking"), options(Optional.empty()), read, null))
                 .isInstanceOf(InvalidInputException.class).hasMessageContaining(j + ": $: the journal records a run of scenario \"attrition\"");
         try (Journal w = Journal.open(j, 0, System::nanoTime)) {
@@ -154,10 +153,7 @@ class JournalResumeTest {
     void aVehicleOnItsWayHomeGoesOnHomeAfterTheRestart() throws Exception {
         Scenario s = TestScenarios.load("attrition");
         Path j = dir.resolve("j.jsonl");
-        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
-            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(107_000))), w);
-        }
-        Journal.Read before = Journal.read(j);
+        Journal.Read before = stoppedAt(j, 107_000);
         assertThat(before.ofType("VehicleSentHome")).as("UAV_3 sent home before the stop").isNotEmpty();
         assertThat(before.ofType("VehicleLanded")).as("and not landed yet").isEmpty();
         Restoration r = Restoration.of(before);
