@@ -195,6 +195,8 @@ final class LnsSearch {
     /** Recreation by regret-k ({@code k >= 2}) or greedy insertion ({@code k == 1}), weighed by {@link #sm}. */
     void recreate(Solution s, int[] pending, int k, double noise) {
         recreate.insert(s, pending, k, noise, sm);
+        // trackings left out only because their vehicles track already: an augmenting path of trackings
+        TrackMatching.repair(in, s, excluded);
     }
 
     /** Intra-route local search of the touched routes of {@code s}; whether anything changed. */
