@@ -33,7 +33,10 @@ public final class BenchInstances {
 
     /** Names of the standard instances, in table order. */
     public static final List<String> NAMES = List.of("grid-25", "grid-36", "grid-49", "grid-64", "grid-81", "mapping", "patrol",
-            "replan", "gen-200-10", "gen-500-20", "gen-500-20-zones", "gen-1000-50", "gen-3000-100");
+            "replan", "gen-200-10", "gen-500-20", "gen-500-20-zones", "gen-1000-50");
+
+    /** Instances run only when named: {@code gen-3000-100} (3000 tasks, 100 UAVs), for the scale table. */
+    public static final List<String> BY_NAME_ONLY = List.of("gen-3000-100");
 
     /**
      * The instances of those names.
@@ -59,7 +62,8 @@ public final class BenchInstances {
                         InstanceGenerator.generate(n, 500, 20, 500), 20, 500), OptionalDouble.empty());
                 case "gen-1000-50" -> new BenchInstance(n, InstanceGenerator.generate(n, 1000, 50, 1000), OptionalDouble.empty());
                 case "gen-3000-100" -> new BenchInstance(n, InstanceGenerator.generate(n, 3000, 100, 3000), OptionalDouble.empty());
-                default -> throw new IllegalArgumentException("unknown instance \"" + n + "\" (known: " + String.join(", ", NAMES) + ")");
+                default -> throw new IllegalArgumentException("unknown instance \"" + n + "\" (known: " + String.join(", ", NAMES) + ", "
+                        + String.join(", ", BY_NAME_ONLY) + ")");
             });
         }
         return out;

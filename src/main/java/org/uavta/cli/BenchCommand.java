@@ -39,8 +39,8 @@ final class BenchCommand implements Callable<Integer> {
     picocli.CommandLine.Model.CommandSpec spec;
 
     @Option(names = "--instances", split = ",", paramLabel = "NAME",
-            description = "instances to run (default: all): grid-25, grid-36, grid-49, grid-64, grid-81, mapping, patrol, replan,"
-                    + " gen-200-10, gen-500-20, gen-1000-50")
+            description = "instances to run (default: all but gen-3000-100): grid-25, grid-36, grid-49, grid-64, grid-81, mapping,"
+                    + " patrol, replan, gen-200-10, gen-500-20, gen-500-20-zones, gen-1000-50, gen-3000-100")
     List<String> instances;
 
     @Option(names = "--budget", paramLabel = "TIME", defaultValue = "1s", converter = DurationConverter.class,
