@@ -63,11 +63,19 @@ public final class ReplanBench {
     static final class Paired implements PlanningBackend {
         final PlanningBackend used;
         final PlanningBackend scratch;
+        final boolean third;
         final List<double[]> pairs = new ArrayList<>();
+        /** With {@code third}: per problem, whether {@code used} with a third of the iterations came within 1 % of the from-scratch final. */
+        final List<Boolean> inAThird = new ArrayList<>();
 
         Paired(PlanningBackend used, PlanningBackend scratch) {
+            this(used, scratch, false);
+        }
+
+        Paired(PlanningBackend used, PlanningBackend scratch, boolean third) {
             this.used = used;
             this.scratch = scratch;
+            this.third = third;
         }
 
         @Override
@@ -89,6 +97,17 @@ public final class ReplanBench {
                 synchronized (pairs) {
                     pairs.add(new double[]{a.plan().thesisMetric(), b.plan().thesisMetric(), a.plan().unassigned().size(),
                             b.plan().unassigned().size()});
+                }
+                if (third && limits.maxIterations() < Long.MAX_VALUE) {
+                    // the same search with a third of the iterations: does it reach the from-scratch final (within 1 %)?
+                    SolveLimits less = new SolveLimits(limits.wallClock(), Math.max(1, limits.maxIterations() / 3), limits.stallIterations(),
+                            limits.seed(), limits.threads());
+                    PlanningOutcome c = used.solve(p, less);
+                    boolean reached = c instanceof PlanningOutcome.Solved t && t.plan().unassigned().size() <= b.plan().unassigned().size()
+                            && t.plan().thesisMetric() <= b.plan().thesisMetric() * 1.01;
+                    synchronized (pairs) {
+                        inAThird.add(reached);
+                    }
                 }
             }
             return o;
@@ -117,9 +136,11 @@ public final class ReplanBench {
         out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
                 "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(8));
         boolean met = false;
+        List<String> thirds = new ArrayList<>();
         for (Variant v : variants) {
             NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
-            Paired paired = new Paired(used, new NativeBackend());
+            // warm start alone (the same objective as from scratch): also with a third of the iterations
+            Paired paired = new Paired(used, new NativeBackend(), v.warmStart() && v.weight() == 0);
             RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired)
                     .stability(v.weight(), v.horizon()).run();
             int common = 0;
@@ -160,10 +181,16 @@ public final class ReplanBench {
             out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %-6s |%n", v.name(), plans, common,
                     100.0 * churn, common == 0 ? 0 : 100.0 * shifted / common, 100 * mean, 100 * max,
                     ok ? "met" : worseCoverage ? "leaves" : "");
+            if (!paired.inAThird.isEmpty()) {
+                long reached = paired.inAThird.stream().filter(b -> b).count();
+                thirds.add(String.format(Locale.ROOT, "%s with a third of the iterations: within 1 %% of the from-scratch final on %d of %d"
+                        + " problems (target: all)", v.name(), reached, paired.inAThird.size()));
+            }
             out.flush();
         }
         out.printf(Locale.ROOT, "target: moved <= %.0f %% of the tasks two consecutive plans hold, mean price <= %.0f %%,"
                 + " no problem with more tasks left out than from scratch%n", 100 * TARGET_CHURN, 100 * TARGET_PRICE);
+        thirds.forEach(out::println);
         return met;
     }
 }
