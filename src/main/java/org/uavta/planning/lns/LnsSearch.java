@@ -230,22 +230,10 @@ final class LnsSearch {
                 if (t == null || !want[t] || !in.capable[v][t] || r.endsWithTrack(in)) {
                     continue;
                 }
-                int bestMode = -1;
-                double bestEnd = Double.POSITIVE_INFINITY;
-                for (int m = 0; m < in.modeCount[t]; m++) {
-                    r.insert(r.n, t, m);
-                    if (r.update(in, r.n - 1) && r.endTime < bestEnd) {
-                        bestEnd = r.endTime;
-                        bestMode = m;
-                    }
-                    r.removeAt(r.n - 1);
-                }
-                if (bestMode >= 0) {
-                    r.insert(r.n, t, bestMode);
+                if (r.appendBest(in, t)) {
                     s.routeOf[t] = v;
                     want[t] = false;
                 }
-                r.update(in, 0);
             }
             s.touched[v] = true;
             s.reindex(v);

@@ -112,6 +112,28 @@ final class Route {
         n = len;
     }
 
+    /**
+     * Appends task {@code t} in the mode that keeps the route feasible and ends first; false if
+     * no mode does (the route is then as before). The route is up to date either way.
+     */
+    boolean appendBest(Instance in, int t) {
+        int bestMode = -1;
+        double bestEnd = Double.POSITIVE_INFINITY;
+        for (int m = 0; m < in.modeCount[t]; m++) {
+            insert(n, t, m);
+            if (update(in, n - 1) && endTime < bestEnd) {
+                bestEnd = endTime;
+                bestMode = m;
+            }
+            removeAt(n - 1);
+        }
+        if (bestMode >= 0) {
+            insert(n, t, bestMode);
+        }
+        update(in, 0);
+        return bestMode >= 0;
+    }
+
     boolean endsWithTrack(Instance in) {
         return n > 0 && in.track[task[n - 1]];
     }

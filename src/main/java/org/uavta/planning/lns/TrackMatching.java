@@ -105,7 +105,7 @@ final class TrackMatching {
             if (i > 0) {
                 r.removeAt(r.n - 1);
             }
-            ok = appendBest(in, r, taken[i]);
+            ok = r.appendBest(in, taken[i]);
         }
         if (!ok) {
             for (int i = 0; i < path.size(); i++) {
@@ -120,25 +120,5 @@ final class TrackMatching {
             s.reindex(v);
         }
         return true;
-    }
-
-    /** Appends track task {@code t} to {@code r} in its feasible mode ending first; false (r unchanged but updated) if none is. */
-    private static boolean appendBest(Instance in, Route r, int t) {
-        int bestMode = -1;
-        double bestEnd = Double.POSITIVE_INFINITY;
-        for (int m = 0; m < in.modeCount[t]; m++) {
-            r.insert(r.n, t, m);
-            if (r.update(in, r.n - 1) && r.endTime < bestEnd) {
-                bestEnd = r.endTime;
-                bestMode = m;
-            }
-            r.removeAt(r.n - 1);
-        }
-        if (bestMode < 0) {
-            r.update(in, 0);
-            return false;
-        }
-        r.insert(r.n, t, bestMode);
-        return r.update(in, r.n - 1);
     }
 }
