@@ -12,9 +12,23 @@ import org.uavta.control.Journal;
 import org.uavta.scenario.InvalidInputException;
 import org.uavta.scenario.Restoration;
 import org.uavta.scenario.Scenario;
+import picocli.CommandLine.Option;
 
-/** What {@code run} and {@code serve} share of {@code --journal} and {@code --resume}: the scenario, fresh or restored. */
+/**
+ * The options {@code run} and {@code serve} share for the operation journal ({@code --journal},
+ * {@code --fsync}, {@code --resume}), and what they make of them: the scenario, fresh or restored.
+ */
 final class JournalArgs {
+
+    @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines) to FILE, a new file")
+    Path journalFile;
+
+    @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
+    long fsyncMillis = Journal.FSYNC_MILLIS;
+
+    @Option(names = "--resume", paramLabel = "JOURNAL", description = {"go on with the operation JOURNAL records (after a crash, a kill or a restart),",
+            "appending to it unless --journal names another file; SCENARIO may be left out (the journal holds it)"})
+    Path resume;
 
     /**
      * How a run starts.
@@ -26,12 +40,28 @@ final class JournalArgs {
     record Start(Scenario scenario, Journal.Read read, Restoration restoration) {
     }
 
-    private JournalArgs() {
+    /** The file the journal goes to: {@code --journal}, else the journal resumed; null for none. */
+    Path path() {
+        return journalFile != null ? journalFile : resume;
     }
 
-    /** A fresh run of a scenario already loaded (empty: not loaded), journaled to {@code journalFile} (null: none). */
-    static Optional<Start> fresh(Optional<Scenario> s, Path journalFile, PrintWriter err) throws IOException {
-        if (s.isEmpty() || !newJournal(journalFile, null, err)) {
+    /** The journal opened for appending, or null for none. */
+    Journal open() throws IOException {
+        return path() == null ? null : Journal.open(path(), fsyncMillis, System::nanoTime);
+    }
+
+    /** Whether {@code --fsync} is usable; prints the problem otherwise. */
+    private boolean valid(PrintWriter err) {
+        if (fsyncMillis < 0) {
+            err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
+            return false;
+        }
+        return true;
+    }
+
+    /** A fresh run of a scenario already loaded (empty: not loaded), journaled to {@code --journal} (if given). */
+    Optional<Start> fresh(Optional<Scenario> s, PrintWriter err) throws IOException {
+        if (s.isEmpty() || !valid(err) || !newJournal(journalFile, null, err)) {
             return Optional.empty();
         }
         return Optional.of(new Start(s.get(), null, null));
@@ -52,8 +82,10 @@ final class JournalArgs {
      * The scenario of {@code command} (or of the journal, when it resumes without one), the
      * journal read and the run restored from it; empty after printing what is wrong.
      */
-    static Optional<Start> start(ScenarioCommand command, TRepOption tRep, Path resume, Path journalFile, PrintWriter o, PrintWriter err)
-            throws IOException {
+    Optional<Start> start(ScenarioCommand command, TRepOption tRep, PrintWriter o, PrintWriter err) throws IOException {
+        if (!valid(err)) {
+            return Optional.empty();
+        }
         Journal.Read read = null;
         if (resume != null) {
             try {

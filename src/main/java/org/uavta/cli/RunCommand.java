@@ -61,20 +61,14 @@ final class RunCommand extends ScenarioCommand {
     @Option(names = "--stability-horizon", paramLabel = "SECONDS", description = "how far after a new plan's start the stability term looks (default: 60)")
     double stabilityHorizon = ControllerConfig.STABILITY_HORIZON_S;
 
-    @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines, appended) to FILE")
-    Path journalFile;
-
-    @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
-    long fsyncMillis = org.uavta.control.Journal.FSYNC_MILLIS;
-
-    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the run that JOURNAL records (after a crash or a kill), appending to it unless --journal names another file; SCENARIO may be left out (the journal holds it)")
-    Path resume;
+    @Mixin
+    JournalArgs journaling;
 
     @Override
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        Optional<JournalArgs.Start> start = JournalArgs.start(this, tRep, resume, journalFile, o, err);
+        Optional<JournalArgs.Start> start = journaling.start(this, tRep, o, err);
         if (start.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
@@ -114,11 +108,6 @@ final class RunCommand extends ScenarioCommand {
         if (Double.isNaN(commitSeconds)) {
             return Main.EXIT_BAD_INPUT;
         }
-        if (fsyncMillis < 0) {
-            err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
-            return Main.EXIT_BAD_INPUT;
-        }
-        Path journalPath = journalFile != null ? journalFile : resume;
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
@@ -143,12 +132,10 @@ final class RunCommand extends ScenarioCommand {
         RunRecord record;
         org.uavta.control.Journal journal = null;
         try {
-            if (journalPath != null) {
-                journal = org.uavta.control.Journal.open(journalPath, fsyncMillis, System::nanoTime);
-            }
+            journal = journaling.open();
             record = restoration == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(restoration, opts, start.get().read(), journal);
         } catch (IOException e) {
-            err.println(journalPath + ": cannot write the journal: " + e.getMessage());
+            err.println(journaling.path() + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         } finally {
             if (journal != null) {

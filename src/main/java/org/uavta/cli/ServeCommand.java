@@ -48,14 +48,8 @@ final class ServeCommand extends ScenarioCommand {
     @Option(names = "--fleet", paramLabel = "FILE", description = "serve an empty operation of this fleet instead of a SCENARIO: a scenario without events (its fleet, and its world, origin, uavTypes... if any)")
     java.nio.file.Path fleetFile;
 
-    @Option(names = "--journal", paramLabel = "FILE", description = "write the operation journal (JSON lines) to FILE, a new file")
-    java.nio.file.Path journalFile;
-
-    @Option(names = "--fsync", paramLabel = "MS", description = "force the journal to the disk at most every MS ms of wall time; 0: after every entry (default: 1000)")
-    long fsyncMillis = org.uavta.control.Journal.FSYNC_MILLIS;
-
-    @Option(names = "--resume", paramLabel = "JOURNAL", description = "go on with the operation JOURNAL records (the console or its machine restarted), appending to it unless --journal names another file; SCENARIO may be left out")
-    java.nio.file.Path resume;
+    @Mixin
+    JournalArgs journaling;
 
     @Override
     public Integer call() throws Exception {
@@ -86,17 +80,13 @@ final class ServeCommand extends ScenarioCommand {
         if (Double.isNaN(commitSeconds)) {
             return Main.EXIT_BAD_INPUT;
         }
-        if (fsyncMillis < 0) {
-            err.println("--fsync: value " + fsyncMillis + " out of range: must be >= 0 ms");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (fleetFile != null && (scenarioFile != null || resume != null)) {
+        if (fleetFile != null && (scenarioFile != null || journaling.resume != null)) {
             err.println("--fleet: an empty operation of a fleet, or a SCENARIO, or --resume: one of them");
             return Main.EXIT_BAD_INPUT;
         }
         Optional<JournalArgs.Start> start = fleetFile != null
-                ? JournalArgs.fresh(ScenarioInput.loadFleet(fleetFile, err), journalFile, err)
-                : JournalArgs.start(this, tRep, resume, journalFile, o, err);
+                ? journaling.fresh(ScenarioInput.loadFleet(fleetFile, err), err)
+                : journaling.start(this, tRep, o, err);
         if (start.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
@@ -106,16 +96,15 @@ final class ServeCommand extends ScenarioCommand {
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed)
                 .withCommitment(commitSeconds);
-        java.nio.file.Path journalPath = journalFile != null ? journalFile : resume;
-        org.uavta.control.Journal journal = null;
-        if (journalPath != null) {
-            try {
-                journal = org.uavta.control.Journal.open(journalPath, fsyncMillis, System::nanoTime);
-            } catch (java.io.IOException e) {
-                err.println(journalPath + ": cannot write the journal: " + e.getMessage());
-                return Main.EXIT_BAD_INPUT;
-            }
-            o.println("journal: " + journalPath);
+        org.uavta.control.Journal journal;
+        try {
+            journal = journaling.open();
+        } catch (java.io.IOException e) {
+            err.println(journaling.path() + ": cannot write the journal: " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (journal != null) {
+            o.println("journal: " + journal.file());
         }
         JournalArgs.Start st = start.get();
         try (org.uavta.control.Journal closing = journal;

@@ -144,7 +144,6 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         scenario.events().stream().filter(e -> !e.at().isAfter(at) && e instanceof ScenarioEvent.Rejoin)
                 .map(e -> ((ScenarioEvent.Rejoin) e).vehicle()).forEach(v -> controller.setFullEndurance(v.id(), v.tRem()));
         connect.accept(controller);
-        scenario.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
         sim.setNoFlyZones(model.zones());
         controller.adopt(trackers, "resumed from the journal at " + at);
         outcomes.forEach(e -> {
