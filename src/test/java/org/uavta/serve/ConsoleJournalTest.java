@@ -53,6 +53,22 @@ class ConsoleJournalTest {
         }
     }
 
+    /** An empty operation of a fleet file (what serve --fleet flies): missions come only from the operator, and are planned. */
+    @Test
+    void anEmptyOperationOfAFleetTakesTheOperatorsMissions() throws Exception {
+        var fleet = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) org.uavta.scenario.ScenarioLoader
+                .loadFleet(TestScenarios.root().resolve("config/fleet.json"))).value();
+        try (LiveOperation op = new LiveOperation(fleet, new NativeBackend(), config(), 20);
+             ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null, null)) {
+            until(op, 1_000);
+            assertThat(op.call(w -> w.model().missions().isEmpty()).get()).isTrue();
+            assertThat(send(server, "POST", "/api/missions", "{\"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}"))
+                    .isEqualTo(201);
+            until(op, 30_000);
+            assertThat(op.call(w -> w.controller().currentPlan().isPresent()).get()).isTrue();
+        }
+    }
+
     @Test
     void aMissionBeforeTheFleetSpawnsIsRefused() throws Exception {
         // a hundredth of real time: the fleet spawns at 5 s, 500 s of wall time away
