@@ -417,6 +417,10 @@ public final class ConsoleServer implements AutoCloseable {
             ObjectNode n = out.addObject();
             n.put("id", e.mission().id());
             n.put("kind", e.mission().kind());
+            n.put("addedAt", e.addedAt().millis());
+            if (e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()) {
+                n.put("deadline", t.deadline().get().millis());
+            }
             List<Task> ts = m.tasksOf(e.mission().id());
             n.put("tasks", ts.size());
             n.put("done", ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count());
@@ -471,8 +475,14 @@ public final class ConsoleServer implements AutoCloseable {
                 evs.add(e);
             }
             ObjectNode pos = JSON.createObjectNode();
-            ArrayNode fl = op.call(ConsoleServer::fleet).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
-            pos.set("fleet", fl);
+            // the operation's time with the positions: the page's forms count "in s" from it
+            ObjectNode now = op.call(w -> {
+                ObjectNode n = JSON.createObjectNode();
+                n.put("now", w.sim().now().millis());
+                n.set("fleet", fleet(w));
+                return n;
+            }).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
+            pos.setAll(now);
             String positions = JSON.writeValueAsString(pos);
             for (SseClient c : clients) {
                 if (c.terminated()) {

@@ -101,6 +101,8 @@ class ConsoleBrowserIT {
             WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("P1"));
             wait.until(b -> plan(base).toString().contains("\"P1."));
+            // well into the patrol, as on a loaded machine: the form counts from the operation's clock, not the page's last refresh
+            wait.until(b -> get(base, "/api/world").path("now").asLong() >= 25_000);
             new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("tracking");
             // as the thesis' T1: 15 m/s, to be reached within 40 s
             for (String[] f : new String[][]{{"vMin", "15"}, {"vMax", "15"}, {"deadline in s", "40"}}) {
@@ -123,6 +125,9 @@ class ConsoleBrowserIT {
             // the click lands within a pixel or two of the target
             assertThat(tracking.path("geometry").get(0).get(0).asDouble()).isCloseTo(300, org.assertj.core.data.Offset.offset(8.0));
             assertThat(tracking.path("geometry").get(0).get(1).asDouble()).isCloseTo(-200, org.assertj.core.data.Offset.offset(8.0));
+            // 40 s from when it was added, not from when the page was loaded
+            assertThat(tracking.path("deadline").asLong() - tracking.path("addedAt").asLong())
+                    .as("deadline after addition, ms").isBetween(36_000L, 40_000L);
             String id = tracking.path("id").asText();
             wait.until(b -> b.findElement(By.id("replans")).getText().lines().count() >= 2);
             try {
