@@ -44,16 +44,13 @@ public final class Bench {
 
     /**
      * One backend on one instance: solved, validated, timed; "cannot express" for a peer that
-     * cannot model it, and for any backend but the embedded planner on turn-aware travel. The row's ratio is to the best known metric, NaN when none is known.
+     * cannot model it. The row's ratio is to the best known metric, NaN when none is known.
      */
     public static BenchRow measure(BenchInstance in, PlanningBackend b, SolveLimits limits) {
         int tasks = in.problem().tasks().size();
         int vehicles = in.problem().vehicles().size();
         double known = in.bestKnown().orElse(Double.NaN);
-        // turn-aware travel: only the embedded planner plans with it (a PDDL problem and the peers' matrices hold one distance
-        // per pair of places)
-        boolean turns = in.problem().travel().turnAware() && !(b instanceof org.uavta.planning.lns.NativeBackend);
-        if (turns || b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
+        if (b instanceof PeerBackend pb && !pb.canExpress(in.problem())) {
             return new BenchRow(in.name(), tasks, vehicles, b.name(), "cannot express", Double.NaN, Double.NaN, Double.NaN, 0, 0, known);
         }
         PlanningOutcome o = b instanceof PeerBackend ? PeerBackend.solveOutsideZones(b, in.problem(), limits) : b.solve(in.problem(), limits);

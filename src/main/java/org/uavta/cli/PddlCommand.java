@@ -24,6 +24,9 @@ final class PddlCommand extends ScenarioCommand {
     @Mixin
     TRepOption tRep;
 
+    @Mixin
+    TravelOption travel;
+
     @Override
     public Integer call() {
         PrintWriter o = spec.commandLine().getOut();
@@ -32,7 +35,7 @@ final class PddlCommand extends ScenarioCommand {
         if (s.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
         }
-        ProblemPair pair = firstPlanningForPddl(s.get(), tRep);
+        ProblemPair pair = firstPlanningForPddl(s.get(), tRep, travel);
         try {
             Path a = PddlBackend.writeFiles(pair.interrupting(), out, "problem-interrupting.pddl");
             Path b = PddlBackend.writeFiles(pair.nonInterrupting(), out, "problem-non-interrupting.pddl");

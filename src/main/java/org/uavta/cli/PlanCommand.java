@@ -46,7 +46,7 @@ final class PlanCommand extends ScenarioCommand {
         }
         PlannerOptions o = options.options;
         Backends.Selection sel = o.backend(spec.commandLine());
-        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, o.objective(), s.get().name() + "-1");
+        ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, o.objective(), o.travel, s.get().name() + "-1");
         try (Planner planner = new Planner(sel.backend())) {
             Planner.Result r = planner.plan(1, pair, o.limits());
             if (json) {

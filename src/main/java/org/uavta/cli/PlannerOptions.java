@@ -52,10 +52,16 @@ final class PlannerOptions {
                     + " (default: makespan+move-time)")
     Objective objective;
 
-    @Option(names = "--travel", paramLabel = "MODEL", defaultValue = "straight", converter = TravelConverter.class,
-            completionCandidates = TravelNames.class,
-            description = "${COMPLETION-CANDIDATES}: straight lines at cruise speed with turns on the spot (the thesis' model), or"
-                    + " shortest paths of bounded curvature for fixed-wings (Dubins; hovering UAVs fly straight) (default: straight)")
+    /** The travel model of every command that plans or writes problems when {@code --travel} is not given. */
+    static final String DEFAULT_TRAVEL = "straight";
+
+    /** What {@code --travel} says, wherever it is an option. */
+    static final String TRAVEL_DESCRIPTION = "${COMPLETION-CANDIDATES}: straight lines at cruise speed with turns on the spot (the"
+            + " thesis' model), or shortest paths of bounded curvature for fixed-wings (Dubins; hovering UAVs fly straight)"
+            + " (default: ${DEFAULT-VALUE})";
+
+    @Option(names = "--travel", paramLabel = "MODEL", defaultValue = DEFAULT_TRAVEL, converter = TravelConverter.class,
+            completionCandidates = TravelNames.class, description = TRAVEL_DESCRIPTION)
     TravelModel travel;
 
     @Option(names = "--warm-start", description = "the embedded planner starts each replanning from the plan being flown"
@@ -181,10 +187,6 @@ final class PlannerOptions {
         }
         Backends.Selection sel = Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(),
                 System.getenv()));
-        if (travel.turnAware() && !(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
-            throw new CommandLine.ParameterException(cmd, "--travel turn-aware: only the embedded planner plans with it, and "
-                    + sel.how() + "; a PDDL problem holds one distance per pair of places (use --planner native, or --travel straight)");
-        }
         if (warmStart) {
             if (!(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
                 throw new CommandLine.ParameterException(cmd, "--warm-start: only the embedded planner starts from the plan being flown, and "

@@ -34,8 +34,8 @@ abstract class ScenarioCommand implements Callable<Integer> {
      * The two problems of the scenario's first planning as {@code uavta pddl} writes them (the
      * thesis metric, named after the scenario): {@code uavta validate} reads plans against them.
      */
-    static ProblemPair firstPlanningForPddl(Scenario s, TRepOption tRep) {
-        return ScenarioModels.firstPlanning(s, tRep.seconds, Objective.THESIS, s.name() + "-1");
+    static ProblemPair firstPlanningForPddl(Scenario s, TRepOption tRep, TravelOption travel) {
+        return ScenarioModels.firstPlanning(s, tRep.seconds, Objective.THESIS, travel.travel, s.name() + "-1");
     }
 
     /**

@@ -48,6 +48,9 @@ final class ValidateCommand extends ScenarioCommand {
     @Mixin
     TRepOption tRep;
 
+    @Mixin
+    TravelOption travel;
+
     @Override
     public Integer call() {
         PrintWriter out = out();
@@ -68,7 +71,7 @@ final class ValidateCommand extends ScenarioCommand {
             return Main.EXIT_BAD_INPUT;
         }
         // the same problem as `uavta pddl` writes, so that the plan's names are the files' names
-        ProblemPair pair = firstPlanningForPddl(s.get(), tRep);
+        ProblemPair pair = firstPlanningForPddl(s.get(), tRep, travel);
         PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
         PddlProblem pddl = ProblemBuilder.build(p);
 

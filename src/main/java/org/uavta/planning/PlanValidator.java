@@ -99,9 +99,7 @@ public final class PlanValidator {
             }
             checkAirspace(problem, v, e, what, out);
             if (e instanceof PlanElement.Move m) {
-                double expected = problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1))
-                        / v.vOpt();
-                checkDuration(out, v, null, what, m.duration(), expected);
+                checkDuration(out, v, null, what, m.duration(), moveSeconds(problem, v, route, i));
             } else if (e instanceof PlanElement.TaskStep s) {
                 tracking = checkTask(problem, v, s, what, done, out);
             }
@@ -119,6 +117,18 @@ public final class PlanValidator {
                         end, at, v.home().get(), back, v.enduranceEnd())));
             }
         }
+    }
+
+    /**
+     * How long the move {@code route.get(i)} of vehicle {@code v} takes under the problem's
+     * travel model, in seconds: from the heading the element before leaves with (the vehicle's
+     * own at the route's start) to the heading of the next task (after waits): what this
+     * validator expects of every move.
+     */
+    private static double moveSeconds(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i) {
+        PlanElement.Move m = (PlanElement.Move) route.get(i);
+        double heading = i == 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(i - 1));
+        return problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1)) / v.vOpt();
     }
 
     /**

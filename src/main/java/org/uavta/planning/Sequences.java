@@ -41,15 +41,22 @@ public final class Sequences {
             List<PlanElement> els = new ArrayList<>();
             double t = v.availableFrom();
             Point at = v.start();
+            // under turn-aware travel a fixed-wing's moves run between headings: its own at the start, a flight's direction
+            boolean turns = p.travel().turnAware() && v.turnRadius() > 0;
+            double heading = turns ? v.startHeading() : Double.NaN;
             for (Step s : e.getValue()) {
                 ProblemTask k = p.task(s.taskId()).orElseThrow(() -> new IllegalArgumentException("no task " + s.taskId()));
                 Point from = s.reversed() ? k.b() : k.a();
                 Point to = s.reversed() ? k.a() : k.b();
-                if (!at.equals(from)) {
-                    double d = p.travel().distance(at, from) / v.vOpt();
+                double entry = turns && k.kind() == TaskKind.FLIGHT && from.distanceTo(to) > 0 ? from.headingTo(to) : Double.NaN;
+                double length = turns ? p.travel().distance(v, at, heading, from, entry) : p.travel().distance(at, from);
+                // a fixed-wing at the right place with the wrong heading still flies a loop
+                if (!at.equals(from) || length > 1e-9) {
+                    double d = length / v.vOpt();
                     els.add(new PlanElement.Move(at, from, t, d));
                     t += d;
                 }
+                heading = entry;
                 double start = Math.max(t, Math.max(0, k.earliest()));
                 if (start > t + 1e-9) {
                     els.add(new PlanElement.Wait(from, t, start - t));

@@ -62,10 +62,15 @@ public final class ScenarioModels {
      * @param name a name for the problems
      */
     public static ProblemPair firstPlanning(Scenario s, double tRepSeconds, Objective objective, String name) {
+        return firstPlanning(s, tRepSeconds, objective, TravelModel.STRAIGHT_LINE, name);
+    }
+
+    /** The same under a travel model (kept out of the scenario's restricted airspace). */
+    public static ProblemPair firstPlanning(Scenario s, double tRepSeconds, Objective objective, TravelModel travel, String name) {
         AbsoluteTime first = firstEvent(s);
         OperationModel model = at(s, first);
         return ProblemFactory.build(model, Optional.empty(), first.plusSeconds(tRepSeconds), objective,
-                TravelModel.STRAIGHT_LINE.avoiding(Airspace.ahead(model)), name);
+                travel.avoiding(Airspace.ahead(model)), name);
     }
 
     /** The time of the first mission the operator adds (or ends), or the spawn time if there is none. */

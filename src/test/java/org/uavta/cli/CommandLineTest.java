@@ -234,13 +234,15 @@ class CommandLineTest {
     }
 
     @Test
-    void benchPlansBothTravelModelsSideBySideAndOnlyTheEmbeddedPlannerTakesTurns() {
+    void benchPlansBothTravelModelsSideBySide() {
         Run r = run("bench", "--instances", "mapping", "--budget", "200ms", "--backends", "native,lpg", "--travel", "straight,turn-aware");
         assertThat(r.code()).as(r.out() + r.err()).isZero();
         assertThat(r.out()).containsPattern("\\| mapping +\\| +12 \\| +3 \\| native +\\| solved")
                 .containsPattern("\\| mapping\\+turns +\\| +12 \\| +3 \\| native +\\| solved");
         if (r.out().contains("backend lpg")) {
-            assertThat(r.out()).containsPattern("\\| mapping\\+turns +\\| +12 \\| +3 \\| lpg +\\| cannot express");
+            // a PDDL planner plans on poses: it gets the problem (any plan it finds within the budget is validated: exit 1 otherwise)
+            assertThat(r.out()).containsPattern("\\| mapping\\+turns +\\| +12 \\| +3 \\| lpg +\\|")
+                    .doesNotContainPattern("\\| lpg +\\| cannot express");
         }
         assertThat(run("bench", "--travel", "curvy").err()).contains("unknown travel model \"curvy\" (known: straight, turn-aware)");
     }

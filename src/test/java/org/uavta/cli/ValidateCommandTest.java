@@ -118,27 +118,39 @@ class ValidateCommandTest {
 
     @Test
     void planPrintsPddlLinesThatReadBackIntoAValidPlanWithTheSameMetric() throws Exception {
-        for (String scenario : List.of("mapping", "search", "patrol")) {
-            CommandLineTest.Run r = CommandLineTest.run("plan", TestScenarios.path(scenario).toString(), "--pddl", "--planner", "native",
-                    "--iterations", "300", "--threads", "1");
-            assertThat(r.code()).as(r.err()).isZero();
-            List<String> lines = r.out().lines().toList();
-            assertThat(lines.get(0)).startsWith("; " + scenario + ": plan of problem-interrupting.pddl (uavta pddl), by native, metric ");
-            double printed = Double.parseDouble(lines.get(0).substring(lines.get(0).lastIndexOf(' ') + 1));
-            List<String> actions = lines.subList(1, lines.size());
-            assertThat(actions).allMatch(org.uavta.planning.pddl.PddlPlanReader::isAction);
-            TRepOption tRep = new TRepOption();
-            tRep.seconds = 15;
-            PlanningProblem p = ScenarioCommand.firstPlanningForPddl(TestScenarios.load(scenario), tRep).interrupting();
-            var read = org.uavta.planning.pddl.PddlPlanReader.read(ProblemBuilder.build(p), actions);
-            assertThat(read).isInstanceOf(org.uavta.planning.pddl.PddlPlanReader.Read.class);
-            Plan plan = ((org.uavta.planning.pddl.PddlPlanReader.Read) read).plan();
-            TestProblems.assertValid(p, plan);
-            assertThat(plan.thesisMetric()).as(scenario).isCloseTo(printed, org.assertj.core.api.Assertions.within(0.01));
-            // and `uavta validate` says the same of the file
-            CommandLineTest.Run v = CommandLineTest.run("validate", TestScenarios.path(scenario).toString(),
-                    write(scenario + ".plan", lines).toString());
-            assertThat(v.code()).as(v.out() + v.err()).isZero();
+        for (String travel : List.of("straight", "turn-aware")) {
+            // (under turn-aware travel the patrol's short first period cannot be flown whole: plan exits 1)
+            for (String scenario : List.of("mapping", "search", travel.equals("straight") ? "patrol" : "measurement")) {
+                CommandLineTest.Run r = CommandLineTest.run("plan", TestScenarios.path(scenario).toString(), "--pddl", "--planner",
+                        "native", "--iterations", "300", "--threads", "1", "--travel", travel);
+                assertThat(r.code()).as(r.err()).isZero();
+                List<String> lines = r.out().lines().toList();
+                assertThat(lines.get(0)).startsWith("; " + scenario + ": plan of problem-interrupting.pddl (uavta pddl), by native, metric ");
+                double printed = Double.parseDouble(lines.get(0).substring(lines.get(0).lastIndexOf(' ') + 1));
+                List<String> actions = lines.subList(1, lines.size());
+                assertThat(actions).allMatch(org.uavta.planning.pddl.PddlPlanReader::isAction);
+                TRepOption tRep = new TRepOption();
+                tRep.seconds = 15;
+                TravelOption model = new TravelOption();
+                model.travel = new PlannerOptions.TravelConverter().convert(travel);
+                PlanningProblem p = ScenarioCommand.firstPlanningForPddl(TestScenarios.load(scenario), tRep, model).interrupting();
+                var read = org.uavta.planning.pddl.PddlPlanReader.read(ProblemBuilder.build(p), actions);
+                assertThat(read).isInstanceOf(org.uavta.planning.pddl.PddlPlanReader.Read.class);
+                Plan plan = ((org.uavta.planning.pddl.PddlPlanReader.Read) read).plan();
+                TestProblems.assertValid(p, plan);
+                assertThat(plan.thesisMetric()).as(scenario).isCloseTo(printed, org.assertj.core.api.Assertions.within(0.01));
+                // and `uavta validate` says the same of the file, under the same travel model
+                CommandLineTest.Run v = CommandLineTest.run("validate", TestScenarios.path(scenario).toString(),
+                        write(scenario + "-" + travel + ".plan", lines).toString(), "--travel", travel);
+                assertThat(v.code()).as(v.out() + v.err()).isZero();
+            }
         }
+        // a turn-aware plan names poses a straight-line problem lacks: validate says so, it does not crash
+        CommandLineTest.Run r = CommandLineTest.run("plan", TestScenarios.path("mapping").toString(), "--pddl", "--planner", "native",
+                "--iterations", "300", "--threads", "1", "--travel", "turn-aware");
+        List<String> lines = r.out().lines().toList();
+        CommandLineTest.Run v = CommandLineTest.run("validate", TestScenarios.path("mapping").toString(),
+                write("mapping-poses.plan", lines).toString(), "--travel", "straight");
+        assertThat(v.code()).as(v.out() + v.err()).isNotZero();
     }
 }

@@ -90,15 +90,20 @@ public final class OrToolsBackend implements PeerBackend {
         List<ProblemTask> tasks = p.tasks();
         List<ProblemVehicle> vs = p.vehicles();
         int nv = vs.size();
-        // speed groups: travel times and flight durations depend on vOpt only
+        // vehicle groups: travel times and flight durations depend on vOpt, and under turn-aware
+        // travel the lengths on the turn radius (0 for a vehicle that can hover)
+        boolean turns = p.travel().turnAware();
+        List<List<Double>> groupKeys = new ArrayList<>();
         List<Double> speeds = new ArrayList<>();
         List<ProblemVehicle> firstOfGroup = new ArrayList<>();
         int[] groupOf = new int[nv];
         for (int k = 0; k < nv; k++) {
             double s = vs.get(k).vOpt();
-            int g = speeds.indexOf(s);
+            List<Double> key = List.of(s, turns ? vs.get(k).turnRadius() : 0.0);
+            int g = groupKeys.indexOf(key);
             if (g < 0) {
-                g = speeds.size();
+                g = groupKeys.size();
+                groupKeys.add(key);
                 speeds.add(s);
                 firstOfGroup.add(vs.get(k));
             }
@@ -130,13 +135,21 @@ public final class OrToolsBackend implements PeerBackend {
         int size = n + nv + 1;
         Point[] exitPt = new Point[size];
         Point[] entryPt = new Point[size];
+        // the heading a node is entered and left with: a flight's direction; NaN (any) for a visit or a track
+        double[] heading = new double[size];
+        java.util.Arrays.fill(heading, Double.NaN);
         for (int i = 0; i < n; i++) {
-            exitPt[i] = nodes.get(i).exit();
-            entryPt[i] = nodes.get(i).entry();
+            Node node = nodes.get(i);
+            exitPt[i] = node.exit();
+            entryPt[i] = node.entry();
+            if (tasks.get(node.task()).kind() == TaskKind.FLIGHT && node.entry().distanceTo(node.exit()) > 0) {
+                heading[i] = node.entry().headingTo(node.exit());
+            }
         }
         for (int k = 0; k < nv; k++) {
             exitPt[n + k] = vs.get(k).start();
             entryPt[n + k] = vs.get(k).start();
+            heading[n + k] = vs.get(k).startHeading();
         }
         // one travel matrix over the distinct places (around no-fly zones, one pass over the airspace per place)
         java.util.Map<Point, Integer> placeIndex = new java.util.LinkedHashMap<>();
@@ -147,12 +160,36 @@ public final class OrToolsBackend implements PeerBackend {
             entryAt[i] = placeIndex.computeIfAbsent(entryPt[i], q -> placeIndex.size());
         }
         double[][] between = p.travel().distances(new ArrayList<>(placeIndex.keySet()));
-        double maxDist = 0;
+        // arc lengths per group, from a node's (or a start's) exit to a task node's entry: the
+        // straight matrix, or for a fixed-wing under turn-aware travel the path between headings
+        double[][][] arc = new double[ng][][];
+        double[][] straight = new double[end][n];
         for (int i = 0; i < end; i++) {
-            for (int j = 0; j < end; j++) {
-                double dij = between[exitAt[i]][entryAt[j]];
-                if (Double.isFinite(dij)) {
-                    maxDist = Math.max(maxDist, dij);
+            for (int j = 0; j < n; j++) {
+                straight[i][j] = between[exitAt[i]][entryAt[j]];
+            }
+        }
+        double maxDist = 0;
+        for (int g = 0; g < ng; g++) {
+            ProblemVehicle rep = firstOfGroup.get(g);
+            if (!turns || rep.turnRadius() <= 0) {
+                arc[g] = straight;
+            } else {
+                arc[g] = new double[end][n];
+                for (int i = 0; i < end; i++) {
+                    // a start is the group's first vehicle's own: each vehicle's start row is its own
+                    ProblemVehicle from = i < n ? rep : vs.get(i - n);
+                    for (int j = 0; j < n; j++) {
+                        arc[g][i][j] = Double.isFinite(straight[i][j])
+                                ? p.travel().distance(from, exitPt[i], heading[i], entryPt[j], heading[j]) : straight[i][j];
+                    }
+                }
+            }
+            for (double[] row : arc[g]) {
+                for (double dij : row) {
+                    if (Double.isFinite(dij)) {
+                        maxDist = Math.max(maxDist, dij);
+                    }
                 }
             }
         }
@@ -189,7 +226,7 @@ public final class OrToolsBackend implements PeerBackend {
                         time[i][j] = i == end ? 0 : service;
                         continue;
                     }
-                    double dij = between[exitAt[i]][entryAt[j]];
+                    double dij = arc[g][i][j];
                     if (!Double.isFinite(dij)) {
                         // no path around the zones: an arc longer than the horizon, never taken
                         cost[i][j] = horizon;

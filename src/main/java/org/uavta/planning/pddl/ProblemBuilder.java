@@ -24,6 +24,13 @@ import org.uavta.planning.Unassigned;
  * <li>Locations are the distinct places of the problem: points closer than
  * {@link #SAME_PLACE} metres are one location, so a vehicle standing on a task's point starts
  * at that location and no {@code distance} is ever 0 (OPTIC aborts on a zero-length move).</li>
+ * <li>{@code (distance v a b)} is per vehicle: the straight length for every vehicle under
+ * straight-line travel; under turn-aware travel a location is a pose, a place with a heading
+ * (each end of a flight with the direction it is flown in, so a reversible flight has four; a
+ * visit's or a track's place with any heading; a fixed-wing's start with its own heading), and
+ * the distance between two poses is the vehicle's own path (Dubins with its turn radius, for a
+ * fixed-wing), whatever the direction; a flight's own pair of poses is its straight length.
+ * Vehicles of one turn radius share the computation. The domain's header says why per vehicle.</li>
  * <li>A vehicle busy until T gets {@code (at T (available v))}; its endurance ends with
  * {@code (at E (not (has-endurance v)))}, which every action needs over all.</li>
  * <li>A task's delay D is {@code (at D (t-flight ...))}, its deadline E
@@ -51,8 +58,12 @@ public final class ProblemBuilder {
     public static PddlProblem build(PlanningProblem p) {
         PddlNames names = new PddlNames();
         Map<String, Point> locations = new LinkedHashMap<>();
+        Map<String, Double> locHeadings = new LinkedHashMap<>();
         List<Point> distinct = new ArrayList<>();
+        List<Double> headings = new ArrayList<>();
         List<String> locNames = new ArrayList<>();
+        boolean turns = p.travel().turnAware();
+        Locations locs = new Locations(names, distinct, headings, locNames, locations, locHeadings);
         Map<String, String> vehicleLoc = new LinkedHashMap<>();
         Map<String, String[]> taskLoc = new LinkedHashMap<>();
         List<ProblemTask> tasks = new ArrayList<>();
@@ -73,23 +84,31 @@ public final class ProblemBuilder {
                 tasks.add(t);
             }
         }
-        int[] counter = {0};
+        // the flights (from, to) of every direction: their distance is their straight length
+        Set<List<String>> flights = new HashSet<>();
         for (ProblemTask t : tasks) {
-            String a = location(names, t.a(), distinct, locNames, locations, counter);
-            String b = location(names, t.b(), distinct, locNames, locations, counter);
-            taskLoc.put(t.id(), new String[]{a, b});
+            boolean directed = turns && t.kind() == org.uavta.planning.TaskKind.FLIGHT && t.a().distanceTo(t.b()) > 0;
+            double h = directed ? t.a().headingTo(t.b()) : Double.NaN;
+            String a = locs.of(t.a(), h);
+            String b = locs.of(t.b(), h);
+            if (directed && t.reversible()) {
+                // flown B to A, its ends face the other way
+                double back = Math.IEEEremainder(h + Math.PI, 2 * Math.PI);
+                taskLoc.put(t.id(), new String[]{a, b, locs.of(t.b(), back), locs.of(t.a(), back)});
+            } else {
+                taskLoc.put(t.id(), new String[]{a, b, b, a});
+            }
+            if (t.kind() == org.uavta.planning.TaskKind.FLIGHT) {
+                String[] l = taskLoc.get(t.id());
+                flights.add(List.of(l[0], l[1]));
+                flights.add(List.of(l[2], l[3]));
+            }
         }
         for (ProblemVehicle v : p.vehicles()) {
-            Optional<String> on = find(v.start(), distinct, locNames);
-            String loc = on.orElseGet(() -> {
-                String n = names.name("location", "s-" + v.id());
-                distinct.add(v.start());
-                locNames.add(n);
-                locations.put(n, v.start());
-                return n;
-            });
-            vehicleLoc.put(v.id(), loc);
+            double h = turns && v.turnRadius() > 0 ? v.startHeading() : Double.NaN;
+            vehicleLoc.put(v.id(), locs.find(v.start(), h).orElseGet(() -> locs.add(v.start(), h, "s-" + v.id())));
         }
+
         StringBuilder sb = new StringBuilder();
         sb.append("; ").append(p.name()).append(": ").append(p.vehicles().size()).append(" vehicles, ")
                 .append(tasks.size()).append(" tasks, plan time 0 = ").append(p.timeline().offset().millis()).append(" ms\n");
@@ -124,8 +143,9 @@ public final class ProblemBuilder {
                 // with a home: early enough to fly home from the farthest place a route may end at (a timed literal cannot follow the route)
                 double back = 0;
                 if (v.home().isPresent()) {
-                    for (Point q : distinct) {
-                        back = Math.max(back, p.travel().distance(q, v.home().get()) / v.vOpt());
+                    for (int i = 0; i < distinct.size(); i++) {
+                        double hq = turns && v.turnRadius() > 0 ? headings.get(i) : Double.NaN;
+                        back = Math.max(back, p.travel().distance(v, distinct.get(i), hq, v.home().get(), Double.NaN) / v.vOpt());
                     }
                 }
                 double end = Math.max(0.001, v.enduranceEnd() - (Double.isFinite(back) ? back : 0));
@@ -144,7 +164,7 @@ public final class ProblemBuilder {
                 case FLIGHT -> {
                     facts.add("(t-flight " + n + " " + l[0] + " " + l[1] + ")");
                     if (t.reversible()) {
-                        facts.add("(t-flight " + n + " " + l[1] + " " + l[0] + ")");
+                        facts.add("(t-flight " + n + " " + l[2] + " " + l[3] + ")");
                     }
                 }
                 case VISIT -> {
@@ -179,13 +199,28 @@ public final class ProblemBuilder {
             }
         }
         double[][] between = p.travel().distances(distinct);
-        for (int i = 0; i < distinct.size(); i++) {
-            for (int j = 0; j < distinct.size(); j++) {
-                double d = between[i][j];
-                // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
-                if (i != j && Double.isFinite(d)) {
-                    sb.append("    (= (distance ").append(locNames.get(i)).append(' ').append(locNames.get(j)).append(") ")
-                            .append(num(Math.max(d, SAME_PLACE))).append(")\n");
+        // per vehicle: the straight matrix, or under turn-aware travel each turn radius's own (computed once per radius)
+        Map<Double, double[][]> byRadius = new java.util.HashMap<>();
+        for (ProblemVehicle v : p.vehicles()) {
+            double[][] d = !turns || v.turnRadius() <= 0 ? between : byRadius.computeIfAbsent(v.turnRadius(), r -> {
+                double[][] m = new double[distinct.size()][distinct.size()];
+                for (int i = 0; i < distinct.size(); i++) {
+                    for (int j = 0; j < distinct.size(); j++) {
+                        boolean flight = flights.contains(List.of(locNames.get(i), locNames.get(j)));
+                        m[i][j] = i == j || !Double.isFinite(between[i][j]) || flight ? between[i][j]
+                                : p.travel().distance(v, distinct.get(i), headings.get(i), distinct.get(j), headings.get(j));
+                    }
+                }
+                return m;
+            });
+            String vn = names.name("vehicle", v.id());
+            for (int i = 0; i < distinct.size(); i++) {
+                for (int j = 0; j < distinct.size(); j++) {
+                    // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
+                    if (i != j && Double.isFinite(d[i][j])) {
+                        sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
+                                .append(") ").append(num(Math.max(d[i][j], SAME_PLACE))).append(")\n");
+                    }
                 }
             }
         }
@@ -215,29 +250,44 @@ public final class ProblemBuilder {
                 return names.name("task", id);
             }
         };
-        return new PddlProblem(p, sb.toString(), left, locations, view);
+        return new PddlProblem(p, sb.toString(), left, locations, locHeadings, view);
     }
 
-    private static String location(PddlNames names, Point pt, List<Point> distinct, List<String> locNames, Map<String, Point> locations,
-                                   int[] counter) {
-        Optional<String> f = find(pt, distinct, locNames);
-        if (f.isPresent()) {
-            return f.get();
+    /** Whether two headings are one (radians, NaN: any; NaN is only the same as NaN). */
+    static boolean sameHeading(double a, double b) {
+        if (Double.isNaN(a) || Double.isNaN(b)) {
+            return Double.isNaN(a) && Double.isNaN(b);
         }
-        String n = names.name("location", "l" + (++counter[0]));
-        distinct.add(pt);
-        locNames.add(n);
-        locations.put(n, pt);
-        return n;
+        return Math.abs(Math.IEEEremainder(a - b, 2 * Math.PI)) < 1e-6;
     }
 
-    private static Optional<String> find(Point pt, List<Point> distinct, List<String> locNames) {
-        for (int i = 0; i < distinct.size(); i++) {
-            if (distinct.get(i).distanceTo(pt) < SAME_PLACE) {
-                return Optional.of(locNames.get(i));
+    /** The locations written so far: places (with their heading under turn-aware travel) and their names. */
+    private record Locations(PddlNames names, List<Point> distinct, List<Double> headings, List<String> locNames,
+                             Map<String, Point> locations, Map<String, Double> locHeadings) {
+
+        /** The location of a pose, a new one {@code l<n>} if there is none yet. */
+        String of(Point pt, double heading) {
+            return find(pt, heading).orElseGet(() -> add(pt, heading, "l" + (distinct.size() + 1)));
+        }
+
+        String add(Point pt, double heading, String base) {
+            String n = names.name("location", base);
+            distinct.add(pt);
+            headings.add(heading);
+            locNames.add(n);
+            locations.put(n, pt);
+            locHeadings.put(n, heading);
+            return n;
+        }
+
+        Optional<String> find(Point pt, double heading) {
+            for (int i = 0; i < distinct.size(); i++) {
+                if (distinct.get(i).distanceTo(pt) < SAME_PLACE && sameHeading(headings.get(i), heading)) {
+                    return Optional.of(locNames.get(i));
+                }
             }
+            return Optional.empty();
         }
-        return Optional.empty();
     }
 
     static String num(double v) {

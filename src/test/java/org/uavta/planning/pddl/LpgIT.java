@@ -56,6 +56,21 @@ public class LpgIT {
         assertThat(plan.unassigned()).isEmpty();
     }
 
+    /**
+     * Turn-aware travel: LPG plans on poses with each vehicle's own turns. The tracking: T2 is in
+     * reach of the slow UAVs' tight turns only (a fleet-wide widest radius would make it
+     * unplannable); the search: flights with windows, flown in their direction.
+     */
+    @Test
+    void turnAwareProblemsArePlannedOnPosesAndTheirPlansValidate() {
+        for (String scenario : java.util.List.of("tracking", "search")) {
+            PlanningProblem p = TestProblems.firstPlanning(scenario).interrupting().toBuilder()
+                    .travel(org.uavta.planning.TravelModel.TURN_AWARE).build();
+            Plan plan = TestProblems.solvedAndValid(p, new LpgBackend(lpg()).solve(p, FIVE_SECONDS));
+            assertThat(plan.unassigned()).as(scenario).isEmpty();
+        }
+    }
+
     @Test
     void aProblemWithWindowsAndATrackThatCrashesLpgSaysCrashedAndNothingHangs() {
         // the shape of the fixture time-windows.problem.pddl, on which LPG-td segfaults

@@ -13,11 +13,12 @@ import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.TestProblems;
+import org.uavta.planning.TravelModel;
 import org.uavta.planning.Unassigned;
 
 class ProblemBuilderTest {
 
-    private static final Pattern DISTANCE = Pattern.compile("\\(= \\(distance (\\S+) (\\S+)\\) ([0-9.]+)\\)");
+    private static final Pattern DISTANCE = Pattern.compile("\\(= \\(distance (\\S+) (\\S+) (\\S+)\\) ([0-9.]+)\\)");
 
     @Test
     void theSameProblemGivesTheSameBytes() {
@@ -34,11 +35,11 @@ class ProblemBuilderTest {
         int n = 0;
         while (m.find()) {
             n++;
-            assertThat(Double.parseDouble(m.group(3))).as(m.group()).isGreaterThan(0);
-            assertThat(m.group(1)).isNotEqualTo(m.group(2));
+            assertThat(Double.parseDouble(m.group(4))).as(m.group()).isGreaterThan(0);
+            assertThat(m.group(2)).isNotEqualTo(m.group(3));
         }
-        // 25 grid points, UAV_1 on one of them: 25 + 2 locations, both directions of every pair
-        assertThat(n).isEqualTo(27 * 26);
+        // 25 grid points, UAV_1 on one of them: 25 + 2 locations, both directions of every pair, for each of the 3 UAVs
+        assertThat(n).isEqualTo(3 * 27 * 26);
         assertThat(text).doesNotContain("s-uav_1").contains("(is-at uav_1 l18)");
     }
 
@@ -49,6 +50,64 @@ class ProblemBuilderTest {
         assertThat(p.locations()).hasSize(16 + 3);
         assertThat(p.text()).contains("(t-flight m1-s1-p1 l1 l2) (t-flight m1-s1-p1 l2 l1)")
                 .contains("(t-flight m1-s1-p2 l2 l3)");
+    }
+
+    @Test
+    void underTurnAwareTravelLocationsArePosesAndEachVehicleHasItsOwnPaths() {
+        PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting().toBuilder().travel(TravelModel.TURN_AWARE).build();
+        PddlProblem pddl = ProblemBuilder.build(p);
+        // 4 strips of 4 points, each point once per direction of flight, and 3 vehicle starts
+        assertThat(pddl.locations()).hasSize(32 + 3);
+        // a fast fixed-wing and two slower ones: two turn radii
+        assertThat(p.vehicles().stream().map(ProblemVehicle::turnRadius).distinct()).hasSize(2).allMatch(r -> r > 0);
+        Matcher m = DISTANCE.matcher(pddl.text());
+        int flights = 0;
+        int uTurns = 0;
+        int n = 0;
+        while (m.find()) {
+            n++;
+            ProblemVehicle v = p.vehicle(pddl.names().vehicle(m.group(1)).orElseThrow()).orElseThrow();
+            Point a = pddl.location(m.group(2)).orElseThrow();
+            Point b = pddl.location(m.group(3)).orElseThrow();
+            double ha = pddl.headings().get(m.group(2));
+            double hb = pddl.headings().get(m.group(3));
+            double d = Double.parseDouble(m.group(4));
+            boolean flight = Pattern.compile("\\(t-flight \\S+ " + m.group(2) + " " + m.group(3) + "\\)").matcher(pddl.text()).find();
+            if (flight) {
+                flights++;
+                assertThat(d).as(m.group()).isCloseTo(a.distanceTo(b), org.assertj.core.data.Offset.offset(2e-3));
+            } else {
+                double own = p.travel().distance(v, a, ha, b, hb);
+                assertThat(d).as(m.group()).isCloseTo(Math.max(own, ProblemBuilder.SAME_PLACE), org.assertj.core.data.Offset.offset(2e-3));
+                if (!Double.isNaN(ha) && !Double.isNaN(hb) && Math.abs(Math.IEEEremainder(ha - hb - Math.PI, 2 * Math.PI)) < 1e-6
+                        && a.distanceTo(b) < 2 * v.turnRadius()) {
+                    // from a strip's end to the next strip flown the other way: a U-turn, longer than the gap
+                    uTurns++;
+                    assertThat(d).as(m.group()).isGreaterThan(a.distanceTo(b) + 1);
+                }
+            }
+        }
+        assertThat(n).isEqualTo(3 * 35 * 34);
+        // 12 parts, each flown either way, for each of the 3 UAVs
+        assertThat(flights).isEqualTo(3 * 24);
+        assertThat(uTurns).isPositive();
+    }
+
+    @Test
+    void aTurnAwarePlanWrittenAsPddlReadsBackToTheSameValidPlan() {
+        PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting().toBuilder().travel(TravelModel.TURN_AWARE).build();
+        org.uavta.planning.Plan plan = TestProblems.solvedAndValid(p, new org.uavta.planning.lns.NativeBackend()
+                .solve(p, org.uavta.planning.SolveLimits.iterations(500, 1)));
+        PddlProblem pddl = ProblemBuilder.build(p);
+        java.util.List<String> lines = PddlPlanWriter.write(pddl, plan);
+        PddlPlanReader.Reading r = PddlPlanReader.read(pddl, lines);
+        assertThat(r).isInstanceOf(PddlPlanReader.Read.class);
+        org.uavta.planning.Plan back = ((PddlPlanReader.Read) r).plan();
+        TestProblems.assertValid(p, back);
+        assertThat(back.thesisMetric()).isCloseTo(plan.thesisMetric(), org.assertj.core.data.Offset.offset(0.05));
+        for (ProblemTask t : p.tasks()) {
+            assertThat(back.vehicleOf(t.id())).as(t.id()).isEqualTo(plan.vehicleOf(t.id()));
+        }
     }
 
     @Test

@@ -69,6 +69,21 @@ class OrToolsBackendTest {
     }
 
     @Test
+    void underTurnAwareTravelAFixedWingMustTurnAroundForAVisitBehindIt() {
+        // heading east at 30 m/s with a 50 m turn radius: the visit 100 m behind it is 3.3 s away in a
+        // straight line, but the U-turn alone is 5.2 s: past its 5 s deadline
+        ProblemVehicle wing = new ProblemVehicle("wing", Point.of(0, 0), 0, INF, 15, 30, 35, org.uavta.model.Payload.EMPTY, 50, 0);
+        PlanningProblem.Builder b = PlanningProblem.builder("behind", Timeline.SIMULATION).objective(Objective.THESIS).vehicle(wing)
+                .task(ProblemTask.visit("V", "M1", Point.of(-100, 0), 1).withWindow(0, 5))
+                .task(ProblemTask.visit("W", "M1", Point.of(400, 0), 1));
+        Plan straight = solve(b.build());
+        assertThat(straight.unassigned()).isEmpty();
+        Plan turning = solve(b.travel(org.uavta.planning.TravelModel.TURN_AWARE).build());
+        assertThat(turning.unassigned()).extracting(Unassigned::taskId).containsExactly("V");
+        assertThat(taskOrder(turning, "wing")).containsExactly("W");
+    }
+
+    @Test
     void aTaskNoVehicleCanReachInTimeIsReportedAndTheRestPlanned() {
         PlanningProblem p = PlanningProblem.builder("late", Timeline.SIMULATION).objective(Objective.THESIS)
                 .vehicle(SLOW)
