@@ -281,6 +281,10 @@ final class BenchCommand implements Callable<Integer> {
         return out;
     }
 
+    /** The drift target of turn-aware travel, seconds (over all completions of a run, as printed to 0.1 s). */
+    static final double DRIFT_P90_S = 1;
+    static final double DRIFT_MAX_S = 3;
+
     /** The drift table of every scenario file in {@link #scenarios}; exit 1 when a plan of a run is invalid. */
     private int driftTable(PrintWriter out, PrintWriter err) throws java.io.IOException {
         if (driftIterations < 1) {
@@ -300,6 +304,9 @@ final class BenchCommand implements Callable<Integer> {
                 "median", "p90", "max");
         out.println("|------------------|------------|------------|-------------|----------|----------|----------|");
         int code = 0;
+        // the target of turn-aware travel, over all UAV types of a run: p90 <= 1 s and max <= 3 s
+        List<String> met = new java.util.ArrayList<>();
+        List<String> missed = new java.util.ArrayList<>();
         for (Path f : files) {
             var loaded = org.uavta.scenario.ScenarioLoader.load(f);
             if (!(loaded instanceof org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario> l)) {
@@ -318,10 +325,16 @@ final class BenchCommand implements Callable<Integer> {
                 for (org.uavta.report.Drift d : r.summary().drift()) {
                     out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11d | %6.1f s | %6.1f s | %6.1f s |%n", l.value().name(), travel,
                             d.type(), d.completions(), d.medianS(), d.p90S(), d.maxS());
+                    if (travel.turnAware() && d.type().equals(org.uavta.report.Drift.ALL)) {
+                        (d.p90S() <= DRIFT_P90_S + 0.05 && d.maxS() <= DRIFT_MAX_S + 0.05 ? met : missed)
+                                .add(String.format(Locale.ROOT, "%s (%.1f / %.1f s)", l.value().name(), d.p90S(), d.maxS()));
+                    }
                 }
                 out.flush();
             }
         }
+        out.printf(Locale.ROOT, "turn-aware target p90 <= %.0f s and max <= %.0f s: met on %d of %d scenarios%s%n", DRIFT_P90_S,
+                DRIFT_MAX_S, met.size(), met.size() + missed.size(), missed.isEmpty() ? "" : "; missed: " + String.join(", ", missed));
         return code;
     }
 

@@ -53,7 +53,7 @@ final class PlannerOptions {
     Objective objective;
 
     /** The travel model of every command that plans or writes problems when {@code --travel} is not given. */
-    static final String DEFAULT_TRAVEL = "straight";
+    static final String DEFAULT_TRAVEL = "turn-aware";
 
     /** What {@code --travel} says, wherever it is an option. */
     static final String TRAVEL_DESCRIPTION = "${COMPLETION-CANDIDATES}: straight lines at cruise speed with turns on the spot (the"

@@ -1001,6 +1001,17 @@ public final class Controller implements SimulationListener {
             public boolean turns() {
                 return turns;
             }
+
+            @Override
+            public boolean free(Point a, Point b) {
+                // outside the zones grown by their clearance (twice the widest turn radius): room for the loiter around a
+                return !air.blocked(a, b) && !air.inside(a);
+            }
+
+            @Override
+            public org.uavta.planning.travel.Approach approach() {
+                return turns ? org.uavta.planning.travel.Approach.of(rho, pv.get().vMax()) : org.uavta.planning.travel.Approach.NONE;
+            }
         };
         double heading = pv.map(org.uavta.planning.ProblemVehicle::startHeading).orElse(Double.NaN);
         return WayPoints.of(plan.route(v), plan.timeline(), from, turns ? heading : Double.NaN, this::heightOf, this::isVisit, curve);

@@ -9,6 +9,7 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.PlanElement;
+import org.uavta.planning.travel.Approach;
 
 /**
  * A vehicle's plan elements as way-points (thesis 7.4): no two consecutive way-points at the
@@ -46,6 +47,16 @@ public final class WayPoints {
         default boolean turns() {
             return true;
         }
+
+        /** How a fixed-wing waits for a flight ({@link Approach#NONE}: at the flight's start). */
+        default Approach approach() {
+            return Approach.NONE;
+        }
+
+        /** Whether the straight way from {@code a} to {@code b} is free to fly (no restricted airspace on it). */
+        default boolean free(Point a, Point b) {
+            return true;
+        }
     }
 
     /** The way-points of a route whose moves are straight; see {@link #of(List, Timeline, Point, double, Function, Function, Curve)}. */
@@ -72,6 +83,8 @@ public final class WayPoints {
         Point at = from;
         double heading = fromHeading;
         double height = 100;
+        // the wait before this element was flown behind the flight's start (Curve#approach)
+        boolean approached = false;
         for (int k = 0; k < route.size(); k++) {
             PlanElement e = route.get(k);
             AbsoluteTime start = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start()));
@@ -97,7 +110,13 @@ public final class WayPoints {
                 at = m.to();
                 heading = Double.NaN;
             } else if (e instanceof PlanElement.Wait w) {
-                holdAt(out, at, w.at(), height, Optional.of(end), 0, null, null);
+                Optional<Point> behind = behindFlight(route, k, curve, isVisit);
+                if (behind.isPresent()) {
+                    holdAt(out, at, behind.get(), height, Optional.of(end.plusSeconds(-curve.approach().seconds())), 0, null, null);
+                    approached = true;
+                } else {
+                    holdAt(out, at, w.at(), height, Optional.of(end), 0, null, null);
+                }
                 at = w.at();
                 heading = Double.NaN;
             } else {
@@ -119,15 +138,36 @@ public final class WayPoints {
                     boolean waits = k > 0 && route.get(k - 1) instanceof PlanElement.Wait;
                     Optional<AbsoluteTime> notBefore = curve != Curve.STRAIGHT && curve.turns() && !waits && k > 0 ? Optional.empty()
                             : Optional.of(start);
-                    holdAt(out, at, s.from(), height, notBefore, 0, s.taskId(), null);
+                    if (approached) {
+                        // in from the loiter behind it, along the flight's line, timed to pass the start when the flight starts
+                        out.add(new WayPoint(s.from(), height, Optional.of(start), Optional.empty(), 0, Optional.of(s.taskId()),
+                                Optional.empty(), false));
+                    } else {
+                        holdAt(out, at, s.from(), height, notBefore, 0, s.taskId(), null);
+                    }
                     out.add(WayPoint.through(s.to(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
                 }
+                approached = false;
                 at = s.to();
                 heading = Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
                         : s.from().headingTo(s.to());
             }
         }
         return out;
+    }
+
+    /**
+     * Where a fixed-wing waits instead of wait {@code k} at a flight's start ({@link Approach#behind});
+     * empty to wait where the plan says.
+     */
+    private static Optional<Point> behindFlight(List<PlanElement> route, int k, Curve curve, Function<String, Boolean> isVisit) {
+        PlanElement.Wait w = (PlanElement.Wait) route.get(k);
+        if (k + 1 >= route.size() || !(route.get(k + 1) instanceof PlanElement.TaskStep f)
+                || Boolean.TRUE.equals(isVisit.apply(f.taskId())) || f.from().distanceTo(f.to()) <= SAME
+                || f.from().distanceTo(w.at()) > SAME) {
+            return Optional.empty();
+        }
+        return curve.approach().behind(f.from(), f.from().headingTo(f.to()), w.duration(), curve::free);
     }
 
     /** The heading the next task after a move (and its waits) starts with: a flight's direction, NaN for any. */

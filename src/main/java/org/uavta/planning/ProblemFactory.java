@@ -90,7 +90,7 @@ public final class ProblemFactory {
             }
             double endurance = v.tRem() - ahead;
             Estimate e = holding.containsKey(v.id()) ? Estimate.idle(holding.get(v.id()))
-                    : current.map(p -> estimate(model, p, v, offset, travel.airspace())).orElse(Estimate.idle(v.position()));
+                    : current.map(p -> estimate(model, p, v, offset, travel)).orElse(Estimate.idle(v.position()));
             done.addAll(e.done);
             if (e.trackingTask != null) {
                 trackingTasks.add(e.trackingTask);
@@ -228,8 +228,8 @@ public final class ProblemFactory {
         }
     }
 
-    private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset,
-                                     org.uavta.planning.travel.Airspace airspace) {
+    private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset, TravelModel travel) {
+        org.uavta.planning.travel.Airspace airspace = travel.airspace();
         double tau = plan.timeline().toPlan(offset).seconds();
         List<PlanElement> route = plan.route(v.id());
         Estimate e = Estimate.idle(v.position());
@@ -241,7 +241,8 @@ public final class ProblemFactory {
             return e;
         }
         e.position = route.get(route.size() - 1).to();
-        for (PlanElement el : route) {
+        for (int k = 0; k < route.size(); k++) {
+            PlanElement el = route.get(k);
             boolean isTask = el instanceof PlanElement.TaskStep;
             String taskId = isTask ? ((PlanElement.TaskStep) el).taskId() : null;
             Optional<Task> task = taskId == null ? Optional.empty() : model.task(taskId);
@@ -262,12 +263,32 @@ public final class ProblemFactory {
                 break;
             }
             double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
+            Optional<org.uavta.planning.travel.Dubins.Pose> onCurve = travel.turnAware() && el instanceof PlanElement.Move
+                    && !airspace.blocked(el.from(), el.to()) ? alongTurns(plan, route, k, v.turnRadius(), f) : Optional.empty();
+            if (el instanceof PlanElement.Wait && travel.turnAware()) {
+                Optional<org.uavta.planning.travel.Dubins.Pose> inbound = onApproach(route, k, v, tau, airspace);
+                if (inbound.isPresent()) {
+                    // a fixed-wing waits for a flight behind its start (Approach): in the loiter there (any heading) or on the way in
+                    e.position = inbound.get().point();
+                    e.heading = inbound.get().heading();
+                    break;
+                }
+            }
+            if (onCurve.isPresent()) {
+                // a fixed-wing's move flown along its planned turns: where the curve is, heading as the curve does
+                e.position = onCurve.get().point();
+                e.heading = onCurve.get().heading();
+                break;
+            }
             // a move goes around the no-fly zones: the vehicle is that far along the path
             List<Point> way = el instanceof PlanElement.Move ? airspace.path(el.from(), el.to()).orElse(List.of(el.from(), el.to()))
                     : List.of(el.from(), el.to());
             Point[] at = along(way, f);
             e.position = at[0];
-            if (at[0].distanceTo(at[1]) > 1e-9 && !(el instanceof PlanElement.Wait)) {
+            // out of a loiter (after a visit, a track or a wait) a fixed-wing turns as it must: its heading is not known
+            boolean afterLoiter = travel.turnAware() && el instanceof PlanElement.Move && k > 0
+                    && route.get(k - 1).from().distanceTo(route.get(k - 1).to()) <= 1e-9;
+            if (at[0].distanceTo(at[1]) > 1e-9 && !(el instanceof PlanElement.Wait) && !afterLoiter) {
                 e.heading = at[0].headingTo(at[1]);
             }
             if (taskId != null && task.isPresent()) {
@@ -279,6 +300,66 @@ public final class ProblemFactory {
             break;
         }
         return e;
+    }
+
+    /**
+     * Where a fixed-wing is at fraction {@code f} of move {@code k} of its route when it flies the
+     * move along the curve its way-points follow (the Dubins path from the heading the element
+     * before leaves with to the next task's); empty where that curve is not flown: a vehicle
+     * that hovers, the route's first move (its start heading is the problem's, not the plan's),
+     * or after an element that leaves with any heading (a loiter), where it turns as it must.
+     */
+    private static Optional<org.uavta.planning.travel.Dubins.Pose> alongTurns(Plan plan, List<PlanElement> route, int k, double rho, double f) {
+        if (rho <= 0 || k == 0 || !(route.get(k - 1) instanceof PlanElement.TaskStep before)
+                || before.from().distanceTo(before.to()) <= 0) {
+            return Optional.empty();
+        }
+        PlanElement.Move m = (PlanElement.Move) route.get(k);
+        double ha = before.from().headingTo(before.to());
+        double hb = Double.NaN;
+        for (int j = k + 1; j < route.size(); j++) {
+            if (route.get(j) instanceof PlanElement.TaskStep next) {
+                hb = next.from().distanceTo(next.to()) > 0 ? next.from().headingTo(next.to()) : Double.NaN;
+                break;
+            }
+            if (!(route.get(j) instanceof PlanElement.Wait)) {
+                break;
+            }
+        }
+        if (m.from().distanceTo(m.to()) < 1e-6 && Double.isNaN(hb)) {
+            return Optional.empty();
+        }
+        org.uavta.planning.travel.Dubins.Path path = org.uavta.planning.travel.Dubins.between(m.from(), ha, m.to(), hb, rho);
+        return Optional.of(path.at(Math.max(0, Math.min(1, f)) * path.length()));
+    }
+
+    /**
+     * Where a fixed-wing is at plan time {@code tau} during wait {@code k} of its route when the
+     * wait is flown behind the next flight's start ({@link org.uavta.planning.travel.Approach}):
+     * in the loiter there, heading unknown (NaN), until it leaves; then on the leg in, heading
+     * along the flight. Empty when the wait is flown at the start.
+     */
+    private static Optional<org.uavta.planning.travel.Dubins.Pose> onApproach(List<PlanElement> route, int k, Vehicle v, double tau,
+                                                                               org.uavta.planning.travel.Airspace airspace) {
+        PlanElement.Wait w = (PlanElement.Wait) route.get(k);
+        if (k + 1 >= route.size() || !(route.get(k + 1) instanceof PlanElement.TaskStep f) || f.from().distanceTo(f.to()) <= 0
+                || f.from().distanceTo(w.at()) > 1e-6) {
+            return Optional.empty();
+        }
+        org.uavta.planning.travel.Approach ap = org.uavta.planning.travel.Approach.of(v.turnRadius(), v.vMax());
+        double h = f.from().headingTo(f.to());
+        Optional<Point> behind = ap.behind(f.from(), h, w.duration(), (a, b) -> !airspace.blocked(a, b) && !airspace.inside(a));
+        if (behind.isEmpty()) {
+            return Optional.empty();
+        }
+        double leave = w.end() - ap.seconds();
+        if (tau < leave) {
+            return Optional.of(org.uavta.planning.travel.Dubins.Pose.of(behind.get(), Double.NaN));
+        }
+        double g = Math.min(1, (tau - leave) / ap.seconds());
+        Point b = behind.get();
+        return Optional.of(org.uavta.planning.travel.Dubins.Pose.of(
+                Point.of(b.x() + g * (f.from().x() - b.x()), b.y() + g * (f.from().y() - b.y())), h));
     }
 
     /** The point at fraction {@code f} of a polyline's length, and the end of the piece it lies on. */

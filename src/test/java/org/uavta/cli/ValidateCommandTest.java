@@ -35,6 +35,14 @@ class ValidateCommandTest {
         return PddlPlanWriter.write(ProblemBuilder.build(p), plan);
     }
 
+    /** {@code uavta validate} on the mapping scenario's problems under the thesis' straight lines, as the plans here were made. */
+    private static CommandLineTest.Run validateStraight(String... args) {
+        List<String> all = new ArrayList<>(List.of("validate", MAPPING));
+        all.addAll(List.of(args));
+        all.addAll(List.of("--travel", "straight"));
+        return CommandLineTest.run(all.toArray(String[]::new));
+    }
+
     private Path write(String name, List<String> lines) throws Exception {
         Path f = dir.resolve(name);
         Files.write(f, lines);
@@ -46,7 +54,7 @@ class ValidateCommandTest {
         double[] metric = new double[1];
         List<String> lines = new ArrayList<>(List.of("; MetricValue 1.0", ";", ""));
         lines.addAll(mappingPlanLines(metric));
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("plan", lines).toString());
+        CommandLineTest.Run r = validateStraight(write("plan", lines).toString());
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains(lines.size() - 3 + " action lines against the interrupting problem of mapping")
                 .contains(String.format(Locale.ROOT, "metric (makespan + move time): %.2f, 12 of 12 tasks planned; the planner said 1.00",
@@ -67,7 +75,7 @@ class ValidateCommandTest {
         t.add(";;;; Solution Found");
         t.add(String.format(Locale.ROOT, "; Cost: %.3f", metric[0]));
         t.addAll(plan);
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("optic.txt", t).toString());
+        CommandLineTest.Run r = validateStraight(write("optic.txt", t).toString());
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("OPTIC's plan 2 of 2 (its final solution)").contains("valid");
     }
@@ -76,7 +84,7 @@ class ValidateCommandTest {
     void aPlanThatBreaksItsProblemListsTheViolationsAndExitsOne() throws Exception {
         List<String> lines = new ArrayList<>(mappingPlanLines(new double[1]));
         lines.remove(lines.size() - 1); // the last action: a task left undone
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, write("short", lines).toString());
+        CommandLineTest.Run r = validateStraight(write("short", lines).toString());
         assertThat(r.code()).isEqualTo(Main.EXIT_FAILED);
         assertThat(r.out()).contains("11 of 12 tasks planned").contains("COVERAGE").contains("invalid: ");
     }
@@ -84,11 +92,11 @@ class ValidateCommandTest {
     @Test
     void theOtherProblemIsChosenByFlagAndABadValueIsRefused() throws Exception {
         Path f = write("plan", mappingPlanLines(new double[1]));
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, f.toString(), "--problem", "non-interrupting");
+        CommandLineTest.Run r = validateStraight(f.toString(), "--problem", "non-interrupting");
         // before the first plan nothing is executing, so both problems of the first planning are the same
         assertThat(r.code()).as(r.out() + r.err()).isZero();
         assertThat(r.out()).contains("against the non-interrupting problem");
-        CommandLineTest.Run bad = CommandLineTest.run("validate", MAPPING, f.toString(), "--problem", "both");
+        CommandLineTest.Run bad = validateStraight(f.toString(), "--problem", "both");
         assertThat(bad.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(bad.err()).contains("--problem: value 'both' is neither interrupting nor non-interrupting");
     }
@@ -98,7 +106,7 @@ class ValidateCommandTest {
         List<String> lines = new ArrayList<>(mappingPlanLines(new double[1]));
         lines.add(1, "0.000: (fly uav_1 nowhere)  [1.000]");
         Path f = write("garbled", lines);
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, f.toString());
+        CommandLineTest.Run r = validateStraight(f.toString());
         assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(r.err()).startsWith(f + ":2: cannot read '0.000: (fly uav_1 nowhere)  [1.000]': ");
     }
@@ -106,12 +114,12 @@ class ValidateCommandTest {
     @Test
     void aFileWithoutAPlanSaysWhy() throws Exception {
         Path unsolvable = write("unsolvable.txt", List.of("Number of literals: 24", ";; Problem Unsolvable", "Problem Unsolvable"));
-        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, unsolvable.toString());
+        CommandLineTest.Run r = validateStraight(unsolvable.toString());
         assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(r.err()).contains(unsolvable + ": no plan in it: OPTIC found no plan: ;; Problem Unsolvable");
         Path empty = write("empty.txt", List.of("hello"));
-        assertThat(CommandLineTest.run("validate", MAPPING, empty.toString()).err()).contains("no plan in it: neither an OPTIC plan");
-        CommandLineTest.Run missing = CommandLineTest.run("validate", MAPPING, dir.resolve("nope").toString());
+        assertThat(validateStraight(empty.toString()).err()).contains("no plan in it: neither an OPTIC plan");
+        CommandLineTest.Run missing = validateStraight(dir.resolve("nope").toString());
         assertThat(missing.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(missing.err()).contains("nope: cannot read");
     }

@@ -282,7 +282,9 @@ final class Instance {
             i = pts.size();
             index.put(key, i);
             pts.add(p);
-            hds.add(Double.isNaN(h) ? Double.NaN : key.heading() / 1e6);
+            // the heading itself, not its key: the length of a Dubins path jumps where its type changes, and a
+            // vehicle on its planned curve sits on such a boundary (the rest of its path): the validator uses the heading as given
+            hds.add(h);
         }
         return i;
     }
