@@ -107,6 +107,11 @@ final class BenchCommand implements Callable<Integer> {
             "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
     boolean airspace;
 
+    @Option(names = "--turns", description = {"instead of the planners' table: the embedded planner under straight and turn-aware",
+            "travel on the grids and the generated instances (or --instances), same iterations, side by side; exit 1 when the",
+            "turn-aware time to the final plan is above 1.3 x the straight one's"})
+    boolean turns;
+
     @Option(names = "--drift-iterations", paramLabel = "N", defaultValue = "3000",
             description = "with --drift or --replan: iteration budget of each planning (default: ${DEFAULT-VALUE})")
     long driftIterations;
@@ -140,6 +145,15 @@ final class BenchCommand implements Callable<Integer> {
                         driftIterations, seed, out);
             }
             return met ? 0 : Main.EXIT_FAILED;
+        }
+        if (turns) {
+            List<BenchInstance> which = instances(org.uavta.bench.TurnsBench.INSTANCES, err);
+            if (which == null) {
+                return Main.EXIT_BAD_INPUT;
+            }
+            out.printf(Locale.ROOT, "machine: %d cores, Java %s%n", Runtime.getRuntime().availableProcessors(),
+                    System.getProperty("java.version"));
+            return org.uavta.bench.TurnsBench.table(which, seed, out) ? 0 : Main.EXIT_FAILED;
         }
         if (bounds) {
             List<BenchInstance> which = instances(org.uavta.bench.BoundsBench.INSTANCES, err);

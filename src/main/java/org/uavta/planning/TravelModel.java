@@ -49,6 +49,12 @@ public interface TravelModel {
                 return a.distanceTo(b);
             }
             boolean freeB = Double.isNaN(headingB);
+            if (Double.isNaN(headingA) && freeB) {
+                // facing away from a point to reach with any heading: a turn onto the tangent through it and the
+                // tangent, in closed form (what Dubins.toPoint gives here): d + rho (pi + 2 atan(rho / d))
+                double d = a.distanceTo(b);
+                return d + rho * (Math.PI + 2 * Math.atan(rho / d));
+            }
             if (Double.isNaN(headingA)) {
                 // leaving a loiter (or a start of unknown heading): the heading it leaves with is where the
                 // hold happened to end, so plan for the worst, facing away from where it goes next

@@ -82,7 +82,7 @@ class ConsoleJournalTest {
     @Test
     void theOperatorsCommandsAreJournaledAndARestartFromTheJournalAloneHasThem() throws Exception {
         Path j = dir.resolve("console.jsonl");
-        Set<String> doneBefore;
+        LiveOperation.World world;
         try (Journal journal = Journal.open(j, 0, System::nanoTime);
              LiveOperation op = new LiveOperation(TestScenarios.load("replan"), new NativeBackend(), config(), 40, journal);
              ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null)) {
@@ -93,9 +93,11 @@ class ConsoleJournalTest {
             until(op, 70_000);
             assertThat(send(server, "DELETE", "/api/zones/ZA", null)).isEqualTo(200);
             until(op, 90_000);
-            doneBefore = op.call(w -> w.model().tasks().stream().filter(t -> t.state() == TaskState.COMPLETED).map(Task::id)
-                    .collect(Collectors.toSet())).get();
+            world = op.call(w -> w).get();
         }
+        // read once the operation has stopped: it flies on between a look at it and its end, and journals what it does
+        Set<String> doneBefore = world.model().tasks().stream().filter(t -> t.state() == TaskState.COMPLETED).map(Task::id)
+                .collect(Collectors.toSet());
         Journal.Read read = Journal.read(j);
         assertThat(read.entries().get(0).path("type").asText()).isEqualTo("Operation");
         assertThat(read.ofType("Command")).extracting(c -> c.get("event").has("add") ? "add" : c.get("event").has("addZone") ? "addZone"

@@ -138,8 +138,9 @@ public final class Dubins {
         double beta = mod2pi(to.heading() - theta);
         Path best = null;
         double[] tpq = new double[3];
-        for (Word w : Word.values()) {
-            if (segments(w, alpha, beta, d, tpq)) {
+        double[] trig = trig(alpha, beta);
+        for (Word w : WORDS) {
+            if (segments(w, alpha, beta, d, trig, tpq)) {
                 double len = tpq[0] + tpq[1] + tpq[2];
                 if (best == null || len < best.t() + best.p() + best.q()) {
                     best = new Path(from, w, tpq[0], tpq[1], tpq[2], rho);
@@ -156,16 +157,14 @@ public final class Dubins {
         double d = Math.hypot(dx, dy) / rho;
         double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
         double[] tpq = new double[3];
-        return segments(w, mod2pi(from.heading() - theta), mod2pi(to.heading() - theta), d, tpq)
-                ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
+        double alpha = mod2pi(from.heading() - theta);
+        double beta = mod2pi(to.heading() - theta);
+        return segments(w, alpha, beta, d, trig(alpha, beta), tpq) ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
     }
 
     /**
      * The length of the shortest path from {@code from} to the point {@code to} with any final
-     * heading. Such a path is a turn and a straight line, or two turns (Bui et al., 1994); the
-     * first kind is computed in closed form, and for a point within four turn radii, where two
-     * turns may be shorter, the shortest Dubins path over the final headings is taken if shorter
-     * (36 headings, then a ternary search around the best).
+     * heading ({@link #pathToPoint}).
      */
     public static double toPoint(Pose from, Point to, double rho) {
         return pathToPoint(from, to, rho).length();
@@ -180,57 +179,43 @@ public final class Dubins {
         return Double.isNaN(hb) ? pathToPoint(start, b, rho) : shortest(start, Pose.of(b, hb), rho);
     }
 
-    /** The path {@link #toPoint} measures: the shortest Dubins path to the best final heading it finds. */
+    /**
+     * The path {@link #toPoint} measures. With the final heading free, a shortest path of bounded
+     * curvature is of type CS or CC (Bui, Boissonnat, Soueres and Laumond, 1994): for each side
+     * the start can turn to, the turn onto the tangent through the point (when the point is not
+     * inside that turning circle) and the two turns onto a circle tangent to it that passes
+     * through the point (when the point is within three radii of its centre). Each candidate's
+     * final heading gives a pose, the shortest Dubins path to each is measured, the shortest kept.
+     */
     public static Path pathToPoint(Pose from, Point to, double rho) {
-        double bestHeading = Double.NaN;
-        double best = Double.POSITIVE_INFINITY;
+        Path best = null;
         for (int side = -1; side <= 1; side += 2) {
+            // the centre of the turning circle on this side (left: +1)
             double cx = from.x() - side * rho * Math.sin(from.heading());
             double cy = from.y() + side * rho * Math.cos(from.heading());
             double dc = Math.hypot(to.x() - cx, to.y() - cy);
-            if (dc < rho - 1e-9) {
-                continue;
+            double towards = Math.atan2(to.y() - cy, to.x() - cx);
+            if (dc >= rho - 1e-9) {
+                // CS: leave the circle on the tangent through the point
+                double psi = towards - side * Math.acos(Math.min(1, rho / dc));
+                best = shorter(best, from, to, psi + side * Math.PI / 2, rho);
             }
-            double psi = Math.atan2(to.y() - cy, to.x() - cx) - side * Math.acos(Math.min(1, rho / dc));
-            double h = psi + side * Math.PI / 2;
-            double l = length(from, new Pose(to.x(), to.y(), h), rho);
-            if (l < best) {
-                best = l;
-                bestHeading = h;
-            }
-        }
-        if (Math.hypot(to.x() - from.x(), to.y() - from.y()) < 4 * rho || Double.isNaN(bestHeading)) {
-            // near the start two turns may be shorter: 36 headings, then a ternary search around the best
-            double coarse = Double.POSITIVE_INFINITY;
-            double around = 0;
-            for (int k = 0; k < 36; k++) {
-                double l = length(from, new Pose(to.x(), to.y(), k * TWO_PI / 36), rho);
-                if (l < coarse) {
-                    coarse = l;
-                    around = k * TWO_PI / 36;
-                }
-            }
-            double lo = around - TWO_PI / 36;
-            double hi = around + TWO_PI / 36;
-            for (int i = 0; i < 40; i++) {
-                double m1 = lo + (hi - lo) / 3;
-                double m2 = hi - (hi - lo) / 3;
-                if (length(from, new Pose(to.x(), to.y(), m1), rho) < length(from, new Pose(to.x(), to.y(), m2), rho)) {
-                    hi = m2;
-                } else {
-                    lo = m1;
-                }
-            }
-            double h = (lo + hi) / 2;
-            for (double cand : new double[]{h, around}) {
-                double l = length(from, new Pose(to.x(), to.y(), cand), rho);
-                if (l < best) {
-                    best = l;
-                    bestHeading = cand;
+            if (dc >= rho - 1e-9 && dc <= 3 * rho + 1e-9) {
+                // CC: onto a circle 2 rho from this centre that passes through the point, turning the other way
+                double a = Math.acos(Math.max(-1, Math.min(1, (3 * rho * rho + dc * dc) / (4 * rho * dc))));
+                for (int s2 = -1; s2 <= 1; s2 += 2) {
+                    double c2x = cx + 2 * rho * Math.cos(towards + s2 * a);
+                    double c2y = cy + 2 * rho * Math.sin(towards + s2 * a);
+                    best = shorter(best, from, to, Math.atan2(to.y() - c2y, to.x() - c2x) - side * Math.PI / 2, rho);
                 }
             }
         }
-        return shortest(from, new Pose(to.x(), to.y(), bestHeading), rho);
+        return best;
+    }
+
+    private static Path shorter(Path best, Pose from, Point to, double heading, double rho) {
+        Path p = shortest(from, new Pose(to.x(), to.y(), heading), rho);
+        return best == null || p.length() < best.length() ? p : best;
     }
 
     /** The length of the shortest path from the point {@code from}, any first heading, to {@code to}: the reverse of {@link #toPoint}. */
@@ -240,16 +225,41 @@ public final class Dubins {
 
     /** The length of {@link #shortest}, metres. */
     public static double length(Pose from, Pose to, double rho) {
-        return shortest(from, to, rho).length();
+        if (!(rho > 0) || !Double.isFinite(rho)) {
+            throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
+        }
+        // as shortest(...).length(), without building the paths
+        double dx = to.x() - from.x();
+        double dy = to.y() - from.y();
+        double d = Math.hypot(dx, dy) / rho;
+        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
+        double alpha = mod2pi(from.heading() - theta);
+        double beta = mod2pi(to.heading() - theta);
+        double[] tpq = new double[3];
+        double[] trig = trig(alpha, beta);
+        double best = Double.POSITIVE_INFINITY;
+        for (Word w : WORDS) {
+            if (segments(w, alpha, beta, d, trig, tpq)) {
+                best = Math.min(best, tpq[0] + tpq[1] + tpq[2]);
+            }
+        }
+        return best * rho;
+    }
+
+    private static final Word[] WORDS = Word.values();
+
+    /** The sines and cosines every word needs: sin alpha, sin beta, cos alpha, cos beta, cos(alpha - beta). */
+    private static double[] trig(double alpha, double beta) {
+        return new double[]{Math.sin(alpha), Math.sin(beta), Math.cos(alpha), Math.cos(beta), Math.cos(alpha - beta)};
     }
 
     /** Writes the three segment lengths of word {@code w} into {@code out}; false when the word has no path here. */
-    private static boolean segments(Word w, double alpha, double beta, double d, double[] out) {
-        double sa = Math.sin(alpha);
-        double sb = Math.sin(beta);
-        double ca = Math.cos(alpha);
-        double cb = Math.cos(beta);
-        double cab = Math.cos(alpha - beta);
+    private static boolean segments(Word w, double alpha, double beta, double d, double[] trig, double[] out) {
+        double sa = trig[0];
+        double sb = trig[1];
+        double ca = trig[2];
+        double cb = trig[3];
+        double cab = trig[4];
         double dd = d * d;
         switch (w) {
             case LSL -> {

@@ -111,14 +111,17 @@ class DubinsTest {
         java.util.SplittableRandom r = new java.util.SplittableRandom(4);
         for (int k = 0; k < 300; k++) {
             Dubins.Pose a = new Dubins.Pose(r.nextDouble(-200, 200), r.nextDouble(-200, 200), r.nextDouble(-Math.PI, Math.PI));
-            Point b = Point.of(r.nextDouble(-200, 200), r.nextDouble(-200, 200));
             double rho = r.nextDouble(5, 40);
+            // every other point within four radii, where the shortest path may be two turns (CC) or the point inside a turning circle
+            Point b = k % 2 == 0 ? Point.of(r.nextDouble(-200, 200), r.nextDouble(-200, 200))
+                    : Point.of(a.x() + r.nextDouble(-4, 4) * rho, a.y() + r.nextDouble(-4, 4) * rho);
             double sampled = Double.POSITIVE_INFINITY;
             for (int i = 0; i < 3600; i++) {
                 sampled = Math.min(sampled, Dubins.length(a, new Dubins.Pose(b.x(), b.y(), i * 2 * Math.PI / 3600), rho));
             }
             double free = Dubins.toPoint(a, b, rho);
-            assertThat(free).as("pair %d", k).isLessThanOrEqualTo(sampled + 0.01 * rho).isGreaterThanOrEqualTo(sampled - 0.01 * rho);
+            // never longer than the best of 3600 headings, and shorter only by what the sampling misses
+            assertThat(free).as("pair %d", k).isLessThanOrEqualTo(sampled + 1e-6).isGreaterThanOrEqualTo(sampled - 0.01 * rho);
             assertThat(Dubins.fromPoint(b, new Dubins.Pose(a.x(), a.y(), a.heading() + Math.PI), rho)).isCloseTo(free, within(1e-9));
         }
     }
