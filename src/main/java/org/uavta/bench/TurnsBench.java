@@ -17,9 +17,10 @@ import org.uavta.planning.lns.NativeBackend;
  * and under turn-aware travel, side by side, with the same iteration budget on one thread, so
  * that both searches do the same work. Printed per instance: the metric under each model, the
  * time to the first plan (of the warm-up run, when the turn-aware lengths are computed for the
- * first time), and the time to the final plan (the search's end, median of {@link #REPEATS}
- * runs after it); the target is a time to the final plan at most {@link #TARGET} times the
- * straight one's.
+ * first time), and the time to the final plan (the search's end), the median of
+ * {@link #REPEATS} runs after it, the two models alternating (the time of one search on this
+ * machine moves by a third between runs; alternating, both see the same machine). The target
+ * is a time to the final plan at most {@link #TARGET} times the straight one's.
  */
 public final class TurnsBench {
 
@@ -31,7 +32,7 @@ public final class TurnsBench {
     static final Map<String, Long> ITERATIONS = Map.of("gen-500-20", 5000L, "gen-1000-50", 20000L);
 
     /** Timed runs per instance and model, after one warm-up run each; the median counts. */
-    static final int REPEATS = 3;
+    static final int REPEATS = 5;
 
     /** The target: turn-aware time to the final plan over the straight one's. */
     public static final double TARGET = 1.3;
@@ -64,16 +65,14 @@ public final class TurnsBench {
                 met = false;
                 continue;
             }
-            double[] ta = new double[REPEATS];
-            double[] tb = new double[REPEATS];
+            // the two models alternate within each repeat: both see the machine as it is then
+            double[][] wall = new double[2][REPEATS];
             for (int r = 0; r < REPEATS; r++) {
-                ta[r] = seconds(nb.solve(straight, limits).elapsed());
-                tb[r] = seconds(nb.solve(turns, limits).elapsed());
+                wall[0][r] = seconds(nb.solve(straight, limits).elapsed());
+                wall[1][r] = seconds(nb.solve(turns, limits).elapsed());
             }
-            java.util.Arrays.sort(ta);
-            java.util.Arrays.sort(tb);
-            double finalA = ta[REPEATS / 2];
-            double finalB = tb[REPEATS / 2];
+            double finalA = median(wall[0]);
+            double finalB = median(wall[1]);
             double ratio = finalB / finalA;
             boolean ok = ratio <= TARGET;
             met &= ok;
@@ -98,6 +97,12 @@ public final class TurnsBench {
             return null;
         }
         return s;
+    }
+
+    private static double median(double[] v) {
+        double[] c = v.clone();
+        java.util.Arrays.sort(c);
+        return c[c.length / 2];
     }
 
     private static double seconds(java.time.Duration d) {

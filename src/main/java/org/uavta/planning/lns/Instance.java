@@ -140,6 +140,30 @@ final class Instance {
             Integer vi = v == null ? null : vehicleIndex.get(v);
             keepWith[t] = stabilityWeight > 0 && vi != null ? vi : -1;
         }
+        if (turnAware) {
+            // places in a Z-order of the plane: a route's neighbours are near in the pose-to-pose matrices too
+            int[] to = spatialOrder(pts);
+            Point[] p2 = new Point[pts.size()];
+            Double[] h2 = new Double[pts.size()];
+            for (int i = 0; i < to.length; i++) {
+                p2[to[i]] = pts.get(i);
+                h2[to[i]] = hds.get(i);
+            }
+            pts.clear();
+            pts.addAll(java.util.Arrays.asList(p2));
+            hds.clear();
+            hds.addAll(java.util.Arrays.asList(h2));
+            for (int v = 0; v < nV; v++) {
+                vStart[v] = to[vStart[v]];
+                vHome[v] = vHome[v] < 0 ? -1 : to[vHome[v]];
+            }
+            for (int t = 0; t < nT; t++) {
+                for (int m = 0; m < modeCount[t]; m++) {
+                    entry[t][m] = to[entry[t][m]];
+                    exit[t][m] = to[exit[t][m]];
+                }
+            }
+        }
         nP = pts.size();
         points = pts.toArray(new Point[0]);
         heading = new double[nP];
@@ -266,6 +290,44 @@ final class Instance {
      */
     int[] nearestStarts(int t) {
         return nearestStarts[t];
+    }
+
+    /**
+     * A new index for each place: the places sorted by the Z-order (Morton) code of their point
+     * on a 2^16 grid over their bounding box, ties in their first order.
+     */
+    private static int[] spatialOrder(List<Point> pts) {
+        double x0 = Double.POSITIVE_INFINITY;
+        double y0 = Double.POSITIVE_INFINITY;
+        double x1 = Double.NEGATIVE_INFINITY;
+        double y1 = Double.NEGATIVE_INFINITY;
+        for (Point q : pts) {
+            x0 = Math.min(x0, q.x());
+            y0 = Math.min(y0, q.y());
+            x1 = Math.max(x1, q.x());
+            y1 = Math.max(y1, q.y());
+        }
+        double scale = 65535 / Math.max(1e-9, Math.max(x1 - x0, y1 - y0));
+        long[] key = new long[pts.size()];
+        for (int i = 0; i < key.length; i++) {
+            long gx = (long) ((pts.get(i).x() - x0) * scale);
+            long gy = (long) ((pts.get(i).y() - y0) * scale);
+            long z = 0;
+            for (int b = 0; b < 16; b++) {
+                z |= ((gx >> b) & 1L) << (2 * b) | ((gy >> b) & 1L) << (2 * b + 1);
+            }
+            key[i] = z;
+        }
+        Integer[] byKey = new Integer[key.length];
+        for (int i = 0; i < byKey.length; i++) {
+            byKey[i] = i;
+        }
+        java.util.Arrays.sort(byKey, java.util.Comparator.comparingLong((Integer i) -> key[i]).thenComparingInt(i -> i));
+        int[] to = new int[key.length];
+        for (int k = 0; k < byKey.length; k++) {
+            to[byKey[k]] = k;
+        }
+        return to;
     }
 
     /** A place: a point and a heading quantised to a microradian, or none. */

@@ -130,17 +130,11 @@ public final class Dubins {
         if (!(rho > 0) || !Double.isFinite(rho)) {
             throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
         }
-        double dx = to.x() - from.x();
-        double dy = to.y() - from.y();
-        double d = Math.hypot(dx, dy) / rho;
-        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
-        double alpha = mod2pi(from.heading() - theta);
-        double beta = mod2pi(to.heading() - theta);
+        double[] f = frame(from, to, rho);
         Path best = null;
         double[] tpq = new double[3];
-        double[] trig = trig(alpha, beta);
         for (Word w : WORDS) {
-            if (segments(w, alpha, beta, d, trig, tpq)) {
+            if (segments(w, f, tpq)) {
                 double len = tpq[0] + tpq[1] + tpq[2];
                 if (best == null || len < best.t() + best.p() + best.q()) {
                     best = new Path(from, w, tpq[0], tpq[1], tpq[2], rho);
@@ -152,14 +146,8 @@ public final class Dubins {
 
     /** The path of one word, or null when that word has none between these poses. */
     public static Path shortestOfWord(Pose from, Pose to, double rho, Word w) {
-        double dx = to.x() - from.x();
-        double dy = to.y() - from.y();
-        double d = Math.hypot(dx, dy) / rho;
-        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
         double[] tpq = new double[3];
-        double alpha = mod2pi(from.heading() - theta);
-        double beta = mod2pi(to.heading() - theta);
-        return segments(w, alpha, beta, d, trig(alpha, beta), tpq) ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
+        return segments(w, frame(from, to, rho), tpq) ? new Path(from, w, tpq[0], tpq[1], tpq[2], rho) : null;
     }
 
     /**
@@ -167,7 +155,37 @@ public final class Dubins {
      * heading ({@link #pathToPoint}).
      */
     public static double toPoint(Pose from, Point to, double rho) {
-        return pathToPoint(from, to, rho).length();
+        // the candidates of pathToPoint, measured in closed form (a planner asks for many of these)
+        double h0 = from.heading();
+        double best = Double.POSITIVE_INFINITY;
+        for (int side = -1; side <= 1; side += 2) {
+            double cx = from.x() - side * rho * Math.sin(h0);
+            double cy = from.y() + side * rho * Math.cos(h0);
+            double dc = Math.hypot(to.x() - cx, to.y() - cy);
+            double towards = Math.atan2(to.y() - cy, to.x() - cx);
+            if (dc >= rho - 1e-9) {
+                double h = towards - side * Math.acos(Math.min(1, rho / dc)) + side * Math.PI / 2;
+                best = Math.min(best, rho * turn(side, h0, h) + Math.sqrt(Math.max(0, dc * dc - rho * rho)));
+            }
+            if (dc >= rho - 1e-9 && dc <= 3 * rho + 1e-9) {
+                double a = Math.acos(Math.max(-1, Math.min(1, (3 * rho * rho + dc * dc) / (4 * rho * dc))));
+                for (int s2 = -1; s2 <= 1; s2 += 2) {
+                    double c2x = cx + 2 * rho * Math.cos(towards + s2 * a);
+                    double c2y = cy + 2 * rho * Math.sin(towards + s2 * a);
+                    // the heading where the circles touch, then the other circle the other way round to the point
+                    double h1 = towards + s2 * a + side * Math.PI / 2;
+                    double hf = Math.atan2(to.y() - c2y, to.x() - c2x) - side * Math.PI / 2;
+                    best = Math.min(best, rho * (turn(side, h0, h1) + turn(-side, h1, hf)));
+                }
+            }
+        }
+        return best;
+    }
+
+    /** The angle turned from heading {@code a} to {@code b} turning left (side 1) or right (-1); almost a full circle is none. */
+    private static double turn(int side, double a, double b) {
+        double t = side > 0 ? mod2pi(b - a) : mod2pi(a - b);
+        return t > TWO_PI - 1e-9 ? 0 : t;
     }
 
     /**
@@ -229,17 +247,11 @@ public final class Dubins {
             throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
         }
         // as shortest(...).length(), without building the paths
-        double dx = to.x() - from.x();
-        double dy = to.y() - from.y();
-        double d = Math.hypot(dx, dy) / rho;
-        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
-        double alpha = mod2pi(from.heading() - theta);
-        double beta = mod2pi(to.heading() - theta);
+        double[] f = frame(from, to, rho);
         double[] tpq = new double[3];
-        double[] trig = trig(alpha, beta);
         double best = Double.POSITIVE_INFINITY;
         for (Word w : WORDS) {
-            if (segments(w, alpha, beta, d, trig, tpq)) {
+            if (segments(w, f, tpq)) {
                 best = Math.min(best, tpq[0] + tpq[1] + tpq[2]);
             }
         }
@@ -248,18 +260,31 @@ public final class Dubins {
 
     private static final Word[] WORDS = Word.values();
 
-    /** The sines and cosines every word needs: sin alpha, sin beta, cos alpha, cos beta, cos(alpha - beta). */
-    private static double[] trig(double alpha, double beta) {
-        return new double[]{Math.sin(alpha), Math.sin(beta), Math.cos(alpha), Math.cos(beta), Math.cos(alpha - beta)};
+    /**
+     * The pair in the frame of the standard Dubins formulas, what every word needs: the distance
+     * in turn radii, the two headings relative to the line between the points, and their sines
+     * and cosines ({d, alpha, beta, sin alpha, sin beta, cos alpha, cos beta, cos(alpha - beta)}).
+     */
+    private static double[] frame(Pose from, Pose to, double rho) {
+        double dx = to.x() - from.x();
+        double dy = to.y() - from.y();
+        double d = Math.hypot(dx, dy) / rho;
+        double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
+        double alpha = mod2pi(from.heading() - theta);
+        double beta = mod2pi(to.heading() - theta);
+        return new double[]{d, alpha, beta, Math.sin(alpha), Math.sin(beta), Math.cos(alpha), Math.cos(beta), Math.cos(alpha - beta)};
     }
 
     /** Writes the three segment lengths of word {@code w} into {@code out}; false when the word has no path here. */
-    private static boolean segments(Word w, double alpha, double beta, double d, double[] trig, double[] out) {
-        double sa = trig[0];
-        double sb = trig[1];
-        double ca = trig[2];
-        double cb = trig[3];
-        double cab = trig[4];
+    private static boolean segments(Word w, double[] frame, double[] out) {
+        double d = frame[0];
+        double alpha = frame[1];
+        double beta = frame[2];
+        double sa = frame[3];
+        double sb = frame[4];
+        double ca = frame[5];
+        double cb = frame[6];
+        double cab = frame[7];
         double dd = d * d;
         switch (w) {
             case LSL -> {
