@@ -1004,8 +1004,7 @@ public final class Controller implements SimulationListener {
 
             @Override
             public boolean free(Point a, Point b) {
-                // outside the zones grown by their clearance (twice the widest turn radius): room for the loiter around a
-                return !air.blocked(a, b) && !air.inside(a);
+                return org.uavta.planning.travel.Approach.clearOf(air).test(a, b);
             }
 
             @Override

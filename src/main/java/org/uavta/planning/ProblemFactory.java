@@ -264,7 +264,7 @@ public final class ProblemFactory {
             }
             double f = el.duration() <= 0 ? 1.0 : (tau - el.start()) / el.duration();
             Optional<org.uavta.planning.travel.Dubins.Pose> onCurve = travel.turnAware() && el instanceof PlanElement.Move
-                    && !airspace.blocked(el.from(), el.to()) ? alongTurns(plan, route, k, v.turnRadius(), f) : Optional.empty();
+                    && !airspace.blocked(el.from(), el.to()) ? alongTurns(route, k, v.turnRadius(), f) : Optional.empty();
             if (el instanceof PlanElement.Wait && travel.turnAware()) {
                 Optional<org.uavta.planning.travel.Dubins.Pose> inbound = onApproach(route, k, v, tau, airspace);
                 if (inbound.isPresent()) {
@@ -309,7 +309,7 @@ public final class ProblemFactory {
      * that hovers, the route's first move (its start heading is the problem's, not the plan's),
      * or after an element that leaves with any heading (a loiter), where it turns as it must.
      */
-    private static Optional<org.uavta.planning.travel.Dubins.Pose> alongTurns(Plan plan, List<PlanElement> route, int k, double rho, double f) {
+    private static Optional<org.uavta.planning.travel.Dubins.Pose> alongTurns(List<PlanElement> route, int k, double rho, double f) {
         if (rho <= 0 || k == 0 || !(route.get(k - 1) instanceof PlanElement.TaskStep before)
                 || before.from().distanceTo(before.to()) <= 0) {
             return Optional.empty();
@@ -348,7 +348,7 @@ public final class ProblemFactory {
         }
         org.uavta.planning.travel.Approach ap = org.uavta.planning.travel.Approach.of(v.turnRadius(), v.vMax());
         double h = f.from().headingTo(f.to());
-        Optional<Point> behind = ap.behind(f.from(), h, w.duration(), (a, b) -> !airspace.blocked(a, b) && !airspace.inside(a));
+        Optional<Point> behind = ap.behind(f.from(), h, w.duration(), org.uavta.planning.travel.Approach.clearOf(airspace));
         if (behind.isEmpty()) {
             return Optional.empty();
         }

@@ -37,6 +37,15 @@ public record Approach(double metres, double seconds) {
     }
 
     /**
+     * Whether a loiter at {@code a} and the way from it to {@code b} keep out of {@code air}: the
+     * way crosses no zone and {@code a} lies outside the zones grown by their clearance (at least
+     * twice the widest turn radius: room for the loiter around it).
+     */
+    public static BiPredicate<Point, Point> clearOf(Airspace air) {
+        return (a, b) -> !air.blocked(a, b) && !air.inside(a);
+    }
+
+    /**
      * Where the vehicle loiters for a wait of {@code waitSeconds} before a flight that starts at
      * {@code start} heading {@code heading}: empty to wait at the start (no approach, a wait too
      * short to fly one, or a way in that {@code free} refuses, e.g. through restricted airspace).
