@@ -90,7 +90,7 @@ public final class WayPoints {
             AbsoluteTime start = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start()));
             AbsoluteTime end = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.end()));
             if (e instanceof PlanElement.Move m) {
-                List<Point> mid = curve.between(m.from(), heading, m.to(), nextHeading(route, k + 1, isVisit));
+                List<Point> mid = curve.between(m.from(), heading, m.to(), PlanElement.nextTaskHeading(route, k + 1));
                 double total = 0;
                 Point prev = m.from();
                 for (Point p : mid) {
@@ -168,21 +168,6 @@ public final class WayPoints {
             return Optional.empty();
         }
         return curve.approach().behind(f.from(), f.from().headingTo(f.to()), w.duration(), curve::free);
-    }
-
-    /** The heading the next task after a move (and its waits) starts with: a flight's direction, NaN for any. */
-    private static double nextHeading(List<PlanElement> route, int from, Function<String, Boolean> isVisit) {
-        for (int k = from; k < route.size(); k++) {
-            PlanElement e = route.get(k);
-            if (e instanceof PlanElement.TaskStep s) {
-                return Boolean.TRUE.equals(isVisit.apply(s.taskId())) || s.from().distanceTo(s.to()) <= SAME ? Double.NaN
-                        : s.from().headingTo(s.to());
-            }
-            if (!(e instanceof PlanElement.Wait)) {
-                return Double.NaN;
-            }
-        }
-        return Double.NaN;
     }
 
     /** Holds at {@code p}: on the last way-point if it is there, else on a new one. */

@@ -27,6 +27,24 @@ public sealed interface PlanElement permits PlanElement.TaskStep, PlanElement.Mo
         return start() + duration();
     }
 
+    /**
+     * The heading the next task step of {@code route} from index {@code from} on (after waits)
+     * starts with: a flight's direction; NaN (any) for a step in place (a visit, a track), or
+     * when a move or the route's end comes first.
+     */
+    static double nextTaskHeading(java.util.List<PlanElement> route, int from) {
+        for (int k = from; k < route.size(); k++) {
+            PlanElement e = route.get(k);
+            if (e instanceof TaskStep s) {
+                return s.from().distanceTo(s.to()) > 0 ? s.from().headingTo(s.to()) : Double.NaN;
+            }
+            if (!(e instanceof Wait)) {
+                break;
+            }
+        }
+        return Double.NaN;
+    }
+
     private static void check(double start, double duration, Point from, Point to) {
         Objects.requireNonNull(from, "from");
         Objects.requireNonNull(to, "to");

@@ -316,16 +316,7 @@ public final class ProblemFactory {
         }
         PlanElement.Move m = (PlanElement.Move) route.get(k);
         double ha = before.from().headingTo(before.to());
-        double hb = Double.NaN;
-        for (int j = k + 1; j < route.size(); j++) {
-            if (route.get(j) instanceof PlanElement.TaskStep next) {
-                hb = next.from().distanceTo(next.to()) > 0 ? next.from().headingTo(next.to()) : Double.NaN;
-                break;
-            }
-            if (!(route.get(j) instanceof PlanElement.Wait)) {
-                break;
-            }
-        }
+        double hb = PlanElement.nextTaskHeading(route, k + 1);
         if (m.from().distanceTo(m.to()) < 1e-6 && Double.isNaN(hb)) {
             return Optional.empty();
         }

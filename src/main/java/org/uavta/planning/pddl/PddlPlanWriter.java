@@ -76,15 +76,7 @@ public final class PddlPlanWriter {
 
     /** The heading of the next task step's location from element {@code from} on (after waits), NaN for none. */
     private static double entryHeading(PlanningProblem p, List<PlanElement> route, int from) {
-        for (int k = from; k < route.size(); k++) {
-            if (route.get(k) instanceof PlanElement.TaskStep s) {
-                return direction(p, s);
-            }
-            if (!(route.get(k) instanceof PlanElement.Wait)) {
-                break;
-            }
-        }
-        return Double.NaN;
+        return p.travel().turnAware() ? PlanElement.nextTaskHeading(route, from) : Double.NaN;
     }
 
     /**
