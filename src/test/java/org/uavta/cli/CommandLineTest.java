@@ -234,6 +234,21 @@ class CommandLineTest {
     }
 
     @Test
+    void theDefaultTravelIsTurnAwareAndStraightIsTheThesisModel() {
+        String[] plan = {"plan", TestScenarios.path("mapping").toString(), "--planner", "native", "--iterations", "300", "--threads", "1"};
+        Run byDefault = run(plan);
+        Run turns = run(java.util.stream.Stream.concat(java.util.Arrays.stream(plan), java.util.stream.Stream.of("--travel", "turn-aware"))
+                .toArray(String[]::new));
+        Run straight = run(java.util.stream.Stream.concat(java.util.Arrays.stream(plan), java.util.stream.Stream.of("--travel", "straight"))
+                .toArray(String[]::new));
+        assertThat(byDefault.code()).as(byDefault.err()).isZero();
+        java.util.function.Function<Run, String> metric = r -> r.out().lines().filter(l -> l.startsWith("metric ")).findFirst().orElse("none");
+        assertThat(metric.apply(byDefault)).isEqualTo(metric.apply(turns));
+        // the fast fixed-wing's U-turn between its strips costs time the thesis' straight lines do not count
+        assertThat(metric.apply(straight)).startsWith("metric (makespan + move time): 109.66").isNotEqualTo(metric.apply(byDefault));
+    }
+
+    @Test
     void benchPlansBothTravelModelsSideBySide() {
         Run r = run("bench", "--instances", "mapping", "--budget", "200ms", "--backends", "native,lpg", "--travel", "straight,turn-aware");
         assertThat(r.code()).as(r.out() + r.err()).isZero();
