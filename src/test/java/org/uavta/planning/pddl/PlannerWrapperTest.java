@@ -14,7 +14,9 @@ import java.util.Optional;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.uavta.planning.Cancellation;
 import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningBackend;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.SolveLimits;
@@ -260,52 +262,74 @@ class PlannerWrapperTest {
     @Test
     void aSupersededReplanningIsCancelledBeforeTheNextOneRuns() throws Exception {
         // the patrol scenario: replanning 1 when P1 is added, replanning 2 a tick later for a new
-        // period; the run stops at 20 s, before plan 2 starts, so that no later planning runs
-        OpticBackend b = new OpticBackend(Optional.of(new PlannerLocator.Location(fake("replay-slowly.sh"), true, "test")), 4_000_000,
-                GRACE, System::nanoTime);
-        java.util.concurrent.atomic.AtomicInteger most = new java.util.concurrent.atomic.AtomicInteger();
-        java.util.concurrent.atomic.AtomicBoolean watching = new java.util.concurrent.atomic.AtomicBoolean(true);
-        Thread watcher = new Thread(() -> {
-            while (watching.get()) {
-                // each planning runs its planner in a process group of its own (the first plannings'
-                // two problems are the same, so one each): count the groups
-                int n = (int) ProcessHandle.current().descendants().filter(PlannerProcess::running)
-                        .filter(h -> h.info().commandLine().orElse("").contains("replay-slowly.sh"))
-                        .map(PlannerWrapperTest::processGroup).filter(g -> g > 0).distinct().count();
-                most.accumulateAndGet(n, Math::max);
-                try {
-                    Thread.sleep(10);
-                } catch (InterruptedException e) {
-                    return;
-                }
-            }
-        });
-        watcher.start();
-        org.uavta.testkit.RunResult r;
-        try {
-            r = org.uavta.testkit.ScenarioRuns.of(org.uavta.TestScenarios.path("patrol")).backend(b).budget(Duration.ofSeconds(2))
-                    .until(Duration.ofSeconds(20)).run();
-        } finally {
-            watching.set(false);
-            watcher.join();
-        }
+        // period; the run stops at 20 s, before plan 2 starts, so that no later planning runs.
+        // The fake planner ignores SIGTERM, so each lives out the grace once cancelled; each
+        // cancellation reaches it only once it runs (in virtual time the tick comes at once)
+        Path binary = fake("log-starts.sh");
+        Path starts = dir.resolve("starts.log");
+        PlanningBackend b = cancelledOnceStarted(new OpticBackend(Optional.of(new PlannerLocator.Location(binary, true, "test")),
+                4_000_000, GRACE, System::nanoTime), starts);
+        org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(org.uavta.TestScenarios.path("patrol")).backend(b)
+                .budget(Duration.ofSeconds(5)).until(Duration.ofSeconds(20)).run();
         var first = r.record().replannings().get(0);
         assertThat(first.superseded()).isTrue();
         assertThat(first.applied()).isFalse();
         assertThat(r.record().replannings()).hasSize(2);
         // the run ended while replanning 2 was under way: it was cancelled too, and nothing is left (see nothingIsLeftBehind)
         assertThat(r.record().replannings().get(1).superseded()).isTrue();
-        assertThat(most.get()).as("planner processes running at once").isEqualTo(1);
+        // each start of the fake names the other plannings whose planner was still running then
+        List<String[]> log = Files.readAllLines(starts).stream().map(l -> l.split(" ", -1)).toList();
+        assertThat(log).extracting(f -> f[0]).as("plannings whose planner ran").containsOnly("plan-1", "plan-2")
+                .contains("plan-1", "plan-2");
+        assertThat(log).allSatisfy(f -> assertThat(f[2]).as("plannings still running when %s's planner %s started", f[0], f[1])
+                .isEmpty());
     }
 
-    /** The process group of a process, from /proc (0 when it is gone). */
-    private static long processGroup(ProcessHandle h) {
+    /**
+     * A backend whose cancellation reaches the planner only once the planner has logged its
+     * start in {@code starts} (at most 10 s): a planner busy searching when it is cancelled.
+     */
+    private static PlanningBackend cancelledOnceStarted(PlanningBackend backend, Path starts) {
+        return new PlanningBackend() {
+            @Override
+            public String name() {
+                return backend.name();
+            }
+
+            @Override
+            public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
+                String planning = p.name().replaceAll("-(non-)?interrupting$", "");
+                Cancellation inner = Cancellation.create();
+                java.util.concurrent.atomic.AtomicBoolean done = new java.util.concurrent.atomic.AtomicBoolean();
+                Thread relay = new Thread(() -> {
+                    long until = System.nanoTime() + 10_000_000_000L;
+                    try {
+                        while (!done.get() && System.nanoTime() < until && !startedIn(starts, planning)) {
+                            Thread.sleep(5);
+                        }
+                        while (!done.get() && !limits.cancellation().isCancelled()) {
+                            Thread.sleep(5);
+                        }
+                        inner.cancel();
+                    } catch (InterruptedException e) {
+                        inner.cancel();
+                    }
+                }, "cancel-relay");
+                relay.start();
+                try {
+                    return backend.solve(p, limits.withCancellation(inner));
+                } finally {
+                    done.set(true);
+                }
+            }
+        };
+    }
+
+    private static boolean startedIn(Path starts, String planning) {
         try {
-            String stat = Files.readString(Path.of("/proc", Long.toString(h.pid()), "stat"));
-            String[] after = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
-            return Long.parseLong(after[2]);
-        } catch (IOException | RuntimeException e) {
-            return 0;
+            return Files.exists(starts) && Files.readAllLines(starts).stream().anyMatch(l -> l.startsWith(planning + " "));
+        } catch (IOException e) {
+            return false;
         }
     }
 }
