@@ -9,6 +9,7 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 
 import org.uavta.bench.Bench;
@@ -67,9 +68,14 @@ final class BenchCommand implements Callable<Integer> {
             description = "parallel searches of the embedded planner (default: ${DEFAULT-VALUE})")
     int threads;
 
-    @Option(names = "--convergence", description = {"also run gen-1000-50 for 10 s and 60 s and compare (takes 70 s per seed): per seed, and with",
-            "several seeds each 10 s result against the mean of the 60 s ones"})
+    @Option(names = "--convergence", description = {"also run the --convergence-on instance for a short and a long budget and compare: per seed,",
+            "and with several seeds each short result against the mean of the long ones"})
     boolean convergence;
+
+    @Option(names = "--convergence-on", paramLabel = "NAME", defaultValue = "gen-1000-50",
+            description = {"with --convergence: gen-1000-50 (10 s against 60 s, target 2 %%; 70 s per seed) or gen-3000-100",
+                    "(30 s against 120 s, target 3 %%; 150 s per seed) (default: ${DEFAULT-VALUE})"})
+    String convergenceOn;
 
     @Option(names = "--convergence-seeds", paramLabel = "N", defaultValue = "1",
             description = "with --convergence: compare for the seeds seed, seed+1, ... seed+N-1 (default: ${DEFAULT-VALUE})")
@@ -87,11 +93,12 @@ final class BenchCommand implements Callable<Integer> {
     boolean drift;
 
     @Option(names = "--replan", description = {"instead of the planners' table: fly scenarios/operation-16.json replanning",
-            "from scratch, with warm start, with stability weights and both; print churn and its price in the thesis' metric"})
+            "from scratch, with warm start, and warm with stability weights, a price and a shift charge; print churn and its",
+            "price in the thesis' metric"})
     boolean replan;
 
     @Option(names = "--replan-50", description = {"like --replan, on operation-50 (operation-16 three times side by side and two",
-            "more UAVs: 50), from scratch, with warm start and with the two stability weights that came nearest the target"})
+            "more UAVs: 50), from scratch, with warm start and warm with the two stability weights that came nearest the target"})
     boolean replanLarge;
 
     @Option(names = "--console", description = {"instead of the planners' table: the operator console under load (20 UAVs,",
@@ -169,6 +176,10 @@ final class BenchCommand implements Callable<Integer> {
                 || !atLeastOne("--threads", threads, err)) {
             return Main.EXIT_BAD_INPUT;
         }
+        if (!CONVERGENCE.containsKey(convergenceOn)) {
+            err.println("--convergence-on: '" + convergenceOn + "' is not one of " + String.join(", ", new java.util.TreeSet<>(CONVERGENCE.keySet())));
+            return Main.EXIT_BAD_INPUT;
+        }
         List<BenchInstance> list = instances(BenchInstances.NAMES, err);
         if (list == null) {
             return Main.EXIT_BAD_INPUT;
@@ -222,22 +233,28 @@ final class BenchCommand implements Callable<Integer> {
             Bench.spread(list, bs, limits, seeds, out);
         }
         if (convergence) {
-            BenchInstance big = BenchInstances.load(scenarios, List.of("gen-1000-50")).get(0);
+            ConvergenceTarget c = CONVERGENCE.get(convergenceOn);
+            BenchInstance big = BenchInstances.load(scenarios, List.of(c.instance())).get(0);
             NativeBackend nb = new NativeBackend();
-            double[] tenS = new double[convergenceSeeds];
-            double[] sixtyS = new double[convergenceSeeds];
+            double[] shortRuns = new double[convergenceSeeds];
+            double[] longRuns = new double[convergenceSeeds];
+            String shortLabel = c.shortBudget().toSeconds() + " s";
+            String longLabel = c.longBudget().toSeconds() + " s";
             for (int i = 0; i < convergenceSeeds; i++) {
                 long sd = seed + i;
-                double first = metric(nb, big, limits.withSeed(sd));
-                tenS[i] = metric(nb, big, new SolveLimits(Duration.ofSeconds(10), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                sixtyS[i] = metric(nb, big, new SolveLimits(Duration.ofSeconds(60), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                out.printf(Locale.ROOT, "convergence gen-1000-50, seed %d: %.2f after %d ms, %.2f after 10 s, %.2f after 60 s: "
-                        + "10 s is %.2f %% above 60 s%n", sd, first, budget.toMillis(), tenS[i], sixtyS[i],
-                        Convergence.gapPercent(tenS[i], sixtyS[i]));
+                BenchRow first = measured(nb, big, limits.withSeed(sd));
+                BenchRow shortRun = measured(nb, big, new SolveLimits(c.shortBudget(), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
+                BenchRow longRun = measured(nb, big, new SolveLimits(c.longBudget(), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
+                shortRuns[i] = shortRun.metric();
+                longRuns[i] = longRun.metric();
+                out.printf(Locale.ROOT, "convergence %s, seed %d: first plan after %.3f s; %.2f after %d ms, %.2f after %s "
+                        + "(%d left out), %.2f after %s (%d left out): %s is %.2f %% above %s%n", big.name(), sd, first.firstPlanS(),
+                        first.metric(), budget.toMillis(), shortRuns[i], shortLabel, shortRun.unassigned(), longRuns[i], longLabel,
+                        longRun.unassigned(), shortLabel, Convergence.gapPercent(shortRuns[i], longRuns[i]), longLabel);
                 out.flush();
             }
             if (convergenceSeeds > 1) {
-                new Convergence(tenS, sixtyS).summary("10 s", "60 s", TARGET_GAP_PERCENT).forEach(out::println);
+                new Convergence(shortRuns, longRuns).summary(shortLabel, longLabel, c.targetPercent()).forEach(out::println);
             }
         }
         long peak = 0;
@@ -353,11 +370,20 @@ final class BenchCommand implements Callable<Integer> {
     }
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */
-    private static double metric(NativeBackend nb, BenchInstance big, SolveLimits limits) {
+    private static BenchRow measured(NativeBackend nb, BenchInstance big, SolveLimits limits) {
         BenchRow r = Bench.measure(big, nb, limits);
         if (Double.isNaN(r.metric()) || r.violations() > 0) {
             throw new IllegalStateException("the embedded planner gave no valid plan for " + big.name() + ": " + r);
         }
-        return r.metric();
+        return r;
     }
+
+    /** A convergence criterion: after the short budget within {@code targetPercent} of the long budget's result. */
+    record ConvergenceTarget(String instance, Duration shortBudget, Duration longBudget, double targetPercent) {
+    }
+
+    /** The issues' criteria, by instance. */
+    static final Map<String, ConvergenceTarget> CONVERGENCE = Map.of(
+            "gen-1000-50", new ConvergenceTarget("gen-1000-50", Duration.ofSeconds(10), Duration.ofSeconds(60), TARGET_GAP_PERCENT),
+            "gen-3000-100", new ConvergenceTarget("gen-3000-100", Duration.ofSeconds(30), Duration.ofSeconds(120), 3.0));
 }
