@@ -11,6 +11,7 @@ import org.uavta.planning.PlanningBackend;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.SolveLimits;
+import org.uavta.planning.Stability;
 import org.uavta.planning.lns.NativeBackend;
 import org.uavta.planning.lns.NativeOptions;
 import org.uavta.report.Churn;
@@ -36,20 +37,25 @@ public final class ReplanBench {
      *
      * @param name      for the table
      * @param warmStart the embedded planner starts from the plan being flown
-     * @param weight    the stability weight, s per task moved (0: none)
-     * @param horizon   how far after a plan's start the stability term looks, s
+     * @param stability what the replanning keeps of the plan being flown
      */
-    public record Variant(String name, boolean warmStart, double weight, double horizon) {
+    public record Variant(String name, boolean warmStart, Stability stability) {
+
+        /** A variant that charges {@code weight} s per task moved within {@code horizon} s. */
+        public Variant(String name, boolean warmStart, double weight, double horizon) {
+            this(name, warmStart, Stability.moves(weight, horizon));
+        }
     }
 
     /** The variants of the table. */
     public static final List<Variant> VARIANTS = List.of(new Variant("from scratch", false, 0, 60), new Variant("warm start", true, 0, 60),
-            new Variant("stab. 20 / 60 s", false, 20, 60), new Variant("warm + 20 / 60 s", true, 20, 60),
             new Variant("warm + 1 / 900 s", true, 1, 900), new Variant("warm + 2 / 900 s", true, 2, 900),
-            new Variant("warm + 5 / 900 s", true, 5, 900), new Variant("warm + 20 / 900 s", true, 20, 900));
+            new Variant("warm + 5 / 900 s", true, 5, 900),
+            new Variant("warm + 1 + 0.5 %", true, Stability.moves(1, 900).withPrice(0.005)),
+            new Variant("warm + 1 + shift 1", true, Stability.moves(1, 900).withShift(1, Stability.SHIFT_AFTER_S)));
 
     /** The variants of the 50-UAV table: the ones that bear on the targets. */
-    public static final List<Variant> LARGE = List.of(VARIANTS.get(0), VARIANTS.get(1), VARIANTS.get(5), VARIANTS.get(6));
+    public static final List<Variant> LARGE = List.of(VARIANTS.get(0), VARIANTS.get(1), VARIANTS.get(2), VARIANTS.get(3));
 
     private ReplanBench() {
     }
@@ -90,7 +96,8 @@ public final class ReplanBench {
                 // superseded: its search was cut short, nothing to compare
                 return o;
             }
-            PlanningProblem plain = p.toBuilder().stability(0, java.util.Map.of()).initialRoutes(java.util.Map.of()).build();
+            PlanningProblem plain = p.toBuilder().stability(Stability.NONE, java.util.Map.of(), java.util.Map.of())
+                    .initialRoutes(java.util.Map.of()).build();
             PlanningOutcome s = scratch.solve(plain, limits.withCancellation(org.uavta.planning.Cancellation.NEVER));
             if (o instanceof PlanningOutcome.Solved a && s instanceof PlanningOutcome.Solved b && !p.tasks().isEmpty()
                     && !limits.cancellation().isCancelled()) {
@@ -131,18 +138,17 @@ public final class ReplanBench {
     public static boolean table(Scenario s, List<Variant> variants, long iterations, long seed, PrintWriter out) {
         out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, seed %d; price: thesis metric over the"
                 + " from-scratch plan of the same problem%n", s.name(), iterations, seed);
-        out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %-6s |%n", "variant", "plans", "common", "moved",
-                "shifted", "price mean", "price max", "target");
-        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
-                "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(8));
+        out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %6s | %-6s |%n", "variant", "plans", "common", "moved",
+                "shifted", "price mean", "price max", "covers", "target");
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
+                "-".repeat(11), "-".repeat(12), "-".repeat(12), "-".repeat(8), "-".repeat(8));
         boolean met = false;
         List<String> thirds = new ArrayList<>();
         for (Variant v : variants) {
             NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
             // warm start alone (the same objective as from scratch): also with a third of the iterations
-            Paired paired = new Paired(used, new NativeBackend(), v.warmStart() && v.weight() == 0);
-            RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired)
-                    .stability(v.weight(), v.horizon()).run();
+            Paired paired = new Paired(used, new NativeBackend(), v.warmStart() && !v.stability().any());
+            RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired).stability(v.stability()).run();
             int common = 0;
             int moved = 0;
             int shifted = 0;
@@ -161,13 +167,19 @@ public final class ReplanBench {
                 }
                 before = rp.plan().get();
             }
+            // the price compares plans of the same tasks only: a plan that leaves fewer out plans more and
+            // costs more for it (the search ranks it better whatever its metric); one that leaves more out
+            // fails the variant
             double sum = 0;
             double max = 0;
             int n = 0;
+            int coversMore = 0;
             boolean worseCoverage = false;
             for (double[] p : paired.pairs) {
                 worseCoverage |= p[2] > p[3];
-                if (p[1] > 0) {
+                if (p[2] < p[3]) {
+                    coversMore++;
+                } else if (p[1] > 0 && p[2] == p[3]) {
                     double price = p[0] / p[1] - 1;
                     sum += price;
                     max = Math.max(max, price);
@@ -178,8 +190,8 @@ public final class ReplanBench {
             double mean = n == 0 ? 0 : sum / n;
             boolean ok = churn <= TARGET_CHURN && mean <= TARGET_PRICE && !worseCoverage;
             met |= ok;
-            out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %-6s |%n", v.name(), plans, common,
-                    100.0 * churn, common == 0 ? 0 : 100.0 * shifted / common, 100 * mean, 100 * max,
+            out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %6s | %-6s |%n", v.name(), plans, common,
+                    100.0 * churn, common == 0 ? 0 : 100.0 * shifted / common, 100 * mean, 100 * max, "+" + coversMore,
                     ok ? "met" : worseCoverage ? "leaves" : "");
             if (!paired.inAThird.isEmpty()) {
                 long reached = paired.inAThird.stream().filter(b -> b).count();
@@ -190,6 +202,8 @@ public final class ReplanBench {
         }
         out.printf(Locale.ROOT, "target: moved <= %.0f %% of the tasks two consecutive plans hold, mean price <= %.0f %%,"
                 + " no problem with more tasks left out than from scratch%n", 100 * TARGET_CHURN, 100 * TARGET_PRICE);
+        out.println("covers: problems whose plan leaves fewer tasks out than from scratch (their price is not compared:"
+                + " they plan more)");
         thirds.forEach(out::println);
         return met;
     }

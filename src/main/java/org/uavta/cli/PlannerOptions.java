@@ -64,9 +64,10 @@ final class PlannerOptions {
             completionCandidates = TravelNames.class, description = TRAVEL_DESCRIPTION)
     TravelModel travel;
 
-    @Option(names = "--warm-start", description = "the embedded planner starts each replanning from the plan being flown"
-            + " (what still fits, in its order) and inserts only the rest, instead of from scratch")
-    boolean warmStart;
+    @Option(names = "--warm-start", negatable = true, description = "the embedded planner starts each replanning from the plan"
+            + " being flown (what still fits, in its order) and inserts only the rest; the default with the embedded planner"
+            + " (--no-warm-start: from scratch, as the thesis' planner)")
+    Boolean warmStart;
 
     /** The travel model names. */
     static final class TravelNames implements Iterable<String> {
@@ -187,8 +188,9 @@ final class PlannerOptions {
         }
         Backends.Selection sel = Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(),
                 System.getenv()));
-        if (warmStart) {
-            if (!(sel.backend() instanceof org.uavta.planning.lns.NativeBackend)) {
+        boolean embedded = sel.backend() instanceof org.uavta.planning.lns.NativeBackend;
+        if (warmStart == null ? embedded : warmStart) {
+            if (!embedded) {
                 throw new CommandLine.ParameterException(cmd, "--warm-start: only the embedded planner starts from the plan being flown, and "
                         + sel.how());
             }

@@ -55,11 +55,8 @@ final class RunCommand extends ScenarioCommand {
     @Option(names = "--speed", paramLabel = "N", description = "with --realtime: N simulated seconds per wall-clock second (default: 1)")
     double speed = 1;
 
-    @Option(names = "--stability", paramLabel = "W", description = "charge each replanning W s per task it gives another vehicle than the plan being flown, for tasks that plan starts within --stability-horizon (default: 0, none)")
-    double stabilityWeight;
-
-    @Option(names = "--stability-horizon", paramLabel = "SECONDS", description = "how far after a new plan's start the stability term looks (default: 60)")
-    double stabilityHorizon = ControllerConfig.STABILITY_HORIZON_S;
+    @Mixin
+    StabilityOptions stability;
 
     @Mixin
     JournalArgs journaling;
@@ -96,23 +93,16 @@ final class RunCommand extends ScenarioCommand {
             err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
             return Main.EXIT_BAD_INPUT;
         }
-        if (!(stabilityWeight >= 0) || !Double.isFinite(stabilityWeight) || stabilityWeight > 1e6) {
-            err.println("--stability: value " + stabilityWeight + " out of range: must be in [0, 1000000] s per task");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (!(stabilityHorizon >= 0) || !Double.isFinite(stabilityHorizon)) {
-            err.println("--stability-horizon: value " + stabilityHorizon + " out of range: must be >= 0 s");
-            return Main.EXIT_BAD_INPUT;
-        }
         double commitSeconds = commit.seconds(err);
-        if (Double.isNaN(commitSeconds)) {
+        if (Double.isNaN(commitSeconds) || !stability.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
-                !realtime, 40, 30, po.seed).withStability(stabilityWeight, stabilityHorizon).withCommitment(commitSeconds);
+                !realtime, 40, 30, po.seed).withCommitment(commitSeconds)
+                .withStability(stability.stability());
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
         long[] lastLine = {-30_000};

@@ -29,6 +29,9 @@ final class ServeCommand extends ScenarioCommand {
     @Mixin
     CommitOption commit;
 
+    @Mixin
+    StabilityOptions stability;
+
     @Option(names = "--port", paramLabel = "PORT", description = "port to serve (default: 8080; 0: any free one)")
     int port = 8080;
 
@@ -77,7 +80,7 @@ final class ServeCommand extends ScenarioCommand {
             }
         }
         double commitSeconds = commit.seconds(err);
-        if (Double.isNaN(commitSeconds)) {
+        if (Double.isNaN(commitSeconds) || !stability.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         if (fleetFile != null && (scenarioFile != null || journaling.resume != null)) {
@@ -94,8 +97,9 @@ final class ServeCommand extends ScenarioCommand {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30, po.seed)
-                .withCommitment(commitSeconds);
+        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30,
+                po.seed).withCommitment(commitSeconds)
+                .withStability(stability.stability());
         org.uavta.control.Journal journal;
         try {
             journal = journaling.open();

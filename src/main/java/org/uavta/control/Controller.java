@@ -777,8 +777,7 @@ public final class Controller implements SimulationListener {
         AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
         ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
                 "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
-        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stabilityWeight(),
-                config.stabilityHorizonSeconds())).orElse(built);
+        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stability())).orElse(built);
         // promises: a promise past its slack is renewed by the next plan
         promised.values().removeIf(at -> at.plusSeconds(config.commitSeconds()).isBefore(offset));
         Set<String> committed = new HashSet<>();

@@ -4,6 +4,7 @@ import java.util.Objects;
 
 import org.uavta.planning.Objective;
 import org.uavta.planning.SolveLimits;
+import org.uavta.planning.Stability;
 import org.uavta.planning.TravelModel;
 
 /**
@@ -19,9 +20,7 @@ import org.uavta.planning.TravelModel;
  * @param waitLoopSeconds   a vehicle without a plan holds in loops of this length
  * @param seed              seed of the controller's own random choices (auto-tracking way-points)
  * @param linkTimeoutSeconds a vehicle heard from before and then not for this long is taken as lost until it is heard again
- * @param stabilityWeight   seconds of the objective each replanning's search charges per task it gives another vehicle
- *                          than the plan being flown does, for tasks that plan starts within the horizon (0: none)
- * @param stabilityHorizonSeconds how far after a new plan's start the stability term looks
+ * @param stability         what each replanning does to keep the plan being flown ({@link Stability#NONE}: nothing)
  * @param commitSeconds     a task without a deadline must end at most this long after the end the first plan that
  *                          held it promised (its planned end, as a deadline of the later problems), so that no
  *                          replanning postpones it for ever; when no plan can keep a promise, the task is planned
@@ -29,46 +28,34 @@ import org.uavta.planning.TravelModel;
  */
 public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
                                boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
-                               double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds,
-                               double commitSeconds) {
+                               double linkTimeoutSeconds, Stability stability, double commitSeconds) {
 
     /** Default {@link #commitSeconds()}: two minutes past the first promise. */
     public static final double COMMIT_S = 120;
 
-    /** A configuration with the default promise. */
-    public ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
-                            boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed,
-                            double linkTimeoutSeconds, double stabilityWeight, double stabilityHorizonSeconds) {
-        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
-                stabilityWeight, stabilityHorizonSeconds, COMMIT_S);
-    }
-
-    /** Default {@link #stabilityHorizonSeconds()}: a minute past a plan's start. */
-    public static final double STABILITY_HORIZON_S = 60;
-
-    /** A configuration without a stability term. */
+    /** A configuration that keeps nothing of the plan being flown, with the default promise. */
     public ControllerConfig(double tRepSeconds, SolveLimits limits, Objective objective, TravelModel travel,
                             boolean waitForPlans, double trackingRadius, double waitLoopSeconds, long seed, double linkTimeoutSeconds) {
-        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds, 0,
-                STABILITY_HORIZON_S);
+        this(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
+                Stability.NONE, COMMIT_S);
     }
 
     /** The same with another t_rep and other planning limits. */
     public ControllerConfig with(double tRep, SolveLimits l) {
         return new ControllerConfig(tRep, l, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed, linkTimeoutSeconds,
-                stabilityWeight, stabilityHorizonSeconds, commitSeconds);
+                stability, commitSeconds);
     }
 
-    /** The same with a stability term. */
-    public ControllerConfig withStability(double weight, double horizonSeconds) {
+    /** The same keeping the plan being flown as {@code s} says. */
+    public ControllerConfig withStability(Stability s) {
         return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,
-                linkTimeoutSeconds, weight, horizonSeconds, commitSeconds);
+                linkTimeoutSeconds, s, commitSeconds);
     }
 
     /** The same with another promise ({@code +inf}: none). */
     public ControllerConfig withCommitment(double seconds) {
         return new ControllerConfig(tRepSeconds, limits, objective, travel, waitForPlans, trackingRadius, waitLoopSeconds, seed,
-                linkTimeoutSeconds, stabilityWeight, stabilityHorizonSeconds, seconds);
+                linkTimeoutSeconds, stability, seconds);
     }
 
     /** Default {@link #linkTimeoutSeconds()}: 5 s, five missed telemetry messages at 1 Hz. */
@@ -87,10 +74,7 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
         if (!(tRepSeconds >= 0) || !Double.isFinite(tRepSeconds)) {
             throw new IllegalArgumentException("tRepSeconds (" + tRepSeconds + ") must be >= 0");
         }
-        if (!(stabilityWeight >= 0) || !Double.isFinite(stabilityWeight) || !(stabilityHorizonSeconds >= 0)) {
-            throw new IllegalArgumentException("stabilityWeight (" + stabilityWeight + ") and stabilityHorizonSeconds ("
-                    + stabilityHorizonSeconds + ") must be >= 0");
-        }
+        Objects.requireNonNull(stability, "stability");
         if (!(commitSeconds >= 0)) {
             throw new IllegalArgumentException("commitSeconds (" + commitSeconds + ") must be >= 0 (+inf: no promises)");
         }

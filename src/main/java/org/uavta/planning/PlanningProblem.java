@@ -34,8 +34,9 @@ public final class PlanningProblem {
     private final Map<String, ProblemVehicle> vehicleById;
     private final Map<String, ProblemTask> taskById;
     private final Map<String, List<String>> initialRoutes;
-    private final double stabilityWeight;
+    private final Stability stability;
     private final Map<String, String> keepWith;
+    private final Map<String, Double> keepStart;
     private List<Unassigned> airspaceLeftOut;
 
     private PlanningProblem(Builder b) {
@@ -55,22 +56,28 @@ public final class PlanningProblem {
         Map<String, List<String>> ir = new LinkedHashMap<>();
         b.initialRoutes.forEach((k, v) -> ir.put(k, List.copyOf(v)));
         this.initialRoutes = java.util.Collections.unmodifiableMap(ir);
-        this.stabilityWeight = b.stabilityWeight;
+        this.stability = b.stability;
         this.keepWith = Map.copyOf(b.keepWith);
+        this.keepStart = Map.copyOf(b.keepStart);
     }
 
     /**
-     * The stability term: what the embedded planner's search charges, in seconds of the
-     * objective, for each task of {@link #keepWith()} it gives to another vehicle than that one
-     * (0: none, the objective alone). Plans are still compared and reported by the objective.
+     * What the embedded planner does to keep the tasks of {@link #keepWith()} with those
+     * vehicles and at the starts of {@link #keepStart()} ({@link Stability#NONE}: nothing, the
+     * objective alone). Other backends plan by the objective alone.
      */
-    public double stabilityWeight() {
-        return stabilityWeight;
+    public Stability stability() {
+        return stability;
     }
 
-    /** The vehicle the plan being flown gives each task that starts soon (see {@link #stabilityWeight()}). */
+    /** The vehicle the plan being flown gives each task that starts soon (see {@link #stability()}). */
     public Map<String, String> keepWith() {
         return keepWith;
+    }
+
+    /** When the plan being flown starts each task of {@link #keepWith()}, in seconds of this problem's plan time. */
+    public Map<String, Double> keepStart() {
+        return keepStart;
     }
 
     /**
@@ -183,7 +190,7 @@ public final class PlanningProblem {
     /** A builder holding everything of this problem but its tasks. */
     private Builder withoutTasks() {
         Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
-                .stability(stabilityWeight, keepWith);
+                .stability(stability, keepWith, keepStart);
         vehicles.forEach(b::vehicle);
         return b;
     }
@@ -206,8 +213,9 @@ public final class PlanningProblem {
         private Objective objective = Objective.THESIS;
         private TravelModel travel = TravelModel.STRAIGHT_LINE;
         private Map<String, List<String>> initialRoutes = Map.of();
-        private double stabilityWeight;
+        private Stability stability = Stability.NONE;
         private Map<String, String> keepWith = Map.of();
+        private Map<String, Double> keepStart = Map.of();
 
         private Builder(String name, Timeline timeline) {
             this.name = Objects.requireNonNull(name, "name");
@@ -233,17 +241,15 @@ public final class PlanningProblem {
         }
 
         /**
-         * Sets the stability term (see {@link PlanningProblem#stabilityWeight()}).
+         * Sets what the planner does to keep the plan being flown (see {@link PlanningProblem#stability()}).
          *
-         * @param weight   seconds per task moved to another vehicle, &ge; 0
-         * @param keepWith task id to the vehicle the plan being flown gives it
+         * @param keepWith  task id to the vehicle the plan being flown gives it
+         * @param keepStart task id to when that plan starts it, s of plan time
          */
-        public Builder stability(double weight, Map<String, String> keepWith) {
-            if (!(weight >= 0) || !Double.isFinite(weight)) {
-                throw new IllegalArgumentException("stability weight (" + weight + ") must be >= 0");
-            }
-            this.stabilityWeight = weight;
+        public Builder stability(Stability s, Map<String, String> keepWith, Map<String, Double> keepStart) {
+            this.stability = Objects.requireNonNull(s, "stability");
             this.keepWith = Objects.requireNonNull(keepWith, "keepWith");
+            this.keepStart = Objects.requireNonNull(keepStart, "keepStart");
             return this;
         }
 

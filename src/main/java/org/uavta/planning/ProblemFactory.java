@@ -136,26 +136,28 @@ public final class ProblemFactory {
     }
 
     /**
-     * The same problems with a stability term: each open task that {@code current} plans to
-     * start within {@code horizonSeconds} of the new plan's start is to stay with the vehicle
-     * {@code current} gives it, at a charge of {@code weight} s otherwise.
+     * The same problems keeping the plan being flown: each open task that {@code current} plans
+     * to start within the horizon of {@code stability} after the new plan's start is kept with
+     * the vehicle and the start {@code current} gives it, as {@code stability} says.
      */
-    public static ProblemPair withStability(ProblemPair pair, Plan current, double weight, double horizonSeconds) {
-        if (weight <= 0) {
+    public static ProblemPair withStability(ProblemPair pair, Plan current, Stability stability) {
+        if (!stability.any()) {
             return pair;
         }
         Timeline tl = pair.interrupting().timeline();
         Map<String, String> keep = new java.util.LinkedHashMap<>();
+        Map<String, Double> at = new java.util.LinkedHashMap<>();
         for (String v : current.routes().keySet()) {
             for (PlanElement.TaskStep s : current.taskSteps(v)) {
                 double start = tl.toPlan(current.timeline().toAbsolute(org.uavta.model.PlanTime.ofSeconds(s.start()))).seconds();
-                if (start <= horizonSeconds) {
+                if (start <= stability.horizonSeconds()) {
                     keep.put(s.taskId(), v);
+                    at.put(s.taskId(), start);
                 }
             }
         }
-        PlanningProblem i = pair.interrupting().toBuilder().stability(weight, keep).build();
-        PlanningProblem n = pair.identical() ? i : pair.nonInterrupting().toBuilder().stability(weight, keep).build();
+        PlanningProblem i = pair.interrupting().toBuilder().stability(stability, keep, at).build();
+        PlanningProblem n = pair.identical() ? i : pair.nonInterrupting().toBuilder().stability(stability, keep, at).build();
         return new ProblemPair(i, n, pair.doneByOffset(), pair.executingAtOffset());
     }
 

@@ -58,8 +58,7 @@ public final class ScenarioRuns {
         return new ScenarioRuns(s);
     }
 
-    private double stabilityWeight;
-    private double stabilityHorizon = ControllerConfig.STABILITY_HORIZON_S;
+    private org.uavta.planning.Stability stability = org.uavta.planning.Stability.NONE;
 
     /** The seed of the planner and the controller (default 1). */
     public ScenarioRuns seed(long s) {
@@ -109,10 +108,14 @@ public final class ScenarioRuns {
         return this;
     }
 
-    /** A stability term for every replanning after the first (default none; see {@link ControllerConfig#stabilityWeight()}). */
+    /** A charge per task moved, within a horizon, for every replanning after the first (default none). */
     public ScenarioRuns stability(double weight, double horizonSeconds) {
-        this.stabilityWeight = weight;
-        this.stabilityHorizon = horizonSeconds;
+        return stability(org.uavta.planning.Stability.moves(weight, horizonSeconds));
+    }
+
+    /** What every replanning after the first does to keep the plan being flown (default nothing; see {@link ControllerConfig#stability()}). */
+    public ScenarioRuns stability(org.uavta.planning.Stability s) {
+        this.stability = Objects.requireNonNull(s, "stability");
         return this;
     }
 
@@ -132,7 +135,7 @@ public final class ScenarioRuns {
     public RunResult run() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
         ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
-                true, 40, 30, seed).withStability(stabilityWeight, stabilityHorizon).withCommitment(commitSeconds);
+                true, 40, 30, seed).withStability(stability).withCommitment(commitSeconds);
         ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
                 ScenarioPlayer.Progress.NONE);
         return new RunResult(scenario, ScenarioPlayer.play(scenario, o));

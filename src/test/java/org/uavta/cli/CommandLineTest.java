@@ -176,6 +176,10 @@ class CommandLineTest {
         Run t = run("bench", "--instances", "grid-25", "--backends", "native", "--threads", "0");
         assertThat(t.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(t.err()).contains("--threads: must be at least 1, got 0");
+        Run c = run("bench", "--instances", "grid-25", "--backends", "native", "--convergence", "--convergence-on", "gen-9");
+        assertThat(c.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(c.err()).contains("--convergence-on: 'gen-9' is not one of gen-1000-50, gen-3000-100");
+        assertThat(c.out()).doesNotContain("| instance ");
     }
 
     @Test
@@ -208,6 +212,21 @@ class CommandLineTest {
             assertThat(r.err().lines()).as(command).hasSize(2).last().isEqualTo("1 problem in " + p);
             assertThat(r.err().lines()).as(command).first().asString()
                     .startsWith(p + ": $.events[0].add.spacing: mission ME1 would make 10000000000 tasks");
+        }
+    }
+
+    @Test
+    void runAndServeRefuseABadStabilityBeforeTheyStart() {
+        String patrol = TestScenarios.path("patrol").toString();
+        for (String command : List.of("run", "serve")) {
+            Run price = run(command, patrol, "--stability-price", "120");
+            assertThat(price.code()).as(command).isEqualTo(Main.EXIT_BAD_INPUT);
+            assertThat(price.err()).as(command).isEqualTo("--stability-price: value 120.0 out of range: must be in [0, 100] %"
+                    + System.lineSeparator());
+            assertThat(price.out()).as(command).doesNotContain("planner:");
+            Run weight = run(command, patrol, "--stability", "-1");
+            assertThat(weight.code()).as(command).isEqualTo(Main.EXIT_BAD_INPUT);
+            assertThat(weight.err()).as(command).startsWith("--stability: value -1.0 out of range");
         }
     }
 

@@ -23,23 +23,88 @@ class StabilityTest {
         keepsEveryTask(InstanceGenerator.generate("g", 240, 6, 240));
     }
 
-    private static void keepsEveryTask(PlanningProblem p) {
+    /**
+     * The stability price: after the same search, tasks go back to their vehicles while the
+     * objective stays within the price; more price, no more moved tasks; none left out for it.
+     */
+    @Test
+    void aStabilityPriceGivesTasksBackWithinIt() {
+        for (PlanningProblem p : new PlanningProblem[]{InstanceGenerator.generate("g", 60, 4, 60), InstanceGenerator.generate("g", 240, 6, 240)}) {
+            Plan free = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 1)));
+            Map<String, String> keep = flownWith(p, 99);
+            long before = moved(keep, free);
+            assertThat(before).as("without the price the two seeds' plans differ").isPositive();
+            long last = before;
+            for (double price : new double[]{0.0, 0.002, 0.01, 0.05, 1.0}) {
+                PlanningProblem stable = p.toBuilder().stability(Stability.NONE.withPrice(price), keep, Map.of()).build();
+                Plan kept = TestProblems.solvedAndValid(stable, new NativeBackend().solve(stable, SolveLimits.iterations(800, 1)));
+                assertThat(kept.cost(stable)).as("objective at price %s", price).isLessThanOrEqualTo(free.cost(p) * (1 + price) + 1e-6);
+                assertThat(kept.unassigned()).hasSameSizeAs(free.unassigned());
+                long now = moved(keep, kept);
+                assertThat(now).as("tasks on another vehicle at price %s", price).isLessThanOrEqualTo(last);
+                if (price == 0.0) {
+                    assertThat(kept.thesisMetric()).isEqualTo(free.thesisMetric());
+                }
+                last = now;
+            }
+            assertThat(last).as("at a price of 100 %% some task went back").isLessThan(before);
+        }
+    }
+
+    /** A shift charge: the search starts fewer tasks later than the flown plan did; a zero charge changes nothing. */
+    @Test
+    void aShiftChargeKeepsTasksToTheirPlannedStarts() {
+        PlanningProblem p = InstanceGenerator.generate("g", 60, 4, 60);
+        Plan flown = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 99)));
+        Map<String, String> keep = new HashMap<>();
+        Map<String, Double> starts = new HashMap<>();
+        for (String v : flown.routes().keySet()) {
+            flown.taskSteps(v).forEach(s -> {
+                keep.put(s.taskId(), v);
+                starts.put(s.taskId(), s.start());
+            });
+        }
         Plan free = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 1)));
-        // the "flown" plan: every task with the vehicle of a plan made with another seed
-        Plan other = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 99)));
+        long lateFree = late(starts, free, 10);
+        assertThat(lateFree).as("tasks the free plan starts more than 10 s late").isGreaterThan(10);
+        PlanningProblem stable = p.toBuilder().stability(new Stability(0, 1e4, 10, 60, 0), keep, starts).build();
+        Plan kept = TestProblems.solvedAndValid(stable, new NativeBackend().solve(stable, SolveLimits.iterations(800, 1)));
+        assertThat(late(starts, kept, 10)).as("tasks started more than 10 s late under the charge").isLessThan(lateFree / 4);
+        assertThat(kept.unassigned()).hasSameSizeAs(free.unassigned());
+        PlanningProblem zero = p.toBuilder().stability(new Stability(0, 0, 10, 60, 0), keep, starts).build();
+        Plan same = TestProblems.solvedAndValid(zero, new NativeBackend().solve(zero, SolveLimits.iterations(800, 1)));
+        assertThat(same.thesisMetric()).isEqualTo(free.thesisMetric());
+    }
+
+    private static long late(Map<String, Double> starts, Plan plan, double after) {
+        return plan.routes().keySet().stream().flatMap(v -> plan.taskSteps(v).stream())
+                .filter(s -> s.start() > starts.get(s.taskId()) + after).count();
+    }
+
+    /** Every task with the vehicle a plan made with another seed gives it: the "flown" plan. */
+    private static Map<String, String> flownWith(PlanningProblem p, long seed) {
+        Plan other = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, seed)));
         Map<String, String> keep = new HashMap<>();
         for (String v : other.routes().keySet()) {
             other.taskSteps(v).forEach(s -> keep.put(s.taskId(), v));
         }
-        PlanningProblem stable = p.toBuilder().stability(1e4, keep).build();
+        return keep;
+    }
+
+    private static long moved(Map<String, String> keep, Plan plan) {
+        return keep.entrySet().stream().filter(e -> !plan.vehicleOf(e.getKey()).map(e.getValue()::equals).orElse(true)).count();
+    }
+
+    private static void keepsEveryTask(PlanningProblem p) {
+        Plan free = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 1)));
+        Map<String, String> keep = flownWith(p, 99);
+        PlanningProblem stable = p.toBuilder().stability(Stability.moves(1e4, 60), keep, Map.of()).build();
         Plan kept = TestProblems.solvedAndValid(stable, new NativeBackend().solve(stable, SolveLimits.iterations(800, 1)));
-        long moved = keep.entrySet().stream().filter(e -> !kept.vehicleOf(e.getKey()).map(e.getValue()::equals).orElse(true)).count();
-        long movedFree = keep.entrySet().stream().filter(e -> !free.vehicleOf(e.getKey()).map(e.getValue()::equals).orElse(true)).count();
-        assertThat(movedFree).as("without the term the two seeds' plans differ").isPositive();
-        assertThat(moved).as("tasks given to another vehicle than the flown plan's").isZero();
+        assertThat(moved(keep, free)).as("without the term the two seeds' plans differ").isPositive();
+        assertThat(moved(keep, kept)).as("tasks given to another vehicle than the flown plan's").isZero();
         assertThat(kept.unassigned()).hasSameSizeAs(free.unassigned());
         // weight 0: the same search, the same plan
-        PlanningProblem zero = p.toBuilder().stability(0, keep).build();
+        PlanningProblem zero = p.toBuilder().stability(Stability.NONE, keep, Map.of()).build();
         Plan same = TestProblems.solvedAndValid(zero, new NativeBackend().solve(zero, SolveLimits.iterations(800, 1)));
         assertThat(same.thesisMetric()).isEqualTo(free.thesisMetric());
     }

@@ -121,7 +121,10 @@ final class Insertion {
                 newEnd = Math.max(arr + r.fa[p], r.fb[p]);
                 dMove = tIn + tOut - oldLink;
             }
-            dMove += in.keepCost(v, u);
+            dMove += in.keepCost(v, u) + in.shiftCost(u, s);
+            if (in.shiftWeight > 0 && p < n) {
+                dMove += suffixCharge(in, r, p, e + tOut);
+            }
             double dW = in.wc ? in.priority[u] * e + suffixShift(in, r, p, e + tOut) : 0.0;
             double score;
             double term = 0.0;
@@ -147,6 +150,23 @@ final class Insertion {
                 out.score = score;
             }
         }
+    }
+
+    /** Change of the stability term's shift charges of the suffix from {@code p} when its first task is reached at {@code arrival}. */
+    private static double suffixCharge(Instance in, Route r, int p, double arrival) {
+        double delta = 0.0;
+        double a = arrival;
+        for (int i = p; i < r.n; i++) {
+            int k = r.task[i];
+            double s = Math.max(a, in.earliest[k]);
+            if (s - r.start[i] <= 1e-12) {
+                break;
+            }
+            delta += in.shiftCost(k, s) - in.shiftCost(k, r.start[i]);
+            double e = s + in.duration(r.v, k);
+            a = i + 1 < r.n ? e + r.linkIn[i + 1] : e;
+        }
+        return delta;
     }
 
     /** Change of the weighted completion of the suffix from {@code p} when its first task is reached at {@code arrival}. */

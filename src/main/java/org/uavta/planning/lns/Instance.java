@@ -38,6 +38,14 @@ final class Instance {
     /** The vehicle each task stays with for free under the stability term (-1: any), and the charge otherwise. */
     final int[] keepWith;
     final double stabilityWeight;
+    /**
+     * The latest start of each task free of the stability term's shift charge (+inf: any), and
+     * the charge for a later one.
+     */
+    final double[] keepStartBy;
+    final double shiftWeight;
+    /** See {@link org.uavta.planning.Stability#price()}. */
+    final double stabilityPrice;
     /** Each vehicle's home, as a place index; -1 for none (its endurance bounds its last task's end). */
     final int[] vHome;
     final double[] vInvSpeed;
@@ -133,12 +141,18 @@ final class Instance {
         for (int v = 0; v < nV; v++) {
             vehicleIndex.put(vs.get(v).id(), v);
         }
-        stabilityWeight = p.stabilityWeight();
+        org.uavta.planning.Stability st = p.stability();
+        stabilityWeight = st.moveWeight();
+        shiftWeight = st.shiftWeight();
+        stabilityPrice = st.price();
         keepWith = new int[nT];
+        keepStartBy = new double[nT];
         for (int t = 0; t < nT; t++) {
             String v = p.keepWith().get(ts.get(t).id());
             Integer vi = v == null ? null : vehicleIndex.get(v);
-            keepWith[t] = stabilityWeight > 0 && vi != null ? vi : -1;
+            keepWith[t] = (stabilityWeight > 0 || stabilityPrice > 0) && vi != null ? vi : -1;
+            Double at = p.keepStart().get(ts.get(t).id());
+            keepStartBy[t] = shiftWeight > 0 && at != null ? at + st.shiftAfterSeconds() : Double.POSITIVE_INFINITY;
         }
         if (turnAware) {
             // places in a Z-order of the plane: a route's neighbours are near in the pose-to-pose matrices too
@@ -218,6 +232,11 @@ final class Instance {
     double keepCost(int v, int t) {
         int k = keepWith[t];
         return k >= 0 && k != v ? stabilityWeight : 0.0;
+    }
+
+    /** What the stability term charges for task {@code t} starting at {@code start}: its shift weight if that is too late. */
+    double shiftCost(int t, double start) {
+        return start > keepStartBy[t] + Route.EPS ? shiftWeight : 0.0;
     }
 
     /** Seconds vehicle {@code v} needs to fly home from place {@code at}; 0 without a home. */

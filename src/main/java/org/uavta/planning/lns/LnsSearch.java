@@ -75,6 +75,7 @@ final class LnsSearch {
         }
         // a warm start keeps what it can of the plan it is given, in its order; the rest is inserted
         int[] rest = warmStart(cur, Arrays.copyOf(all, c));
+        boolean warm = rest.length < c;
         recreate(cur, rest, in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
         boolean polishing = c <= opt.polishUpTo();
         RuinMix ruins = polishing ? RuinMix.ALL : RuinMix.LARGE;
@@ -97,7 +98,7 @@ final class LnsSearch {
         Solution cand = cur.copy();
         // the routes in which cand may differ from cur (copied at the start of each iteration)
         boolean[] differ = new boolean[in.nV];
-        Annealing annealing = annealing(cur, c);
+        Annealing annealing = annealing(cur, c, warm);
         double noise = opt.noise() * scale(c);
         long iter = 0;
         long sinceBest = 0;
@@ -174,13 +175,14 @@ final class LnsSearch {
      * fractions of the first plan's objective. A cost grows with the number of tasks while a
      * single move changes it by about a task's share, so larger instances cool by
      * {@link #scale}; above {@link NativeOptions#heatAbove()} tasks that rule alone cools too
-     * much, hence the heat.
+     * much, hence the heat. A search from a warm start starts at {@link NativeOptions#warmTemperature()}.
      */
-    private Annealing annealing(Solution first, int planned) {
+    private Annealing annealing(Solution first, int planned, boolean warm) {
         double base = Math.max(1e-9, first.objective(in));
         double heat = planned > opt.heatAbove() ? opt.heat() : 1.0;
         double scale = scale(planned);
-        return new Annealing(opt.startTemperature() * base * scale * heat, opt.endTemperature() * base * scale * heat);
+        double start = warm ? opt.warmTemperature() : opt.startTemperature();
+        return new Annealing(start * base * scale * heat, Math.min(start, opt.endTemperature()) * base * scale * heat);
     }
 
     private double scale(int planned) {

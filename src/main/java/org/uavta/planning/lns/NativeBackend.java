@@ -104,7 +104,14 @@ public final class NativeBackend implements PlanningBackend {
                 best = r;
             }
         }
-        Plan plan = toPlan(in, best.best(), impossible, excluded);
+        Solution chosen = best.best();
+        if (in.stabilityPrice > 0) {
+            // non-disruptive replanning: tasks back to the vehicles of the plan being flown, within the price
+            chosen = chosen.copy();
+            int back = KeepBack.apply(in, chosen);
+            LOG.debug("{}: {} task(s) given back to the vehicle the plan being flown gives them", problem.name(), back);
+        }
+        Plan plan = toPlan(in, chosen, impossible, excluded);
         long elapsed = clock.getAsLong() - t0;
         long iterations = results.stream().mapToLong(LnsSearch.Result::iterations).sum();
         boolean finished = results.stream().allMatch(r -> r.stalled() || r.iterations() >= limits.maxIterations());

@@ -34,18 +34,22 @@ package org.uavta.planning.lns;
  * @param warmStart               whether the first plan starts from the problem's
  *                                {@link org.uavta.planning.PlanningProblem#initialRoutes()} (the plan being flown) and
  *                                inserts only the rest, instead of inserting every task afresh
+ * @param warmTemperature         start temperature of a search that starts from a warm start, same unit as
+ *                                {@code startTemperature} (at most it): the plan being flown is already good, and the
+ *                                usual start temperature takes the search far from it before it cools
  */
 public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFraction, int maxStringLength, double noise,
                             double startTemperature, double endTemperature, int regretConstructionLimit,
                             double polishWithin, int scaleFrom, int polishUpTo, int heatAbove, double heat,
                             double intensifyFrom, int intensifyMaxRemoved, double smoothMakespan, int tailNeighbours,
-                            boolean warmStart) {
+                            boolean warmStart, double warmTemperature) {
 
     /** The defaults, chosen on the thesis' grids and the generated instances (docs/history.md says how). */
     public static final NativeOptions DEFAULT = new Builder().minRemoved(2).maxRemoved(30).maxRemovedFraction(0.4)
             .maxStringLength(10).noise(0.15).startTemperature(0.01).endTemperature(0.0001).regretConstructionLimit(400)
             .polishWithin(0.0).scaleFrom(25).polishUpTo(200).heatAbove(100).heat(16.0).intensifyFrom(0.35).intensifyMaxRemoved(15)
-            .smoothMakespan(0.03).tailNeighbours(24).warmStart(false).build();
+            .smoothMakespan(0.03).tailNeighbours(24).warmStart(false)
+            .warmTemperature(0.001).build();
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {
@@ -69,6 +73,10 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         }
         if (scaleFrom < 1) {
             throw new IllegalArgumentException("scaleFrom (" + scaleFrom + ") must be >= 1");
+        }
+        if (!(warmTemperature > 0) || warmTemperature > startTemperature) {
+            throw new IllegalArgumentException("warmTemperature (" + warmTemperature + ") must lie in (0, startTemperature "
+                    + startTemperature + "]");
         }
         if (maxStringLength < 1 || noise < 0 || !(startTemperature > 0) || !(endTemperature > 0) || endTemperature > startTemperature) {
             throw new IllegalArgumentException("bad options: maxStringLength " + maxStringLength + ", noise " + noise
@@ -102,6 +110,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         b.smoothMakespan = smoothMakespan;
         b.tailNeighbours = tailNeighbours;
         b.warmStart = warmStart;
+        b.warmTemperature = warmTemperature;
         return b;
     }
 
@@ -140,6 +149,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
         private double smoothMakespan;
         private int tailNeighbours;
         private boolean warmStart;
+        private double warmTemperature;
 
         private Builder() {
         }
@@ -252,6 +262,12 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
             return this;
         }
 
+        /** See {@link NativeOptions#warmTemperature()}. */
+        public Builder warmTemperature(double value) {
+            this.warmTemperature = value;
+            return this;
+        }
+
         /**
          * The options.
          *
@@ -261,7 +277,7 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
             return new NativeOptions(minRemoved, maxRemoved, maxRemovedFraction, maxStringLength, noise, startTemperature,
                     endTemperature, regretConstructionLimit, polishWithin, scaleFrom, polishUpTo, heatAbove,
                     heat, intensifyFrom, intensifyMaxRemoved, smoothMakespan, tailNeighbours,
-                    warmStart);
+                    warmStart, warmTemperature);
         }
     }
 }

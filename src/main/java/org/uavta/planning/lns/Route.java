@@ -196,7 +196,7 @@ final class Route {
         double wsum = 0;
         boolean ok = true;
         for (int i = 0; i < from; i++) {
-            double kc = in.keepCost(v, task[i]);
+            double kc = in.keepCost(v, task[i]) + in.shiftCost(task[i], start[i]);
             moves += linkIn[i] + kc;
             keeps += kc;
             wsum += in.priority[task[i]] * end[i];
@@ -212,11 +212,12 @@ final class Route {
             exitPt[i] = in.exit[k][mode[i]];
             double tr = in.travel(v, at, e);
             linkIn[i] = tr;
-            // the stability term rides on the move time (a task moved from the vehicle the flown plan gave it)
-            double kc = in.keepCost(v, k);
+            double s = Math.max(t + tr, in.earliest[k]);
+            // the stability term rides on the move time (a task moved from the vehicle the flown
+            // plan gave it, or started later than that plan did)
+            double kc = in.keepCost(v, k) + in.shiftCost(k, s);
             moves += tr + kc;
             keeps += kc;
-            double s = Math.max(t + tr, in.earliest[k]);
             double f = s + in.duration(v, k);
             if (f > in.latest[k] + EPS) {
                 ok = false;

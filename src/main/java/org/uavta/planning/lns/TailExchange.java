@@ -129,7 +129,7 @@ final class TailExchange {
                 endB = p > 0 ? b.end[p - 1] : 0.0;
             }
             double cost = in.objective.cost(Math.max(other, Math.max(endA, endB)), move, 0.0) + penalty;
-            if (cost < cur - 1e-9 && apply(s, ra, i, rb, p)) {
+            if (cost < cur - 1e-9 && apply(s, ra, i, rb, p, cur)) {
                 return true;
             }
         }
@@ -167,8 +167,12 @@ final class TailExchange {
         return t + in.homeTime(v, at) > in.vEndCap[v] + Route.EPS ? Double.NaN : t;
     }
 
-    /** Makes the exchange; false (and nothing changed) if a schedule turns out infeasible. */
-    private boolean apply(Solution s, int ra, int i, int rb, int p) {
+    /**
+     * Makes the exchange; false (and nothing changed) if a schedule turns out infeasible, or,
+     * under a shift charge (which the estimate leaves out: it depends on the new starts), if the
+     * solution's cost is not below {@code cur} after all.
+     */
+    private boolean apply(Solution s, int ra, int i, int rb, int p, double cur) {
         Route a = s.routes[ra];
         Route b = s.routes[rb];
         Route oldA = a.copy();
@@ -197,7 +201,7 @@ final class TailExchange {
         a.set(bufTask, bufMode, 0, lenA);
         b.set(bufTask, bufMode, lenA, lenB);
         // each keeps its prefix: a its first i + 1 tasks, b its first p
-        if (!a.update(in, i + 1) || !b.update(in, p)) {
+        if (!a.update(in, i + 1) || !b.update(in, p) || in.shiftWeight > 0 && s.cost(in) >= cur - 1e-9) {
             a.copyFrom(oldA);
             b.copyFrom(oldB);
             return false;

@@ -202,6 +202,14 @@ class NativeBackendTest {
     }
 
     @Test
+    void optionsRefuseAWarmTemperatureAboveTheStartOne() {
+        assertThatThrownBy(() -> NativeOptions.builder().warmTemperature(0.02).build()).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("warmTemperature (0.02) must lie in (0, startTemperature 0.01]");
+        assertThatThrownBy(() -> NativeOptions.builder().warmTemperature(0).build()).isInstanceOf(IllegalArgumentException.class)
+                .hasMessageContaining("warmTemperature (0.0)");
+    }
+
+    @Test
     void optionsRefuseAnIntensificationThatCannotRun() {
         assertThatThrownBy(() -> NativeOptions.DEFAULT.withIntensify(0.5, 1)).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("intensifyMaxRemoved (1) >= minRemoved (2)");
