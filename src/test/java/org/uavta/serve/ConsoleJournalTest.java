@@ -64,8 +64,12 @@ class ConsoleJournalTest {
             assertThat(op.call(w -> w.model().missions().isEmpty()).get()).isTrue();
             assertThat(send(server, "POST", "/api/missions", "{\"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}"))
                     .isEqualTo(201);
-            until(op, 30_000);
-            assertThat(op.call(w -> w.controller().currentPlan().isPresent()).get()).isTrue();
+            // planned: on a loaded machine the planning may take longer than the simulated seconds allow
+            long deadline = System.nanoTime() + 60_000_000_000L;
+            while (!op.call(w -> w.controller().currentPlan().isPresent()).get()) {
+                assertThat(System.nanoTime()).as("a plan for the operator's mission within 60 s").isLessThan(deadline);
+                Thread.sleep(20);
+            }
         }
     }
 

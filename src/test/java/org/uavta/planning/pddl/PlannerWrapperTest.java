@@ -84,7 +84,10 @@ class PlannerWrapperTest {
     }
 
     private void assertBestPlanWithinDeadline(PlanningOutcome o) {
-        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(GRACE).plus(Duration.ofSeconds(1)));
+        // the deadline, the grace and 2 s for a loaded machine (3.77 s seen with a fork storm beside
+        // two busy JVMs on 2 cores); a planner that is not ended takes its 60 s, and a child that
+        // escaped is caught by nothingIsLeftBehind
+        assertThat(o.elapsed()).isLessThan(DEADLINE.plus(GRACE).plus(Duration.ofSeconds(2)));
         assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> {
             assertThat(s.finished()).isFalse();
             assertThat(s.plansFound()).isEqualTo(2);
