@@ -123,9 +123,9 @@ final class Insertion {
             }
             dMove += in.keepCost(v, u) + in.shiftCost(u, s);
             if (in.shiftWeight > 0 && p < n) {
-                dMove += suffixCharge(in, r, p, e + tOut);
+                dMove += suffixDelta(in, r, p, e + tOut, true);
             }
-            double dW = in.wc ? in.priority[u] * e + suffixShift(in, r, p, e + tOut) : 0.0;
+            double dW = in.wc ? in.priority[u] * e + suffixDelta(in, r, p, e + tOut, false) : 0.0;
             double score;
             double term = 0.0;
             if (sm == null) {
@@ -152,25 +152,12 @@ final class Insertion {
         }
     }
 
-    /** Change of the stability term's shift charges of the suffix from {@code p} when its first task is reached at {@code arrival}. */
-    private static double suffixCharge(Instance in, Route r, int p, double arrival) {
-        double delta = 0.0;
-        double a = arrival;
-        for (int i = p; i < r.n; i++) {
-            int k = r.task[i];
-            double s = Math.max(a, in.earliest[k]);
-            if (s - r.start[i] <= 1e-12) {
-                break;
-            }
-            delta += in.shiftCost(k, s) - in.shiftCost(k, r.start[i]);
-            double e = s + in.duration(r.v, k);
-            a = i + 1 < r.n ? e + r.linkIn[i + 1] : e;
-        }
-        return delta;
-    }
-
-    /** Change of the weighted completion of the suffix from {@code p} when its first task is reached at {@code arrival}. */
-    private static double suffixShift(Instance in, Route r, int p, double arrival) {
+    /**
+     * The change the suffix from {@code p} sees when its first task is reached at
+     * {@code arrival} instead of as now: of its weighted completion ({@code charges} false) or of
+     * the stability term's shift charges (true). Walks the suffix until the delay is absorbed.
+     */
+    private static double suffixDelta(Instance in, Route r, int p, double arrival, boolean charges) {
         double delta = 0.0;
         double a = arrival;
         for (int i = p; i < r.n; i++) {
@@ -180,7 +167,7 @@ final class Insertion {
             if (shift <= 1e-12) {
                 break;
             }
-            delta += in.priority[k] * shift;
+            delta += charges ? in.shiftCost(k, s) - in.shiftCost(k, r.start[i]) : in.priority[k] * shift;
             double e = s + in.duration(r.v, k);
             a = i + 1 < r.n ? e + r.linkIn[i + 1] : e;
         }
