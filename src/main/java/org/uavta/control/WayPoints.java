@@ -161,13 +161,9 @@ public final class WayPoints {
      * empty to wait where the plan says.
      */
     private static Optional<Point> behindFlight(List<PlanElement> route, int k, Curve curve, Function<String, Boolean> isVisit) {
-        PlanElement.Wait w = (PlanElement.Wait) route.get(k);
-        if (k + 1 >= route.size() || !(route.get(k + 1) instanceof PlanElement.TaskStep f)
-                || Boolean.TRUE.equals(isVisit.apply(f.taskId())) || f.from().distanceTo(f.to()) <= SAME
-                || f.from().distanceTo(w.at()) > SAME) {
-            return Optional.empty();
-        }
-        return curve.approach().behind(f.from(), f.from().headingTo(f.to()), w.duration(), curve::free);
+        double wait = route.get(k).duration();
+        return PlanElement.flightAfterWait(route, k).filter(f -> !Boolean.TRUE.equals(isVisit.apply(f.taskId())))
+                .flatMap(f -> curve.approach().behind(f.from(), f.from().headingTo(f.to()), wait, curve::free));
     }
 
     /** Holds at {@code p}: on the last way-point if it is there, else on a new one. */

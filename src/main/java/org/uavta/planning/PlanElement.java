@@ -45,6 +45,20 @@ public sealed interface PlanElement permits PlanElement.TaskStep, PlanElement.Mo
         return Double.NaN;
     }
 
+    /**
+     * The flight that wait {@code k} of a route waits for: the next element, when it is a task
+     * step that starts where the wait is and flies to another place; empty for any other wait.
+     * Where a fixed-wing flies such a wait ({@link org.uavta.planning.travel.Approach}) is decided
+     * on it, by the way-points and by the estimate of where the vehicle is alike.
+     */
+    static java.util.Optional<TaskStep> flightAfterWait(java.util.List<PlanElement> route, int k) {
+        if (!(route.get(k) instanceof Wait w) || k + 1 >= route.size() || !(route.get(k + 1) instanceof TaskStep f)
+                || f.from().distanceTo(f.to()) <= 1e-6 || f.from().distanceTo(w.at()) > 1e-6) {
+            return java.util.Optional.empty();
+        }
+        return java.util.Optional.of(f);
+    }
+
     private static void check(double start, double duration, Point from, Point to) {
         Objects.requireNonNull(from, "from");
         Objects.requireNonNull(to, "to");

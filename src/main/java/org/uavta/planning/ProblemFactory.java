@@ -335,10 +335,11 @@ public final class ProblemFactory {
     private static Optional<org.uavta.planning.travel.Dubins.Pose> onApproach(List<PlanElement> route, int k, Vehicle v, double tau,
                                                                                org.uavta.planning.travel.Airspace airspace) {
         PlanElement.Wait w = (PlanElement.Wait) route.get(k);
-        if (k + 1 >= route.size() || !(route.get(k + 1) instanceof PlanElement.TaskStep f) || f.from().distanceTo(f.to()) <= 0
-                || f.from().distanceTo(w.at()) > 1e-6) {
+        Optional<PlanElement.TaskStep> flight = PlanElement.flightAfterWait(route, k);
+        if (flight.isEmpty()) {
             return Optional.empty();
         }
+        PlanElement.TaskStep f = flight.get();
         org.uavta.planning.travel.Approach ap = org.uavta.planning.travel.Approach.of(v.turnRadius(), v.vMax());
         double h = f.from().headingTo(f.to());
         Optional<Point> behind = ap.behind(f.from(), h, w.duration(), org.uavta.planning.travel.Approach.clearOf(airspace));
