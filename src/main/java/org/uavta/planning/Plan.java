@@ -91,6 +91,35 @@ public record Plan(Timeline timeline, Map<String, List<PlanElement>> routes, Lis
                 p.objective().usesCompletionTimes() ? weightedCompletion(p) : 0.0);
     }
 
+    /**
+     * What the problem's stability term charges this plan (the embedded planner's search adds it
+     * to the objective): {@link Stability#moveWeight()} per task of {@link PlanningProblem#keepWith()}
+     * on another vehicle, {@link Stability#shiftWeight()} per task starting more than
+     * {@link Stability#shiftAfterSeconds()} after its {@link PlanningProblem#keepStart()}; 0 without one.
+     */
+    public double stabilityCharge(PlanningProblem p) {
+        Stability st = p.stability();
+        if (st.moveWeight() == 0 && st.shiftWeight() == 0) {
+            return 0;
+        }
+        double c = 0;
+        for (Map.Entry<String, List<PlanElement>> e : routes.entrySet()) {
+            for (PlanElement el : e.getValue()) {
+                if (el instanceof PlanElement.TaskStep t) {
+                    String own = p.keepWith().get(t.taskId());
+                    if (own != null && !own.equals(e.getKey())) {
+                        c += st.moveWeight();
+                    }
+                    Double at = p.keepStart().get(t.taskId());
+                    if (at != null && t.start() > at + st.shiftAfterSeconds() + 1e-6) {
+                        c += st.shiftWeight();
+                    }
+                }
+            }
+        }
+        return c;
+    }
+
     /** Which vehicle does the task, if any. */
     public Optional<String> vehicleOf(String taskId) {
         for (Map.Entry<String, List<PlanElement>> e : routes.entrySet()) {

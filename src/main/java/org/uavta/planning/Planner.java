@@ -109,7 +109,8 @@ public final class Planner implements AutoCloseable {
      * non-interrupting plan (its vehicle finishes it), so an interrupting plan that does not
      * plan it again would take a started task from its vehicle only to leave it out: the
      * non-interrupting plan is kept then, whatever else the two plans do. Otherwise fewer tasks
-     * left out, then the lower cost; interrupting on a tie.
+     * left out, then the lower cost with the stability term's charge (what each search
+     * minimised, {@link Plan#stabilityCharge}); interrupting on a tie.
      */
     static Optional<Variant> choose(ProblemPair pair, PlanningOutcome intr, PlanningOutcome non) {
         boolean a = intr instanceof PlanningOutcome.Solved;
@@ -128,7 +129,8 @@ public final class Planner implements AutoCloseable {
         if (pi.unassigned().size() != pn.unassigned().size()) {
             return Optional.of(pi.unassigned().size() < pn.unassigned().size() ? Variant.INTERRUPTING : Variant.NON_INTERRUPTING);
         }
-        return Optional.of(pi.cost(pair.interrupting()) <= pn.cost(pair.nonInterrupting()) + 1e-9
+        return Optional.of(pi.cost(pair.interrupting()) + pi.stabilityCharge(pair.interrupting())
+                <= pn.cost(pair.nonInterrupting()) + pn.stabilityCharge(pair.nonInterrupting()) + 1e-9
                 ? Variant.INTERRUPTING : Variant.NON_INTERRUPTING);
     }
 

@@ -140,6 +140,48 @@ class ProblemFactoryTest {
                 new PlanningOutcome.Solved("hand", z, slow, 0, true, z, z, 1))).contains(Variant.INTERRUPTING);
     }
 
+    /**
+     * With a stability term, the two plans of a replanning are compared as their searches
+     * compared candidates: the objective plus the charge for each task moved off the vehicle of
+     * the plan being flown.
+     */
+    @Test
+    void theStabilityChargeWeighsTheChoiceBetweenTheTwoPlans() {
+        OperationModel m = model();
+        m.putVehicle(new Vehicle("W", Point.of(200, 50), 1000, 0, 10, 12, CAMERA));
+        ProblemPair pair = ProblemFactory.build(m, Optional.of(handPlan()), AbsoluteTime.ofSeconds(35), Objective.THESIS,
+                TravelModel.STRAIGHT_LINE, "t");
+        Point b = Point.of(200, 0);
+        Point c = Point.of(300, 0);
+        double wToC = Point.of(200, 50).distanceTo(c) / 10;
+        // interrupting: V redoes v2 (0-10), W flies to v3 and visits it: 21.18 + 11.18 moves = 32.36, v3 moved to W
+        Plan intr = new Plan(pair.interrupting().timeline(), Map.of("V", List.of(new PlanElement.TaskStep("ME.v2", b, b, 0, 10)),
+                "W", List.of(new PlanElement.Move(Point.of(200, 50), c, 0, wToC), new PlanElement.TaskStep("ME.v3", c, c, wToC, 10))),
+                List.of());
+        // non-interrupting: V ends v2 at 5 s, moves 10 s, visits v3 (15-25): 25 + 10 moves = 35, nothing moved
+        Plan non = new Plan(pair.nonInterrupting().timeline(), Map.of("V", List.of(new PlanElement.Wait(b, 0, 5),
+                new PlanElement.Move(b, c, 5, 10), new PlanElement.TaskStep("ME.v3", c, c, 15, 10))), List.of());
+        java.time.Duration z = java.time.Duration.ZERO;
+        PlanningOutcome oi = new PlanningOutcome.Solved("hand", z, intr, 0, true, z, z, 1);
+        PlanningOutcome on = new PlanningOutcome.Solved("hand", z, non, 0, true, z, z, 1);
+        assertThat(intr.cost(pair.interrupting())).isCloseTo(32.36, within(0.01));
+        assertThat(Planner.choose(pair, oi, on)).contains(Variant.INTERRUPTING);
+        ProblemPair light = ProblemFactory.withStability(pair, handPlan(), Stability.moves(1, 900));
+        assertThat(light.interrupting().keepWith()).containsEntry("ME.v3", "V");
+        assertThat(intr.stabilityCharge(light.interrupting())).isEqualTo(1.0);
+        assertThat(non.stabilityCharge(light.nonInterrupting())).isZero();
+        assertThat(Planner.choose(light, oi, on)).contains(Variant.INTERRUPTING);
+        ProblemPair heavy = ProblemFactory.withStability(pair, handPlan(), Stability.moves(5, 900));
+        assertThat(Planner.choose(heavy, oi, on)).contains(Variant.NON_INTERRUPTING);
+        // a late start is charged too: the flown plan starts v3 15 s after the offset; at 30 s it is 15 s late, at 15 s not
+        ProblemPair late = ProblemFactory.withStability(pair, handPlan(), Stability.NONE.withShift(3, 5).withHorizon(900));
+        assertThat(late.nonInterrupting().keepStart()).containsEntry("ME.v3", 15.0);
+        Plan slow = new Plan(pair.nonInterrupting().timeline(), Map.of("V", List.of(new PlanElement.Wait(b, 0, 20),
+                new PlanElement.Move(b, c, 20, 10), new PlanElement.TaskStep("ME.v3", c, c, 30, 10))), List.of());
+        assertThat(non.stabilityCharge(late.nonInterrupting())).isZero();
+        assertThat(slow.stabilityCharge(late.nonInterrupting())).isEqualTo(3.0);
+    }
+
     @Test
     void doneMissedDroppedAndClosedTasksNeverEnterAProblem() {
         OperationModel m = model();
