@@ -73,6 +73,15 @@ public final class ReplanBench {
         final List<double[]> pairs = new ArrayList<>();
         /** With {@code third}: per problem, whether {@code used} with a third of the iterations came within 1 % of the from-scratch final. */
         final List<Boolean> inAThird = new ArrayList<>();
+        /** The same for the from-scratch search with a third of the iterations: how far the final is from the third anyway. */
+        final List<Boolean> scratchInAThird = new ArrayList<>();
+        /**
+         * With {@code third}: per problem whose from-scratch final plans every task it can, the wall-clock
+         * seconds {@code used} and the from-scratch search each took to a plan within 1 % of that final
+         * (stopped there: {@link SolveLimits#withTarget}; {@code used}'s is NaN when it never got there),
+         * and the seconds of the whole from-scratch planning.
+         */
+        final List<double[]> toTarget = new ArrayList<>();
 
         Paired(PlanningBackend used, PlanningBackend scratch) {
             this(used, scratch, false);
@@ -109,35 +118,55 @@ public final class ReplanBench {
                     // the same search with a third of the iterations: does it reach the from-scratch final (within 1 %)?
                     SolveLimits less = new SolveLimits(limits.wallClock(), Math.max(1, limits.maxIterations() / 3), limits.stallIterations(),
                             limits.seed(), limits.threads());
-                    PlanningOutcome c = used.solve(p, less);
-                    boolean reached = c instanceof PlanningOutcome.Solved t && t.plan().unassigned().size() <= b.plan().unassigned().size()
-                            && t.plan().thesisMetric() <= b.plan().thesisMetric() * 1.01;
+                    boolean reached = reaches(used.solve(p, less), b.plan());
+                    boolean scratchReached = reaches(scratch.solve(plain, less), b.plan());
+                    double[] times = null;
+                    if (b.plan().unassigned().stream().noneMatch(u -> u.reason() == org.uavta.planning.Unassigned.Reason.CONFLICT)) {
+                        SolveLimits to = limits.withCancellation(org.uavta.planning.Cancellation.NEVER)
+                                .withTarget(b.plan().thesisMetric() * 1.01);
+                        PlanningOutcome w = used.solve(p, to);
+                        PlanningOutcome f = scratch.solve(plain, to);
+                        times = new double[]{reaches(w, b.plan()) ? seconds(w) : Double.NaN, seconds(f), b.elapsed().toNanos() / 1e9};
+                    }
                     synchronized (pairs) {
                         inAThird.add(reached);
+                        scratchInAThird.add(scratchReached);
+                        if (times != null) {
+                            toTarget.add(times);
+                        }
                     }
                 }
             }
             return o;
         }
+
+        /** When a solved outcome found its best plan, s. */
+        private static double seconds(PlanningOutcome o) {
+            return ((PlanningOutcome.Solved) o).bestPlanAfter().toNanos() / 1e9;
+        }
+
+        /** Whether {@code o} plans as many tasks as {@code fin} within 1 % of its metric. */
+        private static boolean reaches(PlanningOutcome o, Plan fin) {
+            return o instanceof PlanningOutcome.Solved t && t.plan().unassigned().size() <= fin.unassigned().size()
+                    && t.plan().thesisMetric() <= fin.thesisMetric() * 1.01;
+        }
     }
 
     /**
-     * Prints the table for a scenario; true when some variant meets both targets.
+     * Prints the table of these variants for a scenario, each flown once per seed {@code seed ..
+     * seed + seeds - 1} (each run's plans make its next problems, so runs of one variant differ
+     * by more than their search's seed; the rows pool them); true when some variant meets both
+     * targets over the pooled runs.
      *
      * @param iterations iteration budget of every planning
      */
-    public static boolean table(Scenario s, long iterations, long seed, PrintWriter out) {
-        return table(s, VARIANTS, iterations, seed, out);
-    }
-
-    /**
-     * Prints the table of these variants for a scenario; true when some variant meets both targets.
-     *
-     * @param iterations iteration budget of every planning
-     */
-    public static boolean table(Scenario s, List<Variant> variants, long iterations, long seed, PrintWriter out) {
-        out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, seed %d; price: thesis metric over the"
-                + " from-scratch plan of the same problem%n", s.name(), iterations, seed);
+    public static boolean table(Scenario s, List<Variant> variants, long iterations, long seed, int seeds, PrintWriter out) {
+        if (seeds < 1) {
+            throw new IllegalArgumentException("seeds (" + seeds + ") must be >= 1");
+        }
+        out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, %s; price: thesis metric over the"
+                + " from-scratch plan of the same problem%n", s.name(), iterations,
+                seeds == 1 ? "seed " + seed : "seeds " + seed + "-" + (seed + seeds - 1) + " pooled");
         out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %6s | %-6s |%n", "variant", "plans", "common", "moved",
                 "shifted", "price mean", "price max", "covers", "target");
         out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(20), "-".repeat(7), "-".repeat(8), "-".repeat(9),
@@ -145,14 +174,81 @@ public final class ReplanBench {
         boolean met = false;
         List<String> thirds = new ArrayList<>();
         for (Variant v : variants) {
+            Tally t = new Tally();
+            for (long k = seed; k < seed + seeds; k++) {
+                t.add(s, v, iterations, k);
+            }
+            double churn = t.common == 0 ? 0 : (double) t.moved / t.common;
+            double mean = t.priced == 0 ? 0 : t.priceSum / t.priced;
+            boolean ok = churn <= TARGET_CHURN && mean <= TARGET_PRICE && !t.worseCoverage;
+            met |= ok;
+            out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %6s | %-6s |%n", v.name(), t.plans, t.common,
+                    100.0 * churn, t.common == 0 ? 0 : 100.0 * t.shifted / t.common, 100 * mean, 100 * t.priceMax, "+" + t.coversMore,
+                    ok ? "met" : t.worseCoverage ? "leaves" : "");
+            if (t.thirds > 0) {
+                thirds.add(String.format(Locale.ROOT, "%s with a third of the iterations: within 1 %% of the from-scratch final on %d of %d"
+                        + " problems (target: all; from scratch with a third: %d)", v.name(), t.reached, t.thirds, t.scratchReached));
+                thirds.add(timeToTarget(v.name(), t.toTarget));
+            }
+            out.flush();
+        }
+        out.printf(Locale.ROOT, "target: moved <= %.0f %% of the tasks two consecutive plans hold, mean price <= %.0f %%,"
+                + " no problem with more tasks left out than from scratch%n", 100 * TARGET_CHURN, 100 * TARGET_PRICE);
+        out.println("covers: problems whose plan leaves fewer tasks out than from scratch (their price is not compared:"
+                + " they plan more)");
+        thirds.forEach(out::println);
+        return met;
+    }
+
+    /**
+     * The line on the time to within 1 % of the from-scratch final (wall clock): on how many
+     * problems the variant got there within a third of the whole from-scratch planning's time,
+     * and the median over problems of its time over the from-scratch search's own time to it.
+     */
+    static String timeToTarget(String name, List<double[]> times) {
+        int never = 0;
+        List<Double> ratios = new ArrayList<>();
+        int inAThird = 0;
+        for (double[] t : times) {
+            if (Double.isNaN(t[0])) {
+                never++;
+                continue;
+            }
+            ratios.add(t[1] > 0 ? t[0] / t[1] : (t[0] > 0 ? Double.POSITIVE_INFINITY : 0));
+            if (t[0] <= t[2] / 3) {
+                inAThird++;
+            }
+        }
+        java.util.Collections.sort(ratios);
+        String median = ratios.isEmpty() ? "-" : String.format(Locale.ROOT, "%.2f", ratios.size() % 2 == 1 ? ratios.get(ratios.size() / 2)
+                : (ratios.get(ratios.size() / 2 - 1) + ratios.get(ratios.size() / 2)) / 2);
+        return String.format(Locale.ROOT, "%s, time to within 1 %% of the from-scratch final (wall clock, %d problems): within a third of"
+                + " the from-scratch planning's time on %d, never within the budget on %d; median over the from-scratch search's own time"
+                + " to it %s", name, times.size(), inAThird, never, median);
+    }
+
+    /** What the runs of one variant add up to. */
+    private static final class Tally {
+        int plans;
+        int common;
+        int moved;
+        int shifted;
+        double priceSum;
+        double priceMax;
+        int priced;
+        int coversMore;
+        boolean worseCoverage;
+        int thirds;
+        long reached;
+        long scratchReached;
+        final List<double[]> toTarget = new ArrayList<>();
+
+        /** Flies the scenario once with this variant and seed and adds what it measured. */
+        void add(Scenario s, Variant v, long iterations, long seed) {
             NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
             // warm start alone (the same objective as from scratch): also with a third of the iterations
             Paired paired = new Paired(used, new NativeBackend(), v.warmStart() && !v.stability().any());
             RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired).stability(v.stability()).run();
-            int common = 0;
-            int moved = 0;
-            int shifted = 0;
-            int plans = 0;
             Plan before = null;
             for (RunRecord.Replanning rp : r.record().replannings()) {
                 if (!rp.applied() || rp.plan().isEmpty()) {
@@ -170,41 +266,21 @@ public final class ReplanBench {
             // the price compares plans of the same tasks only: a plan that leaves fewer out plans more and
             // costs more for it (the search ranks it better whatever its metric); one that leaves more out
             // fails the variant
-            double sum = 0;
-            double max = 0;
-            int n = 0;
-            int coversMore = 0;
-            boolean worseCoverage = false;
             for (double[] p : paired.pairs) {
                 worseCoverage |= p[2] > p[3];
                 if (p[2] < p[3]) {
                     coversMore++;
                 } else if (p[1] > 0 && p[2] == p[3]) {
                     double price = p[0] / p[1] - 1;
-                    sum += price;
-                    max = Math.max(max, price);
-                    n++;
+                    priceSum += price;
+                    priceMax = Math.max(priceMax, price);
+                    priced++;
                 }
             }
-            double churn = common == 0 ? 0 : (double) moved / common;
-            double mean = n == 0 ? 0 : sum / n;
-            boolean ok = churn <= TARGET_CHURN && mean <= TARGET_PRICE && !worseCoverage;
-            met |= ok;
-            out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %6s | %-6s |%n", v.name(), plans, common,
-                    100.0 * churn, common == 0 ? 0 : 100.0 * shifted / common, 100 * mean, 100 * max, "+" + coversMore,
-                    ok ? "met" : worseCoverage ? "leaves" : "");
-            if (!paired.inAThird.isEmpty()) {
-                long reached = paired.inAThird.stream().filter(b -> b).count();
-                thirds.add(String.format(Locale.ROOT, "%s with a third of the iterations: within 1 %% of the from-scratch final on %d of %d"
-                        + " problems (target: all)", v.name(), reached, paired.inAThird.size()));
-            }
-            out.flush();
+            thirds += paired.inAThird.size();
+            reached += paired.inAThird.stream().filter(b -> b).count();
+            scratchReached += paired.scratchInAThird.stream().filter(b -> b).count();
+            toTarget.addAll(paired.toTarget);
         }
-        out.printf(Locale.ROOT, "target: moved <= %.0f %% of the tasks two consecutive plans hold, mean price <= %.0f %%,"
-                + " no problem with more tasks left out than from scratch%n", 100 * TARGET_CHURN, 100 * TARGET_PRICE);
-        out.println("covers: problems whose plan leaves fewer tasks out than from scratch (their price is not compared:"
-                + " they plan more)");
-        thirds.forEach(out::println);
-        return met;
     }
 }

@@ -101,6 +101,11 @@ final class BenchCommand implements Callable<Integer> {
             "more UAVs: 50), from scratch, with warm start and warm with the two stability weights that came nearest the target"})
     boolean replanLarge;
 
+    @Option(names = "--replan-seeds", paramLabel = "N", defaultValue = "1",
+            description = {"with --replan or --replan-50: fly each variant with seeds --seed .. --seed + N - 1 and pool the runs",
+                "in its row (default: ${DEFAULT-VALUE}; each run's plans make its next problems, so runs differ)"})
+    int replanSeeds;
+
     @Option(names = "--console", description = {"instead of the planners' table: the operator console under load (20 UAVs,",
             "5 pages, 60 s at 10x on 127.0.0.1); print how far its loops fell behind"})
     boolean console;
@@ -137,6 +142,9 @@ final class BenchCommand implements Callable<Integer> {
             return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
         }
         if (replan || replanLarge) {
+            if (!atLeastOne("--replan-seeds", replanSeeds, err)) {
+                return Main.EXIT_BAD_INPUT;
+            }
             var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
             if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
                 rej.problems().forEach(err::println);
@@ -145,11 +153,11 @@ final class BenchCommand implements Callable<Integer> {
             org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
             boolean met = true;
             if (replan) {
-                met = org.uavta.bench.ReplanBench.table(op16, driftIterations, seed, out);
+                met = org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
             }
             if (replanLarge) {
                 met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,
-                        driftIterations, seed, out);
+                        driftIterations, seed, replanSeeds, out);
             }
             return met ? 0 : Main.EXIT_FAILED;
         }

@@ -14,13 +14,21 @@ import java.util.Objects;
  * @param seed          seed of every random choice
  * @param threads       how many threads a backend may use (independent searches; 1 for one)
  * @param cancellation  a stop that may be requested before any limit is reached
+ * @param target        stop at a plan that leaves out no task a vehicle could do and whose objective is at most this
+ *                      (Timefold's best score limit; {@code -inf} for none); backends other than the embedded
+ *                      planner may ignore it
  */
 public record SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads,
-                          Cancellation cancellation) {
+                          Cancellation cancellation, double target) {
 
     /** The limits, with no cancellation. */
     public SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads) {
         this(wallClock, maxIterations, stallIterations, seed, threads, Cancellation.NEVER);
+    }
+
+    /** The limits, with no target. */
+    public SolveLimits(Duration wallClock, long maxIterations, long stallIterations, long seed, int threads, Cancellation cancellation) {
+        this(wallClock, maxIterations, stallIterations, seed, threads, cancellation, Double.NEGATIVE_INFINITY);
     }
 
     public SolveLimits {
@@ -36,6 +44,9 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
         if (threads < 1) {
             throw new IllegalArgumentException("threads (" + threads + ") must be >= 1");
         }
+        if (Double.isNaN(target)) {
+            throw new IllegalArgumentException("target must be a number or -inf, got NaN");
+        }
     }
 
     /** A wall-clock budget only, seed 1, both cores. */
@@ -50,21 +61,31 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
 
     /** The same limits with another seed. */
     public SolveLimits withSeed(long s) {
-        return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads, cancellation);
+        return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads, cancellation, target);
     }
 
     /** The same limits with another thread count. */
     public SolveLimits withThreads(int n) {
-        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, n, cancellation);
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, n, cancellation, target);
     }
 
     /** The same limits with a stall limit. */
     public SolveLimits withStall(long n) {
-        return new SolveLimits(wallClock, maxIterations, n, seed, threads, cancellation);
+        return new SolveLimits(wallClock, maxIterations, n, seed, threads, cancellation, target);
+    }
+
+    /** The same limits, stopped at the first plan that plans every task it can at an objective of at most {@code t}. */
+    public SolveLimits withTarget(double t) {
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, threads, cancellation, t);
+    }
+
+    /** The same limits with another iteration budget. */
+    public SolveLimits withIterations(long n) {
+        return new SolveLimits(wallClock, n, stallIterations, seed, threads, cancellation, target);
     }
 
     /** The same limits, stopped early when {@code c} is cancelled. */
     public SolveLimits withCancellation(Cancellation c) {
-        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, threads, c);
+        return new SolveLimits(wallClock, maxIterations, stallIterations, seed, threads, c, target);
     }
 }

@@ -2,13 +2,20 @@ package org.uavta.bench;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import java.util.List;
+
 import org.junit.jupiter.api.Test;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioLoader;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.lns.NativeBackend;
 
-/** The replan bench's paired backend: each problem also from scratch, and warm with a third of the iterations. */
+/** The replan bench's paired backend: each problem also from scratch, and both with a third of the iterations. */
 class ReplanBenchTest {
 
     @Test
@@ -21,8 +28,50 @@ class ReplanBenchTest {
         // the same backend and seed on both sides: the same plan
         assertThat(paired.pairs.get(0)[0]).isEqualTo(paired.pairs.get(0)[1]);
         assertThat(paired.inAThird).hasSize(1);
+        // and the same third on both sides
+        assertThat(paired.scratchInAThird).isEqualTo(paired.inAThird);
+        // both searches timed to within 1 % of the final: the warm one (here the same) gets there
+        assertThat(paired.toTarget).hasSize(1);
+        assertThat(paired.toTarget.get(0)[0]).isNotNaN().isGreaterThanOrEqualTo(0);
+        assertThat(paired.toTarget.get(0)[1]).isGreaterThanOrEqualTo(0).isLessThanOrEqualTo(paired.toTarget.get(0)[2]);
         ReplanBench.Paired plain = new ReplanBench.Paired(new NativeBackend(), new NativeBackend());
         plain.solve(p, SolveLimits.iterations(900, 1));
         assertThat(plain.inAThird).isEmpty();
+    }
+
+    /** With several seeds a row pools the runs: its plans and common tasks are those of the runs one by one, added. */
+    @Test
+    void aRowPoolsTheRunsOfItsSeeds() throws Exception {
+        Scenario s = ScenarioLoader.load(Path.of("scenarios/replan.json")).orElseThrow();
+        List<ReplanBench.Variant> warm = List.of(new ReplanBench.Variant("warm start", true, 0, 60));
+        String[] one = row(table(s, warm, 1, 1));
+        String[] two = row(table(s, warm, 2, 1));
+        String both = table(s, warm, 1, 2);
+        assertThat(both).contains("seeds 1-2 pooled").contains("from scratch with a third:");
+        String[] pooled = row(both);
+        for (int col : new int[]{2, 3}) {
+            assertThat(Integer.parseInt(pooled[col].trim())).isEqualTo(Integer.parseInt(one[col].trim()) + Integer.parseInt(two[col].trim()));
+        }
+        assertThat(Integer.parseInt(pooled[2].trim())).isPositive();
+    }
+
+    private static String table(Scenario s, List<ReplanBench.Variant> vs, long seed, int seeds) {
+        StringWriter w = new StringWriter();
+        ReplanBench.table(s, vs, 300, seed, seeds, new PrintWriter(w));
+        return w.toString();
+    }
+
+    /** The cells of the table's one row of a variant. */
+    private static String[] row(String table) {
+        return table.lines().filter(l -> l.startsWith("| warm start")).findFirst().orElseThrow().split("\\|");
+    }
+
+    @Test
+    void theTimeToTheTargetLineGivesTheMedianRatioAndTheThirds() {
+        String line = ReplanBench.timeToTarget("warm", List.of(new double[]{0.1, 1.0, 3.0}, new double[]{0.5, 1.0, 1.2},
+                new double[]{Double.NaN, 2.0, 3.0}, new double[]{0.0, 0.0, 1.0}));
+        // ratios 0.1, 0.5 and 0 (both at once); within a third of the whole planning on the first and the last; one never there
+        assertThat(line).contains("4 problems").contains("own time to it 0.10").contains("within a third of the from-scratch planning's time on 2")
+                .contains("never within the budget on 1");
     }
 }

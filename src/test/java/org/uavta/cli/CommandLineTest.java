@@ -180,6 +180,10 @@ class CommandLineTest {
         assertThat(c.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(c.err()).contains("--convergence-on: 'gen-9' is not one of gen-1000-50, gen-3000-100");
         assertThat(c.out()).doesNotContain("| instance ");
+        Run rs = run("bench", "--replan", "--replan-seeds", "0");
+        assertThat(rs.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(rs.err()).contains("--replan-seeds: must be at least 1, got 0");
+        assertThat(rs.out()).doesNotContain("| variant ");
     }
 
     @Test

@@ -59,11 +59,14 @@ final class LnsSearch {
     }
 
     Result run(long maxIterations, long stallIterations, long deadlineNanos) {
-        return run(maxIterations, stallIterations, deadlineNanos, Cancellation.NEVER);
+        return run(maxIterations, stallIterations, deadlineNanos, Cancellation.NEVER, Double.NEGATIVE_INFINITY);
     }
 
-    /** The search, stopped early (with its best plan so far) when {@code cancel} is requested. */
-    Result run(long maxIterations, long stallIterations, long deadlineNanos, Cancellation cancel) {
+    /**
+     * The search, stopped early (with its best plan so far) when {@code cancel} is requested or
+     * once its best leaves no task out at a cost of at most {@code target}.
+     */
+    Result run(long maxIterations, long stallIterations, long deadlineNanos, Cancellation cancel, double target) {
         long t0 = clock.getAsLong();
         Solution cur = new Solution(in);
         int[] all = new int[in.nT];
@@ -92,7 +95,7 @@ final class LnsSearch {
         double bestCost = cur.cost(in);
         long bestNanos = firstNanos;
         int improvements = 1;
-        if (c <= 1 || maxIterations == 0) {
+        if (c <= 1 || maxIterations == 0 || reached(best, bestCost, target)) {
             return new Result(best, bestCost, firstNanos, bestNanos, 0, improvements, false);
         }
         Solution cand = cur.copy();
@@ -154,6 +157,9 @@ final class LnsSearch {
                     bestNanos = clock.getAsLong() - t0;
                     improvements++;
                     sinceBest = 0;
+                    if (reached(best, bestCost, target)) {
+                        return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, false);
+                    }
                 }
             }
         }
@@ -168,6 +174,11 @@ final class LnsSearch {
             }
         }
         return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
+    }
+
+    /** Whether {@code s}, of cost {@code cost}, meets a target: nothing left out, the cost at most {@code target}. */
+    private static boolean reached(Solution s, double cost, double target) {
+        return s.unassignedCount == 0 && cost <= target;
     }
 
     /**

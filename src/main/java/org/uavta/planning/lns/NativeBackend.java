@@ -72,7 +72,7 @@ public final class NativeBackend implements PlanningBackend {
         List<LnsSearch.Result> results = new ArrayList<>();
         if (threads == 1) {
             results.add(new LnsSearch(in, options, limits.seed(), clock, excluded)
-                    .run(limits.maxIterations(), limits.stallIterations(), deadline, limits.cancellation()));
+                    .run(limits.maxIterations(), limits.stallIterations(), deadline, limits.cancellation(), limits.target()));
         } else {
             ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
                 Thread t = new Thread(r, "uavta-native");
@@ -84,7 +84,7 @@ public final class NativeBackend implements PlanningBackend {
                 for (int i = 0; i < threads; i++) {
                     long seed = limits.seed() + i;
                     fs.add(pool.submit(() -> new LnsSearch(in, options, seed, clock, excluded)
-                            .run(limits.maxIterations(), limits.stallIterations(), deadline, limits.cancellation())));
+                            .run(limits.maxIterations(), limits.stallIterations(), deadline, limits.cancellation(), limits.target())));
                 }
                 for (Future<LnsSearch.Result> f : fs) {
                     results.add(f.get());

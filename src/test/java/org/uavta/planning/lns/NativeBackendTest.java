@@ -33,6 +33,27 @@ class NativeBackendTest {
         return TestProblems.solvedAndValid(p, backend.solve(p, SolveLimits.iterations(iterations, 7)));
     }
 
+    /**
+     * A target ends the search at the first plan that good: the same search as without one up
+     * to there (the same seed), so it stops at an earlier best; none met, the whole budget.
+     */
+    @Test
+    void aTargetEndsTheSearchAtThePlanThatMeetsIt() {
+        PlanningProblem p = InstanceGenerator.generate("g", 60, 4, 60);
+        PlanningOutcome.Solved full = (PlanningOutcome.Solved) backend.solve(p, SolveLimits.iterations(1500, 7));
+        Plan best = TestProblems.solvedAndValid(p, full);
+        double target = best.thesisMetric() * 1.05;
+        PlanningOutcome.Solved early = (PlanningOutcome.Solved) backend.solve(p, SolveLimits.iterations(1500, 7).withTarget(target));
+        Plan near = TestProblems.solvedAndValid(p, early);
+        assertThat(near.thesisMetric()).isLessThanOrEqualTo(target + 1e-6).isGreaterThanOrEqualTo(best.thesisMetric());
+        assertThat(early.plansFound()).isLessThan(full.plansFound());
+        assertThat(near.unassigned()).isEmpty();
+        PlanningOutcome.Solved never = (PlanningOutcome.Solved) backend.solve(p, SolveLimits.iterations(1500, 7).withTarget(1.0));
+        assertThat(TestProblems.solvedAndValid(p, never).thesisMetric()).isEqualTo(best.thesisMetric());
+        assertThat(never.plansFound()).isEqualTo(full.plansFound());
+        assertThatThrownBy(() -> SolveLimits.iterations(1, 1).withTarget(Double.NaN)).isInstanceOf(IllegalArgumentException.class);
+    }
+
     @Test
     void trackingGivesT1ToUav2AndT2ToUav3() {
         PlanningProblem p = TestProblems.firstPlanning("tracking").interrupting();
