@@ -502,9 +502,14 @@ public final class Controller implements SimulationListener {
 
     /** The operator adds a mission now. */
     public void addMission(Mission m, double priority) {
+        addMission(m, priority, java.util.OptionalDouble.empty());
+    }
+
+    /** The operator adds a mission now, with its own stability weight (empty: the operation's, {@link ControllerConfig#stability()}). */
+    public void addMission(Mission m, double priority, java.util.OptionalDouble stability) {
         AbsoluteTime now = sim.now();
         model.advanceTo(now);
-        List<Task> tasks = model.addMission(m, priority);
+        List<Task> tasks = model.addMission(m, priority, stability);
         created(tasks);
         recorder.event(new RunEvent.MissionAdded(now, m.id(), m.kind(), tasks.size()));
         List<String> clipped = model.decompositionNotes(m.id());
@@ -771,13 +776,23 @@ public final class Controller implements SimulationListener {
         }
     }
 
+    /** The open tasks of missions with their own stability weight, and that weight. */
+    private Map<String, Double> ownMoveWeights() {
+        Map<String, Double> out = new HashMap<>();
+        for (Task t : model.openTasks()) {
+            model.mission(t.missionId()).flatMap(e -> e.stability().isPresent() ? Optional.of(e.stability().getAsDouble())
+                    : Optional.empty()).ifPresent(w -> out.put(t.id(), w));
+        }
+        return out;
+    }
+
     private void replan(AbsoluteTime now, String reason) {
         refreshVehicles(now);
         long gen = ++generation;
         AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
         ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
                 "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
-        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stability())).orElse(built);
+        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stability(), ownMoveWeights())).orElse(built);
         // promises: a promise past its slack is renewed by the next plan
         promised.values().removeIf(at -> at.plusSeconds(config.commitSeconds()).isBefore(offset));
         Set<String> committed = new HashSet<>();

@@ -18,13 +18,22 @@ import java.util.Optional;
  */
 public final class OperationModel {
 
-    /** A mission as the model holds it: the mission, when it was added, and its priority. */
-    public record MissionEntry(Mission mission, AbsoluteTime addedAt, double priority) {
+    /**
+     * A mission as the model holds it: the mission, when it was added, its priority, and the
+     * stability weight of its tasks when it has its own (s per task a replanning moves to another
+     * vehicle; empty: the operation's).
+     */
+    public record MissionEntry(Mission mission, AbsoluteTime addedAt, double priority, java.util.OptionalDouble stability) {
         public MissionEntry {
             Objects.requireNonNull(mission, "mission");
             Objects.requireNonNull(addedAt, "addedAt");
+            Objects.requireNonNull(stability, "stability");
             if (!(priority > 0) || !Double.isFinite(priority)) {
                 throw new IllegalArgumentException("priority (" + priority + ") of mission " + mission.id() + " must be > 0");
+            }
+            if (stability.isPresent() && !(stability.getAsDouble() >= 0 && Double.isFinite(stability.getAsDouble()))) {
+                throw new IllegalArgumentException("stability (" + stability.getAsDouble() + ") of mission " + mission.id()
+                        + " must be finite and >= 0");
             }
         }
     }
@@ -173,6 +182,18 @@ public final class OperationModel {
      * @throws IllegalArgumentException if a mission with that id exists or it cannot be decomposed
      */
     public synchronized List<Task> addMission(Mission mission, double priority) {
+        return addMission(mission, priority, java.util.OptionalDouble.empty());
+    }
+
+    /**
+     * Adds a mission at the current time with a priority and its own stability weight (empty:
+     * the operation's), and decomposes it.
+     *
+     * @return its tasks
+     * @throws MissionTooLargeException if it would make more tasks than the constants allow (nothing is added)
+     * @throws IllegalArgumentException if a mission with that id exists or it cannot be decomposed
+     */
+    public synchronized List<Task> addMission(Mission mission, double priority, java.util.OptionalDouble stability) {
         Objects.requireNonNull(mission, "mission");
         if (missions.containsKey(mission.id())) {
             throw new IllegalArgumentException("mission " + mission.id() + " exists already");
@@ -181,7 +202,7 @@ public final class OperationModel {
             // its tasks are in the model for the record, under the same ids
             throw new IllegalArgumentException("mission " + mission.id() + " was ended; a new mission needs a new id");
         }
-        MissionEntry entry = new MissionEntry(mission, now, priority);
+        MissionEntry entry = new MissionEntry(mission, now, priority, stability);
         List<Task> added = addTasks(entry, true);
         missions.put(mission.id(), entry);
         return added;

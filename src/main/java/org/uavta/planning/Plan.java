@@ -93,13 +93,13 @@ public record Plan(Timeline timeline, Map<String, List<PlanElement>> routes, Lis
 
     /**
      * What the problem's stability term charges this plan (the embedded planner's search adds it
-     * to the objective): {@link Stability#moveWeight()} per task of {@link PlanningProblem#keepWith()}
+     * to the objective): {@link PlanningProblem#moveWeight} per task of {@link PlanningProblem#keepWith()}
      * on another vehicle, {@link Stability#shiftWeight()} per task starting more than
      * {@link Stability#shiftAfterSeconds()} after its {@link PlanningProblem#keepStart()}; 0 without one.
      */
     public double stabilityCharge(PlanningProblem p) {
         Stability st = p.stability();
-        if (st.moveWeight() == 0 && st.shiftWeight() == 0) {
+        if (st.moveWeight() == 0 && st.shiftWeight() == 0 && p.moveWeights().isEmpty()) {
             return 0;
         }
         double c = 0;
@@ -108,7 +108,7 @@ public record Plan(Timeline timeline, Map<String, List<PlanElement>> routes, Lis
                 if (el instanceof PlanElement.TaskStep t) {
                     String own = p.keepWith().get(t.taskId());
                     if (own != null && !own.equals(e.getKey())) {
-                        c += st.moveWeight();
+                        c += p.moveWeight(t.taskId());
                     }
                     Double at = p.keepStart().get(t.taskId());
                     if (at != null && t.start() > at + st.shiftAfterSeconds() + 1e-6) {

@@ -37,6 +37,7 @@ public final class PlanningProblem {
     private final Stability stability;
     private final Map<String, String> keepWith;
     private final Map<String, Double> keepStart;
+    private final Map<String, Double> moveWeights;
     private List<Unassigned> airspaceLeftOut;
 
     private PlanningProblem(Builder b) {
@@ -58,6 +59,7 @@ public final class PlanningProblem {
         this.initialRoutes = java.util.Collections.unmodifiableMap(ir);
         this.stability = b.stability;
         this.keepWith = Map.copyOf(b.keepWith);
+        this.moveWeights = Map.copyOf(b.moveWeights);
         this.keepStart = Map.copyOf(b.keepStart);
     }
 
@@ -73,6 +75,20 @@ public final class PlanningProblem {
     /** The vehicle the plan being flown gives each task that starts soon (see {@link #stability()}). */
     public Map<String, String> keepWith() {
         return keepWith;
+    }
+
+    /**
+     * What the stability term charges for moving task {@code taskId} to another vehicle than
+     * {@link #keepWith()} gives it: its mission's own weight where it has one, else
+     * {@link Stability#moveWeight()}.
+     */
+    public double moveWeight(String taskId) {
+        return moveWeights.getOrDefault(taskId, stability.moveWeight());
+    }
+
+    /** The tasks whose mission has its own move weight, and that weight (see {@link #moveWeight}). */
+    public Map<String, Double> moveWeights() {
+        return moveWeights;
     }
 
     /** When the plan being flown starts each task of {@link #keepWith()}, in seconds of this problem's plan time. */
@@ -190,7 +206,7 @@ public final class PlanningProblem {
     /** A builder holding everything of this problem but its tasks. */
     private Builder withoutTasks() {
         Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
-                .stability(stability, keepWith, keepStart);
+                .stability(stability, keepWith, keepStart).moveWeights(moveWeights);
         vehicles.forEach(b::vehicle);
         return b;
     }
@@ -216,6 +232,7 @@ public final class PlanningProblem {
         private Stability stability = Stability.NONE;
         private Map<String, String> keepWith = Map.of();
         private Map<String, Double> keepStart = Map.of();
+        private Map<String, Double> moveWeights = Map.of();
 
         private Builder(String name, Timeline timeline) {
             this.name = Objects.requireNonNull(name, "name");
@@ -250,6 +267,20 @@ public final class PlanningProblem {
             this.stability = Objects.requireNonNull(s, "stability");
             this.keepWith = Objects.requireNonNull(keepWith, "keepWith");
             this.keepStart = Objects.requireNonNull(keepStart, "keepStart");
+            return this;
+        }
+
+        /**
+         * Per task, its mission's own move weight in place of the stability's (see
+         * {@link PlanningProblem#moveWeight}); each finite and >= 0.
+         */
+        public Builder moveWeights(Map<String, Double> weights) {
+            Objects.requireNonNull(weights, "weights").forEach((t, w) -> {
+                if (w == null || !(w >= 0) || !Double.isFinite(w)) {
+                    throw new IllegalArgumentException("move weight of task " + t + " (" + w + ") must be finite and >= 0");
+                }
+            });
+            this.moveWeights = weights;
             return this;
         }
 

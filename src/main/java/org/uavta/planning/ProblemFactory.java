@@ -141,7 +141,15 @@ public final class ProblemFactory {
      * the vehicle and the start {@code current} gives it, as {@code stability} says.
      */
     public static ProblemPair withStability(ProblemPair pair, Plan current, Stability stability) {
-        if (!stability.any()) {
+        return withStability(pair, current, stability, Map.of());
+    }
+
+    /**
+     * The same, where the tasks of {@code ownWeights} (those of missions with their own
+     * stability weight) are charged that weight for a move instead of the stability's.
+     */
+    public static ProblemPair withStability(ProblemPair pair, Plan current, Stability stability, Map<String, Double> ownWeights) {
+        if (!stability.any() && ownWeights.values().stream().noneMatch(w -> w > 0)) {
             return pair;
         }
         Timeline tl = pair.interrupting().timeline();
@@ -156,8 +164,15 @@ public final class ProblemFactory {
                 }
             }
         }
-        PlanningProblem i = pair.interrupting().toBuilder().stability(stability, keep, at).build();
-        PlanningProblem n = pair.identical() ? i : pair.nonInterrupting().toBuilder().stability(stability, keep, at).build();
+        Map<String, Double> own = new java.util.LinkedHashMap<>();
+        ownWeights.forEach((t, w) -> {
+            if (keep.containsKey(t)) {
+                own.put(t, w);
+            }
+        });
+        PlanningProblem i = pair.interrupting().toBuilder().stability(stability, keep, at).moveWeights(own).build();
+        PlanningProblem n = pair.identical() ? i
+                : pair.nonInterrupting().toBuilder().stability(stability, keep, at).moveWeights(own).build();
         return new ProblemPair(i, n, pair.doneByOffset(), pair.executingAtOffset());
     }
 

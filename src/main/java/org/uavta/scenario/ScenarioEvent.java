@@ -17,12 +17,20 @@ public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, Scenario
      *
      * @param at       when
      * @param mission  the mission
-     * @param priority its priority for weighted objectives
+     * @param priority  its priority for weighted objectives
+     * @param stability the stability weight of its tasks (s per task moved to another vehicle), in place of the
+     *                  operation's; empty for the operation's
      */
-    record AddMission(AbsoluteTime at, Mission mission, double priority) implements ScenarioEvent {
+    record AddMission(AbsoluteTime at, Mission mission, double priority, java.util.OptionalDouble stability) implements ScenarioEvent {
         public AddMission {
             Objects.requireNonNull(at, "at");
             Objects.requireNonNull(mission, "mission");
+            Objects.requireNonNull(stability, "stability");
+        }
+
+        /** With the operation's stability weight. */
+        public AddMission(AbsoluteTime at, Mission mission, double priority) {
+            this(at, mission, priority, java.util.OptionalDouble.empty());
         }
     }
 

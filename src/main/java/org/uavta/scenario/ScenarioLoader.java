@@ -369,7 +369,7 @@ public final class ScenarioLoader {
                 if (kinds != 1) {
                     in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone),"
                             + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\" or \"rejoin\"");
-                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "lose", "land", "linkLoss", "rejoin")) {
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "stability", "lose", "land", "linkLoss", "rejoin")) {
                         o.field(k, false);
                     }
                     o.done();
@@ -408,6 +408,7 @@ public final class ScenarioLoader {
                 if (hasAdd) {
                     Optional<JsonNode> m = o.field("add", true);
                     Optional<Double> priority = o.number("priority", false, v -> v > 0, "> 0");
+                    Optional<Double> stability = o.number("stability", false, v -> v >= 0, ">= 0");
                     o.done();
                     at.ifPresent(t -> {
                         if (t < spawnAt) {
@@ -422,7 +423,8 @@ public final class ScenarioLoader {
                             addedAt.put(mission.id(), at.get());
                             missionPaths.put(mission.id(), o.path("add"));
                             out.add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
-                                    priority.orElse(mission.defaultPriority())));
+                                    priority.orElse(mission.defaultPriority()),
+                                    stability.map(java.util.OptionalDouble::of).orElse(java.util.OptionalDouble.empty())));
                         }
                     });
                 } else {

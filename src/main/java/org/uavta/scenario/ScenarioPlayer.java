@@ -223,7 +223,7 @@ public final class ScenarioPlayer {
     public static void play(ScenarioEvent e, Controller controller, FlightSimulator sim) {
         try {
             if (e instanceof ScenarioEvent.AddMission a) {
-                controller.addMission(a.mission(), a.priority());
+                controller.addMission(a.mission(), a.priority(), a.stability());
             } else if (e instanceof ScenarioEvent.EndMission m) {
                 controller.endMission(m.missionId());
             } else if (e instanceof ScenarioEvent.AddZone z) {

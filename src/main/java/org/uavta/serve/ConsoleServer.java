@@ -44,7 +44,7 @@ import org.uavta.scenario.ScenarioLoader;
  * <p>Routes (docs/api.md): {@code GET /api/world}, {@code /api/tiles}, {@code /api/fleet}, {@code /api/missions}, {@code /api/tasks},
  * {@code /api/plan}, {@code /api/zones}, {@code /api/events} (server-sent events: the run's events
  * as they happen and the vehicles' positions at {@link #STREAM_HZ} Hz); {@code POST /api/missions}
- * (a mission as in a scenario's {@code add}; {@code ?priority=}), {@code DELETE /api/missions/{id}},
+ * (a mission as in a scenario's {@code add}; {@code ?priority=}, {@code ?stability=}), {@code DELETE /api/missions/{id}},
  * {@code POST /api/zones}, {@code DELETE /api/zones/{id}}, {@code POST /api/vehicles/{id}/lose},
  * {@code POST /api/vehicles/{id}/home}, {@code GET /api/replannings}, {@code GET} and {@code PUT /api/settings} (t_rep, planning budget).
  */
@@ -267,6 +267,16 @@ public final class ConsoleServer implements AutoCloseable {
         if (p != null && !(priority > 0 && Double.isFinite(priority))) {
             throw new BadRequest("?priority", "value " + p + " out of range: must be > 0");
         }
+        String st = ctx.queryParam("stability");
+        java.util.OptionalDouble stability;
+        try {
+            stability = st == null ? java.util.OptionalDouble.empty() : java.util.OptionalDouble.of(Double.parseDouble(st));
+        } catch (NumberFormatException e) {
+            throw new BadRequest("?stability", "value \"" + st + "\" is no number");
+        }
+        if (stability.isPresent() && !(stability.getAsDouble() >= 0 && Double.isFinite(stability.getAsDouble()))) {
+            throw new BadRequest("?stability", "value " + st + " out of range: must be >= 0");
+        }
         ctx.status(201).json(call(w -> {
             Set<String> ids = w.model().usedMissionIds();
             LoadResult<org.uavta.model.Mission> r = ScenarioLoader.mission("request", n, w.scenario(), ids);
@@ -280,11 +290,13 @@ public final class ConsoleServer implements AutoCloseable {
             }
             double prio = Double.isNaN(priority) ? m.defaultPriority() : priority;
             try {
-                w.controller().addMission(m, prio);
+                w.controller().addMission(m, prio, stability);
             } catch (org.uavta.model.MissionTooLargeException e) {
                 throw new BadRequest("$", e.getMessage());
             }
-            w.journalCommand(command(w).<ObjectNode>set("add", asGiven(n, m.id())).put("priority", prio));
+            ObjectNode c = command(w).<ObjectNode>set("add", asGiven(n, m.id())).put("priority", prio);
+            stability.ifPresent(x -> c.put("stability", x));
+            w.journalCommand(c);
             return Map.of("added", m.id(), "tasks", w.model().tasksOf(m.id()).size());
         }));
     }

@@ -6,11 +6,44 @@ import java.util.HashMap;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.uavta.bench.InstanceGenerator;
 import org.uavta.planning.lns.NativeBackend;
 
 /** The stability term: the search keeps tasks with the vehicle the flown plan gave them, at a price it reports. */
 class StabilityTest {
+
+    @TempDir
+    java.nio.file.Path dir;
+
+    /**
+     * A scenario's mission with its own weight (\"stability\" beside \"add\"): the controller's
+     * problems charge its tasks that weight and leave the other mission's to the operation's (0).
+     */
+    @Test
+    void theControllerChargesAMissionsTasksItsOwnWeight() throws Exception {
+        java.nio.file.Path f = dir.resolve("own.json");
+        java.nio.file.Files.writeString(f, """
+                {"name": "own", "spawnAt": 0, "endAt": 120000,
+                 "fleet": [{"id": "U1", "type": "fast", "position": [0, 0]}, {"id": "U2", "type": "normal", "position": [300, 0]}],
+                 "events": [{"at": 1000, "add": {"id": "A", "type": "measurement", "area": [0, 0, 300, 200], "spacing": 100,
+                                                 "height": 50, "duration": 5}, "stability": 3},
+                            {"at": 1000, "add": {"id": "B", "type": "measurement", "area": [0, 300, 300, 500], "spacing": 100,
+                                                 "height": 50, "duration": 5}},
+                            {"at": 20000, "add": {"id": "T", "type": "tracking", "target": [150, 250], "vMin": 5, "vMax": 10}}]}
+                """);
+        var run = org.uavta.testkit.ScenarioRuns.of(org.uavta.scenario.ScenarioLoader.load(f).orElseThrow()).seed(1).iterations(100).run();
+        var later = run.record().replannings().stream().filter(rp -> !rp.problem().moveWeights().isEmpty()).toList();
+        assertThat(later).as("replannings with the plan being flown").isNotEmpty();
+        for (var rp : later) {
+            assertThat(rp.problem().moveWeights()).allSatisfy((t, w) -> {
+                assertThat(t).startsWith("A.");
+                assertThat(w).isEqualTo(3.0);
+            });
+            rp.problem().tasks().stream().filter(t -> t.missionId().equals("B"))
+                    .forEach(t -> assertThat(rp.problem().moveWeight(t.id())).isZero());
+        }
+    }
 
     @Test
     void aHeavyWeightKeepsEveryTaskWithItsVehicleAndAZeroWeightChangesNothing() {
@@ -93,6 +126,35 @@ class StabilityTest {
 
     private static long moved(Map<String, String> keep, Plan plan) {
         return keep.entrySet().stream().filter(e -> !plan.vehicleOf(e.getKey()).map(e.getValue()::equals).orElse(true)).count();
+    }
+
+    /**
+     * A mission's own weight: its tasks keep their vehicles under a heavy weight of their own while
+     * the operation's is 0, and the other tasks may move as without a term.
+     */
+    @Test
+    void aMissionsOwnWeightKeepsItsTasksAlone() {
+        PlanningProblem p = InstanceGenerator.generate("g", 60, 4, 60);
+        Map<String, String> keep = flownWith(p, 99);
+        Plan free = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(800, 1)));
+        // half the tasks (every other one) carry a weight of their own
+        Map<String, Double> own = new HashMap<>();
+        for (int i = 0; i < p.tasks().size(); i += 2) {
+            own.put(p.tasks().get(i).id(), 1e4);
+        }
+        Map<String, String> ownKeep = new HashMap<>(keep);
+        ownKeep.keySet().retainAll(own.keySet());
+        Map<String, String> otherKeep = new HashMap<>(keep);
+        otherKeep.keySet().removeAll(own.keySet());
+        assertThat(moved(ownKeep, free)).as("the free plan moves some of the weighted tasks").isPositive();
+        PlanningProblem mixed = p.toBuilder().stability(Stability.NONE, keep, Map.of()).moveWeights(own).build();
+        assertThat(mixed.moveWeight(p.tasks().get(0).id())).isEqualTo(1e4);
+        assertThat(mixed.moveWeight(p.tasks().get(1).id())).isZero();
+        Plan kept = TestProblems.solvedAndValid(mixed, new NativeBackend().solve(mixed, SolveLimits.iterations(800, 1)));
+        assertThat(moved(ownKeep, kept)).as("weighted tasks on another vehicle").isZero();
+        assertThat(moved(otherKeep, kept)).as("the others still move").isPositive();
+        assertThat(kept.stabilityCharge(mixed)).isZero();
+        assertThat(free.stabilityCharge(mixed)).isEqualTo(1e4 * moved(ownKeep, free));
     }
 
     private static void keepsEveryTask(PlanningProblem p) {

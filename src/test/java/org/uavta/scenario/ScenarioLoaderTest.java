@@ -164,6 +164,24 @@ class ScenarioLoaderTest {
         Scenario s = ((LoadResult.Loaded<Scenario>) r).value();
         assertThat(s.fleet().get(0).vehicle().tRem()).isEqualTo(600.0);
         assertThat(((ScenarioEvent.AddMission) s.events().get(0)).priority()).isEqualTo(3.0);
+        assertThat(((ScenarioEvent.AddMission) s.events().get(0)).stability()).isEmpty();
+    }
+
+    /** A mission's own stability weight: read, and a negative one refused with its path and value. */
+    @Test
+    void aMissionsOwnStabilityWeightIsReadAndANegativeOneRefused() throws Exception {
+        String fleet = "{\"name\": \"s\", \"spawnAt\": 0, \"fleet\": [{\"id\": \"U\", \"type\": \"fast\", \"position\": [0, 0]}],";
+        Path ok = write("s.json", fleet + """
+                 "events": [{"at": 1000, "add": {"id": "A", "type": "mapping", "rez": 0.2, "area": [0, 0, 200, 200]}, "stability": 5},
+                            {"at": 1000, "add": {"id": "B", "type": "mapping", "rez": 0.2, "area": [300, 0, 500, 200]}}]}
+                """);
+        Scenario s = ScenarioLoader.load(ok).orElseThrow();
+        assertThat(((ScenarioEvent.AddMission) s.events().get(0)).stability()).hasValue(5.0);
+        assertThat(((ScenarioEvent.AddMission) s.events().get(1)).stability()).isEmpty();
+        Path bad = write("b.json", fleet + """
+                 "events": [{"at": 1000, "add": {"id": "A", "type": "mapping", "rez": 0.2, "area": [0, 0, 200, 200]}, "stability": -2}]}
+                """);
+        assertThat(problems(ScenarioLoader.load(bad))).containsExactly(bad + ": $.events[0].stability: value -2 out of range: must be >= 0");
     }
 
     @Test

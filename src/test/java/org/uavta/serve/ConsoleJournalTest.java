@@ -91,7 +91,7 @@ class ConsoleJournalTest {
              LiveOperation op = new LiveOperation(TestScenarios.load("replan"), new NativeBackend(), config(), 40, journal);
              ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null)) {
             until(op, 8_000);
-            assertThat(send(server, "POST", "/api/missions?priority=2", "{\"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}"))
+            assertThat(send(server, "POST", "/api/missions?priority=2&stability=4", "{\"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}"))
                     .isEqualTo(201);
             assertThat(send(server, "POST", "/api/zones", "{\"id\": \"ZA\", \"area\": [-900, 400, -800, 500]}")).isEqualTo(201);
             until(op, 70_000);
@@ -108,10 +108,13 @@ class ConsoleJournalTest {
                 : c.get("event").has("removeZone") ? "removeZone" : "?").containsExactly("add", "addZone", "removeZone");
         String added = read.ofType("Command").get(0).get("event").get("add").path("id").asText();
         assertThat(read.ofType("Command").get(0).get("event").path("priority").asDouble()).isEqualTo(2.0);
+        assertThat(read.ofType("Command").get(0).get("event").path("stability").asDouble()).isEqualTo(4.0);
 
         Restoration r = Restoration.of(read);
         assertThat(r.scenario().name()).isEqualTo("replan");
         assertThat(r.model().mission(added)).isPresent();
+        assertThat(r.model().mission(added).orElseThrow().stability()).hasValue(4.0);
+        assertThat(r.model().mission(added).orElseThrow().priority()).isEqualTo(2.0);
         assertThat(r.model().zones()).extracting(z -> z.id()).containsExactly("ZA");
         assertThat(r.model().zones().get(0).until()).as("the operator's removal is in the restored zone's interval").isPresent();
         Set<String> doneAfter = r.model().tasks().stream().filter(t -> t.state() == TaskState.COMPLETED).map(Task::id).collect(Collectors.toSet());

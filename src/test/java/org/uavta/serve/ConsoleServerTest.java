@@ -84,6 +84,11 @@ class ConsoleServerTest {
         assertThat(send("POST", "/api/missions", "[1, 2]").statusCode()).isEqualTo(400);
         assertThat(send("POST", "/api/missions?priority=-3", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
                 .statusCode()).isEqualTo(400);
+        HttpResponse<String> st = send("POST", "/api/missions?stability=-1", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}");
+        assertThat(st.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(st.body()).path("errors").get(0).asText()).isEqualTo("?stability: value -1 out of range: must be >= 0");
+        assertThat(send("POST", "/api/missions?stability=lots", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
+                .statusCode()).isEqualTo(400);
         String big = "{\"type\": \"patrol\", \"route\": [" + "[1, 1], ".repeat(20_000) + "[2, 2]], \"period\": 60, \"height\": 100}";
         assertThat(send("POST", "/api/missions", big).statusCode()).isEqualTo(413);
         HttpResponse<String> ok = send("POST", "/api/missions", "{\"id\": \"W1\", \"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}");

@@ -37,7 +37,9 @@ final class Instance {
     final double[] vEndCap;
     /** The vehicle each task stays with for free under the stability term (-1: any), and the charge otherwise. */
     final int[] keepWith;
-    final double stabilityWeight;
+    private final double[] keepWeight;
+    /** Whether some task is charged for moving. */
+    final boolean anyMoveWeight;
     /**
      * The latest start of each task free of the stability term's shift charge (+inf: any), and
      * the charge for a later one.
@@ -142,18 +144,22 @@ final class Instance {
             vehicleIndex.put(vs.get(v).id(), v);
         }
         org.uavta.planning.Stability st = p.stability();
-        stabilityWeight = st.moveWeight();
         shiftWeight = st.shiftWeight();
         stabilityPrice = st.price();
         keepWith = new int[nT];
+        keepWeight = new double[nT];
         keepStartBy = new double[nT];
+        boolean anyWeight = false;
         for (int t = 0; t < nT; t++) {
             String v = p.keepWith().get(ts.get(t).id());
             Integer vi = v == null ? null : vehicleIndex.get(v);
-            keepWith[t] = (stabilityWeight > 0 || stabilityPrice > 0) && vi != null ? vi : -1;
+            keepWeight[t] = p.moveWeight(ts.get(t).id());
+            keepWith[t] = (keepWeight[t] > 0 || stabilityPrice > 0) && vi != null ? vi : -1;
+            anyWeight |= keepWith[t] >= 0 && keepWeight[t] > 0;
             Double at = p.keepStart().get(ts.get(t).id());
             keepStartBy[t] = shiftWeight > 0 && at != null ? at + st.shiftAfterSeconds() : Double.POSITIVE_INFINITY;
         }
+        anyMoveWeight = anyWeight;
         if (turnAware) {
             // places in a Z-order of the plane: a route's neighbours are near in the pose-to-pose matrices too
             int[] to = spatialOrder(pts);
@@ -231,7 +237,7 @@ final class Instance {
     /** What the stability term charges for task {@code t} on vehicle {@code v}: its weight if the plan flown gives t to another. */
     double keepCost(int v, int t) {
         int k = keepWith[t];
-        return k >= 0 && k != v ? stabilityWeight : 0.0;
+        return k >= 0 && k != v ? keepWeight[t] : 0.0;
     }
 
     /** What the stability term charges for task {@code t} starting at {@code start}: its shift weight if that is too late. */

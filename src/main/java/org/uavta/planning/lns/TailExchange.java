@@ -107,7 +107,7 @@ final class TailExchange {
                         + (a.moveTime - a.keep - prefix[ra][i + 2]) / ratioAB;
             }
             double move = moveAll - a.moveTime - b.moveTime + moveA + moveB;
-            if (in.stabilityWeight > 0) {
+            if (in.anyMoveWeight) {
                 move += keepOf(va, a, 0, i + 1) + keepOf(va, b, p, b.n) + keepOf(vb, b, 0, p) + keepOf(vb, a, i + 1, a.n);
             }
             double other = s.makespanWithout(ra, rb);
