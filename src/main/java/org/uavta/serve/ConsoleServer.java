@@ -430,6 +430,8 @@ public final class ConsoleServer implements AutoCloseable {
             n.put("id", e.mission().id());
             n.put("kind", e.mission().kind());
             n.put("addedAt", e.addedAt().millis());
+            n.put("priority", e.priority());
+            e.stability().ifPresent(x -> n.put("stability", x));
             if (e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()) {
                 n.put("deadline", t.deadline().get().millis());
             }

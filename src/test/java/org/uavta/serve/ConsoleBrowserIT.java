@@ -110,6 +110,8 @@ class ConsoleBrowserIT {
                 in.clear();
                 in.sendKeys(f[1]);
             }
+            // held to its UAV by a weight of its own; the priority left to the tracking's default
+            browser.findElement(By.id("stability")).sendKeys("6");
             click(browser, 300, -200);
             browser.findElement(By.id("add")).click();
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("tracking"));
@@ -122,6 +124,8 @@ class ConsoleBrowserIT {
                 }
             }
             assertThat(tracking).isNotNull();
+            assertThat(tracking.path("stability").asDouble()).isEqualTo(6.0);
+            assertThat(tracking.path("priority").asDouble()).isEqualTo(10.0);
             // the click lands within a pixel or two of the target
             assertThat(tracking.path("geometry").get(0).get(0).asDouble()).isCloseTo(300, org.assertj.core.data.Offset.offset(8.0));
             assertThat(tracking.path("geometry").get(0).get(1).asDouble()).isCloseTo(-200, org.assertj.core.data.Offset.offset(8.0));
