@@ -76,10 +76,10 @@ public final class ReplanBench {
         /** The same for the from-scratch search with a third of the iterations: how far the final is from the third anyway. */
         final List<Boolean> scratchInAThird = new ArrayList<>();
         /**
-         * With {@code third}: per problem whose from-scratch final plans every task it can, the wall-clock
-         * seconds {@code used} and the from-scratch search each took to a plan within 1 % of that final
-         * (stopped there: {@link SolveLimits#withTarget}; {@code used}'s is NaN when it never got there),
-         * and the seconds of the whole from-scratch planning.
+         * With {@code third}: per problem whose from-scratch final plans every task it can, the iterations
+         * {@code used} and the from-scratch search each took to a plan within 1 % of that final (stopped
+         * there: {@link SolveLimits#withTarget}; 0: the first plan; {@code used}'s is NaN when it never got
+         * there), and the iterations of the whole from-scratch planning.
          */
         final List<double[]> toTarget = new ArrayList<>();
 
@@ -126,7 +126,7 @@ public final class ReplanBench {
                                 .withTarget(b.plan().thesisMetric() * 1.01);
                         PlanningOutcome w = used.solve(p, to);
                         PlanningOutcome f = scratch.solve(plain, to);
-                        times = new double[]{reaches(w, b.plan()) ? seconds(w) : Double.NaN, seconds(f), b.elapsed().toNanos() / 1e9};
+                        times = new double[]{reaches(w, b.plan()) ? iterations(w) : Double.NaN, iterations(f), limits.maxIterations()};
                     }
                     synchronized (pairs) {
                         inAThird.add(reached);
@@ -140,9 +140,9 @@ public final class ReplanBench {
             return o;
         }
 
-        /** When a solved outcome found its best plan, s. */
-        private static double seconds(PlanningOutcome o) {
-            return ((PlanningOutcome.Solved) o).bestPlanAfter().toNanos() / 1e9;
+        /** After how many iterations a solved outcome found its best plan. */
+        private static double iterations(PlanningOutcome o) {
+            return ((PlanningOutcome.Solved) o).bestIteration();
         }
 
         /** Whether {@code o} plans as many tasks as {@code fin} within 1 % of its metric. */
@@ -201,12 +201,14 @@ public final class ReplanBench {
     }
 
     /**
-     * The line on the time to within 1 % of the from-scratch final (wall clock): on how many
-     * problems the variant got there within a third of the whole from-scratch planning's time,
-     * and the median over problems of its time over the from-scratch search's own time to it.
+     * The line on the time, in iterations (the same work each on a problem), to within 1 % of the
+     * from-scratch final: on how many problems the variant got there within a third of the
+     * from-scratch planning's iterations, on how many both searches had it with their first plan,
+     * and the median over the others of the variant's iterations over the from-scratch search's.
      */
     static String timeToTarget(String name, List<double[]> times) {
         int never = 0;
+        int atOnce = 0;
         List<Double> ratios = new ArrayList<>();
         int inAThird = 0;
         for (double[] t : times) {
@@ -214,17 +216,21 @@ public final class ReplanBench {
                 never++;
                 continue;
             }
-            ratios.add(t[1] > 0 ? t[0] / t[1] : (t[0] > 0 ? Double.POSITIVE_INFINITY : 0));
             if (t[0] <= t[2] / 3) {
                 inAThird++;
+            }
+            if (t[1] == 0 && t[0] == 0) {
+                atOnce++;
+            } else {
+                ratios.add(t[1] > 0 ? t[0] / t[1] : Double.POSITIVE_INFINITY);
             }
         }
         java.util.Collections.sort(ratios);
         String median = ratios.isEmpty() ? "-" : String.format(Locale.ROOT, "%.2f", ratios.size() % 2 == 1 ? ratios.get(ratios.size() / 2)
                 : (ratios.get(ratios.size() / 2 - 1) + ratios.get(ratios.size() / 2)) / 2);
-        return String.format(Locale.ROOT, "%s, time to within 1 %% of the from-scratch final (wall clock, %d problems): within a third of"
-                + " the from-scratch planning's time on %d, never within the budget on %d; median over the from-scratch search's own time"
-                + " to it %s", name, times.size(), inAThird, never, median);
+        return String.format(Locale.ROOT, "%s, iterations to within 1 %% of the from-scratch final (%d problems): within a third of"
+                + " the from-scratch planning's on %d, never within the budget on %d; both with their first plan on %d; on the others,"
+                + " median over the from-scratch search's own %s", name, times.size(), inAThird, never, atOnce, median);
     }
 
     /** What the runs of one variant add up to. */

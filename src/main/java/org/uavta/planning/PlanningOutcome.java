@@ -26,11 +26,19 @@ public sealed interface PlanningOutcome permits PlanningOutcome.Solved, Planning
      * @param firstPlanAfter  when the first plan was found
      * @param bestPlanAfter   when the returned plan was found
      * @param plansFound      how many improving plans were found
+     * @param bestIteration   after how many iterations of the iterative search that found it the returned plan was
+     *                        found, 0 for its first plan; -1 when the backend does not say
      */
     record Solved(String backend, Duration elapsed, Plan plan, double metric, boolean finished,
-                  Duration firstPlanAfter, Duration bestPlanAfter, int plansFound) implements PlanningOutcome {
+                  Duration firstPlanAfter, Duration bestPlanAfter, int plansFound, long bestIteration) implements PlanningOutcome {
         public Solved {
             Objects.requireNonNull(plan, "plan");
+        }
+
+        /** A plan from a backend that does not count iterations. */
+        public Solved(String backend, Duration elapsed, Plan plan, double metric, boolean finished,
+                      Duration firstPlanAfter, Duration bestPlanAfter, int plansFound) {
+            this(backend, elapsed, plan, metric, finished, firstPlanAfter, bestPlanAfter, plansFound, -1);
         }
     }
 

@@ -34,6 +34,9 @@ class ReplanBenchTest {
         assertThat(paired.toTarget).hasSize(1);
         assertThat(paired.toTarget.get(0)[0]).isNotNaN().isGreaterThanOrEqualTo(0);
         assertThat(paired.toTarget.get(0)[1]).isGreaterThanOrEqualTo(0).isLessThanOrEqualTo(paired.toTarget.get(0)[2]);
+        // the same backend and seed on both sides: the same search, so the same iterations to the target
+        assertThat(paired.toTarget.get(0)[0]).isEqualTo(paired.toTarget.get(0)[1]);
+        assertThat(paired.toTarget.get(0)[2]).isEqualTo(900);
         ReplanBench.Paired plain = new ReplanBench.Paired(new NativeBackend(), new NativeBackend());
         plain.solve(p, SolveLimits.iterations(900, 1));
         assertThat(plain.inAThird).isEmpty();
@@ -68,10 +71,10 @@ class ReplanBenchTest {
 
     @Test
     void theTimeToTheTargetLineGivesTheMedianRatioAndTheThirds() {
-        String line = ReplanBench.timeToTarget("warm", List.of(new double[]{0.1, 1.0, 3.0}, new double[]{0.5, 1.0, 1.2},
-                new double[]{Double.NaN, 2.0, 3.0}, new double[]{0.0, 0.0, 1.0}));
-        // ratios 0.1, 0.5 and 0 (both at once); within a third of the whole planning on the first and the last; one never there
-        assertThat(line).contains("4 problems").contains("own time to it 0.10").contains("within a third of the from-scratch planning's time on 2")
-                .contains("never within the budget on 1");
+        String line = ReplanBench.timeToTarget("warm", List.of(new double[]{10, 100, 300}, new double[]{50, 100, 120},
+                new double[]{Double.NaN, 200, 300}, new double[]{0, 0, 100}, new double[]{0, 30, 300}));
+        // ratios 0.1, 0.5 and 0, one both at once; within a third of the whole planning on all but the second; one never there
+        assertThat(line).contains("5 problems").contains("from-scratch planning's on 3").contains("never within the budget on 1")
+                .contains("both with their first plan on 1").contains("median over the from-scratch search's own 0.10");
     }
 }

@@ -17,8 +17,8 @@ import org.uavta.planning.Cancellation;
  */
 final class LnsSearch {
 
-    /** What a run found. */
-    record Result(Solution best, double cost, long firstNanos, long bestNanos, long iterations, int improvements,
+    /** What a run found; {@code bestIteration}: after how many iterations its best (0: the first plan). */
+    record Result(Solution best, double cost, long firstNanos, long bestNanos, long bestIteration, long iterations, int improvements,
                   boolean stalled) {
     }
 
@@ -94,9 +94,10 @@ final class LnsSearch {
         double curCost = searchCost(cur);
         double bestCost = cur.cost(in);
         long bestNanos = firstNanos;
+        long bestIteration = 0;
         int improvements = 1;
         if (c <= 1 || maxIterations == 0 || reached(best, bestCost, target)) {
-            return new Result(best, bestCost, firstNanos, bestNanos, 0, improvements, false);
+            return new Result(best, bestCost, firstNanos, bestNanos, 0, 0, improvements, false);
         }
         Solution cand = cur.copy();
         // the routes in which cand may differ from cur (copied at the start of each iteration)
@@ -155,10 +156,11 @@ final class LnsSearch {
                     best.copyFrom(cur);
                     bestCost = trueCost;
                     bestNanos = clock.getAsLong() - t0;
+                    bestIteration = iter;
                     improvements++;
                     sinceBest = 0;
                     if (reached(best, bestCost, target)) {
-                        return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, false);
+                        return new Result(best, bestCost, firstNanos, bestNanos, bestIteration, iter, improvements, false);
                     }
                 }
             }
@@ -170,10 +172,11 @@ final class LnsSearch {
             if (local.polish(best, deadlineNanos) && best.cost(in) < bestCost - 1e-9) {
                 bestCost = best.cost(in);
                 bestNanos = clock.getAsLong() - t0;
+                bestIteration = iter;
                 improvements++;
             }
         }
-        return new Result(best, bestCost, firstNanos, bestNanos, iter, improvements, stalled);
+        return new Result(best, bestCost, firstNanos, bestNanos, bestIteration, iter, improvements, stalled);
     }
 
     /** Whether {@code s}, of cost {@code cost}, meets a target: nothing left out, the cost at most {@code target}. */

@@ -119,7 +119,7 @@ public final class NativeBackend implements PlanningBackend {
         LOG.debug("{}: metric {} after {} iterations in {} ms ({} unassigned)", problem.name(),
                 String.format(Locale.ROOT, "%.2f", metric), iterations, elapsed / 1_000_000, plan.unassigned().size());
         return new PlanningOutcome.Solved(name(), Duration.ofNanos(elapsed), plan, metric, finished,
-                Duration.ofNanos(best.firstNanos()), Duration.ofNanos(best.bestNanos()), best.improvements());
+                Duration.ofNanos(best.firstNanos()), Duration.ofNanos(best.bestNanos()), best.improvements(), best.bestIteration());
     }
 
     /** Tasks no capable vehicle can do even alone; they are left out of the search. */

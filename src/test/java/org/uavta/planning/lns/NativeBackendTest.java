@@ -47,10 +47,13 @@ class NativeBackendTest {
         Plan near = TestProblems.solvedAndValid(p, early);
         assertThat(near.thesisMetric()).isLessThanOrEqualTo(target + 1e-6).isGreaterThanOrEqualTo(best.thesisMetric());
         assertThat(early.plansFound()).isLessThan(full.plansFound());
+        assertThat(early.bestIteration()).isGreaterThanOrEqualTo(0).isLessThan(full.bestIteration());
+        assertThat(full.bestIteration()).isLessThanOrEqualTo(1500);
         assertThat(near.unassigned()).isEmpty();
         PlanningOutcome.Solved never = (PlanningOutcome.Solved) backend.solve(p, SolveLimits.iterations(1500, 7).withTarget(1.0));
         assertThat(TestProblems.solvedAndValid(p, never).thesisMetric()).isEqualTo(best.thesisMetric());
         assertThat(never.plansFound()).isEqualTo(full.plansFound());
+        assertThat(never.bestIteration()).isEqualTo(full.bestIteration());
         assertThatThrownBy(() -> SolveLimits.iterations(1, 1).withTarget(Double.NaN)).isInstanceOf(IllegalArgumentException.class);
     }
 
