@@ -116,14 +116,13 @@ public final class ReplanBench {
                 }
                 if (third && limits.maxIterations() < Long.MAX_VALUE) {
                     // the same search with a third of the iterations: does it reach the from-scratch final (within 1 %)?
-                    SolveLimits less = new SolveLimits(limits.wallClock(), Math.max(1, limits.maxIterations() / 3), limits.stallIterations(),
-                            limits.seed(), limits.threads());
+                    SolveLimits all = limits.withCancellation(org.uavta.planning.Cancellation.NEVER);
+                    SolveLimits less = all.withIterations(Math.max(1, limits.maxIterations() / 3));
                     boolean reached = reaches(used.solve(p, less), b.plan());
                     boolean scratchReached = reaches(scratch.solve(plain, less), b.plan());
                     double[] times = null;
                     if (b.plan().unassigned().stream().noneMatch(u -> u.reason() == org.uavta.planning.Unassigned.Reason.CONFLICT)) {
-                        SolveLimits to = limits.withCancellation(org.uavta.planning.Cancellation.NEVER)
-                                .withTarget(b.plan().thesisMetric() * 1.01);
+                        SolveLimits to = all.withTarget(b.plan().thesisMetric() * 1.01);
                         PlanningOutcome w = used.solve(p, to);
                         PlanningOutcome f = scratch.solve(plain, to);
                         times = new double[]{reaches(w, b.plan()) ? iterations(w) : Double.NaN, iterations(f), limits.maxIterations()};

@@ -780,8 +780,8 @@ public final class Controller implements SimulationListener {
     private Map<String, Double> ownMoveWeights() {
         Map<String, Double> out = new HashMap<>();
         for (Task t : model.openTasks()) {
-            model.mission(t.missionId()).flatMap(e -> e.stability().isPresent() ? Optional.of(e.stability().getAsDouble())
-                    : Optional.empty()).ifPresent(w -> out.put(t.id(), w));
+            model.mission(t.missionId()).map(OperationModel.MissionEntry::stability).filter(java.util.OptionalDouble::isPresent)
+                    .ifPresent(w -> out.put(t.id(), w.getAsDouble()));
         }
         return out;
     }

@@ -255,28 +255,28 @@ public final class ConsoleServer implements AutoCloseable {
         }
     }
 
+    /** An optional number in the query, finite and {@code ok}; a 400 naming it and its value otherwise. */
+    private static java.util.OptionalDouble queryNumber(Context ctx, String name, java.util.function.DoublePredicate ok, String expectation) {
+        String text = ctx.queryParam(name);
+        if (text == null) {
+            return java.util.OptionalDouble.empty();
+        }
+        double v;
+        try {
+            v = Double.parseDouble(text);
+        } catch (NumberFormatException e) {
+            throw new BadRequest("?" + name, "value \"" + text + "\" is no number");
+        }
+        if (!Double.isFinite(v) || !ok.test(v)) {
+            throw new BadRequest("?" + name, "value " + text + " out of range: must be " + expectation);
+        }
+        return java.util.OptionalDouble.of(v);
+    }
+
     private void addMission(Context ctx) {
         JsonNode n = body(ctx);
-        double priority;
-        String p = ctx.queryParam("priority");
-        try {
-            priority = p == null ? Double.NaN : Double.parseDouble(p);
-        } catch (NumberFormatException e) {
-            throw new BadRequest("?priority", "value \"" + p + "\" is no number");
-        }
-        if (p != null && !(priority > 0 && Double.isFinite(priority))) {
-            throw new BadRequest("?priority", "value " + p + " out of range: must be > 0");
-        }
-        String st = ctx.queryParam("stability");
-        java.util.OptionalDouble stability;
-        try {
-            stability = st == null ? java.util.OptionalDouble.empty() : java.util.OptionalDouble.of(Double.parseDouble(st));
-        } catch (NumberFormatException e) {
-            throw new BadRequest("?stability", "value \"" + st + "\" is no number");
-        }
-        if (stability.isPresent() && !(stability.getAsDouble() >= 0 && Double.isFinite(stability.getAsDouble()))) {
-            throw new BadRequest("?stability", "value " + st + " out of range: must be >= 0");
-        }
+        java.util.OptionalDouble priority = queryNumber(ctx, "priority", v -> v > 0, "> 0");
+        java.util.OptionalDouble stability = queryNumber(ctx, "stability", v -> v >= 0, ">= 0");
         ctx.status(201).json(call(w -> {
             Set<String> ids = w.model().usedMissionIds();
             LoadResult<org.uavta.model.Mission> r = ScenarioLoader.mission("request", n, w.scenario(), ids);
@@ -288,7 +288,7 @@ public final class ConsoleServer implements AutoCloseable {
                 throw new BadRequest("$", "the fleet is not in the air yet (it spawns at " + w.scenario().spawnAt().millis()
                         + " ms, now " + w.sim().now().millis() + " ms): a mission needs it");
             }
-            double prio = Double.isNaN(priority) ? m.defaultPriority() : priority;
+            double prio = priority.orElse(m.defaultPriority());
             try {
                 w.controller().addMission(m, prio, stability);
             } catch (org.uavta.model.MissionTooLargeException e) {
