@@ -19,11 +19,11 @@ final class StabilityOptions {
                 "starts it (default: ${DEFAULT-VALUE}, none)"})
     double shiftWeight;
 
-    @Option(names = "--stability-shift-after", paramLabel = "SECONDS", defaultValue = "10",
+    @Option(names = "--stability-shift-after", paramLabel = "SECONDS", defaultValue = "" + Stability.SHIFT_AFTER_S,
             description = "how much later than planned a task may start without --stability-shift's charge (default: ${DEFAULT-VALUE})")
     double shiftAfter;
 
-    @Option(names = "--stability-horizon", paramLabel = "SECONDS", defaultValue = "60",
+    @Option(names = "--stability-horizon", paramLabel = "SECONDS", defaultValue = "" + Stability.HORIZON_S,
             description = "how far after a new plan's start the tasks kept start in the plan being flown (default: ${DEFAULT-VALUE})")
     double horizon;
 
