@@ -1,18 +1,18 @@
 package org.uavta.cli;
 
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import org.uavta.planning.Objective;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TravelModel;
 import org.uavta.planning.backends.BackendChoice;
 import org.uavta.planning.backends.Backends;
+import org.uavta.scenario.Json;
+import org.uavta.scenario.LoadResult;
 import picocli.CommandLine;
 import picocli.CommandLine.Option;
 
@@ -165,26 +165,26 @@ final class PlannerOptions {
         String cfgLpg = null;
         Path cfg = config != null ? config : (Files.isRegularFile(DEFAULT_CONFIG) ? DEFAULT_CONFIG : null);
         if (cfg != null) {
-            try {
-                JsonNode n = new ObjectMapper().readTree(cfg.toFile());
-                if (n == null || !n.isObject()) {
-                    throw new CommandLine.ParameterException(cmd, cfg + ": $: expected an object {\"optic\": PATH, \"lpg\": PATH}");
-                }
-                for (var it = n.fieldNames(); it.hasNext(); ) {
-                    String k = it.next();
-                    if (!k.equals("optic") && !k.equals("lpg")) {
-                        throw new CommandLine.ParameterException(cmd, cfg + ": $." + k + ": unknown field \"" + k + "\" (known: optic, lpg)");
-                    }
-                    JsonNode v = n.get(k);
-                    if (!v.isNull() && !v.isTextual()) {
-                        throw new CommandLine.ParameterException(cmd, cfg + ": $." + k + ": expected a path or null, got " + v);
-                    }
-                }
-                cfgOptic = n.path("optic").isTextual() ? n.get("optic").asText() : null;
-                cfgLpg = n.path("lpg").isTextual() ? n.get("lpg").asText() : null;
-            } catch (IOException e) {
-                throw new CommandLine.ParameterException(cmd, cfg + ": $: cannot read the configuration: " + e.getMessage());
+            LoadResult<JsonNode> read = Json.read(cfg);
+            if (read instanceof LoadResult.Rejected<JsonNode> rej) {
+                throw new CommandLine.ParameterException(cmd, rej.problems().get(0).toString());
             }
+            JsonNode n = ((LoadResult.Loaded<JsonNode>) read).value();
+            if (!n.isObject()) {
+                throw new CommandLine.ParameterException(cmd, cfg + ": $: expected an object {\"optic\": PATH, \"lpg\": PATH}");
+            }
+            for (var it = n.fieldNames(); it.hasNext(); ) {
+                String k = it.next();
+                if (!k.equals("optic") && !k.equals("lpg")) {
+                    throw new CommandLine.ParameterException(cmd, cfg + ": $." + k + ": unknown field \"" + k + "\" (known: optic, lpg)");
+                }
+                JsonNode v = n.get(k);
+                if (!v.isNull() && !v.isTextual()) {
+                    throw new CommandLine.ParameterException(cmd, cfg + ": $." + k + ": expected a path or null, got " + v);
+                }
+            }
+            cfgOptic = n.path("optic").isTextual() ? n.get("optic").asText() : null;
+            cfgLpg = n.path("lpg").isTextual() ? n.get("lpg").asText() : null;
         }
         Backends.Selection sel = Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(),
                 System.getenv()));

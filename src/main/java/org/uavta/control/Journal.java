@@ -15,10 +15,13 @@ import java.util.Objects;
 import java.util.function.LongSupplier;
 
 import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.JsonSerializer;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.ObjectReader;
 import com.fasterxml.jackson.databind.SerializerProvider;
 import com.fasterxml.jackson.databind.module.SimpleModule;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -52,6 +55,11 @@ public final class Journal implements AutoCloseable {
                     g.writeNumber(t.millis());
                 }
             }));
+
+    /** Reads entries strictly: a key twice or anything after an entry's object makes the line no entry. */
+    private static final ObjectReader ENTRY = JSON.reader()
+            .with(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
+            .with(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY, DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
     /** Default fsync period, ms: a crash loses at most the last second. */
     public static final long FSYNC_MILLIS = 1000;
@@ -274,7 +282,7 @@ public final class Journal implements AutoCloseable {
             JsonNode n;
             String why = null;
             try {
-                n = JSON.readTree(l);
+                n = ENTRY.readTree(l);
                 if (!n.isObject() || !n.path("type").isTextual() || !n.path("at").isIntegralNumber()) {
                     why = "expected an object with \"type\" and \"at\" (ms)";
                     n = null;

@@ -15,8 +15,14 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 
-/** The project's JSON mapper for input files, and reading a file into a tree or a problem. */
-final class Json {
+/**
+ * The project's strict JSON reading for every input: scenario and fleet files, console requests,
+ * journal lines, the planner configuration. A key given twice and anything after the value are
+ * errors (Jackson's defaults keep the last key and ignore what follows); an error names the
+ * input, the JSON path {@code $} and where the text breaks, without Jackson's own source
+ * description.
+ */
+public final class Json {
 
     static final ObjectMapper MAPPER = JsonMapper.builder()
             .enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
@@ -42,6 +48,34 @@ final class Json {
         return e.getOriginalMessage().replaceAll("\\[Source: [^;\\]]*; (line: \\d+, column: \\d+)\\]", "$1");
     }
 
+    /** "not valid JSON (line L, column C): what" for a parser's error. */
+    private static String notValid(JsonProcessingException e) {
+        JsonLocation loc = e.getLocation();
+        String where = loc == null ? "" : " (line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ")";
+        return "not valid JSON" + where + ": " + parserMessage(e);
+    }
+
+    /**
+     * The JSON of {@code text}, strictly (see the class); a rejection naming {@code source} and
+     * {@code $} otherwise, also for an empty text.
+     */
+    public static LoadResult<JsonNode> parse(String source, String text) {
+        try {
+            JsonNode n = MAPPER.readTree(text);
+            if (n == null || n.isMissingNode()) {
+                return new LoadResult.Rejected<>(List.of(new InputProblem(source, "$", "no JSON value (the text is empty)")));
+            }
+            return new LoadResult.Loaded<>(n);
+        } catch (JsonProcessingException e) {
+            return new LoadResult.Rejected<>(List.of(new InputProblem(source, "$", notValid(e))));
+        }
+    }
+
+    /** The JSON of a file, strictly; a rejection naming the file and {@code $} otherwise (no file, empty, unreadable). */
+    public static LoadResult<JsonNode> read(Path file) {
+        return readTree(file).map(LoadResult.Loaded::new, LoadResult.Rejected::new);
+    }
+
     static Tree readTree(Path file) {
         String name = file.toString();
         try {
@@ -54,9 +88,7 @@ final class Json {
         } catch (NoSuchFileException e) {
             return new Tree(null, List.of(new InputProblem(name, "$", "no such file")));
         } catch (JsonProcessingException e) {
-            JsonLocation loc = e.getLocation();
-            String where = loc == null ? "" : " (line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ")";
-            return new Tree(null, List.of(new InputProblem(name, "$", "not valid JSON" + where + ": " + parserMessage(e))));
+            return new Tree(null, List.of(new InputProblem(name, "$", notValid(e))));
         } catch (IOException e) {
             return new Tree(null, List.of(new InputProblem(name, "$", "cannot read the file: " + e.getMessage())));
         }

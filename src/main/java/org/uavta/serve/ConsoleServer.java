@@ -14,7 +14,6 @@ import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
@@ -31,6 +30,7 @@ import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
 import org.uavta.planning.PlanJson;
+import org.uavta.scenario.Json;
 import org.uavta.scenario.LoadResult;
 import org.uavta.scenario.ScenarioLoader;
 
@@ -204,6 +204,11 @@ public final class ConsoleServer implements AutoCloseable {
         BadRequest(String path, String message) {
             this(List.of(path + ": " + message));
         }
+
+        /** The problems of a rejected input, each as "path: message" (the source is the request). */
+        static BadRequest of(List<org.uavta.scenario.InputProblem> problems) {
+            return new BadRequest(problems.stream().map(x -> x.path() + ": " + x.message()).toList());
+        }
     }
 
     static final class Unauthorized extends RuntimeException {
@@ -243,16 +248,17 @@ public final class ConsoleServer implements AutoCloseable {
         }
     }
 
+    /** The request's body, a JSON object read strictly ({@link Json}: no key twice, nothing after it). */
     private static JsonNode body(Context ctx) {
-        try {
-            JsonNode n = JSON.readTree(ctx.body());
-            if (n == null || !n.isObject()) {
-                throw new BadRequest("$", "expected a JSON object");
-            }
-            return n;
-        } catch (JsonProcessingException e) {
-            throw new BadRequest("$", "not JSON: " + e.getOriginalMessage());
+        LoadResult<JsonNode> r = Json.parse("request", ctx.body());
+        if (r instanceof LoadResult.Rejected<JsonNode> rej) {
+            throw BadRequest.of(rej.problems());
         }
+        JsonNode n = ((LoadResult.Loaded<JsonNode>) r).value();
+        if (!n.isObject()) {
+            throw new BadRequest("$", "expected a JSON object");
+        }
+        return n;
     }
 
     /** An optional number in the query, finite and {@code ok}; a 400 naming it and its value otherwise. */
@@ -281,7 +287,7 @@ public final class ConsoleServer implements AutoCloseable {
             Set<String> ids = w.model().usedMissionIds();
             LoadResult<org.uavta.model.Mission> r = ScenarioLoader.mission("request", n, w.scenario(), ids);
             if (r instanceof LoadResult.Rejected<org.uavta.model.Mission> rej) {
-                throw new BadRequest(rej.problems().stream().map(x -> x.path() + ": " + x.message()).toList());
+                throw BadRequest.of(rej.problems());
             }
             org.uavta.model.Mission m = ((LoadResult.Loaded<org.uavta.model.Mission>) r).value();
             if (w.sim().now().isBefore(w.scenario().spawnAt())) {
@@ -307,7 +313,7 @@ public final class ConsoleServer implements AutoCloseable {
             LoadResult<NoFlyZone> r = ScenarioLoader.zone("request", n, w.scenario(),
                     w.model().zones().stream().map(NoFlyZone::id).collect(java.util.stream.Collectors.toSet()), w.sim().now());
             if (r instanceof LoadResult.Rejected<NoFlyZone> rej) {
-                throw new BadRequest(rej.problems().stream().map(x -> x.path() + ": " + x.message()).toList());
+                throw BadRequest.of(rej.problems());
             }
             NoFlyZone z = ((LoadResult.Loaded<NoFlyZone>) r).value();
             w.controller().addZone(z);

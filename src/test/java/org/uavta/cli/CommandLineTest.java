@@ -138,6 +138,26 @@ class CommandLineTest {
         assertThat(r.err()).contains("no plan: not installed: " + dir.resolve("optic-clp"));
     }
 
+
+    /** The planner configuration names OPTIC; a file that breaks it, gives a key twice or misses: exit 2 naming the file and $. */
+    @Test
+    void thePlannerConfigurationIsReadStrictly() throws Exception {
+        String tracking = TestScenarios.path("tracking").toString();
+        Path good = Files.writeString(dir.resolve("planners.json"), "{\"optic\": \"" + dir.resolve("optic-cfg") + "\", \"lpg\": null}");
+        Run named = run("plan", tracking, "--config", good.toString());
+        assertThat(named.out()).contains("OPTIC " + dir.resolve("optic-cfg") + " (from config");
+
+        Path twice = Files.writeString(dir.resolve("twice.json"), "{\"optic\": \"/a\", \"optic\": \"/b\"}");
+        Path after = Files.writeString(dir.resolve("after.json"), "{\"optic\": \"/a\"} {\"lpg\": \"/b\"}");
+        Path field = Files.writeString(dir.resolve("field.json"), "{\"opitc\": \"/a\"}");
+        for (Path p : List.of(twice, after, field, dir.resolve("none.json"))) {
+            Run r = run("plan", tracking, "--config", p.toString());
+            assertThat(r.code()).as(p.toString()).isEqualTo(2);
+            assertThat(r.err()).as(p.toString()).contains(p + ": $").doesNotContain("Exception").doesNotContain("Source");
+        }
+        assertThat(run("plan", tracking, "--config", twice.toString()).err()).contains("Duplicate field 'optic'");
+        assertThat(run("plan", tracking, "--config", field.toString()).err()).contains("$.opitc: unknown field");
+    }
     @Test
     void planAndPddlCommands() throws Exception {
         Run plan = run("plan", TestScenarios.path("tracking").toString(), "--planner", "native", "--iterations", "300");

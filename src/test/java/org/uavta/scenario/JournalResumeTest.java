@@ -52,6 +52,11 @@ class JournalResumeTest {
         assertThat(Journal.read(j).ofType("Resumed")).hasSize(1);
         Files.writeString(j, "{\"type\":\"VehicleRegistered\",\"at\":0}\nnot json\n{\"type\":\"VehicleRegistered\",\"at\":0}\n");
         assertThatThrownBy(() -> Journal.read(j)).isInstanceOf(IllegalArgumentException.class).hasMessageStartingWith(j + ":2: not a journal entry");
+        // read strictly: a key twice, or a second object on the line, is no entry
+        Files.writeString(j, "{\"type\":\"VehicleRegistered\",\"at\":0,\"at\":900}\n{\"type\":\"VehicleRegistered\",\"at\":0}\n");
+        assertThatThrownBy(() -> Journal.read(j)).hasMessageStartingWith(j + ":1: not a journal entry").hasMessageContaining("Duplicate field 'at'");
+        Files.writeString(j, "{\"type\":\"VehicleRegistered\",\"at\":0} {\"type\":\"Ended\",\"at\":5}\n{\"type\":\"VehicleRegistered\",\"at\":0}\n");
+        assertThatThrownBy(() -> Journal.read(j)).hasMessageStartingWith(j + ":1: not a journal entry").hasMessageContaining("Trailing token");
     }
 
     @Test

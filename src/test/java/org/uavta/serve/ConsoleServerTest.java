@@ -82,6 +82,19 @@ class ConsoleServerTest {
         assertThat(JSON.readTree(bad.body()).path("errors").get(0).asText()).isEqualTo("$.rez: value -1 out of range: must be > 0");
         assertThat(send("POST", "/api/missions", "not json").statusCode()).isEqualTo(400);
         assertThat(send("POST", "/api/missions", "[1, 2]").statusCode()).isEqualTo(400);
+        // read strictly, as a scenario file is: a key twice, or anything after the object, is no mission
+        HttpResponse<String> twice = send("POST", "/api/missions",
+                "{\"id\": \"D1\", \"id\": \"D2\", \"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}");
+        assertThat(twice.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(twice.body()).path("errors").get(0).asText()).startsWith("$: not valid JSON (line 1, column ")
+                .contains("Duplicate field 'id'");
+        HttpResponse<String> after = send("POST", "/api/missions",
+                "{\"id\": \"D3\", \"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2} {\"id\": \"D4\"}");
+        assertThat(after.statusCode()).isEqualTo(400);
+        assertThat(after.body()).contains("$: not valid JSON").contains("Trailing token");
+        HttpResponse<String> open = send("POST", "/api/missions", "{\"id\": [1, 2");
+        assertThat(JSON.readTree(open.body()).path("errors").get(0).asText()).startsWith("$: not valid JSON").doesNotContain("Source");
+        assertThat(send("GET", "/api/missions", null).body()).doesNotContain("\"D1\"").doesNotContain("\"D2\"").doesNotContain("\"D3\"");
         assertThat(send("POST", "/api/missions?priority=-3", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
                 .statusCode()).isEqualTo(400);
         HttpResponse<String> st = send("POST", "/api/missions?stability=-1", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}");
@@ -167,6 +180,8 @@ class ConsoleServerTest {
         HttpResponse<String> bad = send("PUT", "/api/settings", "{\"tRep\": -1, \"speed\": 3}");
         assertThat(bad.statusCode()).isEqualTo(400);
         assertThat(bad.body()).contains("$.speed: unknown field").contains("$.tRep: value -1 out of range");
+        assertThat(send("PUT", "/api/settings", "{\"tRep\": 5, \"tRep\": 500}").statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(send("GET", "/api/settings", null).body()).path("tRep").asDouble()).isEqualTo(10);
         send("PUT", "/api/settings", "{\"tRep\": 15}");
     }
 
