@@ -16,8 +16,9 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 
 /**
- * The project's strict JSON reading for every input: scenario and fleet files, console requests,
- * journal lines, the planner configuration. A key given twice and anything after the value are
+ * The project's strict JSON reading of its inputs: scenario and fleet files, console requests,
+ * the planner configuration (the journal reads its lines with the same features,
+ * {@code control.Journal}, below this package). A key given twice and anything after the value are
  * errors (Jackson's defaults keep the last key and ignore what follows); an error names the
  * input, the JSON path {@code $} and where the text breaks, without Jackson's own source
  * description.
