@@ -17,8 +17,8 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
 
 /**
  * The project's strict JSON reading of its inputs: scenario and fleet files, console requests,
- * the planner configuration (the journal reads its lines with the same features,
- * {@code control.Journal}, below this package). A key given twice and anything after the value are
+ * the planner configuration ({@code control.Journal} and {@code planning.PlanJson}, below this
+ * package, read journal lines and plans with the same features). A key given twice and anything after the value are
  * errors (Jackson's defaults keep the last key and ignore what follows); an error names the
  * input, the JSON path {@code $} and where the text breaks, without Jackson's own source
  * description.

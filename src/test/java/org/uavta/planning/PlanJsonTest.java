@@ -25,5 +25,9 @@ class PlanJsonTest {
         assertThatThrownBy(() -> PlanJson.read("{\"offsetMs\": 0, \"routes\": {\"U\": [{\"type\": \"fly\", \"start\": 0, \"duration\": 1}]}}"))
                 .hasMessage("$.routes.U[0].type: unknown element type \"fly\" (known: task, move, wait)");
         assertThatThrownBy(() -> PlanJson.read("{\"routes\": {}}")).hasMessage("$.offsetMs: missing field \"offsetMs\"");
+        assertThatThrownBy(() -> PlanJson.read("{\"offsetMs\": 0, \"offsetMs\": 5, \"routes\": {}}"))
+                .hasMessageStartingWith("$: not valid JSON (line 1, column ").hasMessageContaining("Duplicate field 'offsetMs'");
+        assertThatThrownBy(() -> PlanJson.read("{\"offsetMs\": 0, \"routes\": {}} []"))
+                .hasMessageStartingWith("$: not valid JSON (line 1, column ").hasMessageContaining("Trailing token");
     }
 }
