@@ -138,7 +138,6 @@ class CommandLineTest {
         assertThat(r.err()).contains("no plan: not installed: " + dir.resolve("optic-clp"));
     }
 
-
     /** The planner configuration names OPTIC; a file that breaks it, gives a key twice or misses: exit 2 naming the file and $. */
     @Test
     void thePlannerConfigurationIsReadStrictly() throws Exception {
@@ -158,6 +157,7 @@ class CommandLineTest {
         assertThat(run("plan", tracking, "--config", twice.toString()).err()).contains("Duplicate field 'optic'");
         assertThat(run("plan", tracking, "--config", field.toString()).err()).contains("$.opitc: unknown field");
     }
+
     @Test
     void planAndPddlCommands() throws Exception {
         Run plan = run("plan", TestScenarios.path("tracking").toString(), "--planner", "native", "--iterations", "300");
