@@ -15,13 +15,10 @@ import java.util.Objects;
 import java.util.function.LongSupplier;
 
 import com.fasterxml.jackson.core.JsonGenerator;
-import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.JsonSerializer;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.ObjectReader;
 import com.fasterxml.jackson.databind.SerializerProvider;
 import com.fasterxml.jackson.databind.module.SimpleModule;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -29,6 +26,7 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanJson;
+import org.uavta.planning.StrictJson;
 
 /**
  * The operation journal: an append-only file of JSON lines, one per thing that happened, in
@@ -55,11 +53,6 @@ public final class Journal implements AutoCloseable {
                     g.writeNumber(t.millis());
                 }
             }));
-
-    /** Reads entries strictly: a key twice or anything after an entry's object makes the line no entry. */
-    private static final ObjectReader ENTRY = JSON.reader()
-            .with(JsonParser.Feature.STRICT_DUPLICATE_DETECTION)
-            .with(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY, DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
     /** Default fsync period, ms: a crash loses at most the last second. */
     public static final long FSYNC_MILLIS = 1000;
@@ -282,7 +275,7 @@ public final class Journal implements AutoCloseable {
             JsonNode n;
             String why = null;
             try {
-                n = ENTRY.readTree(l);
+                n = StrictJson.READER.readTree(l);
                 if (!n.isObject() || !n.path("type").isTextual() || !n.path("at").isIntegralNumber()) {
                     why = "expected an object with \"type\" and \"at\" (ms)";
                     n = null;

@@ -61,7 +61,7 @@ public final class UavTypeCatalog {
             if (in == null) {
                 throw new IllegalStateException("the bundled UAV catalogue " + BUNDLED + " is missing from the class path");
             }
-            LoadResult<UavTypeCatalog> r = read("classpath:" + BUNDLED, Json.MAPPER.readTree(in));
+            LoadResult<UavTypeCatalog> r = read("classpath:" + BUNDLED, org.uavta.planning.StrictJson.READER.readTree(in));
             if (r instanceof LoadResult.Loaded<UavTypeCatalog> l) {
                 return l.value();
             }

@@ -30,7 +30,7 @@ class ScenarioLoaderProperties {
                                                      @ForAll @IntRange(min = 0, max = 8) int junk,
                                                      @ForAll boolean delete) throws Exception {
         String[] names = {"mapping", "tracking", "search", "patrol", "measurement", "replan"};
-        JsonNode tree = Json.MAPPER.readTree(TestScenarios.path(names[scenario]).toFile());
+        JsonNode tree = org.uavta.planning.StrictJson.READER.readTree(java.nio.file.Files.readAllBytes(TestScenarios.path(names[scenario])));
         int[] counter = {where % count(tree)};
         corrupt(tree, counter, JUNK[junk], delete);
         LoadResult<Scenario> r = ScenarioLoader.read("f.json", tree, TestScenarios.path("mapping").getParent());
