@@ -34,12 +34,12 @@ final class StabilityOptions {
 
     /** Whether the values are usable; prints which one is not. */
     boolean valid(PrintWriter err) {
-        return seconds("--stability", weight, 1e6, " s per task", err) && seconds("--stability-shift", shiftWeight, 1e6, " s per task", err)
-                && seconds("--stability-shift-after", shiftAfter, 1e7, " s", err) && seconds("--stability-horizon", horizon, 1e7, " s", err)
-                && seconds("--stability-price", pricePercent, 100, " %", err);
+        return inRange("--stability", weight, 1e6, " s per task", err) && inRange("--stability-shift", shiftWeight, 1e6, " s per task", err)
+                && inRange("--stability-shift-after", shiftAfter, 1e7, " s", err) && inRange("--stability-horizon", horizon, 1e7, " s", err)
+                && inRange("--stability-price", pricePercent, 100, " %", err);
     }
 
-    private static boolean seconds(String flag, double v, double max, String unit, PrintWriter err) {
+    private static boolean inRange(String flag, double v, double max, String unit, PrintWriter err) {
         if (v >= 0 && v <= max) {
             return true;
         }

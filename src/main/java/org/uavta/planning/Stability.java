@@ -7,8 +7,9 @@ package org.uavta.planning;
  * {@code moveWeight} s for each one it gives another vehicle and {@code shiftWeight} s for
  * each one it starts more than {@code shiftAfterSeconds} later than that plan did; after the
  * search it gives tasks back to their vehicles for at most {@code price} of the objective
- * (see {@link PlanningProblem#stability()}). Plans are still compared and reported by the
- * objective alone. An earlier start is not charged: it is never worse for the operator, and
+ * (see {@link PlanningProblem#stability()}). Plans are reported by the objective alone; the
+ * planner's choice between a replanning's two plans adds the charge each search minimised
+ * ({@link Plan#stabilityCharge}). An earlier start is not charged: it is never worse for the operator, and
  * every task starts as early as its route allows.
  *
  * @param moveWeight        s of the objective per kept task given another vehicle (0: none)
