@@ -138,6 +138,19 @@ class CommandLineTest {
         assertThat(r.err()).contains("no plan: not installed: " + dir.resolve("optic-clp"));
     }
 
+    /** The embedded planner starts from the plan being flown unless told not to; no other backend can. */
+    @Test
+    void warmStartIsTheEmbeddedPlannersDefault() {
+        String tracking = TestScenarios.path("tracking").toString();
+        assertThat(run("plan", tracking, "--planner", "native", "--iterations", "50").out())
+                .contains("planner: native: the embedded planner, warm start");
+        Run cold = run("plan", tracking, "--planner", "native", "--iterations", "50", "--no-warm-start");
+        assertThat(cold.out()).contains("planner: native: the embedded planner").doesNotContain("warm start");
+        Run other = run("plan", tracking, "--planner", "optic", "--optic", dir.resolve("optic-clp").toString(), "--warm-start");
+        assertThat(other.code()).isEqualTo(2);
+        assertThat(other.err()).contains("--warm-start: only the embedded planner starts from the plan being flown");
+    }
+
     /** The planner configuration names OPTIC; a file that breaks it, gives a key twice or misses: exit 2 naming the file and $. */
     @Test
     void thePlannerConfigurationIsReadStrictly() throws Exception {

@@ -66,6 +66,12 @@ class ProblemFactoryTest {
         // endurance 1000 s, 35 s ahead of now (0 s)
         assertThat(vn.enduranceEnd()).isCloseTo(965.0, within(1e-9));
         assertThat(pair.interrupting().timeline().offset()).isEqualTo(AbsoluteTime.ofSeconds(35));
+        // the warm start: both problems carry the plan being flown, per vehicle in its order (a planner
+        // skips what is no longer in the problem, here the done v1); without a plan, none
+        assertThat(pair.interrupting().initialRoutes()).containsExactly(Map.entry("V", List.of("ME.v1", "ME.v2", "ME.v3")));
+        assertThat(pair.nonInterrupting().initialRoutes()).isEqualTo(pair.interrupting().initialRoutes());
+        assertThat(ProblemFactory.build(m, Optional.empty(), AbsoluteTime.ofSeconds(35), Objective.THESIS, TravelModel.STRAIGHT_LINE, "t")
+                .interrupting().initialRoutes()).isEmpty();
     }
 
     @Test

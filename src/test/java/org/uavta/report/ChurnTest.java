@@ -2,10 +2,14 @@ package org.uavta.report;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
@@ -17,6 +21,9 @@ import org.uavta.testkit.ScenarioRuns;
 
 /** Churn between consecutive plans, worked out by hand, and in a run's summary. */
 class ChurnTest {
+
+    @TempDir
+    Path dir;
 
     private static PlanElement.TaskStep visit(String id, double start) {
         return new PlanElement.TaskStep(id, Point.of(0, 0), Point.of(0, 0), start, 5);
@@ -35,12 +42,24 @@ class ChurnTest {
         assertThat(Churn.between(a, c)).isEqualTo(new Churn(1, 0, 1));
     }
 
+    /** ... and summary.json says it per replanning, as the summary does. */
     @Test
-    void everyAppliedReplanningOfARunSaysHowMuchItChanged() {
+    void everyAppliedReplanningOfARunSaysHowMuchItChanged() throws Exception {
         RunResult r = ScenarioRuns.of(TestScenarios.path("operation-16")).seed(1).iterations(300).run();
-        List<RunSummary.ReplanningLine> applied = r.summary().replannings().stream().filter(RunSummary.ReplanningLine::applied).toList();
+        RunSummary summary = r.summary();
+        List<RunSummary.ReplanningLine> applied = summary.replannings().stream().filter(RunSummary.ReplanningLine::applied).toList();
         assertThat(applied.get(0).churn()).isEqualTo(Churn.NONE);
         assertThat(applied.subList(1, applied.size())).anySatisfy(l -> assertThat(l.churn().common()).isPositive())
                 .allSatisfy(l -> assertThat(l.churn().moved() + l.churn().shifted()).isLessThanOrEqualTo(l.churn().common()));
+
+        ReportWriter.write(dir, r.scenario(), r.record(), summary);
+        JsonNode written = new ObjectMapper().readTree(dir.resolve("summary.json").toFile()).get("replannings");
+        assertThat(written).hasSize(summary.replannings().size());
+        for (int i = 0; i < written.size(); i++) {
+            Churn c = summary.replannings().get(i).churn();
+            JsonNode n = written.get(i).get("churn");
+            assertThat(new Churn(n.get("common").asInt(), n.get("moved").asInt(), n.get("shifted").asInt())).as("replanning %d", i)
+                    .isEqualTo(c);
+        }
     }
 }
