@@ -48,6 +48,9 @@ final class PddlCommand extends ScenarioCommand {
         } catch (IOException e) {
             err.println(out + ": cannot write: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
+        } catch (org.uavta.planning.pddl.PddlTooLargeException e) {
+            err.println(scenarioFile + ": " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
         }
     }
 }

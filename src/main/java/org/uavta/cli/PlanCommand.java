@@ -47,6 +47,15 @@ final class PlanCommand extends ScenarioCommand {
         PlannerOptions o = options.options;
         Backends.Selection sel = o.backend(spec.commandLine());
         ProblemPair pair = ScenarioModels.firstPlanning(s.get(), tRep.seconds, o.objective(), o.travel, s.get().name() + "-1");
+        if (pddl) {
+            // before planning: a problem too large for PDDL gets no PDDL plan lines
+            try {
+                ProblemBuilder.build(pair.interrupting());
+            } catch (org.uavta.planning.pddl.PddlTooLargeException e) {
+                err.println("--pddl: " + scenarioFile + ": " + e.getMessage());
+                return Main.EXIT_BAD_INPUT;
+            }
+        }
         try (Planner planner = new Planner(sel.backend())) {
             Planner.Result r = planner.plan(1, pair, o.limits());
             if (json) {

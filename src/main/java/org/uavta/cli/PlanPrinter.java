@@ -61,6 +61,9 @@ final class PlanPrinter {
         if (o instanceof PlanningOutcome.NotInstalled n) {
             return "not installed: " + n.pathTried();
         }
+        if (o instanceof PlanningOutcome.Refused f) {
+            return "refused: " + f.reason();
+        }
         PlanningOutcome.UnreadableOutput u = (PlanningOutcome.UnreadableOutput) o;
         return "unreadable output: " + u.why() + ": " + u.line();
     }

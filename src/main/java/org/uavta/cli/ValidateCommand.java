@@ -73,7 +73,13 @@ final class ValidateCommand extends ScenarioCommand {
         // the same problem as `uavta pddl` writes, so that the plan's names are the files' names
         ProblemPair pair = firstPlanningForPddl(s.get(), tRep, travel);
         PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
-        PddlProblem pddl = ProblemBuilder.build(p);
+        PddlProblem pddl;
+        try {
+            pddl = ProblemBuilder.build(p);
+        } catch (org.uavta.planning.pddl.PddlTooLargeException e) {
+            err.println(scenarioFile + ": " + e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
 
         OpticTranscript transcript = OpticTranscript.parse(lines);
         Extracted plan = extract(transcript, OpticBackend.whole(pddl), lines);

@@ -9,7 +9,8 @@ import java.util.Objects;
  * is one of these records.
  */
 public sealed interface PlanningOutcome permits PlanningOutcome.Solved, PlanningOutcome.Unsolvable,
-        PlanningOutcome.TimedOut, PlanningOutcome.Crashed, PlanningOutcome.NotInstalled, PlanningOutcome.UnreadableOutput {
+        PlanningOutcome.TimedOut, PlanningOutcome.Crashed, PlanningOutcome.NotInstalled, PlanningOutcome.UnreadableOutput,
+        PlanningOutcome.Refused {
 
     /** Which backend ran, e.g. {@code native}, {@code optic}. */
     String backend();
@@ -68,5 +69,9 @@ public sealed interface PlanningOutcome permits PlanningOutcome.Solved, Planning
 
     /** The planner wrote something that cannot be read as its output. */
     record UnreadableOutput(String backend, Duration elapsed, String line, String why) implements PlanningOutcome {
+    }
+
+    /** The backend cannot take this problem, e.g. one too large for its input format; nothing was run. */
+    record Refused(String backend, Duration elapsed, String reason) implements PlanningOutcome {
     }
 }

@@ -138,6 +138,30 @@ class CommandLineTest {
         assertThat(r.err()).contains("no plan: not installed: " + dir.resolve("optic-clp"));
     }
 
+    /** A scenario too large for PDDL (3 UAVs, 1 886 points: 10.7 million distances): exit 2 naming it, nothing written. */
+    @Test
+    void aScenarioTooLargeForPddlExitsTwoWithoutWritingOrRunningOutOfMemory() throws Exception {
+        Path big = Files.writeString(dir.resolve("big.json"), """
+                {"name": "big", "spawnAt": 5000, "endAt": 600000,
+                 "fleet": [{"id": "U1", "type": "fast", "position": [0, 0]}, {"id": "U2", "type": "normal", "position": [0, 50]},
+                           {"id": "U3", "type": "normal", "position": [0, 100]}],
+                 "events": [{"at": 6000, "add": {"id": "ME", "type": "measurement", "area": [-400, -650, 400, 250],
+                             "spacing": 20, "height": 100, "duration": 8}}]}
+                """);
+        Path out = dir.resolve("pddl-out");
+        Run pddl = run("pddl", big.toString(), "--out", out.toString());
+        assertThat(pddl.code()).isEqualTo(2);
+        assertThat(pddl.err()).contains(big + ": the PDDL problem of ").contains("would hold 10,").contains("3 vehicles x ");
+        assertThat(out).doesNotExist();
+        Path plan = Files.writeString(dir.resolve("plan.txt"), "0.000: (move uav_1 s-uav_1 l3)  [31.904]\n");
+        Run validate = run("validate", big.toString(), plan.toString());
+        assertThat(validate.code()).isEqualTo(2);
+        assertThat(validate.err()).contains(big + ": the PDDL problem of ");
+        Run planPddl = run("plan", big.toString(), "--pddl", "--iterations", "10");
+        assertThat(planPddl.code()).isEqualTo(2);
+        assertThat(planPddl.err()).contains("--pddl: " + big + ": the PDDL problem of ");
+    }
+
     /** The embedded planner starts from the plan being flown unless told not to; no other backend can. */
     @Test
     void warmStartIsTheEmbeddedPlannersDefault() {

@@ -72,7 +72,12 @@ public abstract class PddlBackend implements PlanningBackend {
     @Override
     public PlanningOutcome solve(PlanningProblem problem, SolveLimits limits) {
         long t0 = clock.getAsLong();
-        PddlProblem pddl = ProblemBuilder.build(problem);
+        PddlProblem pddl;
+        try {
+            pddl = ProblemBuilder.build(problem);
+        } catch (PddlTooLargeException e) {
+            return new PlanningOutcome.Refused(name(), Duration.ofNanos(clock.getAsLong() - t0), e.getMessage());
+        }
         if (pddl.source().tasks().size() == pddl.left().size()) {
             Plan empty = new Plan(problem.timeline(), java.util.Map.of(), pddl.left());
             return new PlanningOutcome.Solved(name(), Duration.ZERO, empty, 0.0, true, Duration.ZERO, Duration.ZERO, 1);
@@ -111,12 +116,17 @@ public abstract class PddlBackend implements PlanningBackend {
         }
     }
 
-    /** Writes the domain and the problem for a user to run by hand; returns the problem file. */
+    /**
+     * Writes the domain and the problem for a user to run by hand; returns the problem file.
+     *
+     * @throws PddlTooLargeException before writing anything, for a problem too large for PDDL
+     */
     public static Path writeFiles(PlanningProblem problem, Path dir, String problemFileName) throws IOException {
+        String text = ProblemBuilder.build(problem).text();
         Files.createDirectories(dir);
         Files.writeString(dir.resolve("domain.pddl"), domain());
         Path p = dir.resolve(problemFileName);
-        Files.writeString(p, ProblemBuilder.build(problem).text());
+        Files.writeString(p, text);
         return p;
     }
 

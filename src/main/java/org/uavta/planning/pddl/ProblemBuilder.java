@@ -51,10 +51,22 @@ public final class ProblemBuilder {
     /** Points closer than this, in metres, are the same location. */
     public static final double SAME_PLACE = 1e-3;
 
+    /**
+     * The most {@code (distance v a b)} facts a problem is written with (one per vehicle and
+     * ordered pair of locations, about 50 bytes each: 100 MB of text). Beyond it the text would
+     * outgrow the memory (gen-1000-50: 50 vehicles and 1 443 locations make 104 million) and
+     * no PDDL planner could ground it; {@link #build} refuses it.
+     */
+    public static final long MAX_DISTANCE_FACTS = 2_000_000;
+
     private ProblemBuilder() {
     }
 
-    /** The PDDL problem of {@code p}. */
+    /**
+     * The PDDL problem of {@code p}.
+     *
+     * @throws PddlTooLargeException if it would hold more than {@link #MAX_DISTANCE_FACTS} distances
+     */
     public static PddlProblem build(PlanningProblem p) {
         PddlNames names = new PddlNames();
         Map<String, Point> locations = new LinkedHashMap<>();
@@ -107,6 +119,12 @@ public final class ProblemBuilder {
         for (ProblemVehicle v : p.vehicles()) {
             double h = turns && v.turnRadius() > 0 ? v.startHeading() : Double.NaN;
             vehicleLoc.put(v.id(), locs.find(v.start(), h).orElseGet(() -> locs.add(v.start(), h, "s-" + v.id())));
+        }
+        long distances = (long) p.vehicles().size() * distinct.size() * Math.max(0, distinct.size() - 1);
+        if (distances > MAX_DISTANCE_FACTS) {
+            throw new PddlTooLargeException(String.format(Locale.ROOT, "the PDDL problem of %s would hold %,d distances (%d vehicles x %d"
+                    + " locations x %d), more than the %,d a PDDL planner is given (ProblemBuilder.MAX_DISTANCE_FACTS)", p.name(), distances,
+                    p.vehicles().size(), distinct.size(), distinct.size() - 1, MAX_DISTANCE_FACTS));
         }
 
         StringBuilder sb = new StringBuilder();

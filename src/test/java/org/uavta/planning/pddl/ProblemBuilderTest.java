@@ -1,6 +1,7 @@
 package org.uavta.planning.pddl;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.Optional;
 import java.util.regex.Matcher;
@@ -9,7 +10,9 @@ import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
+import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.SolveLimits;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.TestProblems;
@@ -144,5 +147,19 @@ class ProblemBuilderTest {
         assertThat(n.name("task", "M1-s1-p1")).isEqualTo("m1-s1-p1_2");
         assertThat(n.name("task", "1st mission")).isEqualTo("x1st-mission");
         assertThat(n.id("task", "M1-S1-P1_2")).contains("M1-s1-p1");
+    }
+
+    /** A problem whose distances alone would outgrow memory is refused before any text is built, and a backend says why. */
+    @Test
+    void aProblemTooLargeForPddlIsRefusedNotBuilt() {
+        PlanningProblem big = org.uavta.bench.InstanceGenerator.generate("gen-1000-50", 1000, 50, 1000);
+        assertThatThrownBy(() -> ProblemBuilder.build(big)).isInstanceOf(PddlTooLargeException.class)
+                .hasMessageStartingWith("the PDDL problem of gen-1000-50 would hold ").hasMessageContaining("50 vehicles x ")
+                .hasMessageContaining("ProblemBuilder.MAX_DISTANCE_FACTS");
+        // no binary is needed to know: the backend refuses it, it does not crash or run out of memory
+        PlanningOutcome o = new LpgBackend(Optional.empty()).solve(big, SolveLimits.wallClock(java.time.Duration.ofSeconds(1)));
+        assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Refused.class, r -> assertThat(r.reason()).contains("gen-1000-50"));
+        // a small one is written as before
+        assertThat(ProblemBuilder.build(org.uavta.bench.InstanceGenerator.generate("g", 30, 3, 30)).text()).contains("(distance ");
     }
 }
