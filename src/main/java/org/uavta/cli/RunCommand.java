@@ -65,6 +65,21 @@ final class RunCommand extends ScenarioCommand {
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        // every option first: a refused command writes nothing (no report folder, no journal)
+        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
+            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (speed != 1 && !realtime) {
+            err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
+            return Main.EXIT_BAD_INPUT;
+        }
+        double commitSeconds = commit.seconds(err);
+        if (Double.isNaN(commitSeconds) || !stability.valid(err)) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        PlannerOptions po = options.options;
+        Backends.Selection sel = po.backend(spec.commandLine());
         Optional<JournalArgs.Start> start = journaling.start(this, tRep, o, err);
         if (start.isEmpty()) {
             return Main.EXIT_BAD_INPUT;
@@ -85,20 +100,6 @@ final class RunCommand extends ScenarioCommand {
                 return Main.EXIT_BAD_INPUT;
             }
         }
-        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
-            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (speed != 1 && !realtime) {
-            err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
-            return Main.EXIT_BAD_INPUT;
-        }
-        double commitSeconds = commit.seconds(err);
-        if (Double.isNaN(commitSeconds) || !stability.valid(err)) {
-            return Main.EXIT_BAD_INPUT;
-        }
-        PlannerOptions po = options.options;
-        Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
         ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
                 !realtime, 40, 30, po.seed).withCommitment(commitSeconds)

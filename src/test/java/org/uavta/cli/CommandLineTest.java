@@ -277,7 +277,7 @@ class CommandLineTest {
     }
 
     @Test
-    void runAndServeRefuseABadStabilityBeforeTheyStart() {
+    void runAndServeRefuseABadStabilityBeforeTheyStart() throws Exception {
         String patrol = TestScenarios.path("patrol").toString();
         for (String command : List.of("run", "serve")) {
             Run price = run(command, patrol, "--stability-price", "120");
@@ -288,6 +288,15 @@ class CommandLineTest {
             Run weight = run(command, patrol, "--stability", "-1");
             assertThat(weight.code()).as(command).isEqualTo(Main.EXIT_BAD_INPUT);
             assertThat(weight.err()).as(command).startsWith("--stability: value -1.0 out of range");
+        }
+        // a refused run leaves no report folder behind, whichever option it refuses
+        Path reports = dir.resolve("refused");
+        Path badConfig = Files.writeString(dir.resolve("bad-planners.json"), "{\"optic\": 3}");
+        for (List<String> bad : List.of(List.of("--stability", "-1"), List.of("--speed", "3"), List.of("--config", badConfig.toString()))) {
+            List<String> args = new java.util.ArrayList<>(List.of("run", patrol, "--out", reports.toString()));
+            args.addAll(bad);
+            assertThat(run(args.toArray(String[]::new)).code()).as(bad.toString()).isEqualTo(Main.EXIT_BAD_INPUT);
+            assertThat(reports).as(bad.toString()).doesNotExist();
         }
     }
 
