@@ -63,10 +63,13 @@ final class PlanCommand extends ScenarioCommand {
             } else if (pddl) {
                 r.plan().ifPresent(p -> {
                     Variant v = r.chosen().orElseThrow();
+                    PddlPlanWriter.Written w = PddlPlanWriter.written(ProblemBuilder.build(r.chosenProblem().orElseThrow()), p);
                     out.println("; " + s.get().name() + ": plan of " + (v == Variant.INTERRUPTING ? "problem-interrupting.pddl"
                             : "problem-non-interrupting.pddl") + " (uavta pddl), by " + sel.backend().name()
-                            + String.format(java.util.Locale.ROOT, ", metric %.3f", p.thesisMetric()));
-                    PddlPlanWriter.write(ProblemBuilder.build(r.chosenProblem().orElseThrow()), p).forEach(out::println);
+                            + String.format(java.util.Locale.ROOT, ", metric %.3f (%.3f as planned; each action of a vehicle"
+                            + " starts %.3f s after the one before, as PDDL 2.1 needs)", w.metric(), p.thesisMetric(),
+                            org.uavta.planning.pddl.PddlValidator.EPSILON));
+                    w.lines().forEach(out::println);
                 });
             } else {
                 out.println("planner: " + sel.how());

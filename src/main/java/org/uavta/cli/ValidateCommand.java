@@ -18,10 +18,13 @@ import org.uavta.planning.Violation;
 import org.uavta.planning.pddl.LpgBackend;
 import org.uavta.planning.pddl.OpticBackend;
 import org.uavta.planning.pddl.OpticTranscript;
+import org.uavta.planning.pddl.PddlBackend;
 import org.uavta.planning.pddl.PddlPlanReader;
+import org.uavta.planning.pddl.PddlValidator;
 import org.uavta.planning.pddl.PddlProblem;
 import org.uavta.planning.pddl.ProblemBuilder;
 import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -71,18 +74,15 @@ final class ValidateCommand extends ScenarioCommand {
             return Main.EXIT_BAD_INPUT;
         }
         // the same problem as `uavta pddl` writes, so that the plan's names are the files' names
-        ProblemPair pair = firstPlanningForPddl(s.get(), tRep, travel);
-        PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
-        PddlProblem pddl;
+        Checked c;
         try {
-            pddl = ProblemBuilder.build(p);
+            c = check(s.get(), travel.travel);
         } catch (org.uavta.planning.pddl.PddlTooLargeException e) {
             err.println(scenarioFile + ": " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         }
-
         OpticTranscript transcript = OpticTranscript.parse(lines);
-        Extracted plan = extract(transcript, OpticBackend.whole(pddl), lines);
+        Extracted plan = extract(transcript, OpticBackend.whole(c.pddl()), lines);
         if (plan.actions().isEmpty()) {
             String why = transcript.criticalError().map(l -> "OPTIC stopped on an error: " + l.trim())
                     .or(() -> transcript.unsolvable().map(l -> "OPTIC found no plan: " + l.trim()))
@@ -91,21 +91,43 @@ final class ValidateCommand extends ScenarioCommand {
             err.println(planFile + ": no plan in it: " + why);
             return Main.EXIT_BAD_INPUT;
         }
-        PddlPlanReader.Reading r = PddlPlanReader.read(pddl, plan.actions());
-        if (r instanceof PddlPlanReader.Unreadable u) {
+        c = c.read(plan.actions());
+        if (c.unreadable().isPresent() || c.movesMismeasured()) {
+            // a plan of the problem written under the other travel model reads, or fits, only under that one
+            org.uavta.planning.TravelModel other = travel.travel.turnAware() ? org.uavta.planning.TravelModel.STRAIGHT_LINE
+                    : org.uavta.planning.TravelModel.TURN_AWARE;
+            Optional<Checked> alt = Optional.empty();
+            try {
+                alt = Optional.of(check(s.get(), other).read(plan.actions()));
+            } catch (org.uavta.planning.pddl.PddlTooLargeException ignored) {
+                // no other reading to offer
+            }
+            if (alt.isPresent() && alt.get().unreadable().isEmpty() && !alt.get().movesMismeasured()) {
+                err.println(planFile + ": the moves' durations fit " + other + " travel, not " + travel.travel
+                        + ": pass --travel " + other + " (the plan is of the problem `uavta pddl --travel " + other + "` writes)");
+                return Main.EXIT_BAD_INPUT;
+            }
+        }
+        if (c.unreadable().isPresent()) {
+            PddlPlanReader.Unreadable u = c.unreadable().get();
             int at = lineNumber(lines, u.line());
             err.println(planFile + (at > 0 ? ":" + at : "") + ": cannot read '" + u.line().trim() + "': " + u.why()
                     + " (is it a plan of the problem `uavta pddl " + scenarioFile + "` writes?)");
             return Main.EXIT_BAD_INPUT;
         }
-        Plan read = ((PddlPlanReader.Read) r).plan();
-        List<Violation> violations = PlanValidator.validate(p, read);
-        out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles)%n", planFile, plan.what(),
-                problem, s.get().name(), p.tasks().size(), p.vehicles().size());
+        PlanningProblem p = c.pddl().source();
+        Plan read = c.plan().orElseThrow();
+        List<Violation> violations = c.violations();
+        out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles, %s travel)%n", planFile, plan.what(),
+                problem, s.get().name(), p.tasks().size(), p.vehicles().size(), travel.travel);
         long planned = p.tasks().stream().filter(t -> read.vehicleOf(t.id()).isPresent()).count();
         out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
                 p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
-        if (violations.isEmpty()) {
+        // VAL's reading of the same texts: the domain, the problem as written, the action lines
+        PddlValidator.Verdict val = PddlValidator.validate(PddlBackend.domain(), c.pddl().text(), plan.actions(), PddlValidator.EPSILON);
+        out.println("PDDL semantics (VAL's rules, epsilon " + PddlValidator.EPSILON + " s): " + (val.valid()
+                ? String.format(Locale.ROOT, "valid, final value %.3f", val.finalValue().getAsDouble()) : val.reason()));
+        if (violations.isEmpty() && val.valid()) {
             out.println("valid");
             out.flush();
             return 0;
@@ -113,9 +135,38 @@ final class ValidateCommand extends ScenarioCommand {
         for (Violation v : violations) {
             out.println("  " + v);
         }
-        out.printf(Locale.ROOT, "invalid: %d violation(s)%n", violations.size());
+        out.printf(Locale.ROOT, "invalid: %d violation(s)%s%n", violations.size(), val.valid() ? "" : ", and the PDDL semantics reject it");
         out.flush();
         return Main.EXIT_FAILED;
+    }
+
+    /**
+     * The problem of a scenario under one travel model, as written for a PDDL planner, and once
+     * read, what the plan gives against it.
+     */
+    private record Checked(PddlProblem pddl, Optional<PddlPlanReader.Unreadable> unreadable, Optional<Plan> plan,
+                           List<Violation> violations) {
+
+        Checked read(List<String> actions) {
+            PddlPlanReader.Reading r = PddlPlanReader.read(pddl, actions);
+            if (r instanceof PddlPlanReader.Unreadable u) {
+                return new Checked(pddl, Optional.of(u), Optional.empty(), List.of());
+            }
+            Plan plan = ((PddlPlanReader.Read) r).plan();
+            return new Checked(pddl, Optional.empty(), Optional.of(plan), PlanValidator.validateStrict(pddl.source(), plan,
+                    PddlValidator.EPSILON));
+        }
+
+        /** Whether some move lasts other than the travel model measures it. */
+        boolean movesMismeasured() {
+            return violations.stream().anyMatch(v -> v.rule() == Violation.Rule.DURATION && v.taskId() == null);
+        }
+    }
+
+    private Checked check(Scenario s, org.uavta.planning.TravelModel travelModel) {
+        ProblemPair pair = ScenarioModels.firstPlanning(s, tRep.seconds, org.uavta.planning.Objective.THESIS, travelModel, s.name() + "-1");
+        PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
+        return new Checked(ProblemBuilder.build(p), Optional.empty(), Optional.empty(), List.of());
     }
 
     /** The action lines of a planner's output, what they are, and the metric the planner gave them if it did. */

@@ -35,6 +35,35 @@ public final class PlanValidator {
     private PlanValidator() {
     }
 
+    /**
+     * Every violation of {@code plan} against {@code problem} in strict mode, VAL's rule for
+     * PDDL plans added: an action of a vehicle (a move or task step; waits are no actions) must
+     * start at least {@code epsilon} after the end of the vehicle's previous action, since it
+     * depends on it ({@link Violation.Rule#EPSILON}). For plans read from a PDDL planner's output
+     * or written as PDDL; the embedded planner's own plans run actions back to back.
+     */
+    public static List<Violation> validateStrict(PlanningProblem problem, Plan plan, double epsilon) {
+        List<Violation> out = validate(problem, plan);
+        for (Map.Entry<String, List<PlanElement>> r : plan.routes().entrySet()) {
+            PlanElement previous = null;
+            List<PlanElement> route = r.getValue();
+            for (int i = 0; i < route.size(); i++) {
+                PlanElement e = route.get(i);
+                if (e instanceof PlanElement.Wait) {
+                    continue;
+                }
+                if (previous != null && e.start() - previous.end() < epsilon - 1e-6) {
+                    out.add(new Violation(Violation.Rule.EPSILON, r.getKey(), e instanceof PlanElement.TaskStep s ? s.taskId() : null,
+                            String.format(Locale.ROOT, "%s starts at %.3f s, %.4f s after the previous action ends at %.3f s;"
+                                    + " PDDL needs at least %.3f s", describe(i, e), e.start(), e.start() - previous.end(),
+                                    previous.end(), epsilon)));
+                }
+                previous = e;
+            }
+        }
+        return out;
+    }
+
     /** Every violation of {@code plan} against {@code problem}; empty when the plan is valid. */
     public static List<Violation> validate(PlanningProblem problem, Plan plan) {
         List<Violation> out = new ArrayList<>();
@@ -105,7 +134,7 @@ public final class PlanValidator {
             }
             lastEnd = Math.max(lastEnd, e.end());
             at = e.to();
-            heading = headingAfter(problem, e);
+            heading = keepsHeading(e) ? heading : headingAfter(problem, e);
         }
         // with a home, the flight home from where the route ends must end before the endurance does
         if (v.home().isPresent() && !route.isEmpty() && Double.isFinite(v.enduranceEnd())) {
@@ -127,8 +156,21 @@ public final class PlanValidator {
      */
     private static double moveSeconds(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i) {
         PlanElement.Move m = (PlanElement.Move) route.get(i);
-        double heading = i == 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(i - 1));
+        int k = i - 1;
+        while (k >= 0 && keepsHeading(route.get(k))) {
+            k--;
+        }
+        double heading = k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(k));
         return problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1)) / v.vOpt();
+    }
+
+    /**
+     * Whether the vehicle leaves the element with the heading it came with: a wait no longer
+     * than {@link #TIME_TOLERANCE}, the gap a PDDL planner leaves between dependent actions
+     * (epsilon), too short to loiter.
+     */
+    private static boolean keepsHeading(PlanElement e) {
+        return e instanceof PlanElement.Wait && e.duration() <= TIME_TOLERANCE;
     }
 
     /**

@@ -37,7 +37,12 @@ public record Violation(Rule rule, String vehicleId, String taskId, String messa
         /** A track task given to a vehicle outside its speed range, or followed by another element. */
         TRACK,
         /** A move, task or wait enters restricted airspace (a no-fly zone grown by its clearance), or a move has no path around it. */
-        AIRSPACE
+        AIRSPACE,
+        /**
+         * Strict (PDDL) mode only: an action of a vehicle starts less than epsilon after the end
+         * of its previous one, which it depends on (PDDL 2.1; VAL rejects it).
+         */
+        EPSILON
     }
 
     public Violation {

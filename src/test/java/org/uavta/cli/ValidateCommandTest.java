@@ -31,8 +31,9 @@ class ValidateCommandTest {
     private static List<String> mappingPlanLines(double[] metric) {
         PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting();
         Plan plan = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(300, 1)));
-        metric[0] = plan.thesisMetric();
-        return PddlPlanWriter.write(ProblemBuilder.build(p), plan);
+        PddlPlanWriter.Written w = PddlPlanWriter.written(ProblemBuilder.build(p), plan);
+        metric[0] = w.metric();
+        return w.lines();
     }
 
     /** {@code uavta validate} on the mapping scenario's problems under the thesis' straight lines, as the plans here were made. */
@@ -125,6 +126,35 @@ class ValidateCommandTest {
     }
 
     @Test
+    void aTranscriptOfTheOtherTravelModelIsNamedAsSuch() {
+        // OPTIC's transcript of the mapping problem written under straight lines, read under the default turn-aware travel
+        String transcript = TestScenarios.fixtures().resolve("optic-project/mapping.optic.txt").toString();
+        CommandLineTest.Run r = CommandLineTest.run("validate", MAPPING, transcript);
+        assertThat(r.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(r.err()).contains("mapping.optic.txt: the moves' durations fit straight travel, not turn-aware: pass --travel straight");
+        CommandLineTest.Run straight = validateStraight(transcript);
+        assertThat(straight.code()).as(straight.err()).isZero();
+        assertThat(straight.out()).contains("PDDL semantics (VAL's rules, epsilon 0.001 s): valid, final value 167.588");
+    }
+
+    @Test
+    void aPlanWithoutEpsilonBetweenDependentActionsIsInvalidInBothReadings() throws Exception {
+        // the plan as the embedded planner made it, each action where the one before ends
+        PlanningProblem p = TestProblems.firstPlanning("mapping").interrupting();
+        Plan plan = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(300, 1)));
+        List<String> lines = new ArrayList<>();
+        plan.routes().forEach((v, route) -> route.stream().filter(e -> !(e instanceof org.uavta.planning.PlanElement.Wait)).forEach(e -> {
+            String one = PddlPlanWriter.write(ProblemBuilder.build(p), new Plan(plan.timeline(), java.util.Map.of(v, List.of(e)), List.of()))
+                    .get(0);
+            lines.add(String.format(Locale.ROOT, "%.3f:", e.start()) + one.substring(one.indexOf(':') + 1));
+        }));
+        CommandLineTest.Run r = validateStraight(write("zero-separated.plan", lines).toString());
+        assertThat(r.code()).isEqualTo(Main.EXIT_FAILED);
+        assertThat(r.out()).contains("EPSILON").contains("PDDL semantics (VAL's rules, epsilon 0.001 s): Plan failed to execute:")
+                .contains("has an unsatisfied precondition");
+    }
+
+    @Test
     void planPrintsPddlLinesThatReadBackIntoAValidPlanWithTheSameMetric() throws Exception {
         for (String travel : List.of("straight", "turn-aware")) {
             // (under turn-aware travel the patrol's short first period cannot be flown whole: plan exits 1)
@@ -134,7 +164,7 @@ class ValidateCommandTest {
                 assertThat(r.code()).as(r.err()).isZero();
                 List<String> lines = r.out().lines().toList();
                 assertThat(lines.get(0)).startsWith("; " + scenario + ": plan of problem-interrupting.pddl (uavta pddl), by native, metric ");
-                double printed = Double.parseDouble(lines.get(0).substring(lines.get(0).lastIndexOf(' ') + 1));
+                double printed = Double.parseDouble(lines.get(0).replaceAll(".*, metric ([0-9.]+) .*", "$1"));
                 List<String> actions = lines.subList(1, lines.size());
                 assertThat(actions).allMatch(org.uavta.planning.pddl.PddlPlanReader::isAction);
                 TRepOption tRep = new TRepOption();
@@ -145,7 +175,7 @@ class ValidateCommandTest {
                 var read = org.uavta.planning.pddl.PddlPlanReader.read(ProblemBuilder.build(p), actions);
                 assertThat(read).isInstanceOf(org.uavta.planning.pddl.PddlPlanReader.Read.class);
                 Plan plan = ((org.uavta.planning.pddl.PddlPlanReader.Read) read).plan();
-                TestProblems.assertValid(p, plan);
+                TestProblems.assertValidStrict(p, plan);
                 assertThat(plan.thesisMetric()).as(scenario).isCloseTo(printed, org.assertj.core.api.Assertions.within(0.01));
                 // and `uavta validate` says the same of the file, under the same travel model
                 CommandLineTest.Run v = CommandLineTest.run("validate", TestScenarios.path(scenario).toString(),

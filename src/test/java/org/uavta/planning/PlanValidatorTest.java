@@ -49,6 +49,22 @@ class PlanValidatorTest {
     }
 
     @Test
+    void strictModeWantsEpsilonBetweenAVehiclesActions() {
+        // good() runs move, flight and move back to back: two gaps of 0 s, the wait before the visit leaves 2 s
+        assertThat(PlanValidator.validateStrict(problem(0, 1000), good(), 0.001)).extracting(Violation::rule)
+                .containsExactly(Violation.Rule.EPSILON, Violation.Rule.EPSILON);
+        Plan apart = plan(new PlanElement.Move(Point.of(0, 0), A, 0, 10),
+                new PlanElement.Wait(A, 10, 0.001),
+                new PlanElement.TaskStep("F", A, B, 10.001, 10),
+                new PlanElement.Wait(B, 20.001, 0.001),
+                new PlanElement.Move(B, C, 20.002, 10),
+                new PlanElement.Wait(C, 30.002, 2),
+                new PlanElement.TaskStep("W", C, C, 32.002, 5));
+        assertThat(PlanValidator.validateStrict(problem(0, 1000), apart, 0.001)).isEmpty();
+        assertThat(PlanValidator.validate(problem(0, 1000), good())).isEmpty();
+    }
+
+    @Test
     void overlapAndDiscontinuity() {
         Plan p = plan(new PlanElement.Move(Point.of(0, 0), A, 0, 10),
                 new PlanElement.TaskStep("F", A, B, 5, 10),

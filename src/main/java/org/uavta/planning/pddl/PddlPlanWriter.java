@@ -18,6 +18,13 @@ import org.uavta.planning.TaskKind;
  * Writes a plan of any backend as the action lines of a temporal PDDL plan of
  * {@code pddl/domain.pddl} ({@code 0.000: (move uav_1 s-uav_1 l3)  [31.904]}), so that a
  * plan validator such as VAL can check it against the PDDL problem.
+ *
+ * <p>PDDL 2.1 needs an epsilon between happenings that depend on each other: an action that
+ * needs what the one before it ends (the vehicle's place, its availability) starts at least
+ * {@link PddlValidator#EPSILON} later. The embedded planner plans them back to back, so each
+ * action of a vehicle is written no earlier than epsilon after the end of its previous one, as
+ * printed; a wait before it absorbs the shift. The times are printed with three decimals and
+ * rounded up, so no printed gap falls below epsilon.
  */
 public final class PddlPlanWriter {
 
@@ -30,10 +37,28 @@ public final class PddlPlanWriter {
      * @throws IllegalArgumentException if the plan names a place or task the PDDL problem lacks
      */
     public static List<String> write(PddlProblem pddl, Plan plan) {
+        return written(pddl, plan).lines();
+    }
+
+    /**
+     * The action lines of {@code plan} ({@link #write}) and the value of the PDDL metric,
+     * {@code (+ (total-time) (move-time))}, of the plan as written: the plan's own metric plus
+     * what the epsilon separation added to its makespan.
+     *
+     * @param lines  the action lines, by start time
+     * @param metric the metric of the written plan
+     */
+    public record Written(List<String> lines, double metric) {
+    }
+
+    /** The plan as written, with its metric (see {@link Written}). */
+    public static Written written(PddlProblem pddl, Plan plan) {
         PlanningProblem p = pddl.source();
         record Line(double start, String text) {
         }
         List<Line> lines = new ArrayList<>();
+        long lastEnd = 0;
+        double moveTime = 0;
         boolean turns = p.travel().turnAware();
         for (Map.Entry<String, List<PlanElement>> r : plan.routes().entrySet()) {
             String v = pddl.names().vehicleName(r.getKey());
@@ -41,6 +66,8 @@ public final class PddlPlanWriter {
             List<PlanElement> route = r.getValue();
             // under turn-aware travel the locations are poses: the heading the vehicle has where it is
             double heading = turns && vehicle.turnRadius() > 0 ? vehicle.startHeading() : Double.NaN;
+            // the end of the vehicle's previous action as written, in thousandths of a second (none: no previous)
+            long previousEnd = Long.MIN_VALUE;
             for (int i = 0; i < route.size(); i++) {
                 PlanElement e = route.get(i);
                 String action;
@@ -61,11 +88,26 @@ public final class PddlPlanWriter {
                     // a wait: the vehicle stays at its location
                     continue;
                 }
-                lines.add(new Line(e.start(), String.format(Locale.ROOT, "%.3f: (%s)  [%.3f]", e.start(), action, e.duration())));
+                long start = Math.max(up(e.start()), previousEnd == Long.MIN_VALUE ? Long.MIN_VALUE : previousEnd + SEPARATION);
+                long duration = Math.round(e.duration() * 1000);
+                previousEnd = start + duration;
+                lastEnd = Math.max(lastEnd, previousEnd);
+                if (e instanceof PlanElement.Move) {
+                    moveTime += duration / 1000.0;
+                }
+                lines.add(new Line(start / 1000.0, String.format(Locale.ROOT, "%.3f: (%s)  [%.3f]", start / 1000.0, action, duration / 1000.0)));
             }
         }
         lines.sort(Comparator.comparingDouble(Line::start));
-        return lines.stream().map(Line::text).toList();
+        return new Written(lines.stream().map(Line::text).toList(), lastEnd / 1000.0 + moveTime);
+    }
+
+    /** {@link PddlValidator#EPSILON} in thousandths of a second, the precision plans are printed with. */
+    private static final long SEPARATION = Math.round(PddlValidator.EPSILON * 1000);
+
+    /** Seconds in thousandths, rounded up (a time within a millionth below a thousandth is that thousandth). */
+    private static long up(double seconds) {
+        return (long) Math.ceil(seconds * 1000 - 1e-3);
     }
 
     /** The heading of a task step's location under turn-aware travel: a flight's direction, NaN for anything else. */

@@ -84,7 +84,7 @@ public class LpgIT {
         PlanningOutcome o = new LpgBackend(lpg()).solve(p, FIVE_SECONDS);
         assertThat(o.elapsed()).isLessThan(Duration.ofSeconds(6));
         if (o instanceof PlanningOutcome.Solved s) {
-            TestProblems.assertValid(p, s.plan());
+            TestProblems.assertValidStrict(p, s.plan());
         } else {
             assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Crashed.class, c -> assertThat(c.exitStatus()).isEqualTo(139));
         }

@@ -49,7 +49,7 @@ class OpticProjectTranscriptsTest {
         PlanningOutcome o = decide(p, transcript(name), exit);
         assertThat(o).as(name).isInstanceOf(PlanningOutcome.Solved.class);
         PlanningOutcome.Solved s = (PlanningOutcome.Solved) o;
-        TestProblems.assertValid(p.source(), s.plan());
+        TestProblems.assertValidStrict(p.source(), s.plan());
         assertThat(s.plan().unassigned()).isEmpty();
         assertThat(s.plansFound()).isEqualTo(plans);
         if (metric > 0) {

@@ -92,7 +92,7 @@ class PlannerWrapperTest {
             assertThat(s.finished()).isFalse();
             assertThat(s.plansFound()).isEqualTo(2);
             assertThat(s.metric()).isCloseTo(secondMetric, org.assertj.core.data.Offset.offset(0.001));
-            TestProblems.assertValid(problem, s.plan());
+            TestProblems.assertValidStrict(problem, s.plan());
         });
     }
 
@@ -197,7 +197,7 @@ class PlannerWrapperTest {
         PlanningOutcome o = run(bin, 4_000_000);
         assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Solved.class, s -> {
             assertThat(s.finished()).isTrue();
-            TestProblems.assertValid(problem, s.plan());
+            TestProblems.assertValidStrict(problem, s.plan());
         });
     }
 
