@@ -1017,6 +1017,11 @@ public final class Controller implements SimulationListener {
             }
 
             @Override
+            public double flyByRadius() {
+                return turns ? rho : 0;
+            }
+
+            @Override
             public boolean free(Point a, Point b) {
                 return org.uavta.planning.travel.Approach.clearOf(air).test(a, b);
             }

@@ -10,6 +10,7 @@ import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.travel.Approach;
+import org.uavta.planning.travel.FlyBy;
 
 /**
  * A vehicle's plan elements as way-points (thesis 7.4): no two consecutive way-points at the
@@ -21,6 +22,10 @@ import org.uavta.planning.travel.Approach;
 public final class WayPoints {
 
     private static final double SAME = 1e-6;
+    /** Two flights this close in time (seconds) follow each other with no wait: a fly-by joins them. */
+    private static final double GAP = 0.01;
+    /** The largest turn between two way-points of a fly-by's arc, radians (10 degrees). */
+    private static final double ARC_STEP = Math.toRadians(10);
 
     private WayPoints() {
     }
@@ -51,6 +56,14 @@ public final class WayPoints {
         /** How a fixed-wing waits for a flight ({@link Approach#NONE}: at the flight's start). */
         default Approach approach() {
             return Approach.NONE;
+        }
+
+        /**
+         * The turn radius with which a fixed-wing flies by the corner between two flights that
+         * meet ({@link FlyBy}); 0 for none (it flies over the corner and turns as it must).
+         */
+        default double flyByRadius() {
+            return 0;
         }
 
         /** Whether the straight way from {@code a} to {@code b} is free to fly (no restricted airspace on it). */
@@ -89,6 +102,12 @@ public final class WayPoints {
             PlanElement e = route.get(k);
             AbsoluteTime start = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start()));
             AbsoluteTime end = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.end()));
+            if (e instanceof PlanElement.Wait && e.duration() <= GAP) {
+                continue;   // the epsilon a PDDL planner leaves between two actions: no hold
+            }
+            if (e instanceof PlanElement.Move m && m.duration() <= GAP && m.from().distanceTo(m.to()) <= SAME) {
+                continue;   // a move of no length and an epsilon of time (a fly-by turn read from PDDL): the flights' way-points join them
+            }
             if (e instanceof PlanElement.Move m) {
                 List<Point> mid = curve.between(m.from(), heading, m.to(), PlanElement.nextTaskHeading(route, k + 1));
                 double total = 0;
@@ -135,10 +154,14 @@ public final class WayPoints {
                 } else {
                     // a fixed-wing that follows its planned turns reaches a flight's start with the flight's heading;
                     // told to hold there it would loiter and lose that heading: it holds only where the plan waits
-                    boolean waits = k > 0 && route.get(k - 1) instanceof PlanElement.Wait;
+                    boolean waits = k > 0 && route.get(k - 1) instanceof PlanElement.Wait w0 && w0.duration() > GAP;
                     Optional<AbsoluteTime> notBefore = curve != Curve.STRAIGHT && curve.turns() && !waits && k > 0 ? Optional.empty()
                             : Optional.of(start);
-                    if (approached) {
+                    Optional<FlyBy> flyBy = flyBy(route, k, curve, out);
+                    if (flyBy.isPresent()) {
+                        flyByWayPoints(out, flyBy.get(), (PlanElement.TaskStep) route.get(previousAction(route, k)), s, timeline,
+                                heightOf);
+                    } else if (approached) {
                         // in from the loiter behind it, along the flight's line, timed to pass the start when the flight starts
                         out.add(new WayPoint(s.from(), height, Optional.of(start), Optional.empty(), 0, Optional.of(s.taskId()),
                                 Optional.empty(), false));
@@ -154,6 +177,54 @@ public final class WayPoints {
             }
         }
         return out;
+    }
+
+    /** The index of the element before {@code k}, waits and moves of no length of (almost) no time skipped; -1 for none. */
+    private static int previousAction(List<PlanElement> route, int k) {
+        int j = k - 1;
+        while (j >= 0 && (route.get(j) instanceof PlanElement.Wait w && w.duration() <= GAP
+                || route.get(j) instanceof PlanElement.Move m && m.duration() <= GAP && m.from().distanceTo(m.to()) <= SAME)) {
+            j--;
+        }
+        return j;
+    }
+
+    /**
+     * The fly-by turn onto flight {@code k} from the flight just before it, when they meet at its
+     * start with no time between them and the last way-point is that flight's end.
+     */
+    private static Optional<FlyBy> flyBy(List<PlanElement> route, int k, Curve curve, List<WayPoint> out) {
+        int j = previousAction(route, k);
+        if (curve.flyByRadius() <= 0 || j < 0 || !(route.get(j) instanceof PlanElement.TaskStep f) || out.isEmpty()) {
+            return Optional.empty();
+        }
+        PlanElement.TaskStep s = (PlanElement.TaskStep) route.get(k);
+        WayPoint last = out.get(out.size() - 1);
+        boolean joined = f.to().distanceTo(s.from()) <= SAME && f.from().distanceTo(f.to()) > SAME && s.start() - f.end() <= GAP
+                && last.endsTask().equals(Optional.of(f.taskId())) && last.point().distanceTo(s.from()) <= SAME && !last.holds();
+        return joined ? FlyBy.of(f.from(), s.from(), s.to(), curve.flyByRadius()) : Optional.empty();
+    }
+
+    /**
+     * Replaces the corner way-point that ends flight {@code f} by the fly-by's arc onto flight
+     * {@code s}: timed to leave {@code f}'s line when the plan is a lead short of the corner, to
+     * cross the bisector (where {@code f} ends and {@code s} begins) when the plan is at the
+     * corner, and to join {@code s}'s line a lead after it.
+     */
+    private static void flyByWayPoints(List<WayPoint> out, FlyBy fb, PlanElement.TaskStep f, PlanElement.TaskStep s, Timeline timeline,
+                                       Function<String, Double> heightOf) {
+        out.remove(out.size() - 1);
+        double in = f.end() - fb.lead() / f.from().distanceTo(f.to()) * f.duration();
+        double leave = s.start() + fb.lead() / s.from().distanceTo(s.to()) * s.duration();
+        List<Point> arc = fb.arc(ARC_STEP);
+        int mid = arc.size() / 2;
+        for (int i = 0; i < arc.size(); i++) {
+            AbsoluteTime due = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(in + (leave - in) * i / (arc.size() - 1)));
+            double h = heightOf.apply(i <= mid ? f.taskId() : s.taskId());
+            WayPoint wp = WayPoint.through(arc.get(i), h, Optional.of(due));
+            out.add(i == mid ? new WayPoint(arc.get(i), h, Optional.of(due), Optional.empty(), 0, Optional.of(s.taskId()),
+                    Optional.of(f.taskId()), false) : wp);
+        }
     }
 
     /**

@@ -130,6 +130,7 @@ public final class PlanValidator {
             if (e instanceof PlanElement.Move m) {
                 checkDuration(out, v, null, what, m.duration(), moveSeconds(problem, v, route, i));
             } else if (e instanceof PlanElement.TaskStep s) {
+                checkJoin(problem, v, s, heading, what, out);
                 tracking = checkTask(problem, v, s, what, done, out);
             }
             lastEnd = Math.max(lastEnd, e.end());
@@ -162,6 +163,27 @@ public final class PlanValidator {
         }
         double heading = k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(k));
         return problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1)) / v.vOpt();
+    }
+
+    /**
+     * A task step that follows a flight with no move between them (the vehicle is at its start
+     * with the flight's heading): a fixed-wing under turn-aware travel takes the new heading by a
+     * fly-by turn, in no time, only up to {@link org.uavta.planning.travel.FlyBy#MAX_TURN}; a
+     * sharper turn needs the move the travel model measures.
+     */
+    private static void checkJoin(PlanningProblem problem, ProblemVehicle v, PlanElement.TaskStep s, double heading, String what,
+                                  List<Violation> out) {
+        double entry = headingAfter(problem, s);
+        if (!problem.travel().turnAware() || v.turnRadius() <= 0 || Double.isNaN(heading) || Double.isNaN(entry)) {
+            return;
+        }
+        double need = problem.travel().distance(v, s.from(), heading, s.from(), entry) / v.vOpt();
+        if (need > DURATION_TOLERANCE) {
+            out.add(new Violation(Violation.Rule.DISCONTINUITY, v.id(), s.taskId(), String.format(Locale.ROOT,
+                    "%s turns %.1f deg at %s right after a flight, with no move: a fly-by turns at most %.0f deg, the loop takes %.3f s",
+                    what, Math.toDegrees(org.uavta.planning.travel.FlyBy.turn(heading, entry)), s.from(),
+                    Math.toDegrees(org.uavta.planning.travel.FlyBy.MAX_TURN), need)));
+        }
     }
 
     /**

@@ -5,6 +5,7 @@ import java.util.List;
 import org.uavta.model.Point;
 import org.uavta.planning.travel.Airspace;
 import org.uavta.planning.travel.Dubins;
+import org.uavta.planning.travel.FlyBy;
 
 /**
  * The one source of the length of the paths vehicles fly between tasks (not of the flight of a
@@ -32,8 +33,10 @@ public interface TravelModel {
      * bounded curvature ({@link Dubins}) between the headings given; to a place of any heading (a
      * visit's loiter) the shortest to any heading; from a place of any heading (a loiter, a start
      * whose heading is not known) as if it faced away from where it goes, since the heading a
-     * fixed-wing leaves a loiter with is where its hold happened to end. A vehicle without a
-     * turn radius (it can hover) flies straight.
+     * fixed-wing leaves a loiter with is where its hold happened to end. Two headings at one
+     * point (two flights that meet at a corner) are joined by a fly-by turn ({@link FlyBy}),
+     * which takes no time, up to {@link FlyBy#MAX_TURN}; a sharper turn flies the Dubins loop.
+     * A vehicle without a turn radius (it can hover) flies straight.
      */
     TravelModel TURN_AWARE = new TravelModel() {
         @Override
@@ -45,7 +48,8 @@ public interface TravelModel {
         public double distance(ProblemVehicle v, Point a, double headingA, Point b, double headingB) {
             double rho = v.turnRadius();
             if (rho <= 0 || a.distanceTo(b) < 1e-9 && (Double.isNaN(headingA) || Double.isNaN(headingB)
-                    || Math.abs(Math.IEEEremainder(headingA - headingB, 2 * Math.PI)) < 1e-6)) {
+                    || FlyBy.flownBy(headingA, headingB))) {
+                // hovering; or at the same point with any heading, or with a turn a fly-by takes in no time
                 return a.distanceTo(b);
             }
             boolean freeB = Double.isNaN(headingB);

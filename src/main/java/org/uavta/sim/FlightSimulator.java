@@ -25,7 +25,8 @@ import org.uavta.model.Vehicle;
  * brings it there at the way-point's expected time, kept in [v_min, v_max]. A fixed-wing
  * (v_min &gt; 0) turns at most {@link Config#turnRateDegPerS()}; a VTOL (v_min = 0) turns at
  * once. A way-point is reached within {@link Config#acceptRadius()} metres, or when a
- * fixed-wing passes it within two turn radii. Holding is a hover for a VTOL and a loiter
+ * fixed-wing passes it within two turn radii; a fixed-wing flying through a task's start or
+ * end reaches it only when it passes it (or is within half a step of it). Holding is a hover for a VTOL and a loiter
  * circle of {@link Config#loiterRadius()} metres at v_min for a fixed-wing (AgentFly could not
  * hover, thesis 7.4).
  */
@@ -351,7 +352,10 @@ public final class FlightSimulator implements Simulator {
             double d = Math.hypot(wp.point().x() - b.x, wp.point().y() - b.y);
             double bearing = Math.atan2(wp.point().y() - b.y, wp.point().x() - b.x);
             boolean passed = !b.spec.canHover() && d <= 2 * b.turnRadius() && Math.cos(bearing - b.heading) < 0;
-            if (d <= config.acceptRadius() || passed) {
+            // a fixed-wing flying through the start or end of a task reaches it when it passes it, not a few metres
+            // short: a flight begins no earlier than its window and a formation starts together
+            boolean exact = !b.spec.canHover() && !wp.holds() && (wp.startsTask().isPresent() || wp.endsTask().isPresent()) && !wp.tracking();
+            if (exact ? passed || d <= b.speed * dt / 2 : d <= config.acceptRadius() || passed) {
                 b.arrivedAt = next;
                 if (!wp.holds()) {
                     events.add(new WayPointEvent(WayPointEvent.Phase.DONE, id, wp, next, next, next));

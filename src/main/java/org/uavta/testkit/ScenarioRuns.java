@@ -20,10 +20,15 @@ import org.uavta.sim.FlightSimulator;
 
 /**
  * Runs a scenario in the bundled simulator for a test: virtual time, the embedded planner
- * with an iteration budget and a seed (so the run repeats exactly), t_rep of 15 s, unless
- * told otherwise.
+ * with an iteration budget and a seed (so the run repeats exactly), t_rep of 15 s, and
+ * otherwise the settings {@code uavta run} uses by default (turn-aware travel, the commitment
+ * of {@link ControllerConfig#COMMIT_S}), unless told otherwise; {@code travel(STRAIGHT_LINE)}
+ * gives the thesis' straight lines.
  */
 public final class ScenarioRuns {
+
+    /** The travel model of a run unless told otherwise: the command line's default. */
+    public static final TravelModel DEFAULT_TRAVEL = TravelModel.TURN_AWARE;
 
     private final Scenario scenario;
     private long seed = 1;
@@ -31,7 +36,7 @@ public final class ScenarioRuns {
     private Duration budget = Duration.ofMinutes(10);
     private double tRep = 15;
     private Objective objective = Objective.THESIS;
-    private TravelModel travel = TravelModel.STRAIGHT_LINE;
+    private TravelModel travel = DEFAULT_TRAVEL;
     private PlanningBackend backend = new NativeBackend();
     private Optional<AbsoluteTime> until = Optional.empty();
     private double commitSeconds = ControllerConfig.COMMIT_S;
@@ -96,7 +101,7 @@ public final class ScenarioRuns {
         return this;
     }
 
-    /** The travel model (default straight lines, the thesis'). */
+    /** The travel model (default {@link #DEFAULT_TRAVEL}, turn-aware; {@link TravelModel#STRAIGHT_LINE} for the thesis'). */
     public ScenarioRuns travel(TravelModel t) {
         this.travel = Objects.requireNonNull(t, "travel");
         return this;

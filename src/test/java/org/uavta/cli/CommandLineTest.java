@@ -335,6 +335,9 @@ class CommandLineTest {
         assertThat(metric.apply(byDefault)).isEqualTo(metric.apply(turns));
         // the fast fixed-wing's U-turn between its strips costs time the thesis' straight lines do not count
         assertThat(metric.apply(straight)).startsWith("metric (makespan + move time): 109.66").isNotEqualTo(metric.apply(byDefault));
+        // the test kit's suites run what the command line runs by default
+        assertThat(new PlannerOptions.TravelConverter().convert(PlannerOptions.DEFAULT_TRAVEL))
+                .isSameAs(org.uavta.testkit.ScenarioRuns.DEFAULT_TRAVEL);
     }
 
     @Test

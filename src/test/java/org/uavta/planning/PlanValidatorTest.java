@@ -65,6 +65,27 @@ class PlanValidatorTest {
     }
 
     @Test
+    void underTurnAwareTravelTwoFlightsMeetAtACornerByAFlyByUpToItsSharpestTurn() {
+        // a fixed-wing of radius 30 at 10 m/s: A -> B east, then B -> (200, 100) north (90 deg) or back west-north-west (150 deg)
+        Point north = Point.of(200, 100);
+        double a = Math.toRadians(150);
+        Point sharp = Point.of(200 + 100 * Math.cos(a), 100 * Math.sin(a));
+        PlanningProblem p = PlanningProblem.builder("corner", Timeline.SIMULATION).travel(TravelModel.TURN_AWARE)
+                .vehicle(new ProblemVehicle("V", A, 0, Double.POSITIVE_INFINITY, 5, 10, 12, org.uavta.model.Payload.EMPTY, 30, 0))
+                .task(ProblemTask.flight("F", "M", A, B)).task(ProblemTask.flight("G", "M", B, north)).task(ProblemTask.flight("H", "M", B, sharp))
+                .build();
+        Plan byFlyBy = new Plan(Timeline.SIMULATION, Map.of("V", List.of(new PlanElement.TaskStep("F", A, B, 0, 10),
+                new PlanElement.TaskStep("G", B, north, 10, 10))), List.of(new Unassigned("H", Unassigned.Reason.CONFLICT, "")));
+        assertThat(PlanValidator.validate(p, byFlyBy)).isEmpty();
+        Plan tooSharp = new Plan(Timeline.SIMULATION, Map.of("V", List.of(new PlanElement.TaskStep("F", A, B, 0, 10),
+                new PlanElement.TaskStep("H", B, sharp, 10, 10))), List.of(new Unassigned("G", Unassigned.Reason.CONFLICT, "")));
+        assertThat(PlanValidator.validate(p, tooSharp)).singleElement().satisfies(v -> {
+            assertThat(v.rule()).isEqualTo(Violation.Rule.DISCONTINUITY);
+            assertThat(v.message()).contains("turns 150.0 deg").contains("a fly-by turns at most 120 deg");
+        });
+    }
+
+    @Test
     void overlapAndDiscontinuity() {
         Plan p = plan(new PlanElement.Move(Point.of(0, 0), A, 0, 10),
                 new PlanElement.TaskStep("F", A, B, 5, 10),

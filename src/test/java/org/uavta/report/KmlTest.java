@@ -27,7 +27,7 @@ class KmlTest {
 
     @Test
     void theKmlHoldsTheMissionAndEveryVehiclesPlannedAndFlownPathsInLongitudeAndLatitude() throws Exception {
-        RunResult r = ScenarioRuns.of(TestScenarios.path("prague")).iterations(100).run();
+        RunResult r = ScenarioRuns.of(TestScenarios.path("prague")).iterations(1500).run();
         Path out = dir.resolve("out");
         ReportWriter.write(out, r.scenario(), r.record(), r.summary());
         DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();

@@ -4,9 +4,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
 import java.util.stream.Collectors;
+import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.uavta.TestScenarios;
 import org.uavta.control.RunEvent;
@@ -14,24 +17,36 @@ import org.uavta.control.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.planning.PlanJson;
+import org.uavta.planning.TravelModel;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
 
 /**
  * The six experiments of the thesis (chapter 8) flown in the bundled simulator, in virtual
- * time with a fixed seed, through the test API users get ({@link ScenarioRuns}, {@link RunAssert}).
+ * time with a fixed seed, through the test API users get ({@link ScenarioRuns}, {@link RunAssert}):
+ * under the command line's defaults (turn-aware travel, fly-by turns) and under the thesis'
+ * straight lines, each with its thesis outcome.
  */
 class ThesisScenariosIT {
 
     static RunResult run(String name, long seed) {
-        return ScenarioRuns.of(TestScenarios.path(name)).seed(seed).iterations(1500).run();
+        return run(name, seed, TravelModel.TURN_AWARE);
     }
 
-    @ParameterizedTest
-    @ValueSource(strings = {"mapping", "tracking", "search", "patrol", "measurement", "replan"})
-    void everyMissionIsDoneAsPlannedWithValidPlans(String name) {
-        RunAssert.assertThat(run(name, 1))
+    static RunResult run(String name, long seed, TravelModel travel) {
+        return ScenarioRuns.of(TestScenarios.path(name)).seed(seed).iterations(1500).travel(travel).run();
+    }
+
+    static Stream<Arguments> thesisScenarios() {
+        return Stream.of("mapping", "tracking", "search", "patrol", "measurement", "replan")
+                .flatMap(n -> Stream.of(Arguments.of(n, TravelModel.TURN_AWARE), Arguments.of(n, TravelModel.STRAIGHT_LINE)));
+    }
+
+    @ParameterizedTest(name = "{0} {1}")
+    @MethodSource("thesisScenarios")
+    void everyMissionIsDoneAsPlannedWithValidPlans(String name, TravelModel travel) {
+        RunAssert.assertThat(run(name, 1, travel))
                 .everyPlanIsValid()
                 .everyMissionMetItsGoal()
                 .everyTaskFlownAsPlanned()
@@ -39,17 +54,23 @@ class ThesisScenariosIT {
                 .neverInNoFlyZone();
     }
 
-    @Test
-    void searchFliesInFormation() {
-        RunRecord r = run("search", 1).record();
+    @ParameterizedTest
+    @MethodSource("bothTravelModels")
+    void searchFliesInFormation(TravelModel travel) {
+        RunRecord r = run("search", 1, travel).record();
         List<Long> starts = r.tasksOf("S1").stream().map(t -> t.startedAt().orElseThrow().millis()).toList();
         assertThat(starts).hasSize(4).allSatisfy(s -> assertThat(s).isBetween(70_000L, 70_500L));
         assertThat(r.tasksOf("S1").stream().map(t -> t.doneBy().orElseThrow()).distinct()).hasSize(4);
     }
 
-    @Test
-    void trackingGivesT1ToUav2AndT2ToUav3WhoStayOnTarget() {
-        RunResult run = run("tracking", 1);
+    static Stream<TravelModel> bothTravelModels() {
+        return Stream.of(TravelModel.TURN_AWARE, TravelModel.STRAIGHT_LINE);
+    }
+
+    @ParameterizedTest
+    @MethodSource("bothTravelModels")
+    void trackingGivesT1ToUav2AndT2ToUav3WhoStayOnTarget(TravelModel travel) {
+        RunResult run = run("tracking", 1, travel);
         RunAssert.assertThat(run)
                 .task("T1.track").wasDoneBy("UAV_2").completedBefore(40_000).and()
                 .task("T2.track").wasDoneBy("UAV_3").completedBefore(40_000);
@@ -66,17 +87,28 @@ class ThesisScenariosIT {
                 && t.missionId().equals(mission));
     }
 
-    @Test
-    void replanGivesT1ToUav2AndLeavesEveryLaterPatrolPeriodToUav1() {
-        RunResult run = run("replan", 1);
-        RunAssert.assertThat(run).task("T1.track").wasDoneBy("UAV_2").completedBefore(100_000).and()
-                .mission("P1").metItsGoal();
+    @ParameterizedTest
+    @MethodSource("bothTravelModels")
+    void replanGivesT1ToTheCloserUavAndEveryLaterPatrolPeriodToTheOther(TravelModel travel) {
+        RunResult run = run("replan", 1, travel);
         RunRecord r = run.record();
-        assertStaysOnTarget(r, "T1", "UAV_2", Point.of(300, -200));
+        // the thesis: the UAV closer to T1 when it appears tracks it (UAV_2 there) and the other takes over the whole patrol
+        Point target = Point.of(300, -200);
+        AbsoluteTime appears = AbsoluteTime.ofMillis(60_000);
+        java.util.function.Function<String, Double> away = uav -> r.trajectories().get(uav).stream()
+                .filter(x -> !x.at().isBefore(appears)).findFirst().orElseThrow().point().distanceTo(target);
+        String tracker = away.apply("UAV_1") < away.apply("UAV_2") ? "UAV_1" : "UAV_2";
+        String patroller = tracker.equals("UAV_1") ? "UAV_2" : "UAV_1";
+        if (travel == TravelModel.STRAIGHT_LINE) {
+            assertThat(tracker).isEqualTo("UAV_2");
+        }
+        RunAssert.assertThat(run).task("T1.track").wasDoneBy(tracker).completedBefore(100_000).and()
+                .mission("P1").metItsGoal();
+        assertStaysOnTarget(r, "T1", tracker, target);
         AbsoluteTime tracked = r.tasksOf("T1").get(0).completedAt().orElseThrow();
         List<RunRecord.TaskRecord> later = r.tasksOf("P1").stream()
                 .filter(t -> t.startedAt().filter(s -> s.isAfter(tracked)).isPresent()).toList();
-        assertThat(later).isNotEmpty().allSatisfy(t -> assertThat(t.doneBy()).as(t.taskId()).contains("UAV_1"));
+        assertThat(later).isNotEmpty().allSatisfy(t -> assertThat(t.doneBy()).as(t.taskId()).contains(patroller));
         // every segment of every period that began after T1 appeared and ended before the run did was flown
         for (RunRecord.TaskRecord t : r.tasksOf("P1")) {
             int k = Integer.parseInt(t.taskId().replaceAll("^P1\\.k(\\d+)\\..*$", "$1"));

@@ -21,7 +21,7 @@ class RunAssertTest {
         RunAssert.assertThat(tracking).everyPlanIsValid().everyMissionMetItsGoal().everyTaskFlownAsPlanned()
                 .task("T1.track").wasDoneBy("UAV_2").completedBefore(40_000).and()
                 .mission("T2").metItsGoal().completedBefore(40_000).and()
-                .replanning(1).wasApplied().costAtMost(40);
+                .replanning(1).wasApplied().costAtMost(46);
     }
 
     @Test

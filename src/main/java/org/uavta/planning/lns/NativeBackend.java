@@ -199,7 +199,8 @@ public final class NativeBackend implements PlanningBackend {
                 int en = in.entry[k][r.mode[i]];
                 int ex = in.exit[k][r.mode[i]];
                 double tr = in.travel(v, at, en);
-                if (at != en) {
+                // (a fly-by turn between two flights at one corner is no move)
+                if (at != en && (tr > 0 || in.points[at].distanceTo(in.points[en]) > 1e-9)) {
                     els.add(new PlanElement.Move(in.points[at], in.points[en], t, tr));
                 }
                 double arrive = t + tr;

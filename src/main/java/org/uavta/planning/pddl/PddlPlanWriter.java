@@ -68,34 +68,51 @@ public final class PddlPlanWriter {
             double heading = turns && vehicle.turnRadius() > 0 ? vehicle.startHeading() : Double.NaN;
             // the end of the vehicle's previous action as written, in thousandths of a second (none: no previous)
             long previousEnd = Long.MIN_VALUE;
+            // the vehicle's location after its previous action (null: none yet)
+            String here = null;
             for (int i = 0; i < route.size(); i++) {
                 PlanElement e = route.get(i);
-                String action;
+                record Action(String text, double start, double duration, boolean move) {
+                }
+                List<Action> actions = new ArrayList<>(2);
                 if (e instanceof PlanElement.Move m) {
-                    action = "move " + v + " " + loc(pddl, m.from(), heading) + " " + loc(pddl, m.to(), entryHeading(p, route, i + 1));
+                    String to = loc(pddl, m.to(), entryHeading(p, route, i + 1));
+                    actions.add(new Action("move " + v + " " + loc(pddl, m.from(), heading) + " " + to, e.start(), e.duration(), true));
                     heading = entryHeading(p, route, i + 1);
+                    here = to;
                 } else if (e instanceof PlanElement.TaskStep s) {
                     ProblemTask t = p.task(s.taskId()).orElseThrow(() -> new IllegalArgumentException("no task " + s.taskId()));
                     String tn = pddl.names().taskName(t.id());
                     double h = direction(p, s);
-                    action = switch (t.kind()) {
-                        case FLIGHT -> "task-flight " + v + " " + tn + " " + loc(pddl, s.from(), h) + " " + loc(pddl, s.to(), h);
-                        case VISIT -> "task-visit " + v + " " + tn + " " + loc(pddl, s.from(), h);
-                        case TRACK -> "task-track " + v + " " + tn + " " + loc(pddl, s.from(), h);
-                    };
+                    String from = loc(pddl, s.from(), h);
+                    if (here != null && !here.equals(from)) {
+                        // the same point with another heading (a fly-by turn between two flights): a move of the problem's own length
+                        double length = Math.max(p.travel().distance(vehicle, s.from(), heading, s.from(), h), ProblemBuilder.shortest(vehicle));
+                        actions.add(new Action("move " + v + " " + here + " " + from, e.start(), length / vehicle.vOpt(), true));
+                    }
+                    String to = t.kind() == TaskKind.FLIGHT ? loc(pddl, s.to(), h) : from;
+                    actions.add(new Action(switch (t.kind()) {
+                        case FLIGHT -> "task-flight " + v + " " + tn + " " + from + " " + to;
+                        case VISIT -> "task-visit " + v + " " + tn + " " + from;
+                        case TRACK -> "task-track " + v + " " + tn + " " + from;
+                    }, e.start(), e.duration(), false));
                     heading = h;
+                    here = to;
                 } else {
                     // a wait: the vehicle stays at its location
                     continue;
                 }
-                long start = Math.max(up(e.start()), previousEnd == Long.MIN_VALUE ? Long.MIN_VALUE : previousEnd + SEPARATION);
-                long duration = Math.round(e.duration() * 1000);
-                previousEnd = start + duration;
-                lastEnd = Math.max(lastEnd, previousEnd);
-                if (e instanceof PlanElement.Move) {
-                    moveTime += duration / 1000.0;
+                for (Action a : actions) {
+                    long start = Math.max(up(a.start()), previousEnd == Long.MIN_VALUE ? Long.MIN_VALUE : previousEnd + SEPARATION);
+                    long duration = Math.round(a.duration() * 1000);
+                    previousEnd = start + duration;
+                    lastEnd = Math.max(lastEnd, previousEnd);
+                    if (a.move()) {
+                        moveTime += duration / 1000.0;
+                    }
+                    lines.add(new Line(start / 1000.0, String.format(Locale.ROOT, "%.3f: (%s)  [%.3f]", start / 1000.0, a.text(),
+                            duration / 1000.0)));
                 }
-                lines.add(new Line(start / 1000.0, String.format(Locale.ROOT, "%.3f: (%s)  [%.3f]", start / 1000.0, action, duration / 1000.0)));
             }
         }
         lines.sort(Comparator.comparingDouble(Line::start));

@@ -52,6 +52,17 @@ public final class ProblemBuilder {
     public static final double SAME_PLACE = 1e-3;
 
     /**
+     * The shortest {@code distance} written for vehicle {@code v}, metres: what it flies in one
+     * epsilon ({@link PddlValidator#EPSILON}). Two poses at one point (a fly-by turn between two
+     * flights, which takes no time in the travel model) are one epsilon apart, since a durative
+     * action of no duration has its start and end in one happening, which VAL rejects, and
+     * OPTIC crashes on a zero distance.
+     */
+    public static double shortest(ProblemVehicle v) {
+        return Math.max(SAME_PLACE, v.vOpt() * PddlValidator.EPSILON);
+    }
+
+    /**
      * The most {@code (distance v a b)} facts a problem is written with (one per vehicle and
      * ordered pair of locations, about 50 bytes each: 100 MB of text). Beyond it the text would
      * outgrow the memory (gen-1000-50: 50 vehicles and 1 443 locations make 104 million) and
@@ -237,7 +248,7 @@ public final class ProblemBuilder {
                     // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
                     if (i != j && Double.isFinite(d[i][j])) {
                         sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
-                                .append(") ").append(num(Math.max(d[i][j], SAME_PLACE))).append(")\n");
+                                .append(") ").append(num(Math.max(d[i][j], shortest(v)))).append(")\n");
                     }
                 }
             }
