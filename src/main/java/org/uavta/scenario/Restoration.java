@@ -204,19 +204,20 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         for (int i = 0; i <= played.size(); i++) {
             long until = i < played.size() ? played.get(i).at().millis() : Long.MAX_VALUE;
             for (; k < journal.size() && journal.get(k).path("at").asLong() <= until; k++) {
+                // the model at the entry's time: a patrol makes its periods as time goes on, also after the last event
+                AbsoluteTime when = AbsoluteTime.ofMillis(journal.get(k).path("at").asLong());
+                if (!when.isAfter(t)) {
+                    advance(model, when, s);
+                }
                 apply(s, journal.get(k), model, ended);
             }
             if (i < played.size()) {
                 ScenarioEvent e = played.get(i);
-                if (e.at().isAfter(model.now())) {
-                    model.advanceTo(e.at());
-                }
+                advance(model, e.at(), s);
                 ScenarioModels.apply(model, e);
             }
         }
-        if (t.isAfter(model.now())) {
-            model.advanceTo(t);
-        }
+        advance(model, t, s);
         Map<String, Point> positions = new LinkedHashMap<>();
         Map<String, Double> endurance = new LinkedHashMap<>();
         for (JsonNode p : read.ofType("Position")) {
@@ -272,6 +273,19 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         }
         return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
                 read.ofType("MissionEnded"));
+    }
+
+    /**
+     * Moves the model forward to {@code to} as the run did, in steps no longer than the plan-ahead
+     * limit: a patrol makes each period once the time is within that limit of its start, and
+     * never one that ended before the time it is asked at, so a jump past a period would lose it.
+     */
+    private static void advance(OperationModel model, AbsoluteTime to, Scenario s) {
+        long step = Math.max(1000, (long) (s.constants().planAheadLimit() * 1000));
+        while (to.isAfter(model.now())) {
+            long next = Math.min(to.millis(), model.now().millis() + step);
+            model.advanceTo(AbsoluteTime.ofMillis(next));
+        }
     }
 
     private static List<String> concat(java.util.Collection<String> a, java.util.Collection<String> b) {

@@ -108,6 +108,26 @@ class JournalResumeTest {
         assertThat(resumed.replannings().get(0).reason()).startsWith("resumed from the journal");
     }
 
+    /**
+     * A patrol makes its periods as time goes on, also after the scenario's last event: a run
+     * stopped then goes on, the journal's task endings applied to the periods made by their time.
+     */
+    @ParameterizedTest
+    @org.junit.jupiter.params.provider.CsvSource({"patrol, 280000", "replan, 150000", "replan, 290000"})
+    void aPatrolStoppedAfterItsLastEventGoesOn(String name, long stopMs) throws Exception {
+        Scenario s = TestScenarios.load(name);
+        Path j = dir.resolve(name + ".jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(stopMs))), w);
+        }
+        Journal.Read before = Journal.read(j);
+        RunRecord resumed;
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            resumed = ScenarioPlayer.resume(s, options(Optional.empty()), before, w);
+        }
+        RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid().booksAreStraight();
+    }
+
     /** The journal alone is enough: it holds the scenario, and a run resumed into a new file can be resumed from that file alone. */
     @Test
     void theJournalAloneIsEnoughAndTheEnduranceLeftGoesOn() throws Exception {
