@@ -126,7 +126,8 @@ final class RunCommand extends ScenarioCommand {
             journal = journaling.open();
             record = restoration == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(restoration, opts, start.get().read(), journal);
         } catch (IOException e) {
-            err.println(journaling.path() + ": cannot write the journal: " + e.getMessage());
+            err.println(e instanceof org.uavta.control.Journal.InUseException ? e.getMessage()
+                    : journaling.path() + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         } finally {
             if (journal != null) {

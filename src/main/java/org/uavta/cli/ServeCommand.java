@@ -104,7 +104,8 @@ final class ServeCommand extends ScenarioCommand {
         try {
             journal = journaling.open();
         } catch (java.io.IOException e) {
-            err.println(journaling.path() + ": cannot write the journal: " + e.getMessage());
+            err.println(e instanceof org.uavta.control.Journal.InUseException ? e.getMessage()
+                    : journaling.path() + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         }
         if (journal != null) {

@@ -23,7 +23,8 @@ final class Summaries {
         }
         o.println("UAVs:");
         for (RunSummary.VehicleLine v : s.vehicles()) {
-            o.printf(Locale.ROOT, "  %-6s %-7s %3d tasks  %7.0f m flown  busy %6.1f s  carries %s%n", v.id(), v.type(), v.tasks(),
+            o.printf(Locale.ROOT, "  %-6s %-7s %3d %-5s  %7.0f m flown  busy %6.1f s  carries %s%n", v.id(), v.type(), v.tasks(),
+                    v.tasks() == 1 ? "task" : "tasks",
                     v.distanceM(), v.busyS(), v.payload());
         }
         if (!s.fleet().isEmpty()) {

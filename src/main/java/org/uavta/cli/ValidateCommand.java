@@ -48,6 +48,12 @@ final class ValidateCommand extends ScenarioCommand {
                     + " (default: ${DEFAULT-VALUE})")
     String problem;
 
+    @Option(names = "--epsilon", paramLabel = "SECONDS", defaultValue = "0.001",
+            description = {"the least time between two actions of a vehicle that depend on each other, and the tolerance of VAL's"
+                    + " rules (VAL's -t): OPTIC keeps 0.001 s (default: ${DEFAULT-VALUE}); LPG-td separates its actions by"
+                    + " 0.0001-0.0003 s, so check its plans with 0.0001"})
+    double epsilon;
+
     @Mixin
     TRepOption tRep;
 
@@ -58,6 +64,10 @@ final class ValidateCommand extends ScenarioCommand {
     public Integer call() {
         PrintWriter out = out();
         PrintWriter err = err();
+        if (!(epsilon > 0) || epsilon > 1) {
+            err.println("--epsilon: value " + epsilon + " s must be > 0 and <= 1");
+            return Main.EXIT_BAD_INPUT;
+        }
         if (!problem.equals("interrupting") && !problem.equals("non-interrupting")) {
             err.println("--problem: value '" + problem + "' is neither interrupting nor non-interrupting");
             return Main.EXIT_BAD_INPUT;
@@ -91,14 +101,14 @@ final class ValidateCommand extends ScenarioCommand {
             err.println(planFile + ": no plan in it: " + why);
             return Main.EXIT_BAD_INPUT;
         }
-        c = c.read(plan.actions());
+        c = c.read(plan.actions(), epsilon);
         if (c.unreadable().isPresent() || c.movesMismeasured()) {
             // a plan of the problem written under the other travel model reads, or fits, only under that one
             org.uavta.planning.TravelModel other = travel.travel.turnAware() ? org.uavta.planning.TravelModel.STRAIGHT_LINE
                     : org.uavta.planning.TravelModel.TURN_AWARE;
             Optional<Checked> alt = Optional.empty();
             try {
-                alt = Optional.of(check(s.get(), other).read(plan.actions()));
+                alt = Optional.of(check(s.get(), other).read(plan.actions(), epsilon));
             } catch (org.uavta.planning.pddl.PddlTooLargeException ignored) {
                 // no other reading to offer
             }
@@ -124,8 +134,8 @@ final class ValidateCommand extends ScenarioCommand {
         out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
                 p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
         // VAL's reading of the same texts: the domain, the problem as written, the action lines
-        PddlValidator.Verdict val = PddlValidator.validate(PddlBackend.domain(), c.pddl().text(), plan.actions(), PddlValidator.EPSILON);
-        out.println("PDDL semantics (VAL's rules, epsilon " + PddlValidator.EPSILON + " s): " + (val.valid()
+        PddlValidator.Verdict val = PddlValidator.validate(PddlBackend.domain(), c.pddl().text(), plan.actions(), epsilon);
+        out.println("PDDL semantics (VAL's rules, epsilon " + epsilon + " s): " + (val.valid()
                 ? String.format(Locale.ROOT, "valid, final value %.3f", val.finalValue().getAsDouble()) : val.reason()));
         if (violations.isEmpty() && val.valid()) {
             out.println("valid");
@@ -147,14 +157,13 @@ final class ValidateCommand extends ScenarioCommand {
     private record Checked(PddlProblem pddl, Optional<PddlPlanReader.Unreadable> unreadable, Optional<Plan> plan,
                            List<Violation> violations) {
 
-        Checked read(List<String> actions) {
+        Checked read(List<String> actions, double epsilon) {
             PddlPlanReader.Reading r = PddlPlanReader.read(pddl, actions);
             if (r instanceof PddlPlanReader.Unreadable u) {
                 return new Checked(pddl, Optional.of(u), Optional.empty(), List.of());
             }
             Plan plan = ((PddlPlanReader.Read) r).plan();
-            return new Checked(pddl, Optional.empty(), Optional.of(plan), PlanValidator.validateStrict(pddl.source(), plan,
-                    PddlValidator.EPSILON));
+            return new Checked(pddl, Optional.empty(), Optional.of(plan), PlanValidator.validateStrict(pddl.source(), plan, epsilon));
         }
 
         /** Whether some move lasts other than the travel model measures it. */

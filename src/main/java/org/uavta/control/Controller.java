@@ -694,7 +694,8 @@ public final class Controller implements SimulationListener {
         List<Task> grown = model.advanceTo(now);
         if (!grown.isEmpty()) {
             created(grown);
-            reasons.add(grown.size() + " tasks of new patrol periods");
+            reasons.add(grown.size() + (grown.size() == 1 ? " new task" : " new tasks") + " (of new patrol periods, or of a mission"
+                    + " decomposed again as the zones or the fleet changed)");
         }
         dropExpired(now);
         watchFleet(now);

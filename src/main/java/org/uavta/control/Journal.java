@@ -89,6 +89,17 @@ public final class Journal implements AutoCloseable {
             Files.createDirectories(parent);
         }
         FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE, StandardOpenOption.APPEND);
+        // one writer at a time: a second run appending to the same journal would interleave two operations
+        java.nio.channels.FileLock lock;
+        try {
+            lock = ch.tryLock();
+        } catch (java.nio.channels.OverlappingFileLockException e) {
+            lock = null;
+        }
+        if (lock == null) {
+            ch.close();
+            throw new InUseException(file);
+        }
         // a line cut by a crash is ended, so that what follows starts a line of its own
         long size = ch.size();
         if (size > 0) {
@@ -102,6 +113,19 @@ public final class Journal implements AutoCloseable {
         }
         return new Journal(file, size == 0, ch, fsyncMillis, Objects.requireNonNull(wallNanos, "wallNanos"));
     }
+
+    /** Thrown by {@link #open} when another run holds the journal (it is locked while a run writes it). */
+    public static final class InUseException extends IOException {
+        InUseException(Path file) {
+            super(file + ": another run is writing this journal (it is locked); wait for it to end, or stop it first");
+        }
+    }
+
+    /** The largest journal {@link #read} reads, bytes (1 GiB: a 900 s operation of 16 UAVs journals a few MB). */
+    public static final long MAX_BYTES = 1L << 30;
+
+    /** The longest line {@link #read} reads, bytes (the longest entries, whole plans of large operations, take a few MB). */
+    public static final int MAX_LINE = 64 << 20;
 
     /** The file. */
     public Path file() {
@@ -261,20 +285,25 @@ public final class Journal implements AutoCloseable {
      *
      * @throws IOException            if the file cannot be read
      * @throws IllegalArgumentException naming the file and line, for a line before the last that
-     *                                is no JSON object with {@code type} and {@code at}
+     *                                is no JSON object with {@code type} and {@code at}, is no
+     *                                UTF-8 or is longer than {@link #MAX_LINE}; or naming the file when
+     *                                it is no regular file or larger than {@link #MAX_BYTES}
      */
     public static Read read(Path file) throws IOException {
-        List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        List<String> lines = lines(file);
         List<JsonNode> out = new ArrayList<>();
         int cut = 0;
         for (int i = 0; i < lines.size(); i++) {
             String l = lines.get(i);
-            if (l.isBlank()) {
+            if (l != null && l.isBlank()) {
                 continue;
             }
             JsonNode n;
             String why = null;
             try {
+                if (l == null) {
+                    throw new IllegalArgumentException("not UTF-8 text");
+                }
                 n = StrictJson.READER.readTree(l);
                 if (!n.isObject() || !n.path("type").isTextual() || !n.path("at").isIntegralNumber()) {
                     why = "expected an object with \"type\" and \"at\" (ms)";
@@ -283,11 +312,14 @@ public final class Journal implements AutoCloseable {
             } catch (JsonProcessingException e) {
                 n = null;
                 why = e.getOriginalMessage();
+            } catch (IllegalArgumentException e) {
+                n = null;
+                why = e.getMessage();
             }
             if (n == null) {
-                boolean last = lines.subList(i + 1, lines.size()).stream().allMatch(String::isBlank);
+                boolean last = lines.subList(i + 1, lines.size()).stream().allMatch(x -> x != null && x.isBlank());
                 // a line a crash cut short is the last one, or the last before a resumed run's entries
-                boolean beforeResume = i + 1 < lines.size() && lines.get(i + 1).contains("\"type\":\"Resumed\"");
+                boolean beforeResume = i + 1 < lines.size() && lines.get(i + 1) != null && lines.get(i + 1).contains("\"type\":\"Resumed\"");
                 if (last || beforeResume) {
                     cut = i + 1;
                     continue;
@@ -297,5 +329,46 @@ public final class Journal implements AutoCloseable {
             out.add(n);
         }
         return new Read(file, List.copyOf(out), cut);
+    }
+
+    /** The lines of a journal file, refused by name when it is too large, no regular file or no UTF-8. */
+    private static List<String> lines(Path file) throws IOException {
+        if (!Files.isRegularFile(file)) {
+            throw new IllegalArgumentException(file + ": not a regular file" + (Files.isDirectory(file) ? " (a folder)" : "")
+                    + ": a journal is a file of JSON lines");
+        }
+        long size = Files.size(file);
+        if (size > MAX_BYTES) {
+            throw new IllegalArgumentException(String.format(java.util.Locale.ROOT, "%s: %,d bytes, more than the %,d a journal may have"
+                    + " (Journal.MAX_BYTES)", file, size, MAX_BYTES));
+        }
+        java.nio.charset.CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT).onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
+        List<String> out = new ArrayList<>();
+        try (java.io.InputStream in = new java.io.BufferedInputStream(Files.newInputStream(file))) {
+            java.io.ByteArrayOutputStream line = new java.io.ByteArrayOutputStream();
+            int b;
+            do {
+                b = in.read();
+                if (b >= 0 && b != '\n') {
+                    if (line.size() >= MAX_LINE) {
+                        throw new IllegalArgumentException(file + ":" + (out.size() + 1) + ": not a journal entry: longer than "
+                                + MAX_LINE + " bytes (Journal.MAX_LINE)");
+                    }
+                    line.write(b);
+                } else if (b >= 0 || line.size() > 0) {
+                    String text;
+                    try {
+                        text = utf8.decode(ByteBuffer.wrap(line.toByteArray())).toString();
+                        text = text.endsWith("\r") ? text.substring(0, text.length() - 1) : text;
+                    } catch (java.nio.charset.CharacterCodingException e) {
+                        text = null;   // no UTF-8: no entry (a crash may cut a last line inside a character)
+                    }
+                    out.add(text);
+                    line.reset();
+                }
+            } while (b >= 0);
+        }
+        return out;
     }
 }

@@ -42,7 +42,7 @@ record Coverage(double width, double height, Requirement requires) {
     static Coverage of(String missionId, double rez, Requirement mission, DecompositionContext ctx, org.uavta.model.Area together) {
         List<Vehicle> fleet = ctx.fleet();
         if (fleet.isEmpty()) {
-            throw new IllegalArgumentException("mission " + missionId
+            throw new org.uavta.model.NoVehicleException("mission " + missionId
                     + " needs at least one vehicle in the operation: its sensor fixes the swath width");
         }
         List<Vehicle> capable = fleet.stream().filter(v -> mission.metBy(v.payload())).toList();

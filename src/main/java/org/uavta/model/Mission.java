@@ -19,6 +19,15 @@ public sealed interface Mission permits MappingMission, SearchMission, TrackingM
     Mission withRequires(Requirement r);
 
     /**
+     * Whether its decomposition grows as time goes on (a patrol makes its periods within the
+     * plan-ahead limit), so that the model decomposes it again whenever time moves; the others
+     * are decomposed again only when the world changes (zones, the fleet).
+     */
+    default boolean growsWithTime() {
+        return false;
+    }
+
+    /**
      * Priority used by objectives that weigh tasks (weighted completion time): tracking 10,
      * search 5, others 1, unless the operator gave one.
      */

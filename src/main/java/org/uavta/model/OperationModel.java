@@ -2,6 +2,7 @@ package org.uavta.model;
 
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -47,6 +48,12 @@ public final class OperationModel {
     private final Map<String, NoFlyZone> zones = new LinkedHashMap<>();
     private final Map<String, Point> homes = new LinkedHashMap<>();
     private final Map<String, List<String>> notes = new LinkedHashMap<>();
+    /** Counts the changes of the world a decomposition depends on: zones and the fleet. */
+    private long world;
+    /** Per mission id, the {@link #world} it was last decomposed in. */
+    private final Map<String, Long> decomposedAt = new HashMap<>();
+    /** The missions that wait for a vehicle, with why. */
+    private final Map<String, String> waiting = new LinkedHashMap<>();
     private AbsoluteTime now = AbsoluteTime.ZERO;
     private Timeline timeline = Timeline.SIMULATION;
 
@@ -90,9 +97,20 @@ public final class OperationModel {
         now = t;
         List<Task> added = new ArrayList<>();
         for (MissionEntry e : missions.values()) {
-            added.addAll(addTasks(e, false));
+            // a mission is decomposed again when it grows with time or the world changed since it last was
+            if (e.mission().growsWithTime() || decomposedAt.getOrDefault(e.mission().id(), -1L) != world) {
+                added.addAll(addTasks(e, false));
+            }
         }
         return added;
+    }
+
+    /**
+     * The missions that wait for a vehicle to be decomposed ({@link NoVehicleException}), with
+     * why; empty when none waits.
+     */
+    public synchronized Map<String, String> waiting() {
+        return Map.copyOf(waiting);
     }
 
     /**
@@ -108,7 +126,12 @@ public final class OperationModel {
      * Adds or replaces a vehicle.
      */
     public synchronized void putVehicle(Vehicle v) {
-        vehicles.put(v.id(), Objects.requireNonNull(v, "vehicle"));
+        Vehicle was = vehicles.put(v.id(), Objects.requireNonNull(v, "vehicle"));
+        // its place and endurance change all the time; what it can do, which decompositions use, seldom
+        if (was == null || !was.payload().equals(v.payload()) || was.vMin() != v.vMin() || was.vOpt() != v.vOpt()
+                || was.vMax() != v.vMax() || was.turnRadius() != v.turnRadius()) {
+            world++;
+        }
     }
 
     /**
@@ -117,7 +140,11 @@ public final class OperationModel {
      * @return whether it was there
      */
     public synchronized boolean removeVehicle(String id) {
-        return vehicles.remove(id) != null;
+        boolean was = vehicles.remove(id) != null;
+        if (was) {
+            world++;
+        }
+        return was;
     }
 
     /**
@@ -217,7 +244,19 @@ public final class OperationModel {
         List<String> said = new ArrayList<>();
         DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants,
                 restricted(), said::add);
-        for (Task t : decomposer.decompose(e.mission(), ctx)) {
+        decomposedAt.put(e.mission().id(), world);
+        List<Task> made;
+        try {
+            made = decomposer.decompose(e.mission(), ctx);
+            waiting.remove(e.mission().id());
+        } catch (NoVehicleException none) {
+            // no vehicle to fix its geometry: it keeps the tasks it has and waits for one
+            if (waiting.put(e.mission().id(), none.getMessage()) == null) {
+                said.add("mission " + e.mission().id() + " waits for a vehicle: " + none.getMessage());
+            }
+            made = List.of();
+        }
+        for (Task t : made) {
             if (!t.missionId().equals(e.mission().id())) {
                 throw new IllegalStateException("decomposer gave task " + t.id() + " of mission " + t.missionId()
                         + " for mission " + e.mission().id());
@@ -369,6 +408,7 @@ public final class OperationModel {
             throw new IllegalArgumentException("no-fly zone " + z.id() + " exists already");
         }
         zones.put(z.id(), z);
+        world++;
     }
 
     /**
@@ -384,6 +424,7 @@ public final class OperationModel {
         }
         NoFlyZone ended = z.endingAt(now);
         zones.put(id, ended);
+        world++;
         return ended;
     }
 

@@ -54,4 +54,9 @@ public record PatrolMission(String id, List<Point> route, double height, double 
     public PatrolMission withRequires(Requirement r) {
         return new PatrolMission(id, route, height, period, r);
     }
+
+    @Override
+    public boolean growsWithTime() {
+        return true;
+    }
 }

@@ -222,7 +222,10 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         boolean ok = done == counted.size() && (!counted.isEmpty() || endedMs.isPresent());
         List<String> parts = new ArrayList<>();
         if (!ok && counted.isEmpty()) {
-            parts.add("no task was due");
+            // a mission that waited for a vehicle to be decomposed says so
+            parts.add(r.events().stream().filter(e -> e instanceof org.uavta.control.RunEvent.MissionClipped c && c.missionId().equals(m.id()))
+                    .flatMap(e -> ((org.uavta.control.RunEvent.MissionClipped) e).notes().stream()).filter(n -> n.contains("waits for a vehicle"))
+                    .findFirst().orElse("no task was due"));
         }
         if (!ok && done < counted.size()) {
             parts.add((counted.size() - done) + " of " + counted.size() + " tasks not done in time");

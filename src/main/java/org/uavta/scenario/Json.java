@@ -49,9 +49,20 @@ public final class Json {
         return readTree(file).map(LoadResult.Loaded::new, LoadResult.Rejected::new);
     }
 
+    /** The largest input file read, bytes (64 MiB: the largest bundled scenario is a few kB, a fleet file less). */
+    public static final long MAX_BYTES = 64L << 20;
+
     static Tree readTree(Path file) {
         String name = file.toString();
         try {
+            if (Files.exists(file) && !Files.isRegularFile(file)) {
+                return new Tree(null, List.of(new InputProblem(name, "$", "not a regular file" + (Files.isDirectory(file) ? " (a folder)" : ""))));
+            }
+            long size = Files.exists(file) ? Files.size(file) : 0;
+            if (size > MAX_BYTES) {
+                return new Tree(null, List.of(new InputProblem(name, "$", String.format(java.util.Locale.ROOT,
+                        "%,d bytes, more than the %,d an input file may have (Json.MAX_BYTES)", size, MAX_BYTES))));
+            }
             byte[] bytes = Files.readAllBytes(file);
             JsonNode n = StrictJson.READER.readTree(bytes);
             if (n == null || n.isMissingNode()) {

@@ -222,9 +222,24 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         Map<String, Double> endurance = new LinkedHashMap<>();
         for (JsonNode p : read.ofType("Position")) {
             p.path("vehicles").properties().forEach(f -> {
-                positions.put(f.getKey(), Point.of(f.getValue().get(0).asDouble(), f.getValue().get(1).asDouble()));
-                if (f.getValue().size() > 2) {
-                    endurance.put(f.getKey(), f.getValue().get(2).asDouble());
+                JsonNode v = f.getValue();
+                String where = "the journal's Position entry at " + p.path("at").asLong() + " ms, vehicle " + f.getKey();
+                if (!v.isArray() || v.size() < 2 || v.size() > 3 || !v.get(0).isNumber() || !v.get(1).isNumber()
+                        || v.size() > 2 && !v.get(2).isNumber()) {
+                    throw new IllegalArgumentException(where + ": " + v + " is not [x, y] or [x, y, endurance left] in numbers");
+                }
+                double x = v.get(0).asDouble();
+                double y = v.get(1).asDouble();
+                if (!Double.isFinite(x) || !Double.isFinite(y)) {
+                    throw new IllegalArgumentException(where + ": position " + v + " is not finite");
+                }
+                positions.put(f.getKey(), Point.of(x, y));
+                if (v.size() > 2) {
+                    double left = v.get(2).asDouble();
+                    if (!(left >= 0) || !Double.isFinite(left)) {
+                        throw new IllegalArgumentException(where + ": endurance left " + v.get(2) + " s must be finite and >= 0");
+                    }
+                    endurance.put(f.getKey(), left);
                 }
             });
         }

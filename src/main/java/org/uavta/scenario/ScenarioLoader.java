@@ -216,8 +216,13 @@ public final class ScenarioLoader {
             return null;
         }
         Path p = folder == null ? Path.of(ref.get()) : folder.resolve(ref.get()).normalize();
-        if (!Files.isRegularFile(p)) {
+        if (!Files.exists(p)) {
             in.report(root.path("uavTypes"), "no such file \"" + ref.get() + "\" (looked for " + p + ")");
+            return null;
+        }
+        if (!Files.isRegularFile(p)) {
+            in.report(root.path("uavTypes"), "\"" + ref.get() + "\" is not a regular file" + (Files.isDirectory(p) ? " (a folder)" : "")
+                    + " (" + p + "): a UAV type catalogue is a JSON file");
             return null;
         }
         Json.Tree t = Json.readTree(p);

@@ -46,6 +46,83 @@ class CommandLineTest {
         return p;
     }
 
+    /**
+     * Every vehicle lost: the operation goes on without one, a mission added then waits for one
+     * and says so, the run ends with exit 1 and its reports, and its journal resumes.
+     */
+    @Test
+    void anOperationThatLosesEveryVehicleGoesOnAndEndsWithItsReports() throws Exception {
+        Path p = dir.resolve("all-lost.json");
+        Files.writeString(p, """
+                {"name": "all-lost", "spawnAt": 5000, "endAt": 120000,
+                 "fleet": [{"id": "UAV_1", "type": "fast", "position": [-250, -50]}, {"id": "UAV_2", "type": "normal", "position": [0, 0]}],
+                 "events": [{"at": 6000, "add": {"id": "M1", "type": "mapping", "area": [-400, -600, 400, -200], "rez": 0.2}},
+                            {"at": 30000, "lose": "UAV_1"}, {"at": 30000, "lose": "UAV_2"},
+                            {"at": 40000, "add": {"id": "M2", "type": "mapping", "area": [0, 0, 200, 200], "rez": 0.2}}]}
+                """);
+        Path out = dir.resolve("out");
+        Path j = dir.resolve("all-lost.jsonl");
+        Run r = run("run", p.toString(), "--iterations", "200", "--threads", "1", "--out", out.toString(), "--journal", j.toString(),
+                "--until", "100s");
+        assertThat(r.err()).doesNotContain("internal error");
+        assertThat(r.code()).as(r.err()).isEqualTo(Main.EXIT_FAILED);
+        assertThat(r.out()).contains("M2     mapping       0 / 0   tasks  FAILED: mission M2 waits for a vehicle: mission M2 needs at least one"
+                + " vehicle in the operation");
+        assertThat(out.resolve("summary.json")).exists();
+        assertThat(Files.readString(out.resolve("summary.json"))).contains("no vehicle is left in the operation");
+        Run resumed = run("run", "--resume", j.toString(), "--iterations", "200", "--threads", "1", "--no-reports");
+        assertThat(resumed.err()).doesNotContain("internal error");
+        assertThat(resumed.code()).as(resumed.err()).isEqualTo(Main.EXIT_FAILED);
+    }
+
+    /**
+     * Journals that cannot be resumed are refused by name and line, with exit 2: one another run
+     * writes, a device, a folder, a line that is no UTF-8, an endurance below zero.
+     */
+    @Test
+    void aJournalThatCannotBeResumedIsRefusedByNameAndLine() throws Exception {
+        Path j = dir.resolve("j.jsonl");
+        assertThat(run("run", TestScenarios.path("mapping").toString(), "--iterations", "100", "--threads", "1", "--until", "30s",
+                "--journal", j.toString(), "--no-reports").code()).as("cut at 30 s, the mapping is not done").isEqualTo(Main.EXIT_FAILED);
+        try (org.uavta.control.Journal held = org.uavta.control.Journal.open(j, 0, System::nanoTime)) {
+            Run second = run("run", "--resume", j.toString(), "--iterations", "100", "--no-reports");
+            assertThat(second.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+            assertThat(second.err()).contains(j + ": another run is writing this journal (it is locked)");
+        }
+        Run zero = run("run", "--resume", "/dev/zero", "--no-reports");
+        assertThat(zero.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(zero.err()).contains("/dev/zero: not a regular file");
+        assertThat(run("run", "--resume", dir.toString(), "--no-reports").err()).contains(dir + ": not a regular file (a folder)");
+        List<String> lines = Files.readAllLines(j);
+        Path broken = dir.resolve("broken.jsonl");
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        bytes.write((lines.get(0) + "\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        bytes.write(new byte[]{(byte) 0xff, (byte) 0xfe, '\n'});
+        bytes.write((String.join("\n", lines.subList(1, lines.size())) + "\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
+        Files.write(broken, bytes.toByteArray());
+        Run utf = run("run", "--resume", broken.toString(), "--no-reports");
+        assertThat(utf.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(utf.err()).contains(broken + ":2: not a journal entry: not UTF-8 text");
+        Path negative = dir.resolve("negative.jsonl");
+        String position = lines.stream().filter(l -> l.contains("\"type\":\"Position\"")).reduce((a, b) -> b).orElseThrow();
+        String bad = position.replaceFirst("(\"UAV_1\":\\[[^,\\]]+,[^,\\]]+,)[^\\]]+\\]", "$1-5]");
+        assertThat(bad).isNotEqualTo(position);
+        Files.write(negative, lines.stream().map(l -> l.equals(position) ? bad : l).toList());
+        Run minus = run("run", "--resume", negative.toString(), "--no-reports");
+        assertThat(minus.code()).as(minus.err()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(minus.err()).contains("vehicle UAV_1: endurance left -5 s must be finite and >= 0");
+    }
+
+    /** Input that is no regular file is refused as such: a device, a folder, a UAV type catalogue that is one. */
+    @Test
+    void inputThatIsNoRegularFileIsSaidSo() throws Exception {
+        assertThat(run("run", "/dev/zero", "--no-reports").err()).contains("/dev/zero: $: not a regular file");
+        Path types = dir.resolve("types.json");
+        Files.writeString(types, Files.readString(TestScenarios.path("mapping")).replaceFirst("\\{", "{\"uavTypes\": \"/dev/urandom\", "));
+        assertThat(run("run", types.toString(), "--no-reports").err())
+                .contains("$.uavTypes: \"/dev/urandom\" is not a regular file (/dev/urandom): a UAV type catalogue is a JSON file");
+    }
+
     /** A journal resumes alone; a journal of no scenario, an earlier run's journal named for a fresh run, or no SCENARIO at all: exit 2. */
     @Test
     void runResumesFromTheJournalAloneAndRefusesWhatItCannotResume() throws Exception {

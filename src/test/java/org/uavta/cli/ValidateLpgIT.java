@@ -38,7 +38,11 @@ class ValidateLpgIT {
         }
         Path plan = Files.exists(dir.resolve("plan")) ? dir.resolve("plan") : dir.resolve("plan_1.SOL");
         assertThat(plan).as("LPG-td's plan file; its log:\n%s", Files.readString(dir.resolve("lpg.log"))).exists();
-        String out = cli("validate", scenario, plan.toString());
+        // LPG-td separates dependent actions by less than OPTIC's 0.001 s: VAL's rule at 0.001 rejects its plan, at 0.0001 not
+        CommandLineTest.Run strict = CommandLineTest.run("validate", scenario, plan.toString());
+        assertThat(strict.code()).as(strict.out()).isEqualTo(Main.EXIT_FAILED);
+        assertThat(strict.out()).contains("EPSILON").contains("PDDL semantics (VAL's rules, epsilon 0.001 s): Plan failed to execute");
+        String out = cli("validate", scenario, plan.toString(), "--epsilon", "0.0001");
         assertThat(out).contains("against the interrupting problem of tracking").contains("2 of 2 tasks planned").endsWith("valid" + System.lineSeparator());
     }
 }

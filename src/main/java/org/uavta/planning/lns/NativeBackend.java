@@ -177,6 +177,9 @@ public final class NativeBackend implements PlanningBackend {
 
     /** Why no vehicle may take a task: the payload it requires, or a track's speed range. */
     static String noCapableVehicle(ProblemTask pt, List<ProblemVehicle> vs) {
+        if (vs.isEmpty()) {
+            return "no vehicle is left in the operation";
+        }
         if (!pt.requires().isNone() && vs.stream().noneMatch(v -> pt.requires().metBy(v.payload()))) {
             return "it requires " + pt.requires().describe() + "; no vehicle carries it";
         }
