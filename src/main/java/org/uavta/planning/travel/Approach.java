@@ -29,7 +29,7 @@ public record Approach(double metres, double seconds) {
      * A wait is flown behind the start when it lasts this many times {@link #seconds}: long
      * enough to turn away, fly back there and come in again.
      */
-    static final double WAITS = 2.5;
+    static final double WAITS = 2.0;
 
     /** The approach of a fixed-wing of turn radius {@code rho} and top speed {@code vMax}; {@link #NONE} for {@code rho} 0. */
     public static Approach of(double rho, double vMax) {
