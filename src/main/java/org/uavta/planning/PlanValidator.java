@@ -127,7 +127,9 @@ public final class PlanValidator {
                         String.format(Locale.ROOT, "%s ends at %.3f s; the endurance runs out at %.3f s", what, e.end(), v.enduranceEnd())));
             }
             checkAirspace(problem, v, e, what, out);
-            if (e instanceof PlanElement.Move m) {
+            if (e instanceof PlanElement.Move m && chained(route, i)) {
+                checkChainedMove(problem, v, route, i, what, out);
+            } else if (e instanceof PlanElement.Move m) {
                 checkDuration(out, v, null, what, m.duration(), moveSeconds(problem, v, route, i));
             } else if (e instanceof PlanElement.TaskStep s) {
                 checkJoin(problem, v, s, heading, what, out);
@@ -184,6 +186,67 @@ public final class PlanValidator {
                     what, Math.toDegrees(org.uavta.planning.travel.FlyBy.turn(heading, entry)), s.from(),
                     Math.toDegrees(org.uavta.planning.travel.FlyBy.MAX_TURN), need)));
         }
+    }
+
+    /**
+     * Whether move {@code i} follows or leads to another move (waits between them aside): a PDDL
+     * planner may fly through a location on its way, a pose whose heading the plan does not hold.
+     */
+    private static boolean chained(List<PlanElement> route, int i) {
+        for (int step : new int[]{-1, 1}) {
+            for (int k = i + step; k >= 0 && k < route.size(); k += step) {
+                PlanElement e = route.get(k);
+                if (e instanceof PlanElement.Move) {
+                    return true;
+                }
+                if (!(e instanceof PlanElement.Wait)) {
+                    break;
+                }
+            }
+        }
+        return false;
+    }
+
+    /**
+     * A move of a chain of moves: the heading at the point where one move hands over to the next
+     * is the planner's choice and not in the plan, so a move must last at least the shortest path
+     * with any heading there (its lower bound) under the travel model; it may be longer.
+     */
+    private static void checkChainedMove(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i, String what,
+                                         List<Violation> out) {
+        PlanElement.Move m = (PlanElement.Move) route.get(i);
+        int k = i - 1;
+        while (k >= 0 && keepsHeading(route.get(k))) {
+            k--;
+        }
+        double from = k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN)
+                : route.get(k) instanceof PlanElement.Move ? Double.NaN : headingAfter(problem, route.get(k));
+        double to = headingOfNextTask(problem, route, i + 1);
+        double least = shortest(problem, v, m.from(), from, m.to(), to) / v.vOpt();
+        if (m.duration() < least - DURATION_TOLERANCE) {
+            out.add(new Violation(Violation.Rule.DURATION, v.id(), null, String.format(Locale.ROOT,
+                    "%s lasts %.3f s; the shortest path between its ends takes %.3f s", what, m.duration(), least)));
+        }
+    }
+
+    /** The shortest path {@code v} flies from {@code a} to {@code b} with the headings given, NaN: the best one. */
+    private static double shortest(PlanningProblem problem, ProblemVehicle v, Point a, double ha, Point b, double hb) {
+        TravelModel t = problem.travel();
+        double rho = v.turnRadius();
+        if (!t.turnAware() || rho <= 0 || t.airspace().blocked(a, b) || a.distanceTo(b) < 1e-9) {
+            return t.distance(v, a, ha, b, hb);
+        }
+        if (Double.isNaN(ha) && Double.isNaN(hb)) {
+            return a.distanceTo(b);
+        }
+        if (Double.isNaN(hb)) {
+            return org.uavta.planning.travel.Dubins.toPoint(org.uavta.planning.travel.Dubins.Pose.of(a, ha), b, rho);
+        }
+        if (Double.isNaN(ha)) {
+            // the path into a pose from a free heading is the reverse of the path out of the pose turned round
+            return org.uavta.planning.travel.Dubins.toPoint(org.uavta.planning.travel.Dubins.Pose.of(b, hb + Math.PI), a, rho);
+        }
+        return t.distance(v, a, ha, b, hb);
     }
 
     /**

@@ -86,6 +86,25 @@ class PlanValidatorTest {
     }
 
     @Test
+    void aChainOfMovesLastsAtLeastTheShortestPathWithAnyHeadingWhereTheyMeet() {
+        // a fixed-wing at the origin heading east flies through (100, 0), then to the visit C: the heading at (100, 0) is the
+        // planner's choice, so each move lasts at least its shortest path (100 m straight ahead; 141.4 m straight)
+        Point via = Point.of(100, 0);
+        PlanningProblem p = PlanningProblem.builder("chain", Timeline.SIMULATION).travel(TravelModel.TURN_AWARE)
+                .vehicle(new ProblemVehicle("V", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 5, 10, 12, org.uavta.model.Payload.EMPTY, 30, 0))
+                .task(ProblemTask.visit("W", "M", C, 5))
+                .build();
+        double diagonal = via.distanceTo(C) / 10;
+        Plan chain = new Plan(Timeline.SIMULATION, Map.of("V", List.of(new PlanElement.Move(Point.of(0, 0), via, 0, 10),
+                new PlanElement.Move(via, C, 10, diagonal + 3), new PlanElement.TaskStep("W", C, C, 13 + diagonal, 5))), List.of());
+        assertThat(PlanValidator.validate(p, chain)).isEmpty();
+        Plan tooFast = new Plan(Timeline.SIMULATION, Map.of("V", List.of(new PlanElement.Move(Point.of(0, 0), via, 0, 9),
+                new PlanElement.Move(via, C, 9, diagonal), new PlanElement.TaskStep("W", C, C, 9 + diagonal, 5))), List.of());
+        assertThat(PlanValidator.validate(p, tooFast)).singleElement().satisfies(v -> assertThat(v.message())
+                .isEqualTo("element 0 (move) lasts 9.000 s; the shortest path between its ends takes 10.000 s"));
+    }
+
+    @Test
     void overlapAndDiscontinuity() {
         Plan p = plan(new PlanElement.Move(Point.of(0, 0), A, 0, 10),
                 new PlanElement.TaskStep("F", A, B, 5, 10),
