@@ -216,6 +216,22 @@ public final class Controller implements SimulationListener {
     }
 
     /**
+     * A vehicle whose link was down when the run stopped is out again in the resumed run, as
+     * lost for its silence since {@code since}, until it is heard ({@code LinkRestored}).
+     *
+     * @throws IllegalArgumentException for a vehicle that is not registered
+     */
+    public void unheardBeforeRestart(String vehicleId, AbsoluteTime since) {
+        if (!registered.containsKey(vehicleId)) {
+            throw new IllegalArgumentException("no vehicle " + vehicleId);
+        }
+        if (!out.containsKey(vehicleId)) {
+            silent.put(vehicleId, since);
+            takeOut(vehicleId, sim.now(), "link lost before the restart, not heard since");
+        }
+    }
+
+    /**
      * The endurance a resumed run's vehicle had when it took off, s: its reserve is a share of
      * that, not of the endurance it has left when it registers again after the restart.
      */

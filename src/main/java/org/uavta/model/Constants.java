@@ -14,9 +14,27 @@ package org.uavta.model;
  * @param enduranceReserve      the share of a vehicle's endurance (when it registers) it keeps for the way home:
  *                              plans leave it out, and the controller sends a vehicle home when its remaining
  *                              endurance falls to the flight home plus this reserve; in [0, 1)
+ * @param maxZones              most no-fly zones an operation may declare or add (the airspace's visibility graph grows
+ *                              with the cube of the zones: 100 plan in about 2.5 s, 1000 in more than 2 minutes)
+ * @param maxEvents             most events a scenario may hold
+ * @param maxVertices           most points of one polygon or route (a mission's area, a patrol's route, a zone)
  */
 public record Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation,
-                        double noFlyClearance, double enduranceReserve) {
+                        double noFlyClearance, double enduranceReserve, int maxZones, int maxEvents, int maxVertices) {
+
+    /** Default {@link #maxZones()}. */
+    public static final int MAX_ZONES = 100;
+    /** Default {@link #maxEvents()}. */
+    public static final int MAX_EVENTS = 10_000;
+    /** Default {@link #maxVertices()}: a mapping of this many vertices decomposes in about 1 s. */
+    public static final int MAX_VERTICES = 100_000;
+
+    /** The constants with the default limits of zones, events and vertices. */
+    public Constants(double flightLength, double planAheadLimit, int maxTasksPerMission, int maxTasksPerOperation,
+                     double noFlyClearance, double enduranceReserve) {
+        this(flightLength, planAheadLimit, maxTasksPerMission, maxTasksPerOperation, noFlyClearance, enduranceReserve, MAX_ZONES,
+                MAX_EVENTS, MAX_VERTICES);
+    }
 
     /** Default {@link #enduranceReserve()}: a tenth of the endurance, as a rule of thumb of battery reserves. */
     public static final double ENDURANCE_RESERVE = 0.10;
@@ -75,6 +93,10 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
         }
         if (!(enduranceReserve >= 0) || !(enduranceReserve < 1)) {
             throw new IllegalArgumentException("enduranceReserve (" + enduranceReserve + ") must be in [0, 1)");
+        }
+        if (maxZones < 0 || maxEvents < 0 || maxVertices < 3) {
+            throw new IllegalArgumentException("maxZones (" + maxZones + ") and maxEvents (" + maxEvents + ") must be >= 0, maxVertices ("
+                    + maxVertices + ") >= 3");
         }
     }
 }

@@ -34,8 +34,27 @@ public final class StrictJson {
      */
     public static String notValid(JsonProcessingException e) {
         JsonLocation loc = e.getLocation();
-        String where = loc == null ? "" : " (line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ")";
-        return "not valid JSON" + where + ": "
-                + e.getOriginalMessage().replaceAll("\\[Source: [^;\\]]*; (line: \\d+, column: \\d+)\\]", "$1");
+        String where = loc == null || loc.getLineNr() < 0 ? "" : " (line " + loc.getLineNr() + ", column " + loc.getColumnNr() + ")";
+        return "not valid JSON" + where + ": " + inOurWords(
+                e.getOriginalMessage().replaceAll("\\[Source: [^;\\]]*; (line: \\d+, column: \\d+)\\]", "$1"));
     }
+
+    /** Jackson's read limits ({@code StreamReadConstraints}) said as what the input did, with the limit. */
+    private static String inOurWords(String message) {
+        java.util.regex.Matcher m = LIMIT.matcher(message);
+        if (!m.find()) {
+            return message;
+        }
+        String what = switch (m.group(1)) {
+            case "Document nesting depth" -> "nested deeper than " + m.group(3) + " levels of arrays and objects";
+            case "String value length" -> "a string of " + m.group(2) + " characters, more than the " + m.group(3) + " allowed";
+            case "Number value length" -> "a number of " + m.group(2) + " digits, more than the " + m.group(3) + " allowed";
+            case "Name length" -> "a field name of " + m.group(2) + " characters, more than the " + m.group(3) + " allowed";
+            default -> m.group(1).toLowerCase(java.util.Locale.ROOT) + " " + m.group(2) + ", more than the " + m.group(3) + " allowed";
+        };
+        return what + " (a limit of the JSON reader)";
+    }
+
+    private static final java.util.regex.Pattern LIMIT = java.util.regex.Pattern.compile(
+            "^([A-Z][a-z]+(?: [a-z]+)*) \\((\\d+)\\) exceeds the maximum allowed \\((\\d+), from `StreamReadConstraints\\.[^`]*`\\)");
 }

@@ -48,10 +48,13 @@ import org.uavta.planning.Planner;
  * @param out         the vehicles out of the operation at {@code at} (lost, landed), with why
  * @param homeward    the vehicles on their way home at {@code at} (sent home, not landed yet), with why: sent home again
  * @param missionEnds the journal's {@code MissionEnded} entries
+ * @param unheard     the vehicles whose link was down at {@code at} (taken out for their silence, not heard since),
+ *                    with when they were taken out: out again until they are heard
  */
 public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel model, Map<String, Point> positions,
                           Map<String, Double> endurance, List<JsonNode> outcomes, Map<String, Map.Entry<String, Point>> trackers,
-                          Map<String, String> out, Map<String, String> homeward, List<JsonNode> missionEnds) {
+                          Map<String, String> out, Map<String, String> homeward, List<JsonNode> missionEnds,
+                          Map<String, AbsoluteTime> unheard) {
 
     /**
      * The restoration of the run a journal records, from the journal alone.
@@ -118,6 +121,23 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         return ((LoadResult.Loaded<Scenario>) r).value();
     }
 
+    /**
+     * The links the scenario's {@code linkLoss} events keep down past the restart: per vehicle,
+     * for how many seconds more; a simulator that plays the scenario cuts them again.
+     */
+    public Map<String, Double> linksDownAfterRestart() {
+        Map<String, Double> down = new LinkedHashMap<>();
+        for (ScenarioEvent e : scenario.events()) {
+            if (e instanceof ScenarioEvent.LinkLoss l && !l.at().isAfter(at)) {
+                double left = l.at().plusSeconds(l.seconds()).secondsSince(at);
+                if (left > 0) {
+                    down.merge(l.vehicleId(), left, Math::max);
+                }
+            }
+        }
+        return down;
+    }
+
     /** The scenario's events after the restart, still to play. */
     public List<ScenarioEvent> later() {
         return scenario.events().stream().filter(e -> e.at().isAfter(at)).toList();
@@ -182,6 +202,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             journal.resumed(at, read.file().toString());
         }
         out.forEach(controller::outBeforeRestart);
+        unheard.forEach(controller::unheardBeforeRestart);
         homeward.forEach((v, why) -> controller.sendHome(v, why + ", again after the restart"));
         return controller;
     }
@@ -246,6 +267,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         Map<String, Map.Entry<String, Point>> trackers = new LinkedHashMap<>();
         Map<String, String> out = new LinkedHashMap<>();
         Map<String, String> homeward = new LinkedHashMap<>();
+        Map<String, AbsoluteTime> unheard = new LinkedHashMap<>();
         for (JsonNode e : read.entries()) {
             String v = e.path("vehicleId").asText();
             switch (e.path("type").asText()) {
@@ -262,6 +284,9 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                     if (!e.path("why").asText().startsWith("link lost")) {
                         out.put(v, "out before the restart: " + e.path("why").asText());
                         homeward.remove(v);
+                        unheard.remove(v);
+                    } else {
+                        unheard.put(v, AbsoluteTime.ofMillis(e.path("at").asLong()));
                     }
                     trackers.remove(v);
                 }
@@ -271,11 +296,13 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                 }
                 case "VehicleLanded" -> {
                     homeward.remove(v);
+                    unheard.remove(v);
                     out.put(v, "out before the restart: landed at home");
                 }
                 case "VehicleRejoined", "LinkRestored" -> {
                     out.remove(v);
                     homeward.remove(v);
+                    unheard.remove(v);
                 }
                 default -> {
                 }
@@ -287,7 +314,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             }
         }
         return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
-                read.ofType("MissionEnded"));
+                read.ofType("MissionEnded"), unheard);
     }
 
     /**

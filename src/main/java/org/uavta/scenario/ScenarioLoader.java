@@ -114,6 +114,9 @@ public final class ScenarioLoader {
                 .orElse(Crs.LOCAL);
         Constants constants = root.field("constants", false).flatMap(n -> constants(in, n, root.path("constants")))
                 .orElse(Constants.DEFAULT);
+        if (!withinLimits(in, tree, constants)) {
+            return new LoadResult.Rejected<>(in.problems());
+        }
         Optional<Long> spawnAt = root.integer("spawnAt", true, 0);
         Optional<Long> endAt = root.integer("endAt", false, 0);
         List<FleetEntry> fleet = root.field("fleet", true)
@@ -266,6 +269,54 @@ public final class ScenarioLoader {
         });
     }
 
+    /**
+     * Whether the raw file keeps the size limits of its constants (events, zones, points of a
+     * polygon or route), checked on the tree before anything is built, so that a huge input is
+     * refused in milliseconds; reports each one it breaks.
+     */
+    private static boolean withinLimits(JsonInput in, JsonNode tree, Constants c) {
+        boolean ok = true;
+        JsonNode events = tree.path("events");
+        if (events.isArray() && events.size() > c.maxEvents()) {
+            in.report("$.events", String.format(java.util.Locale.ROOT, "%,d events, more than the %,d a scenario may hold"
+                    + " (constants.maxEvents)", events.size(), c.maxEvents()));
+            return false;
+        }
+        JsonNode declared = tree.path("noFlyZones");
+        int zones = declared.isArray() ? declared.size() : 0;
+        List<String> polygons = new ArrayList<>();
+        List<JsonNode> shapes = new ArrayList<>();
+        for (int i = 0; i < zones; i++) {
+            polygons.add("$.noFlyZones[" + i + "].area");
+            shapes.add(declared.get(i).path("area"));
+        }
+        for (int i = 0; events.isArray() && i < events.size(); i++) {
+            JsonNode e = events.get(i);
+            if (e.has("addZone")) {
+                zones++;
+                polygons.add("$.events[" + i + "].addZone.area");
+                shapes.add(e.path("addZone").path("area"));
+            }
+            for (String k : List.of("area", "route")) {
+                polygons.add("$.events[" + i + "].add." + k);
+                shapes.add(e.path("add").path(k));
+            }
+        }
+        if (zones > c.maxZones()) {
+            in.report("$.noFlyZones", String.format(java.util.Locale.ROOT, "%,d no-fly zones (declared and added), more than the %,d an"
+                    + " operation may have (constants.maxZones)", zones, c.maxZones()));
+            ok = false;
+        }
+        for (int i = 0; i < shapes.size(); i++) {
+            if (shapes.get(i).isArray() && shapes.get(i).size() > c.maxVertices()) {
+                in.report(polygons.get(i), String.format(java.util.Locale.ROOT, "%,d points, more than the %,d a polygon or route may have"
+                        + " (constants.maxVertices)", shapes.get(i).size(), c.maxVertices()));
+                ok = false;
+            }
+        }
+        return ok;
+    }
+
     private static Optional<Constants> constants(JsonInput in, JsonNode n, String path) {
         return in.object(n, path).flatMap(o -> {
             double fl = o.number("flightLength", false, v -> v > 0, "> 0 m").orElse(Constants.DEFAULT.flightLength());
@@ -275,14 +326,23 @@ public final class ScenarioLoader {
             double clearance = o.number("noFlyClearance", false, v -> v >= 0 && v <= 10_000, "in [0, 10000] m")
                     .orElse(Constants.NO_FLY_CLEARANCE);
             double reserve = o.number("enduranceReserve", false, v -> v >= 0 && v < 1, "in [0, 1)").orElse(Constants.ENDURANCE_RESERVE);
+            long zones = o.integer("maxZones", false, 0).orElse((long) Constants.MAX_ZONES);
+            long events = o.integer("maxEvents", false, 0).orElse((long) Constants.MAX_EVENTS);
+            long vertices = o.integer("maxVertices", false, 3).orElse((long) Constants.MAX_VERTICES);
             o.done();
+            if (zones > 10_000 || events > 1_000_000 || vertices > 1_000_000) {
+                in.report(path, "maxZones, maxEvents and maxVertices must be at most 10000, 1000000 and 1000000, got " + zones + ", "
+                        + events + " and " + vertices);
+                return Optional.empty();
+            }
             if (perMission > 1_000_000 || perOperation > 1_000_000) {
                 in.report(path, "maxTasksPerMission and maxTasksPerOperation must be at most 1000000, got " + perMission + " and "
                         + perOperation);
                 return Optional.empty();
             }
             try {
-                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation, clearance, reserve));
+                return Optional.of(new Constants(fl, pa, (int) perMission, (int) perOperation, clearance, reserve, (int) zones, (int) events,
+                        (int) vertices));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();

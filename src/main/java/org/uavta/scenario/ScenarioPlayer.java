@@ -144,10 +144,12 @@ public final class ScenarioPlayer {
         sim.setListener(c);
         for (FleetEntry f : r.scenario().fleet()) {
             Vehicle v = f.vehicle();
-            double left = r.endurance().getOrDefault(f.id(), Math.max(0, v.tRem() - r.at().millis() / 1000.0));
+            // a journal without endurance: it counts from the vehicle's appearance
+            double left = r.endurance().getOrDefault(f.id(), Math.max(0, v.tRem() - Math.max(0, r.at().secondsSince(r.scenario().spawnAt()))));
             sim.register(v.at(r.positions().getOrDefault(f.id(), v.position())).withRemaining(left));
             sim.spawn(f.id());
         }
+        r.linksDownAfterRestart().forEach(sim::cutLink);
     }
 
     /** Once a second: the flown tracks into {@code recorder}, and the positions and endurance left into {@code journal} (null: none). */

@@ -316,6 +316,15 @@ public final class ConsoleServer implements AutoCloseable {
                 throw BadRequest.of(rej.problems());
             }
             NoFlyZone z = ((LoadResult.Loaded<NoFlyZone>) r).value();
+            int most = w.model().constants().maxZones();
+            if (w.model().zones().size() >= most) {
+                throw new BadRequest("$", "the operation has " + w.model().zones().size() + " no-fly zones, the most it may have"
+                        + " (constants.maxZones " + most + ")");
+            }
+            if (z.ring().size() > w.model().constants().maxVertices()) {
+                throw new BadRequest("$.area", z.ring().size() + " points, more than the " + w.model().constants().maxVertices()
+                        + " a polygon may have (constants.maxVertices)");
+            }
             w.controller().addZone(z);
             w.journalCommand(command(w).set("addZone", asGiven(n, z.id())));
             return Map.of("added", z.id());

@@ -109,6 +109,41 @@ class JournalResumeTest {
     }
 
     /**
+     * A vehicle whose link was down when the run stopped stays out after the restart until it
+     * is heard again: the resumed run's first plan gives it nothing, and its link comes back when
+     * the scenario's link loss ends (UAV_4: the attrition scenario's link loss made 60 s long,
+     * 150-210 s, taken out for its silence at 155 s; the run stopped at 175 s).
+     */
+    @Test
+    void aVehicleWhoseLinkWasDownStaysOutUntilItIsHeard() throws Exception {
+        Path file = dir.resolve("attrition-long-link-loss.json");
+        java.nio.file.Files.writeString(file, java.nio.file.Files.readString(TestScenarios.path("attrition"))
+                .replace("\"seconds\": 12", "\"seconds\": 60"));
+        Scenario s = ScenarioLoader.load(file).orElseThrow();
+        Path j = dir.resolve("link.jsonl");
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(175_000))), w);
+        }
+        Journal.Read before = Journal.read(j);
+        assertThat(before.lastMillis()).isLessThan(210_000);
+        assertThat(before.ofType("VehicleLost")).anyMatch(e -> e.path("vehicleId").asText().equals("UAV_4"));
+        RunRecord resumed;
+        try (Journal w = Journal.open(j, 0, System::nanoTime)) {
+            resumed = ScenarioPlayer.resume(s, options(Optional.empty()), before, w);
+        }
+        RunRecord.Replanning first = resumed.replannings().stream().filter(r -> r.reason().startsWith("resumed from the journal"))
+                .findFirst().orElseThrow();
+        assertThat(first.plan().orElseThrow().route("UAV_4")).as("the first plan after the restart").isEmpty();
+        assertThat(resumed.events()).anySatisfy(e -> {
+            assertThat(e).isInstanceOfSatisfying(RunEvent.LinkRestored.class, l -> {
+                assertThat(l.vehicleId()).isEqualTo("UAV_4");
+                assertThat(l.at().millis()).isBetween(210_000L, 212_000L);
+            });
+        });
+        RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid().booksAreStraight().nothingPlannedForVehiclesOut();
+    }
+
+    /**
      * A patrol makes its periods as time goes on, also after the scenario's last event: a run
      * stopped then goes on, the journal's task endings applied to the periods made by their time.
      */

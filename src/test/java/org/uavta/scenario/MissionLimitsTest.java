@@ -75,6 +75,53 @@ class MissionLimitsTest {
                 .contains("are allowed per mission (constants.maxTasksPerMission)");
     }
 
+    /** Too many events, zones or points: refused by the constants' limits before anything is built, with the count and the limit. */
+    @Test
+    void tooManyEventsZonesOrPointsAreRefusedByTheirLimit() throws IOException {
+        Path events = dir.resolve("events.json");
+        StringBuilder many = new StringBuilder();
+        for (int i = 0; i < 11; i++) {
+            many.append(i == 0 ? "" : ", ").append("{\"at\": ").append(6000 + i).append(", \"end\": \"M").append(i).append("\"}");
+        }
+        Files.writeString(events, """
+                {"name": "many", "spawnAt": 5000, "constants": {"maxEvents": 10},
+                 "fleet": [{"id": "UAV_1", "type": "fast", "position": [0, 0]}], "events": [%s]}
+                """.formatted(many));
+        assertThat(assertTimeoutPreemptively(HANG, () -> problems(ScenarioLoader.load(events)))).singleElement().asString()
+                .isEqualTo(events + ": $.events: 11 events, more than the 10 a scenario may hold (constants.maxEvents)");
+        Path zones = dir.resolve("zones.json");
+        Files.writeString(zones, """
+                {"name": "zones", "spawnAt": 5000, "constants": {"maxZones": 1},
+                 "noFlyZones": [{"id": "Z1", "area": [100, 100, 110, 110]}],
+                 "fleet": [{"id": "UAV_1", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 6000, "addZone": {"id": "Z2", "area": [200, 200, 210, 210]}}]}
+                """);
+        assertThat(problems(ScenarioLoader.load(zones))).singleElement().asString().isEqualTo(zones + ": $.noFlyZones: 2 no-fly zones"
+                + " (declared and added), more than the 1 an operation may have (constants.maxZones)");
+        Path points = scenario("\"constants\": {\"maxVertices\": 4},",
+                "{\"type\": \"mapping\", \"area\": [[0, 0], [100, 0], [100, 100], [50, 150], [0, 100]], \"rez\": 0.2}");
+        assertThat(problems(ScenarioLoader.load(points))).singleElement().asString().isEqualTo(points + ": $.events[0].add.area: 5 points,"
+                + " more than the 4 a polygon or route may have (constants.maxVertices)");
+        // by default: 100 zones, 10000 events, 100000 points
+        assertThat(org.uavta.model.Constants.DEFAULT.maxZones()).isEqualTo(100);
+        assertThat(org.uavta.model.Constants.DEFAULT.maxEvents()).isEqualTo(10_000);
+        assertThat(org.uavta.model.Constants.DEFAULT.maxVertices()).isEqualTo(100_000);
+    }
+
+    /** The JSON reader's own limits are said in the project's words, not Jackson's. */
+    @Test
+    void theJsonReadersLimitsAreSaidInOurWords() throws IOException {
+        Path deep = dir.resolve("deep.json");
+        Files.writeString(deep, "[".repeat(2000) + "]".repeat(2000));
+        assertThat(problems(ScenarioLoader.load(deep))).singleElement().asString()
+                .isEqualTo(deep + ": $: not valid JSON: nested deeper than 1000 levels of arrays and objects"
+                        + " (a limit of the JSON reader)");
+        Path number = dir.resolve("number.json");
+        Files.writeString(number, "{\"name\": " + "9".repeat(2000) + "}");
+        assertThat(problems(ScenarioLoader.load(number))).singleElement().asString()
+                .contains("a number of 2000 digits, more than the 1000 allowed (a limit of the JSON reader)");
+    }
+
     @Test
     void aMissionOutsideTheWorldIsRefused() throws IOException {
         Path p = scenario("", "{\"type\": \"mapping\", \"area\": [0, 0, 2e7, 2e7], \"rez\": 0.2}");
