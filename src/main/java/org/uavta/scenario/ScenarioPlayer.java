@@ -107,7 +107,6 @@ public final class ScenarioPlayer {
             Controller controller = new Controller(model, planner, o.controller(), recorder);
             controller.attach(sim);
             sim.setListener(controller);
-            s.fleet().forEach(f -> sim.register(f.vehicle()));
             s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
             try {
                 loop(s, s.events(), false, o, sim, recorder, model, controller, end, journal);
@@ -150,6 +149,19 @@ public final class ScenarioPlayer {
             sim.spawn(f.id());
         }
         r.linksDownAfterRestart().forEach(sim::cutLink);
+    }
+
+    /**
+     * The fleet appears at the scenario's {@code spawnAt}: each vehicle registers then (its
+     * endurance counts from its appearance, not from time 0) and starts to fly.
+     */
+    public static void appear(Scenario s, FlightSimulator sim) {
+        for (FleetEntry f : s.fleet()) {
+            if (!sim.vehicles().contains(f.id())) {
+                sim.register(f.vehicle());
+            }
+            sim.spawn(f.id());
+        }
     }
 
     /** Once a second: the flown tracks into {@code recorder}, and the positions and endurance left into {@code journal} (null: none). */
@@ -260,7 +272,7 @@ public final class ScenarioPlayer {
         while (sim.now().isBefore(end)) {
             AbsoluteTime now = sim.now();
             if (!spawned && !now.isBefore(s.spawnAt())) {
-                s.fleet().forEach(f -> sim.spawn(f.id()));
+                ScenarioPlayer.appear(s, sim);
                 spawned = true;
             }
             while (!events.isEmpty() && !events.peekFirst().at().isAfter(now)) {

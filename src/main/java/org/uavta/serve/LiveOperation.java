@@ -90,7 +90,6 @@ public final class LiveOperation implements AutoCloseable {
         Controller controller = new Controller(model, planner, config, recorder);
         controller.attach(sim);
         sim.setListener(controller);
-        s.fleet().forEach(f -> sim.register(f.vehicle()));
         s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
         this.world = new World(s, sim, controller, model, recorder, journal);
         this.toPlay = new ArrayList<>(s.events());
@@ -165,7 +164,7 @@ public final class LiveOperation implements AutoCloseable {
             while (running) {
                 var now = sim.now();
                 if (!spawned && !now.isBefore(s.spawnAt())) {
-                    s.fleet().forEach(f -> sim.spawn(f.id()));
+                    ScenarioPlayer.appear(s, sim);
                     spawned = true;
                 }
                 while (!events.isEmpty() && !events.get(0).at().isAfter(now)) {

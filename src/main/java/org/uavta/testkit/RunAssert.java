@@ -123,13 +123,16 @@ public final class RunAssert {
 
     /**
      * No vehicle flies below its endurance reserve ({@code constants.enduranceReserve} of the
-     * endurance it registered with) unless it has been sent home: at every trajectory sample,
+     * endurance it registered with, counted from its appearance at {@code spawnAt} or its rejoin)
+     * unless it has been sent home: at every trajectory sample,
      * the endurance it has left is at least the reserve, within a second.
      */
     public RunAssert neverBelowReserve() {
         double share = run.scenario().constants().enduranceReserve();
         Map<String, double[]> since = new java.util.HashMap<>();
-        run.scenario().fleet().forEach(f -> since.put(f.id(), new double[]{0, f.vehicle().tRem()}));
+        // the fleet's endurance counts from its appearance
+        double appears = run.scenario().spawnAt().millis() / 1000.0;
+        run.scenario().fleet().forEach(f -> since.put(f.id(), new double[]{appears, f.vehicle().tRem()}));
         Map<String, List<double[]>> rejoins = new java.util.HashMap<>();
         for (org.uavta.scenario.ScenarioEvent e : run.scenario().events()) {
             if (e instanceof org.uavta.scenario.ScenarioEvent.Rejoin r) {

@@ -173,8 +173,8 @@ class JournalResumeTest {
         Restoration r = Restoration.of(first);
         assertThat(r.scenario().fleet()).isEqualTo(s.fleet());
         assertThat(r.scenario().events()).isEqualTo(s.events());
-        // UAV_3 has 120 s of endurance from its registration at 0, journaled once a second up to 70 s
-        assertThat(r.endurance().get("UAV_3")).isBetween(120 - 70.0, 120 - 68.0);
+        // UAV_3 has 120 s of endurance from its appearance at 5 s, journaled once a second up to 70 s
+        assertThat(r.endurance().get("UAV_3")).isBetween(120 - 65.0, 120 - 63.0);
         Path j2 = dir.resolve("j2.jsonl");
         try (Journal w = Journal.open(j2, 0, System::nanoTime)) {
             ScenarioPlayer.resume(ScenarioPlayer.Options.virtual(new NativeBackend(), ControllerConfig.thesis(SolveLimits.iterations(300, 7))),
@@ -213,7 +213,8 @@ class JournalResumeTest {
     void aVehicleOnItsWayHomeGoesOnHomeAfterTheRestart() throws Exception {
         Scenario s = TestScenarios.load("attrition");
         Path j = dir.resolve("j.jsonl");
-        Journal.Read before = stoppedAt(j, 107_000);
+        // UAV_3 is sent home at 104.0 s and lands at 106.9 s
+        Journal.Read before = stoppedAt(j, 105_500);
         assertThat(before.ofType("VehicleSentHome")).as("UAV_3 sent home before the stop").isNotEmpty();
         assertThat(before.ofType("VehicleLanded")).as("and not landed yet").isEmpty();
         Restoration r = Restoration.of(before);
