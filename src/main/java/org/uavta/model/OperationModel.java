@@ -94,7 +94,12 @@ public final class OperationModel {
         if (t.isBefore(now)) {
             throw new IllegalArgumentException("time cannot go back from " + now + " to " + t);
         }
+        AbsoluteTime before = now;
         now = t;
+        // a zone whose end passes frees its airspace: the world the decompositions clip by changes
+        if (zones.values().stream().anyMatch(z -> z.until().filter(u -> u.isAfter(before) && !u.isAfter(t)).isPresent())) {
+            world++;
+        }
         List<Task> added = new ArrayList<>();
         for (MissionEntry e : missions.values()) {
             // a mission is decomposed again when it grows with time or the world changed since it last was

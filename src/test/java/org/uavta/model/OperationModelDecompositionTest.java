@@ -49,6 +49,15 @@ class OperationModelDecompositionTest {
         m.advanceTo(AbsoluteTime.ofMillis(102_000));
         m.advanceTo(AbsoluteTime.ofMillis(103_000));
         assertThat(d.of("M")).isEqualTo(3);
+        // a zone whose end passes frees its airspace: once, when it passes
+        m.addZone(new NoFlyZone("Y", Area.rectangle(-700, -600, -600, -500).vertices(), AbsoluteTime.ofMillis(0),
+                java.util.Optional.of(AbsoluteTime.ofMillis(110_000))));
+        m.advanceTo(AbsoluteTime.ofMillis(104_000));
+        assertThat(d.of("M")).isEqualTo(4);
+        m.advanceTo(AbsoluteTime.ofMillis(109_000));
+        m.advanceTo(AbsoluteTime.ofMillis(111_000));
+        m.advanceTo(AbsoluteTime.ofMillis(112_000));
+        assertThat(d.of("M")).isEqualTo(5);
     }
 
     @Test
