@@ -123,10 +123,10 @@ final class ServeCommand extends ScenarioCommand {
                 return Main.EXIT_BAD_INPUT;
             }
             try (server) {
-                o.printf("console: http://%s:%d/%n", host.contains(":") ? "[" + host + "]" : host, server.port());
-                if (server.needsToken()) {
-                    o.println("token: " + server.token() + "  (Authorization: Bearer TOKEN, or ?token=TOKEN)");
-                }
+                // the address carries the token: opened once, it sets it as a same-site cookie
+                o.printf("console: http://%s:%d/?token=%s%n", host.contains(":") ? "[" + host + "]" : host, server.port(), server.token());
+                o.println("token: " + server.token() + "  (for the API: Authorization: Bearer TOKEN; reads need it "
+                        + (server.needsToken() ? "too" : "only off this machine") + ")");
                 o.println("Ctrl-C stops it.");
                 o.flush();
                 CountDownLatch stop = new CountDownLatch(1);

@@ -18,7 +18,7 @@ class ConsolePaletteTest {
     @Test
     void thePageUsesTheReportsColoursInOrder() throws Exception {
         String page;
-        try (InputStream in = ConsolePaletteTest.class.getResourceAsStream("/console/index.html")) {
+        try (InputStream in = ConsolePaletteTest.class.getResourceAsStream("/console/app.js")) {
             page = new String(in.readAllBytes(), StandardCharsets.UTF_8);
         }
         Matcher m = Pattern.compile("const colors = \\[([^\\]]*)\\]").matcher(page);

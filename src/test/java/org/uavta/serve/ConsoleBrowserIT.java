@@ -86,6 +86,52 @@ class ConsoleBrowserIT {
     }
 
     /**
+     * A hostile page on another port of this machine, opened in the same browser after the
+     * console (so its token cookie is there): its scripts' no-cors posts and its form post are
+     * refused, and nothing changes in the operation.
+     */
+    @Test
+    void aHostilePageOnAnotherPortCannotCommandTheFleet() throws Exception {
+        browse(TestScenarios.load("mapping"), null, (browser, base) -> {
+            String evil = "{\\\"id\\\": \\\"EVIL\\\", \\\"type\\\": \\\"mapping\\\", \\\"area\\\": [0, 0, 100, 100], \\\"rez\\\": 0.2}";
+            String html = "<!DOCTYPE html><html><body><iframe name=sink></iframe>"
+                    + "<form id=f method=POST enctype=text/plain target=sink action='" + base + "/api/missions'>"
+                    + "<input name='{\"id\": \"EVIL2\", \"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2, \"x\": \"' value='\"}'></form>"
+                    + "<script>"
+                    + "Promise.allSettled(["
+                    + "fetch('" + base + "/api/missions', {method: 'POST', mode: 'no-cors', credentials: 'include',"
+                    + " headers: {'Content-Type': 'text/plain'}, body: \"" + evil + "\"}),"
+                    + "fetch('" + base + "/api/missions', {method: 'POST', mode: 'no-cors', credentials: 'include',"
+                    + " headers: {'Content-Type': 'application/json'}, body: \"" + evil + "\"}),"
+                    + "fetch('" + base + "/api/vehicles/UAV_1/home', {method: 'POST', mode: 'no-cors', credentials: 'include'})"
+                    + "]).then(() => { document.getElementById('f').submit(); setTimeout(() => document.title = 'done', 1500); });"
+                    + "</script></body></html>";
+            com.sun.net.httpserver.HttpServer hostile = com.sun.net.httpserver.HttpServer.create(
+                    new java.net.InetSocketAddress("127.0.0.1", 0), 0);
+            hostile.createContext("/", ex -> {
+                byte[] b = html.getBytes(java.nio.charset.StandardCharsets.UTF_8);
+                ex.getResponseHeaders().add("Content-Type", "text/html; charset=utf-8");
+                ex.sendResponseHeaders(200, b.length);
+                ex.getResponseBody().write(b);
+                ex.close();
+            });
+            hostile.start();
+            try {
+                browser.get("http://127.0.0.1:" + hostile.getAddress().getPort() + "/");
+                new WebDriverWait(browser, Duration.ofSeconds(30)).until(b -> "done".equals(b.getTitle()));
+            } finally {
+                hostile.stop(0);
+            }
+            assertThat(get(base, "/api/missions").findValuesAsText("id")).doesNotContain("EVIL", "EVIL2");
+            assertThat(get(base, "/api/fleet").toString()).doesNotContain("home");
+            // and the console's own page, opened again by its address, still commands it
+            browser.get(base + "/");
+            new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector("circle[data-vehicle]")).isEmpty());
+            assertThat(browser.findElement(By.id("auth")).isDisplayed()).isFalse();
+        });
+    }
+
+    /**
      * The thesis' replan experiment by hand: the patrol of scenarios/replan.json flies, and the
      * operator adds the tracking T1 by clicking its target on the map (where the scenario puts it,
      * with its speeds and 40 s to reach it): a replanning gives it to a UAV, which reaches the
@@ -187,7 +233,8 @@ class ConsoleBrowserIT {
             WebDriver browser = new ChromeDriver(service(), options());
             try {
                 String base = "http://127.0.0.1:" + server.port();
-                browser.get(base + "/");
+                // the address `uavta serve` prints: it carries the token
+                browser.get(base + "/?token=" + server.token());
                 new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector("circle[data-vehicle]")).isEmpty());
                 body.run(browser, base);
             } finally {

@@ -40,6 +40,7 @@ class ConsoleJournalTest {
 
     static int send(ConsoleServer s, String method, String path, String body) throws Exception {
         HttpRequest r = HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + s.port() + path)).timeout(Duration.ofSeconds(15))
+                .header("Authorization", "Bearer " + s.token()).header("Content-Type", "application/json")
                 .method(method, body == null ? HttpRequest.BodyPublishers.noBody() : HttpRequest.BodyPublishers.ofString(body)).build();
         return HTTP.send(r, HttpResponse.BodyHandlers.ofString()).statusCode();
     }

@@ -48,8 +48,9 @@ class ConsoleServerTest {
         op.close();
     }
 
+    /** A request to the local console as its page makes it: with its token, a body as JSON. */
     static HttpResponse<String> send(String method, String path, String body) throws Exception {
-        return send(local, method, path, body, null);
+        return send(local, method, path, body, local.token());
     }
 
     static HttpResponse<String> send(ConsoleServer s, String method, String path, String body, String token) throws Exception {
@@ -58,6 +59,9 @@ class ConsoleServerTest {
                 .method(method, body == null ? HttpRequest.BodyPublishers.noBody() : HttpRequest.BodyPublishers.ofString(body));
         if (token != null) {
             b.header("Authorization", "Bearer " + token);
+        }
+        if (body != null) {
+            b.header("Content-Type", "application/json");
         }
         return HTTP.send(b.build(), HttpResponse.BodyHandlers.ofString());
     }
@@ -193,6 +197,69 @@ class ConsoleServerTest {
         assertThat(send(guarded, "GET", "/api/fleet?token=" + guarded.token(), null, null).statusCode()).isEqualTo(200);
         assertThat(local.needsToken()).isFalse();
         assertThat(guarded.needsToken()).isTrue();
+    }
+
+    /** A request with headers of its own, to the local console. */
+    private static HttpResponse<String> raw(String method, String path, String body, String... headers) throws Exception {
+        HttpRequest.Builder b = HttpRequest.newBuilder(URI.create("http://127.0.0.1:" + local.port() + path)).timeout(Duration.ofSeconds(15))
+                .method(method, body == null ? HttpRequest.BodyPublishers.noBody() : HttpRequest.BodyPublishers.ofString(body));
+        for (int i = 0; i < headers.length; i += 2) {
+            b.header(headers[i], headers[i + 1]);
+        }
+        return HTTP.send(b.build(), HttpResponse.BodyHandlers.ofString());
+    }
+
+    private static boolean hasMission(String id) throws Exception {
+        return JSON.readTree(send("GET", "/api/missions", null).body()).findValuesAsText("id").contains(id);
+    }
+
+    /**
+     * Also on this machine, nothing changes the operation without the token, and nothing comes
+     * from another page or as another kind of body: the requests another local page's script
+     * could make (no-cors, text/plain, with or without the cookie) are refused.
+     */
+    @Test
+    void onThisMachineNoOtherPageCommandsTheFleet() throws Exception {
+        String evil = "{\"id\": \"EVIL\", \"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}";
+        String cookie = ConsoleServer.COOKIE + "=" + local.token();
+        assertThat(raw("POST", "/api/missions", evil, "Content-Type", "application/json").statusCode()).as("no token").isEqualTo(401);
+        assertThat(raw("POST", "/api/missions", evil, "Content-Type", "text/plain", "Cookie", cookie).statusCode())
+                .as("text/plain").isEqualTo(415);
+        HttpResponse<String> foreign = raw("POST", "/api/missions", evil, "Content-Type", "application/json", "Cookie", cookie,
+                "Origin", "http://evil.example");
+        assertThat(foreign.statusCode()).as("foreign Origin").isEqualTo(403);
+        assertThat(foreign.body()).contains("a request from http://evil.example, not from this console's page");
+        assertThat(raw("POST", "/api/missions", evil, "Content-Type", "application/json", "Cookie", cookie,
+                "Origin", "http://127.0.0.1:1").statusCode()).as("another port of this machine").isEqualTo(403);
+        assertThat(raw("POST", "/api/missions", evil, "Content-Type", "application/json", "Cookie", cookie,
+                "Sec-Fetch-Site", "same-site").statusCode()).as("another page of the same site").isEqualTo(403);
+        assertThat(raw("POST", "/api/vehicles/UAV_2/home", null, "Origin", "http://evil.example").statusCode())
+                .as("a body-less command from another page").isEqualTo(403);
+        assertThat(hasMission("EVIL")).isFalse();
+        // the printed address sets the token as a same-site cookie, which the page's own requests carry
+        HttpResponse<String> page = raw("GET", "/?token=" + local.token(), null);
+        assertThat(page.headers().firstValue("Set-Cookie")).hasValueSatisfying(c -> assertThat(c)
+                .startsWith(cookie).contains("HttpOnly").contains("SameSite=Strict"));
+        assertThat(page.headers().firstValue("Content-Security-Policy")).contains(ConsoleServer.CSP);
+        assertThat(page.headers().firstValue("Referrer-Policy")).contains("no-referrer");
+        assertThat(raw("GET", "/", null).headers().firstValue("Set-Cookie")).as("no token, no cookie").isEmpty();
+        String own = "{\"id\": \"OWN\", \"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}";
+        assertThat(raw("POST", "/api/missions", own, "Content-Type", "application/json; charset=utf-8", "Cookie", cookie,
+                "Origin", "http://127.0.0.1:" + local.port(), "Sec-Fetch-Site", "same-origin").statusCode()).isEqualTo(201);
+        assertThat(send("DELETE", "/api/missions/OWN", null).statusCode()).isEqualTo(200);
+    }
+
+    /** A Host other than this machine's is refused (a DNS-rebinding page reads nothing). */
+    @Test
+    void aForeignHostIsRefused() throws Exception {
+        try (java.net.Socket socket = new java.net.Socket("127.0.0.1", local.port())) {
+            socket.setSoTimeout(15_000);
+            socket.getOutputStream().write(("GET /api/fleet HTTP/1.1\r\nHost: rebound.example:" + local.port()
+                    + "\r\nConnection: close\r\n\r\n").getBytes(java.nio.charset.StandardCharsets.US_ASCII));
+            String answer = new String(socket.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+            assertThat(answer).startsWith("HTTP/1.1 403").contains("Host rebound.example:" + local.port() + " is not this console's");
+        }
+        assertThat(send("GET", "/api/fleet", null).statusCode()).isEqualTo(200);
     }
 
     @Test
