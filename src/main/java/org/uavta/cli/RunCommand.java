@@ -101,7 +101,8 @@ final class RunCommand extends ScenarioCommand {
             }
         }
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel,
+        double tRepSeconds = realtime ? tRep.paced(po.limits().wallClock(), speed, o) : tRep.seconds;
+        ControllerConfig cc = new ControllerConfig(tRepSeconds, po.limits(), po.objective(), po.travel,
                 !realtime, 40, 30, po.seed).withCommitment(commitSeconds)
                 .withStability(stability.stability());
         // a live progress line only on a terminal this process writes to; plain lines otherwise

@@ -97,7 +97,7 @@ final class ServeCommand extends ScenarioCommand {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.seconds, po.limits(), po.objective(), po.travel, false, 40, 30,
+        ControllerConfig cc = new ControllerConfig(tRep.paced(po.limits().wallClock(), speed, o), po.limits(), po.objective(), po.travel, false, 40, 30,
                 po.seed).withCommitment(commitSeconds)
                 .withStability(stability.stability());
         org.uavta.control.Journal journal;

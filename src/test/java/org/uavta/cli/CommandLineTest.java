@@ -123,6 +123,19 @@ class CommandLineTest {
                 .contains("$.uavTypes: \"/dev/urandom\" is not a regular file (/dev/urandom): a UAV type catalogue is a JSON file");
     }
 
+    /** In real time, a budget longer than t_rep at the run's speed is said at the start, with what to pass instead. */
+    @Test
+    void aBudgetLongerThanTRepAtTheSpeedIsSaidAtTheStart() {
+        Run r = run("run", TestScenarios.path("patrol").toString(), "--realtime", "--speed", "50", "--until", "20s", "--budget", "1s",
+                "--iterations", "50", "--threads", "1", "--no-reports");
+        assertThat(r.err()).doesNotContain("internal error");
+        assertThat(r.out()).contains("t_rep: a planning may take its --budget of 1.0 s, 50.0 simulated s at --speed 50, more than"
+                + " --t-rep 15 s: a plan may come after its start (pass --t-rep 63 or a --budget of at most 0.30 s)");
+        Run slow = run("run", TestScenarios.path("patrol").toString(), "--realtime", "--speed", "2", "--until", "7s", "--budget", "1s",
+                "--iterations", "50", "--threads", "1", "--no-reports");
+        assertThat(slow.out()).doesNotContain("t_rep:");
+    }
+
     /** A journal resumes alone; a journal of no scenario, an earlier run's journal named for a fresh run, or no SCENARIO at all: exit 2. */
     @Test
     void runResumesFromTheJournalAloneAndRefusesWhatItCannotResume() throws Exception {
