@@ -35,7 +35,12 @@ abstract class ScenarioCommand implements Callable<Integer> {
      * thesis metric, named after the scenario): {@code uavta validate} reads plans against them.
      */
     static ProblemPair firstPlanningForPddl(Scenario s, TRepOption tRep, TravelOption travel) {
-        return ScenarioModels.firstPlanning(s, tRep.seconds, Objective.THESIS, travel.travel, s.name() + "-1");
+        return firstPlanningForPddl(s, tRep, travel.travel);
+    }
+
+    /** The same under a travel model of the caller's. */
+    static ProblemPair firstPlanningForPddl(Scenario s, TRepOption tRep, org.uavta.planning.TravelModel travel) {
+        return ScenarioModels.firstPlanning(s, tRep.seconds, Objective.THESIS, travel, s.name() + "-1");
     }
 
     /**

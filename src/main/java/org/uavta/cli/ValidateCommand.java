@@ -24,7 +24,6 @@ import org.uavta.planning.pddl.PddlValidator;
 import org.uavta.planning.pddl.PddlProblem;
 import org.uavta.planning.pddl.ProblemBuilder;
 import org.uavta.scenario.Scenario;
-import org.uavta.scenario.ScenarioModels;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -173,7 +172,7 @@ final class ValidateCommand extends ScenarioCommand {
     }
 
     private Checked check(Scenario s, org.uavta.planning.TravelModel travelModel) {
-        ProblemPair pair = ScenarioModels.firstPlanning(s, tRep.seconds, org.uavta.planning.Objective.THESIS, travelModel, s.name() + "-1");
+        ProblemPair pair = firstPlanningForPddl(s, tRep, travelModel);
         PlanningProblem p = problem.equals("interrupting") ? pair.interrupting() : pair.nonInterrupting();
         return new Checked(ProblemBuilder.build(p), Optional.empty(), Optional.empty(), List.of());
     }

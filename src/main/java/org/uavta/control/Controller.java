@@ -375,24 +375,6 @@ public final class Controller implements SimulationListener {
         }
     }
 
-    /** The share added to the estimate of a flight home, and the seconds after it ({@link #homeSeconds}). */
-    static final double HOME_MARGIN = 0.10;
-    static final double HOME_MARGIN_S = 1.0;
-
-    /**
-     * How long a vehicle at {@code at} takes to fly home to {@code h}, s, as it will fly it: the
-     * shortest path around the no-fly zones and, for a fixed-wing, a turn from the worst heading
-     * (facing away: {@code d + rho (pi + 2 atan(rho / d))}), at v_opt, plus {@link #HOME_MARGIN}
-     * of that and {@link #HOME_MARGIN_S} for leaving a loiter and the simulator's or autopilot's
-     * way of flying it.
-     */
-    double homeSeconds(Vehicle v, Point at, Point h) {
-        double d = airspace().distance(at, h).orElse(at.distanceTo(h));
-        double rho = v.turnRadius();
-        double turn = rho > 0 && d > 1e-9 ? rho * (Math.PI + 2 * Math.atan(rho / d)) : 0;
-        return (d + turn) / v.vOpt() * (1 + HOME_MARGIN) + HOME_MARGIN_S;
-    }
-
     /** The end marker of the way-point home: no task has this id. */
     private static final String HOME = "#home";
 
@@ -434,7 +416,7 @@ public final class Controller implements SimulationListener {
             }
             Point at = sim.position(id);
             Point h = model.home(id).orElseThrow();
-            double home = homeSeconds(v, at, h);
+            double home = HomeFlight.seconds(v, at, h, airspace());
             double reserve = reserve(v);
             if (left <= home + reserve) {
                 sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",

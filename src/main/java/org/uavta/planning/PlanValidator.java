@@ -159,12 +159,20 @@ public final class PlanValidator {
      */
     private static double moveSeconds(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i) {
         PlanElement.Move m = (PlanElement.Move) route.get(i);
+        return problem.travel().distance(v, m.from(), headingBefore(problem, v, route, i), m.to(), headingOfNextTask(problem, route, i + 1))
+                / v.vOpt();
+    }
+
+    /**
+     * The heading the vehicle has when element {@code i} starts: what the element before leaves
+     * it with (waits too short to loiter aside), its own at the route's start.
+     */
+    private static double headingBefore(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i) {
         int k = i - 1;
         while (k >= 0 && keepsHeading(route.get(k))) {
             k--;
         }
-        double heading = k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(k));
-        return problem.travel().distance(v, m.from(), heading, m.to(), headingOfNextTask(problem, route, i + 1)) / v.vOpt();
+        return k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN) : headingAfter(problem, route.get(k));
     }
 
     /**
@@ -215,12 +223,7 @@ public final class PlanValidator {
     private static void checkChainedMove(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i, String what,
                                          List<Violation> out) {
         PlanElement.Move m = (PlanElement.Move) route.get(i);
-        int k = i - 1;
-        while (k >= 0 && keepsHeading(route.get(k))) {
-            k--;
-        }
-        double from = k < 0 ? (v.turnRadius() > 0 ? v.startHeading() : Double.NaN)
-                : route.get(k) instanceof PlanElement.Move ? Double.NaN : headingAfter(problem, route.get(k));
+        double from = headingBefore(problem, v, route, i);
         double to = headingOfNextTask(problem, route, i + 1);
         double least = shortest(problem, v, m.from(), from, m.to(), to) / v.vOpt();
         if (m.duration() < least - DURATION_TOLERANCE) {

@@ -64,6 +64,7 @@ public final class ConsoleServer implements AutoCloseable {
     private final String tiles;
     private final Javalin app;
     private final String token;
+    private final ConsoleGuard guard;
     private final boolean local;
     private final ConcurrentLinkedQueue<SseClient> clients = new ConcurrentLinkedQueue<>();
     private final ConcurrentLinkedQueue<ObjectNode> pendingEvents = new ConcurrentLinkedQueue<>();
@@ -97,6 +98,7 @@ public final class ConsoleServer implements AutoCloseable {
         this.tiles = tiles == null ? null : Tiles.checkTemplate(tiles);
         this.local = host.equals("127.0.0.1") || host.equals("localhost") || host.equals("::1");
         this.token = token != null ? token : HexFormat.of().formatHex(new SecureRandom().generateSeed(16));
+        this.guard = new ConsoleGuard(this.token, local, this::port);
         op.listen(e -> pendingEvents.add(event(e)));
         this.app = Javalin.create(config -> {
             config.jetty.host = host;
@@ -104,8 +106,8 @@ public final class ConsoleServer implements AutoCloseable {
             config.http.maxRequestSize = MAX_BODY;
             config.startup.showJavalinBanner = false;
             config.staticFiles.add("/console", Location.CLASSPATH);
-            config.routes.before(this::guard);
-            config.routes.before("/api/*", this::checkToken);
+            config.routes.before(guard::check);
+            config.routes.before("/api/*", guard::checkToken);
             config.routes.get("/api/world", ctx -> ctx.json(call(w -> {
                 ObjectNode n = JSON.createObjectNode();
                 n.put("scenario", w.scenario().name());
@@ -172,8 +174,7 @@ public final class ConsoleServer implements AutoCloseable {
                 client.onClose(() -> clients.remove(client));
             });
             config.routes.exception(BadRequest.class, (e, ctx) -> ctx.status(400).json(Map.of("errors", e.errors)));
-            config.routes.exception(Unauthorized.class, (e, ctx) -> ctx.status(401).json(Map.of("errors", List.of(e.getMessage()))));
-            config.routes.exception(Forbidden.class, (e, ctx) -> ctx.status(e.status).json(Map.of("errors", List.of(e.getMessage()))));
+            config.routes.exception(ConsoleGuard.Refused.class, (e, ctx) -> ctx.status(e.status).json(Map.of("errors", List.of(e.getMessage()))));
         }).start();
         streamer.scheduleAtFixedRate(this::stream, 0, 1000 / STREAM_HZ, TimeUnit.MILLISECONDS);
         LOG.info("console on http://{}:{}/ ({})", host, port(), local ? "this machine only" : "token required");
@@ -213,89 +214,11 @@ public final class ConsoleServer implements AutoCloseable {
         }
     }
 
-    static final class Unauthorized extends RuntimeException {
-        Unauthorized(String m) {
-            super(m);
-        }
-    }
+    /** The cookie the printed address sets ({@link ConsoleGuard#COOKIE}). */
+    static final String COOKIE = ConsoleGuard.COOKIE;
 
-    /** A request refused for where it comes from or what it carries: 403, or 415 for a body that is no JSON. */
-    static final class Forbidden extends RuntimeException {
-        final int status;
-
-        Forbidden(int status, String m) {
-            super(m);
-            this.status = status;
-        }
-    }
-
-    /** The cookie the printed address sets: same-site, out of the page's scripts' reach. */
-    static final String COOKIE = "uavta_token";
-
-    /** What the page may load and whom it may talk to: its own origin, and map tiles as images. */
-    static final String CSP = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: http: https:;"
-            + " connect-src 'self'; frame-ancestors 'none'; base-uri 'none'; form-action 'self'";
-
-    /**
-     * Every request: a {@code Host} of this machine when it binds this machine only (no DNS
-     * rebinding), no {@code Origin} but its own and no {@code Sec-Fetch-Site} of another site
-     * (another page the operator opens, also one on another port of this machine, which counts
-     * as the same site), a body only as {@code application/json}. The page gets its
-     * Content-Security-Policy, and the printed address ({@code /?token=TOKEN}) sets the token as
-     * a cookie.
-     */
-    private void guard(Context ctx) {
-        String host = ctx.header("Host");
-        if (local && (host == null || !ownHost(host))) {
-            throw new Forbidden(403, "Host " + host + " is not this console's (127.0.0.1, localhost or [::1] on port " + port() + ")");
-        }
-        String origin = ctx.header("Origin");
-        if (origin != null && !origin.equalsIgnoreCase("http://" + host)) {
-            throw new Forbidden(403, "a request from " + origin + ", not from this console's page (http://" + host + ")");
-        }
-        String site = ctx.header("Sec-Fetch-Site");
-        if (site != null && !site.equals("same-origin") && !site.equals("none")) {
-            throw new Forbidden(403, "a request from another page (Sec-Fetch-Site: " + site + ")");
-        }
-        boolean changes = !ctx.method().name().equals("GET") && !ctx.method().name().equals("HEAD") && !ctx.method().name().equals("OPTIONS");
-        String type = ctx.header("Content-Type");
-        boolean hasBody = ctx.contentLength() > 0 || "chunked".equalsIgnoreCase(ctx.header("Transfer-Encoding"));
-        if (changes && hasBody && (type == null || !type.toLowerCase(java.util.Locale.ROOT).startsWith("application/json"))) {
-            throw new Forbidden(415, "a body must be JSON (Content-Type: application/json), got " + (type == null ? "none" : type));
-        }
-        ctx.header("Content-Security-Policy", CSP);
-        ctx.header("X-Content-Type-Options", "nosniff");
-        // the address holds the token: it goes to no tile server or other site as a Referer
-        ctx.header("Referrer-Policy", "no-referrer");
-        if (!ctx.path().startsWith("/api/") && token.equals(ctx.queryParam("token"))) {
-            ctx.header("Set-Cookie", COOKIE + "=" + token + "; Path=/; HttpOnly; SameSite=Strict");
-        }
-    }
-
-    private boolean ownHost(String host) {
-        String p = ":" + port();
-        return host.equals("127.0.0.1" + p) || host.equals("localhost" + p) || host.equals("[::1]" + p);
-    }
-
-    /**
-     * The credential: every request off this machine, and every request that changes the
-     * operation on it too, carries the token ({@code Authorization: Bearer TOKEN}, the cookie the
-     * printed address sets, or {@code ?token=TOKEN}).
-     */
-    private void checkToken(Context ctx) {
-        boolean changes = !ctx.method().name().equals("GET") && !ctx.method().name().equals("HEAD");
-        if (local && !changes) {
-            return;
-        }
-        String given = ctx.header("Authorization");
-        String q = ctx.queryParam("token");
-        String cookie = ctx.cookie(COOKIE);
-        boolean ok = given != null && given.equals("Bearer " + token) || q != null && q.equals(token) || cookie != null && cookie.equals(token);
-        if (!ok) {
-            throw new Unauthorized("this console needs its token to " + (changes ? "change the operation" : "answer")
-                    + ": open the address printed when it started (/?token=TOKEN), or send Authorization: Bearer TOKEN");
-        }
-    }
+    /** The page's Content-Security-Policy ({@link ConsoleGuard#CSP}). */
+    static final String CSP = ConsoleGuard.CSP;
 
     private <T> T call(java.util.function.Function<LiveOperation.World, T> f) {
         try {
