@@ -231,6 +231,14 @@ public final class Controller implements SimulationListener {
         }
     }
 
+    /** A resumed run numbers its replannings on from the last one journaled before its restart. */
+    public void continueGenerations(long last) {
+        if (last < generation) {
+            throw new IllegalArgumentException("generation " + last + " is before this controller's " + generation);
+        }
+        generation = last;
+    }
+
     /**
      * The endurance a resumed run's vehicle had when it took off, s: its reserve is a share of
      * that, not of the endurance it has left when it registers again after the restart.

@@ -174,11 +174,7 @@ public final class Journal implements AutoCloseable {
 
     /** Appends an event under its record name. */
     public void event(RunEvent e) {
-        ObjectNode n = JSON.valueToTree(e);
-        ObjectNode out = JSON.createObjectNode();
-        out.put("type", e.getClass().getSimpleName());
-        out.setAll(n);
-        write(out);
+        write(RunEventJson.toTree(e));
     }
 
     /** Appends how a task ended. */
@@ -191,6 +187,60 @@ public final class Journal implements AutoCloseable {
         n.put("outcome", outcome.name());
         n.put("why", why);
         write(n);
+    }
+
+    /**
+     * Appends what a replanning was (all but its problem; its plan, when applied, is the
+     * {@code Plan} entry of its generation). A replanning recorded twice (found, then applied)
+     * has two entries: the last counts.
+     */
+    public void replanning(RunRecord.ReplanningDigest r) {
+        ObjectNode n = entry("Replanning", r.requestedAt());
+        n.put("generation", r.generation());
+        n.put("offset", r.offset().millis());
+        n.put("reason", r.reason());
+        n.put("backend", r.backend());
+        r.chosen().ifPresent(v -> n.put("chosen", v.name()));
+        putFinite(n, "costInterrupting", r.costInterrupting());
+        putFinite(n, "costNonInterrupting", r.costNonInterrupting());
+        n.put("planningMs", r.planningTime().toMillis());
+        n.put("applied", r.applied());
+        n.put("superseded", r.superseded());
+        n.put("unassigned", r.unassigned());
+        write(n);
+    }
+
+    private static void putFinite(ObjectNode n, String name, double v) {
+        if (Double.isFinite(v)) {
+            n.put(name, v);
+        }
+    }
+
+    /**
+     * The replanning a {@code Replanning} entry records, with {@code plan} if it was applied.
+     *
+     * @throws IllegalArgumentException naming the entry's field that is missing or of the wrong kind
+     */
+    public static RunRecord.ReplanningDigest replanning(JsonNode n, java.util.Optional<Plan> plan) {
+        String where = "the Replanning entry at " + n.path("at").asText() + " ms";
+        for (String f : List.of("generation", "offset", "planningMs")) {
+            if (!n.path(f).isIntegralNumber()) {
+                throw new IllegalArgumentException(where + ": \"" + f + "\" is " + n.path(f) + ", not a whole number");
+            }
+        }
+        java.util.Optional<org.uavta.planning.Variant> chosen = java.util.Optional.empty();
+        if (n.has("chosen")) {
+            try {
+                chosen = java.util.Optional.of(org.uavta.planning.Variant.valueOf(n.path("chosen").asText()));
+            } catch (IllegalArgumentException e) {
+                throw new IllegalArgumentException(where + ": \"chosen\" is " + n.path("chosen") + ", not INTERRUPTING or NON_INTERRUPTING");
+            }
+        }
+        return new RunRecord.ReplanningDigest(n.path("generation").asLong(), AbsoluteTime.ofMillis(n.path("at").asLong()),
+                AbsoluteTime.ofMillis(n.path("offset").asLong()), n.path("reason").asText(), n.path("backend").asText(), chosen,
+                n.path("costInterrupting").asDouble(Double.NaN), n.path("costNonInterrupting").asDouble(Double.NaN),
+                java.time.Duration.ofMillis(n.path("planningMs").asLong()), plan, n.path("applied").asBoolean(),
+                n.path("superseded").asBoolean(), n.path("unassigned").asInt());
     }
 
     /** Appends an applied plan. */

@@ -22,10 +22,12 @@ import org.uavta.planning.Variant;
  * @param events       every event, in time order
  * @param end          when the run stopped
  * @param modelStates  the operation model's state of every task when the run stopped (empty when not taken)
+ * @param earlier      the replannings of the same operation before a restart (a run resumed from its journal),
+ *                     as the journal keeps them; empty for a run that was not resumed
  */
 public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> tasks,
                         Map<String, List<Sample>> trajectories, List<RunEvent> events, AbsoluteTime end,
-                        Map<String, org.uavta.model.TaskState> modelStates) {
+                        Map<String, org.uavta.model.TaskState> modelStates, List<ReplanningDigest> earlier) {
 
     /**
      * How late, in seconds, a completion may come after its deadline and still count as in
@@ -36,6 +38,7 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
 
     public RunRecord {
         replannings = List.copyOf(replannings);
+        earlier = List.copyOf(earlier);
         tasks = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(tasks));
         trajectories = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(trajectories));
         events = List.copyOf(events);
@@ -65,6 +68,31 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
                              Optional<Variant> chosen, double costInterrupting, double costNonInterrupting,
                              Duration planningTime, PlanningProblem problem, Optional<Plan> plan, boolean applied,
                              boolean superseded, List<Unassigned> unassigned) {
+
+        /** What the journal keeps of it. */
+        public ReplanningDigest digest() {
+            return new ReplanningDigest(generation, requestedAt, offset, reason, backend, chosen, costInterrupting, costNonInterrupting,
+                    planningTime, plan, applied, superseded, unassigned.size());
+        }
+    }
+
+    /**
+     * A {@link Replanning} as the journal keeps it: all of it but its problem (the part a resumed
+     * run reports of the replannings before its restart).
+     *
+     * @param unassigned how many tasks the kept plan leaves out
+     */
+    public record ReplanningDigest(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend,
+                                   Optional<Variant> chosen, double costInterrupting, double costNonInterrupting,
+                                   Duration planningTime, Optional<Plan> plan, boolean applied, boolean superseded, int unassigned) {
+    }
+
+    /** Every replanning of the operation, also those before a restart, in the order they started. */
+    public List<ReplanningDigest> allReplannings() {
+        List<ReplanningDigest> all = new java.util.ArrayList<>(earlier);
+        replannings.forEach(r -> all.add(r.digest()));
+        all.sort(java.util.Comparator.comparingLong(ReplanningDigest::generation));
+        return all;
     }
 
     /**

@@ -13,6 +13,7 @@ import org.uavta.model.Point;
 public final class RunRecorder {
 
     private final List<RunRecord.Replanning> replannings = new ArrayList<>();
+    private final List<RunRecord.ReplanningDigest> earlier = new ArrayList<>();
     private final Map<String, RunRecord.TaskRecord> tasks = new LinkedHashMap<>();
     private final Map<String, List<RunRecord.Sample>> trajectories = new LinkedHashMap<>();
     private final List<RunEvent> events = new ArrayList<>();
@@ -46,6 +47,16 @@ public final class RunRecorder {
         replannings.removeIf(x -> x.generation() == r.generation());
         replannings.add(r);
         replannings.sort(java.util.Comparator.comparingLong(RunRecord.Replanning::generation));
+        if (journal != null) {
+            journal.replanning(r.digest());
+        }
+    }
+
+    /** Records a replanning of the operation before its restart, as its journal kept it. */
+    public synchronized void earlier(RunRecord.ReplanningDigest r) {
+        earlier.removeIf(x -> x.generation() == r.generation());
+        earlier.add(r);
+        earlier.sort(java.util.Comparator.comparingLong(RunRecord.ReplanningDigest::generation));
     }
 
     /** The replannings recorded so far, in order. */
@@ -137,6 +148,6 @@ public final class RunRecorder {
         trajectories.forEach((k, v) -> tr.put(k, List.copyOf(v)));
         List<RunEvent> ev = new ArrayList<>(events);
         ev.sort(java.util.Comparator.comparing(RunEvent::at));
-        return new RunRecord(replannings, tasks, tr, ev, end, states);
+        return new RunRecord(replannings, tasks, tr, ev, end, states, earlier);
     }
 }

@@ -99,10 +99,7 @@ public final class ReportWriter {
         try (Writer w = Files.newBufferedWriter(events, StandardCharsets.UTF_8)) {
             ObjectMapper compact = JSON.copy().disable(SerializationFeature.INDENT_OUTPUT);
             for (RunEvent e : r.events()) {
-                ObjectNode n = compact.createObjectNode();
-                n.put("type", e.getClass().getSimpleName());
-                n.setAll((ObjectNode) compact.valueToTree(e));
-                w.write(compact.writeValueAsString(n));
+                w.write(compact.writeValueAsString(org.uavta.control.RunEventJson.toTree(e)));
                 w.write('\n');
             }
         }

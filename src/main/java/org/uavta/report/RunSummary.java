@@ -182,7 +182,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         }
         List<ReplanningLine> rl = new ArrayList<>();
         Optional<org.uavta.planning.Plan> before = Optional.empty();
-        for (RunRecord.Replanning rp : r.replannings()) {
+        for (RunRecord.ReplanningDigest rp : r.allReplannings()) {
             Churn churn = Churn.NONE;
             if (rp.applied() && rp.plan().isPresent()) {
                 churn = before.map(b -> Churn.between(b, rp.plan().get())).orElse(Churn.NONE);
@@ -190,7 +190,7 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
             }
             rl.add(new ReplanningLine(rp.generation(), rp.requestedAt().millis(), rp.offset().millis(), rp.reason(), rp.backend(),
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
-                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned().size(), churn));
+                    rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned(), churn));
         }
         return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r), fleet(r));
     }

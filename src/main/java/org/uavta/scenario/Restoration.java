@@ -14,6 +14,8 @@ import org.uavta.control.Controller;
 import org.uavta.control.ControllerConfig;
 import org.uavta.control.Journal;
 import org.uavta.control.RunEvent;
+import org.uavta.control.RunEventJson;
+import org.uavta.control.RunRecord;
 import org.uavta.control.RunRecorder;
 import org.uavta.control.Simulator;
 import org.uavta.control.TaskOutcome;
@@ -24,6 +26,8 @@ import org.uavta.model.Point;
 import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanJson;
 import org.uavta.planning.Planner;
 
 /**
@@ -50,11 +54,14 @@ import org.uavta.planning.Planner;
  * @param missionEnds the journal's {@code MissionEnded} entries
  * @param unheard     the vehicles whose link was down at {@code at} (taken out for their silence, not heard since),
  *                    with when they were taken out: out again until they are heard
+ * @param events      every event journaled before the restart, in the journal's order: the resumed run reports them
+ * @param replannings every replanning journaled before the restart (the last entry of each generation), with its
+ *                    plan if it was applied
  */
 public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel model, Map<String, Point> positions,
                           Map<String, Double> endurance, List<JsonNode> outcomes, Map<String, Map.Entry<String, Point>> trackers,
                           Map<String, String> out, Map<String, String> homeward, List<JsonNode> missionEnds,
-                          Map<String, AbsoluteTime> unheard) {
+                          Map<String, AbsoluteTime> unheard, List<RunEvent> events, List<RunRecord.ReplanningDigest> replannings) {
 
     /**
      * The restoration of the run a journal records, from the journal alone.
@@ -166,33 +173,27 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         connect.accept(controller);
         sim.setNoFlyZones(model.zones());
         controller.adopt(trackers, "resumed from the journal at " + at);
+        // the task records as they ended (the events that said so are among those replayed below)
         outcomes.forEach(e -> {
             String id = e.path("taskId").asText();
             TaskOutcome how = TaskOutcome.valueOf(e.path("outcome").asText());
             AbsoluteTime when = AbsoluteTime.ofMillis(e.path("at").asLong());
-            String v = e.path("vehicleId").asText();
             if (how == TaskOutcome.DONE || how == TaskOutcome.DONE_LATE) {
                 recorder.started(id, when);
-                recorder.completed(id, v, when, how, e.path("why").asText());
-                recorder.event(new RunEvent.TaskStarted(when, id, v));
-                recorder.event(new RunEvent.TaskCompleted(when, id, v, how == TaskOutcome.DONE_LATE));
+                recorder.completed(id, e.path("vehicleId").asText(), when, how, e.path("why").asText());
             } else {
                 recorder.ended(id, how, when, e.path("why").asText());
-                if (how == TaskOutcome.MISSED) {
-                    recorder.event(new RunEvent.TasksMissed(when, List.of(id), e.path("why").asText()));
-                }
             }
         });
+        // the report of the whole operation: what happened before the restart, and its replannings
+        events.forEach(recorder::event);
+        replannings.forEach(recorder::earlier);
+        controller.continueGenerations(replannings.stream().mapToLong(RunRecord.ReplanningDigest::generation).max().orElse(0));
         // the tracks flown before the restart, as the journal saw them once a second
         for (JsonNode p : read.ofType("Position")) {
             AbsoluteTime when = AbsoluteTime.ofMillis(p.path("at").asLong());
             p.path("vehicles").properties().forEach(f -> recorder.sample(f.getKey(), when,
                     Point.of(f.getValue().get(0).asDouble(), f.getValue().get(1).asDouble())));
-        }
-        for (JsonNode e : missionEnds) {
-            List<String> dropped = new ArrayList<>();
-            e.path("droppedTaskIds").forEach(x -> dropped.add(x.asText()));
-            recorder.event(new RunEvent.MissionEnded(AbsoluteTime.ofMillis(e.path("at").asLong()), e.path("missionId").asText(), dropped));
         }
         if (journal != null) {
             if (!journal.writesTo(read.file())) {
@@ -314,7 +315,35 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             }
         }
         return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
-                read.ofType("MissionEnded"), unheard);
+                read.ofType("MissionEnded"), unheard, events(read), replannings(read));
+    }
+
+    /**
+     * The events the journal holds, read back; but for the tasks left out where a run stopped
+     * (its end, {@code --until}): they are open again in the run that goes on.
+     */
+    private static List<RunEvent> events(Journal.Read read) {
+        List<RunEvent> events = new ArrayList<>();
+        read.entries().forEach(e -> RunEventJson.fromTree(e).filter(x -> !(x instanceof RunEvent.TasksLeftOut)).ifPresent(events::add));
+        return events;
+    }
+
+    /** The replannings the journal holds: the last entry of each generation, with the plan applied. */
+    private static List<RunRecord.ReplanningDigest> replannings(Journal.Read read) {
+        Map<Long, Plan> plans = new LinkedHashMap<>();
+        for (JsonNode p : read.ofType("Plan")) {
+            try {
+                plans.put(p.path("generation").asLong(), PlanJson.fromTree(p.path("plan")));
+            } catch (RuntimeException e) {
+                throw new IllegalArgumentException("the Plan entry at " + p.path("at").asText() + " ms holds no plan: " + e.getMessage());
+            }
+        }
+        Map<Long, JsonNode> last = new java.util.TreeMap<>();
+        read.ofType("Replanning").forEach(n -> last.put(n.path("generation").asLong(), n));
+        List<RunRecord.ReplanningDigest> out = new ArrayList<>();
+        last.forEach((g, n) -> out.add(Journal.replanning(n, n.path("applied").asBoolean() ? Optional.ofNullable(plans.get(g))
+                : Optional.empty())));
+        return out;
     }
 
     /**

@@ -477,7 +477,7 @@ public final class ConsoleServer implements AutoCloseable {
 
     private static ObjectNode event(RunEvent e) {
         ObjectNode n = JSON.createObjectNode();
-        n.put("type", e.getClass().getSimpleName());
+        n.put("type", org.uavta.control.RunEventJson.type(e));
         n.put("at", e.at().millis());
         n.put("text", e.toString());
         return n;

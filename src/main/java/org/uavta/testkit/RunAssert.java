@@ -109,8 +109,9 @@ public final class RunAssert {
             } else if (e instanceof RunEvent.LinkRestored k) {
                 out.put(k.vehicleId(), false);
             } else if (e instanceof RunEvent.PlanApplied a) {
-                RunRecord.Replanning rp = run.record().replannings().stream().filter(x -> x.generation() == a.generation()).findFirst()
-                        .orElseThrow();
+                // also a plan applied before a restart, as the journal kept it
+                RunRecord.ReplanningDigest rp = run.record().allReplannings().stream().filter(x -> x.generation() == a.generation())
+                        .findFirst().orElseThrow(() -> fail("plan %d applied at %s is not among the replannings", a.generation(), a.at()));
                 for (String v : rp.plan().orElseThrow().routes().keySet()) {
                     if (out.getOrDefault(v, false) && !rp.plan().get().taskSteps(v).isEmpty()) {
                         throw fail("plan %d applied at %s gives tasks to %s, which was out of the operation", a.generation(), a.at(), v);

@@ -163,6 +163,34 @@ class JournalResumeTest {
         RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid().booksAreStraight();
     }
 
+    /**
+     * The report of a resumed run is the report of the whole operation: the missions added, the
+     * replannings and plans applied, the hand-overs and faults before the restart are in its
+     * events and its summary, its replannings go on numbering from the last one before it.
+     */
+    @Test
+    void aResumedRunReportsTheWholeOperation() throws Exception {
+        Scenario s = TestScenarios.load("attrition");
+        Path j = dir.resolve("j.jsonl");
+        Journal.Read before = stoppedAt(j, 70_000);
+        RunRecord first = ScenarioPlayer.play(s, options(Optional.of(AbsoluteTime.ofMillis(70_000))), null);
+        RunRecord resumed = ScenarioPlayer.resume(s, options(Optional.empty()), before, null);
+        java.util.function.Function<RunRecord, java.util.List<String>> beforeStop = r -> r.events().stream()
+                .filter(e -> e.at().millis() < before.lastMillis() && !(e instanceof RunEvent.TasksLeftOut))
+                .map(org.uavta.control.RunEventJson::toTree).map(Object::toString).sorted().toList();
+        assertThat(beforeStop.apply(resumed)).as("the events before the restart").isEqualTo(beforeStop.apply(first));
+        assertThat(resumed.events()).anyMatch(e -> e instanceof RunEvent.MissionAdded).anyMatch(e -> e instanceof RunEvent.VehicleLost);
+        assertThat(resumed.earlier()).extracting(RunRecord.ReplanningDigest::generation)
+                .isEqualTo(first.replannings().stream().map(RunRecord.Replanning::generation).toList());
+        assertThat(resumed.earlier()).extracting(RunRecord.ReplanningDigest::applied)
+                .isEqualTo(first.replannings().stream().map(RunRecord.Replanning::applied).toList());
+        long last = first.replannings().get(first.replannings().size() - 1).generation();
+        assertThat(resumed.replannings()).isNotEmpty().allMatch(r -> r.generation() > last);
+        org.uavta.report.RunSummary sum = org.uavta.report.RunSummary.of(s, resumed);
+        assertThat(sum.replannings()).hasSize(first.replannings().size() + resumed.replannings().size());
+        RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid().booksAreStraight();
+    }
+
     /** The journal alone is enough: it holds the scenario, and a run resumed into a new file can be resumed from that file alone. */
     @Test
     void theJournalAloneIsEnoughAndTheEnduranceLeftGoesOn() throws Exception {
