@@ -76,6 +76,9 @@ public final class Controller implements SimulationListener {
     private final List<String> reasons = new ArrayList<>();
     /** Counts the zones added and the vehicles lost or sent home: a plan made before the last is not applied. */
     private int worldVersion;
+    /** Real time: how long the last late plan took to come, simulated s (halved by each plan in time); a replanning plans from at least that far ahead. */
+    private double planLeadSeconds;
+    private long leadMeasured;
     /** Vehicles held out of a zone just added, until the next plan, and where. */
     private final Map<String, Point> holding = new LinkedHashMap<>();
     /** Vehicles out of the operation (lost, link lost, gone home), with why. */
@@ -144,6 +147,18 @@ public final class Controller implements SimulationListener {
     /** Whether a vehicle is still on its way home. */
     public boolean homeward() {
         return !goingHome.isEmpty();
+    }
+
+    /** When the plan of the replanning under way is to start (its t_offset), if one is under way. */
+    public Optional<AbsoluteTime> planDue() {
+        Pending p = pending;
+        return p == null ? Optional.empty() : Optional.of(p.offset());
+    }
+
+    /** Whether the plan of the replanning under way is there (waiting for its offset or, late, for the next tick). */
+    public boolean planInHand() {
+        Pending p = pending;
+        return p != null && p.result().isDone();
     }
 
     /** Whether a replanning is under way or due. */
@@ -366,7 +381,7 @@ public final class Controller implements SimulationListener {
         out.put(vehicleId, "gone home: " + why);
         List<String> returned = release(vehicleId, now);
         Point home = model.home(vehicleId).orElseThrow();
-        org.uavta.planning.travel.Airspace air = airspace();
+        org.uavta.planning.travel.Airspace air = airspaceOf(vehicleId);
         Point at = sim.position(vehicleId);
         List<Point> path = air.path(at, home).orElse(List.of(at, home));
         List<WayPoint> wps = new ArrayList<>();
@@ -424,7 +439,7 @@ public final class Controller implements SimulationListener {
             }
             Point at = sim.position(id);
             Point h = model.home(id).orElseThrow();
-            double home = HomeFlight.seconds(v, at, h, airspace());
+            double home = HomeFlight.seconds(v, at, h, airspaceOf(id));
             double reserve = reserve(v);
             if (left <= home + reserve) {
                 sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
@@ -595,11 +610,11 @@ public final class Controller implements SimulationListener {
         worldVersion++;
         sim.setNoFlyZones(model.zones());
         recorder.event(new RunEvent.ZoneAdded(now, z.id(), z.from(), z.until().orElse(null)));
-        org.uavta.planning.travel.Airspace air = airspace();
         for (String v : registered.keySet()) {
             if (tracking.containsKey(v) || out.containsKey(v)) {
                 continue;
             }
+            org.uavta.planning.travel.Airspace air = airspaceOf(v);
             Point at = sim.position(v);
             boolean crosses = air.inside(at);
             Point prev = at;
@@ -657,9 +672,14 @@ public final class Controller implements SimulationListener {
         return airspace;
     }
 
+    /** The restricted airspace vehicle {@code v} keeps out of: {@link #airspace()} grown by what its turn needs. */
+    private org.uavta.planning.travel.Airspace airspaceOf(String v) {
+        return airspace().forTurnRadius(registered.containsKey(v) ? registered.get(v).turnRadius() : 0);
+    }
+
     /** Way-points as sent: any inside restricted airspace is moved out of it (and said so). */
     private List<WayPoint> keptOut(String v, List<WayPoint> wps) {
-        org.uavta.planning.travel.Airspace air = airspace();
+        org.uavta.planning.travel.Airspace air = airspaceOf(v);
         if (air.isEmpty()) {
             return wps;
         }
@@ -747,13 +767,21 @@ public final class Controller implements SimulationListener {
                 }
             }
         }
+        if (pending != null && !config.waitForPlans() && pending.result().isDone() && leadMeasured != pending.generation()) {
+            leadMeasured = pending.generation();
+            // a plan that came late: the next ones plan from as far ahead as it took; one in time halves that
+            planLeadSeconds = now.secondsSince(pending.offset()) > LATE_S ? now.secondsSince(pending.requestedAt()) : planLeadSeconds / 2;
+        }
         // a plan is applied at its offset; in real time a late one as soon as it is there; never one made before a zone was added
         if (pending != null && pending.worldVersion() == worldVersion && !pending.offset().isAfter(now)
                 && (config.waitForPlans() || pending.result().isDone())) {
             apply(pending, pending.result().join(), now);
             pending = null;
         }
-        if (!reasons.isEmpty()) {
+        // real time: a replanning still searching is not cut short by the next one (plans slower than t_rep would
+        // never come); what happened meanwhile is planned once its plan is there, unless that plan can no longer apply
+        boolean searching = pending != null && !config.waitForPlans() && !pending.result().isDone() && pending.worldVersion() == worldVersion;
+        if (!reasons.isEmpty() && !searching) {
             replan(now, String.join("; ", reasons));
             reasons.clear();
         }
@@ -829,7 +857,7 @@ public final class Controller implements SimulationListener {
     private void replan(AbsoluteTime now, String reason) {
         refreshVehicles(now);
         long gen = ++generation;
-        AbsoluteTime offset = now.plusSeconds(config.tRepSeconds());
+        AbsoluteTime offset = now.plusSeconds(Math.max(config.tRepSeconds(), LEAD_MARGIN * planLeadSeconds));
         ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
                 "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
         ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stability(), ownMoveWeights())).orElse(built);
@@ -898,25 +926,66 @@ public final class Controller implements SimulationListener {
         recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "a newer replanning started; this one was cancelled"));
     }
 
-    private void record(Pending p, Planner.Result r, boolean applied) {
+    /** Records a replanning; {@code discarded} says why its plan was not applied (null: it was). */
+    private void record(Pending p, Planner.Result r, String discarded, AbsoluteTime at) {
         recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
                 r.chosen(), r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
-                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), applied, false,
+                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), discarded == null, false,
                 r.plan().map(Plan::unassigned).orElse(List.of())));
-        if (!applied) {
-            recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "no plan was found"));
+        if (discarded != null) {
+            recorder.event(new RunEvent.PlanDiscarded(at, p.generation(), discarded));
         }
+    }
+
+    /** Real time: how much longer than its planning took a replanning plans ahead (the plan comes when it is due). */
+    private static final double LEAD_MARGIN = 1.25;
+
+    /** A plan that comes this much after its offset, s, is checked against what the fleet did since it was made. */
+    private static final double LATE_S = 0.5;
+
+    /**
+     * What a plan that came late would undo: a task it plans that ended since it was made, or
+     * that a vehicle has started since (or, in the interrupting plan, is flying): applied, it
+     * would start again a task that is being flown, or give it to a second vehicle.
+     */
+    private List<String> overtaken(Pending p, Plan plan, Variant variant) {
+        List<String> why = new ArrayList<>();
+        for (String v : plan.routes().keySet()) {
+            for (PlanElement.TaskStep s : plan.taskSteps(v)) {
+                Optional<Task> t = model.task(s.taskId());
+                String by = executingBy.get(s.taskId());
+                if (t.isEmpty() || !t.get().isOpen()) {
+                    why.add(s.taskId() + " ended");
+                } else if (by != null && (variant == Variant.INTERRUPTING || !by.equals(p.pair().executingAtOffset().get(s.taskId())))) {
+                    why.add(by + " is flying " + s.taskId());
+                }
+            }
+        }
+        return why;
     }
 
     private void apply(Pending p, Planner.Result r, AbsoluteTime now) {
         if (r.plan().isEmpty()) {
-            record(p, r, false);
+            record(p, r, "no plan was found", p.offset());
             LOG.warn("replanning {} found no plan; the vehicles go on with the current one", p.generation());
             return;
         }
-        record(p, r, true);
         Plan plan = r.plan().get();
         Variant variant = r.chosen().orElseThrow();
+        double late = now.secondsSince(p.offset());
+        if (!config.waitForPlans() && late > LATE_S) {
+            List<String> overtaken = overtaken(p, plan, variant);
+            if (!overtaken.isEmpty()) {
+                String why = String.format(java.util.Locale.ROOT, "it came %.1f s late (after its start) and the fleet has moved on: %s", late,
+                        String.join(", ", overtaken.subList(0, Math.min(5, overtaken.size())))
+                                + (overtaken.size() > 5 ? " and " + (overtaken.size() - 5) + " more" : ""));
+                record(p, r, why, now);
+                LOG.warn("plan {} discarded: {}", p.generation(), why);
+                reasons.add("plan " + p.generation() + " came late");
+                return;
+            }
+        }
+        record(p, r, null, now);
         current = Optional.of(plan);
         if (!p.brokenPromises().isEmpty()) {
             recorder.event(new RunEvent.PromisesBroken(now, p.generation(), p.brokenPromises().stream().sorted().toList()));
@@ -1031,7 +1100,8 @@ public final class Controller implements SimulationListener {
     private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
         Optional<org.uavta.planning.ProblemVehicle> pv = pair.get(variant).vehicle(v);
         double rho = pv.map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
-        org.uavta.planning.travel.Airspace air = pair.get(variant).travel().airspace();
+        // the vehicle's own airspace: the zones grown by what its turn needs, as its plan was made in
+        org.uavta.planning.travel.Airspace air = pair.get(variant).travel().airspace().forTurnRadius(rho);
         boolean turns = config.travel().turnAware() && rho > 0;
         if (!turns && air.isEmpty()) {
             return WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit);

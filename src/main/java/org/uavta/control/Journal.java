@@ -253,6 +253,15 @@ public final class Journal implements AutoCloseable {
 
     /** Appends where the vehicles are, and the endurance each has left (s; NaN: not known, left out). */
     public void positions(AbsoluteTime at, Map<String, Point> where, Map<String, Double> enduranceLeft) {
+        positions(at, where, enduranceLeft, Map.of());
+    }
+
+    /**
+     * Appends where each vehicle is: {@code [x, y]}, with the endurance it has left
+     * {@code [x, y, left]}, and with its heading (radians counter-clockwise from east) too
+     * {@code [x, y, left, heading]}: a restart puts a fixed-wing back on its course, not facing east.
+     */
+    public void positions(AbsoluteTime at, Map<String, Point> where, Map<String, Double> enduranceLeft, Map<String, Double> headings) {
         ObjectNode n = entry("Position", at);
         ObjectNode ps = n.putObject("vehicles");
         where.forEach((v, p) -> {
@@ -260,6 +269,10 @@ public final class Journal implements AutoCloseable {
             double left = enduranceLeft.getOrDefault(v, Double.NaN);
             if (Double.isFinite(left)) {
                 a.add(Math.round(left * 10) / 10.0);
+                double h = headings.getOrDefault(v, Double.NaN);
+                if (Double.isFinite(h)) {
+                    a.add(Math.round(h * 1e4) / 1e4);
+                }
             }
         });
         write(n);

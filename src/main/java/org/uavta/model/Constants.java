@@ -9,8 +9,8 @@ package org.uavta.model;
  * @param maxTasksPerMission    most elementary tasks one mission may decompose into (a patrol: those of
  *                              the periods within {@code planAheadLimit})
  * @param maxTasksPerOperation  most tasks the operation may hold at once
- * @param noFlyClearance        how far every path keeps from a no-fly zone, metres; a fleet with fixed-wings keeps
- *                              at least twice their turn radius (see {@link #clearanceFor})
+ * @param noFlyClearance        how far every path keeps from a no-fly zone, metres; a fixed-wing keeps at least
+ *                              twice its own turn radius (see {@link #clearanceFor(Vehicle)})
  * @param enduranceReserve      the share of a vehicle's endurance (when it registers) it keeps for the way home:
  *                              plans leave it out, and the controller sends a vehicle home when its remaining
  *                              endurance falls to the flight home plus this reserve; in [0, 1)
@@ -64,14 +64,22 @@ public record Constants(double flightLength, double planAheadLimit, int maxTasks
     }
 
     /**
-     * The clearance paths keep from no-fly zones in an operation with this fleet: the constant, and
-     * for a fleet with fixed-wings at least twice the largest of their turn radii: a fixed-wing
-     * that turns at a zone's corner swings out by up to its radius, and the bundled simulator
-     * counts a way-point passed within two turn radii as reached.
+     * The clearance one vehicle's paths keep from no-fly zones: the constant and, for a
+     * fixed-wing, at least twice its turn radius: one that turns at a zone's corner swings out by
+     * up to its radius, and the bundled simulator counts a way-point passed within two turn radii
+     * as reached. A hovering vehicle keeps the constant.
+     */
+    public double clearanceFor(Vehicle v) {
+        return Math.max(noFlyClearance, 2 * v.turnRadius());
+    }
+
+    /**
+     * The least clearance of this fleet ({@link #clearanceFor(Vehicle)}; the constant for none): the
+     * restricted airspace the missions are cut to and every task must lie outside of; a task
+     * within a larger clearance is flown by the vehicles whose clearance allows it.
      */
     public double clearanceFor(java.util.Collection<Vehicle> fleet) {
-        double rho = fleet.stream().mapToDouble(Vehicle::turnRadius).max().orElse(0);
-        return Math.max(noFlyClearance, 2 * rho);
+        return fleet.stream().mapToDouble(this::clearanceFor).min().orElse(noFlyClearance);
     }
 
     public Constants {

@@ -21,6 +21,11 @@ final class AirspaceRules {
         List<ProblemTask> open = new ArrayList<>();
         for (ProblemTask t : p.tasks()) {
             String why = forbidden(air, t);
+            if (why == null && !p.vehicles().isEmpty() && p.vehicles().stream().noneMatch(v -> p.airspaceAllows(v, t))) {
+                // outside the least clearance, but inside every vehicle's own (fixed-wings' turns)
+                why = p.vehicles().stream().map(v -> forbidden(p.travel().airspace(v), t)).filter(java.util.Objects::nonNull)
+                        .min(java.util.Comparator.comparingInt(String::length)).orElseThrow() + " for every vehicle of the problem";
+            }
             if (why != null) {
                 out.add(new Unassigned(t.id(), Unassigned.Reason.IN_NO_FLY_ZONE, why));
             } else {

@@ -34,10 +34,12 @@ final class AvoidingTravel implements TravelModel {
 
     @Override
     public double distance(ProblemVehicle v, Point a, double headingA, Point b, double headingB) {
-        if (!airspace.blocked(a, b)) {
+        // each vehicle keeps its own clearance: a fixed-wing's turn needs more than a quad's hover
+        Airspace own = airspace(v);
+        if (!own.blocked(a, b)) {
             return base.distance(v, a, headingA, b, headingB);
         }
-        return airspace.distance(a, b).orElse(Double.POSITIVE_INFINITY);
+        return own.distance(a, b).orElse(Double.POSITIVE_INFINITY);
     }
 
     @Override

@@ -236,7 +236,7 @@ public final class PlanValidator {
     private static double shortest(PlanningProblem problem, ProblemVehicle v, Point a, double ha, Point b, double hb) {
         TravelModel t = problem.travel();
         double rho = v.turnRadius();
-        if (!t.turnAware() || rho <= 0 || t.airspace().blocked(a, b) || a.distanceTo(b) < 1e-9) {
+        if (!t.turnAware() || rho <= 0 || t.airspace(v).blocked(a, b) || a.distanceTo(b) < 1e-9) {
             return t.distance(v, a, ha, b, hb);
         }
         if (Double.isNaN(ha) && Double.isNaN(hb)) {
@@ -332,7 +332,11 @@ public final class PlanValidator {
      * of their interiors; a task or wait must not lie in one, nor a flight cross one.
      */
     private static void checkAirspace(PlanningProblem problem, ProblemVehicle v, PlanElement e, String what, List<Violation> out) {
-        org.uavta.planning.travel.Airspace air = problem.travel().airspace();
+        if (problem.travel().airspace().isEmpty()) {
+            return;
+        }
+        // the vehicle's own airspace: the zones grown by what its turn needs
+        org.uavta.planning.travel.Airspace air = problem.travel().airspace(v);
         if (air.isEmpty()) {
             return;
         }

@@ -159,6 +159,25 @@ public final class PlanningProblem {
         return airspaceLeftOut;
     }
 
+    /**
+     * Whether vehicle {@code v}'s own airspace ({@link TravelModel#airspace(ProblemVehicle)}: the
+     * zones grown by what its turn needs) lets it fly task {@code t}: a task close to a zone may be
+     * a quad's and not a fixed-wing's.
+     */
+    public boolean airspaceAllows(ProblemVehicle v, ProblemTask t) {
+        return travel.airspace().isEmpty() || AirspaceRules.forbidden(travel.airspace(v), t) == null;
+    }
+
+    /**
+     * This problem with one airspace for every vehicle, the widest clearance of its vehicles
+     * ({@link TravelModel#uniformFor}): for a backend that cannot give vehicles airspace of their
+     * own; its plans keep every vehicle's (this one when all share one).
+     */
+    public PlanningProblem withUniformAirspace() {
+        TravelModel u = travel.uniformFor(vehicles);
+        return u.airspace() == travel.airspace() ? this : toBuilder().travel(u).build();
+    }
+
     /** This problem without the tasks of {@link #leftOutByAirspace()} (this one when there are none). */
     public PlanningProblem withoutLeftOutByAirspace() {
         List<Unassigned> out = leftOutByAirspace();

@@ -246,7 +246,7 @@ public final class ProblemFactory {
     }
 
     private static Estimate estimate(OperationModel model, Plan plan, Vehicle v, AbsoluteTime offset, TravelModel travel) {
-        org.uavta.planning.travel.Airspace airspace = travel.airspace();
+        org.uavta.planning.travel.Airspace airspace = travel.airspace().forTurnRadius(v.turnRadius());
         double tau = plan.timeline().toPlan(offset).seconds();
         List<PlanElement> route = plan.route(v.id());
         Estimate e = Estimate.idle(v.position());

@@ -119,6 +119,24 @@ public interface TravelModel {
     }
 
     /** The model beneath the airspace: this one when it avoids nothing. */
+    /**
+     * The restricted airspace vehicle {@code v} keeps out of: {@link #airspace()} grown to what
+     * its turn needs ({@link Airspace#forTurnRadius}).
+     */
+    default Airspace airspace(ProblemVehicle v) {
+        return airspace().forTurnRadius(v.turnRadius());
+    }
+
+    /**
+     * This model with one airspace for every vehicle: {@link #airspace()} grown to the largest
+     * clearance any of {@code vehicles} needs (for a planner that cannot tell vehicles' airspace
+     * apart; its plans keep every vehicle's).
+     */
+    default TravelModel uniformFor(java.util.Collection<ProblemVehicle> vehicles) {
+        double rho = vehicles.stream().mapToDouble(ProblemVehicle::turnRadius).max().orElse(0);
+        return base().avoiding(airspace().forTurnRadius(rho));
+    }
+
     default TravelModel base() {
         return this;
     }

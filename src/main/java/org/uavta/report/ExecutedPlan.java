@@ -68,14 +68,14 @@ public final class ExecutedPlan {
         if (rp.isEmpty()) {
             return straight;
         }
-        org.uavta.planning.travel.Airspace air = rp.get().problem().travel().airspace();
+        double rho = rp.get().problem().vehicle(mine.get(k).vehicleId()).map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
+        org.uavta.planning.travel.Airspace air = rp.get().problem().travel().airspace().forTurnRadius(rho);
         if (air.blocked(e.from(), e.to())) {
             return air.path(e.from(), e.to()).orElse(straight);
         }
         if (!rp.get().problem().travel().turnAware()) {
             return straight;
         }
-        double rho = rp.get().problem().vehicle(mine.get(k).vehicleId()).map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
         double before = k > 0 ? flightHeading(mine.get(k - 1).element()) : Double.NaN;
         double after = Double.NaN;
         for (int j = k + 1; j < mine.size() && !(mine.get(j).element() instanceof PlanElement.Move); j++) {

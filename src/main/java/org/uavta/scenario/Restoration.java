@@ -57,11 +57,13 @@ import org.uavta.planning.Planner;
  * @param events      every event journaled before the restart, in the journal's order: the resumed run reports them
  * @param replannings every replanning journaled before the restart (the last entry of each generation), with its
  *                    plan if it was applied
+ * @param headings    each vehicle's last journaled heading, radians counter-clockwise from east (none for a journal without)
  */
 public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel model, Map<String, Point> positions,
                           Map<String, Double> endurance, List<JsonNode> outcomes, Map<String, Map.Entry<String, Point>> trackers,
                           Map<String, String> out, Map<String, String> homeward, List<JsonNode> missionEnds,
-                          Map<String, AbsoluteTime> unheard, List<RunEvent> events, List<RunRecord.ReplanningDigest> replannings) {
+                          Map<String, AbsoluteTime> unheard, List<RunEvent> events, List<RunRecord.ReplanningDigest> replannings,
+                          Map<String, Double> headings) {
 
     /**
      * The restoration of the run a journal records, from the journal alone.
@@ -214,18 +216,19 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
      */
     private static Restoration rebuild(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
         model.advanceTo(s.spawnAt().isAfter(t) ? t : s.spawnAt());
-        s.fleet().forEach(f -> {
-            model.putVehicle(f.vehicle());
-            model.setHome(f.id(), f.home());
-        });
+        // the fleet joins the model as it did in the run (registrations, losses, rejoins): the missions are
+        // decomposed for the vehicles there were, as they were when the run decomposed them
+        s.fleet().forEach(f -> model.setHome(f.id(), f.home()));
         List<ScenarioEvent> played = s.events().stream().filter(e -> !e.at().isAfter(t)).toList();
-        List<JsonNode> journal = read.entries().stream()
-                .filter(e -> List.of("TaskEnded", "TrackingHandedOver").contains(e.path("type").asText())).toList();
+        List<JsonNode> journal = read.entries().stream().filter(e -> MODEL_ENTRIES.contains(e.path("type").asText())).toList();
         Map<String, JsonNode> ended = new LinkedHashMap<>();
         int k = 0;
+        long step = org.uavta.sim.FlightSimulator.Config.DEFAULT.stepMillis();
         for (int i = 0; i <= played.size(); i++) {
-            long until = i < played.size() ? played.get(i).at().millis() : Long.MAX_VALUE;
-            for (; k < journal.size() && journal.get(k).path("at").asLong() <= until; k++) {
+            // the run plays an event at its first step at or after its time, after what that step reported
+            long until = i < played.size() ? Math.floorDiv(played.get(i).at().millis() + step - 1, step) * step : Long.MAX_VALUE;
+            for (; k < journal.size() && (journal.get(k).path("at").asLong() < until
+                    || journal.get(k).path("at").asLong() == until && reportedByTheStep(journal.get(k))); k++) {
                 // the model at the entry's time: a patrol makes its periods as time goes on, also after the last event
                 AbsoluteTime when = AbsoluteTime.ofMillis(journal.get(k).path("at").asLong());
                 if (!when.isAfter(t)) {
@@ -242,13 +245,15 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         advance(model, t, s);
         Map<String, Point> positions = new LinkedHashMap<>();
         Map<String, Double> endurance = new LinkedHashMap<>();
+        Map<String, Double> headings = new LinkedHashMap<>();
         for (JsonNode p : read.ofType("Position")) {
             p.path("vehicles").properties().forEach(f -> {
                 JsonNode v = f.getValue();
                 String where = "the journal's Position entry at " + p.path("at").asLong() + " ms, vehicle " + f.getKey();
-                if (!v.isArray() || v.size() < 2 || v.size() > 3 || !v.get(0).isNumber() || !v.get(1).isNumber()
-                        || v.size() > 2 && !v.get(2).isNumber()) {
-                    throw new IllegalArgumentException(where + ": " + v + " is not [x, y] or [x, y, endurance left] in numbers");
+                if (!v.isArray() || v.size() < 2 || v.size() > 4 || !v.get(0).isNumber() || !v.get(1).isNumber()
+                        || v.size() > 2 && !v.get(2).isNumber() || v.size() > 3 && !v.get(3).isNumber()) {
+                    throw new IllegalArgumentException(where + ": " + v + " is not [x, y], [x, y, endurance left] or [x, y, endurance left,"
+                            + " heading] in numbers");
                 }
                 double x = v.get(0).asDouble();
                 double y = v.get(1).asDouble();
@@ -262,6 +267,13 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                         throw new IllegalArgumentException(where + ": endurance left " + v.get(2) + " s must be finite and >= 0");
                     }
                     endurance.put(f.getKey(), left);
+                }
+                if (v.size() > 3) {
+                    double h = v.get(3).asDouble();
+                    if (!Double.isFinite(h)) {
+                        throw new IllegalArgumentException(where + ": heading " + v.get(3) + " is not finite");
+                    }
+                    headings.put(f.getKey(), h);
                 }
             });
         }
@@ -315,7 +327,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             }
         }
         return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
-                read.ofType("MissionEnded"), unheard, events(read), replannings(read));
+                read.ofType("MissionEnded"), unheard, events(read), replannings(read), headings);
     }
 
     /**
@@ -353,10 +365,11 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
      */
     private static void advance(OperationModel model, AbsoluteTime to, Scenario s) {
         long step = Math.max(1000, (long) (s.constants().planAheadLimit() * 1000));
-        while (to.isAfter(model.now())) {
+        // at least once: at the same time, a vehicle that joined or left decomposes the missions again, as the run's tick did
+        do {
             long next = Math.min(to.millis(), model.now().millis() + step);
-            model.advanceTo(AbsoluteTime.ofMillis(next));
-        }
+            model.advanceTo(AbsoluteTime.ofMillis(Math.max(next, model.now().millis())));
+        } while (to.isAfter(model.now()));
     }
 
     private static List<String> concat(java.util.Collection<String> a, java.util.Collection<String> b) {
@@ -365,9 +378,50 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         return all;
     }
 
-    /** One journal entry applied to the model: a task's end, or the track task a hand-over made. */
+    /**
+     * Whether an entry is one the simulator's step reports (a task done, a vehicle appearing or
+     * heard again), which the run records before it plays the scenario's events of that time;
+     * everything else at that time comes of the events or of the controller's tick after them.
+     */
+    private static boolean reportedByTheStep(JsonNode e) {
+        return switch (e.path("type").asText()) {
+            case "TaskEnded" -> e.path("outcome").asText().startsWith("DONE");
+            case "VehicleRegistered", "LinkRestored" -> true;
+            default -> false;
+        };
+    }
+
+    /** The journal entries that change the model: task ends, hand-overs, and the fleet joining and leaving it. */
+    private static final java.util.Set<String> MODEL_ENTRIES = java.util.Set.of("TaskEnded", "TrackingHandedOver", "VehicleRegistered",
+            "VehicleRejoined", "LinkRestored", "VehicleLost", "VehicleSentHome");
+
+    /** The vehicle {@code id} as it joined the operation by {@code at}: as it rejoined last, or as the fleet has it. */
+    private static org.uavta.model.Vehicle joined(Scenario s, String id, long at) {
+        org.uavta.model.Vehicle v = s.fleet().stream().filter(f -> f.id().equals(id)).findFirst().map(FleetEntry::vehicle)
+                .orElseThrow(() -> new IllegalArgumentException("the journal names vehicle " + id + ", which is not in the fleet of "
+                        + s.name()));
+        for (ScenarioEvent e : s.events()) {
+            if (e instanceof ScenarioEvent.Rejoin r && r.vehicle().id().equals(id) && r.at().millis() <= at) {
+                v = r.vehicle();
+            }
+        }
+        return v;
+    }
+
+    /** One journal entry applied to the model: a task's end, the track task a hand-over made, a vehicle joining or leaving. */
     private static void apply(Scenario s, JsonNode e, OperationModel model, Map<String, JsonNode> ended) {
-        if (e.path("type").asText().equals("TrackingHandedOver")) {
+        String type = e.path("type").asText();
+        String vehicle = e.path("vehicleId").asText();
+        if (List.of("VehicleRegistered", "VehicleRejoined", "LinkRestored").contains(type)) {
+            model.putVehicle(joined(s, vehicle, e.path("at").asLong()));
+            return;
+        }
+        if (List.of("VehicleLost", "VehicleSentHome").contains(type)) {
+            joined(s, vehicle, e.path("at").asLong());
+            model.removeVehicle(vehicle);
+            return;
+        }
+        if (type.equals("TrackingHandedOver")) {
             String mission = e.path("missionId").asText();
             Task last = model.tasksOf(mission).stream().filter(k -> k instanceof TrackTask).reduce((a, b) -> b)
                     .orElseThrow(() -> new IllegalArgumentException("the journal hands over a tracking of " + mission

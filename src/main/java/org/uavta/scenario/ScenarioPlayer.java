@@ -146,6 +146,10 @@ public final class ScenarioPlayer {
             // a journal without endurance: it counts from the vehicle's appearance
             double left = r.endurance().getOrDefault(f.id(), Math.max(0, v.tRem() - Math.max(0, r.at().secondsSince(r.scenario().spawnAt()))));
             sim.register(v.at(r.positions().getOrDefault(f.id(), v.position())).withRemaining(left));
+            Double h = r.headings().get(f.id());
+            if (h != null) {
+                sim.setHeading(f.id(), h);
+            }
             sim.spawn(f.id());
         }
         r.linksDownAfterRestart().forEach(sim::cutLink);
@@ -168,15 +172,17 @@ public final class ScenarioPlayer {
     public static void sample(FlightSimulator sim, Controller controller, RunRecorder recorder, Journal journal, AbsoluteTime now) {
         Map<String, Point> where = new LinkedHashMap<>();
         Map<String, Double> left = new LinkedHashMap<>();
+        Map<String, Double> headings = new LinkedHashMap<>();
         for (String v : sim.vehicles()) {
             if (!sim.gone(v)) {
                 recorder.sample(v, now, sim.position(v));
                 where.put(v, sim.position(v));
                 left.put(v, controller.enduranceLeft(v, now));
+                headings.put(v, sim.heading(v));
             }
         }
         if (journal != null) {
-            journal.positions(now, where, left);
+            journal.positions(now, where, left, headings);
         }
     }
 

@@ -134,6 +134,19 @@ public final class FlightSimulator implements Simulator {
         listener.vehicleRegistered(v);
     }
 
+    /** The direction the vehicle flies in, radians counter-clockwise from east. */
+    public double heading(String vehicleId) {
+        return body(vehicleId).heading;
+    }
+
+    /** Turns a registered vehicle to {@code heading} (radians counter-clockwise from east): where a restart finds it heading. */
+    public void setHeading(String vehicleId, double heading) {
+        if (!Double.isFinite(heading)) {
+            throw new IllegalArgumentException("heading (" + heading + ") of " + vehicleId + " must be finite");
+        }
+        body(vehicleId).heading = heading;
+    }
+
     /** The vehicle is lost at once: it stops, and the listener is told. */
     public void lose(String id) {
         Body b = body(id);

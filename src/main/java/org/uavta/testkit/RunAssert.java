@@ -123,6 +123,37 @@ public final class RunAssert {
     }
 
     /**
+     * No task is flown by two vehicles at once: a task one vehicle has started is started by
+     * another only after the first completed it, abandoned it, left the operation (lost, sent
+     * home, landed) or was given other work by a plan that plans the task again.
+     */
+    public RunAssert noTaskFlownByTwoVehicles() {
+        Map<String, String> flying = new java.util.HashMap<>();
+        for (RunEvent e : run.record().events()) {
+            if (e instanceof RunEvent.TaskStarted t) {
+                String other = flying.put(t.taskId(), t.vehicleId());
+                if (other != null && !other.equals(t.vehicleId())) {
+                    throw fail("task %s started by %s at %s while %s was flying it", t.taskId(), t.vehicleId(), t.at(), other);
+                }
+            } else if (e instanceof RunEvent.TaskCompleted t) {
+                flying.remove(t.taskId());
+            } else if (e instanceof RunEvent.TaskAbandoned t) {
+                flying.remove(t.taskId());
+            } else if (e instanceof RunEvent.TasksMissed t) {
+                t.taskIds().forEach(flying::remove);
+            } else if (e instanceof RunEvent.VehicleLost || e instanceof RunEvent.VehicleSentHome || e instanceof RunEvent.VehicleLanded) {
+                String v = e instanceof RunEvent.VehicleLost l ? l.vehicleId()
+                        : e instanceof RunEvent.VehicleSentHome h ? h.vehicleId() : ((RunEvent.VehicleLanded) e).vehicleId();
+                flying.values().removeIf(v::equals);
+            } else if (e instanceof RunEvent.PlanApplied a) {
+                run.record().allReplannings().stream().filter(x -> x.generation() == a.generation()).flatMap(x -> x.plan().stream())
+                        .forEach(p -> p.routes().keySet().forEach(v -> p.taskSteps(v).forEach(s -> flying.remove(s.taskId()))));
+            }
+        }
+        return this;
+    }
+
+    /**
      * No vehicle flies below its endurance reserve ({@code constants.enduranceReserve} of the
      * endurance it registered with, counted from its appearance at {@code spawnAt} or its rejoin)
      * unless it has been sent home: at every trajectory sample,
@@ -141,12 +172,13 @@ public final class RunAssert {
                         .add(new double[]{r.at().millis() / 1000.0, r.vehicle().tRem()});
             }
         }
-        Map<String, Double> home = new java.util.HashMap<>();
+        // every time each was sent home or lost: after a rejoin, the first of them since
+        Map<String, List<Double>> home = new java.util.HashMap<>();
         for (RunEvent e : run.record().events()) {
             if (e instanceof RunEvent.VehicleSentHome h) {
-                home.merge(h.vehicleId(), h.at().millis() / 1000.0, Math::min);
+                home.computeIfAbsent(h.vehicleId(), k -> new java.util.ArrayList<>()).add(h.at().millis() / 1000.0);
             } else if (e instanceof RunEvent.VehicleLost l) {
-                home.merge(l.vehicleId(), l.at().millis() / 1000.0, Math::min);
+                home.computeIfAbsent(l.vehicleId(), k -> new java.util.ArrayList<>()).add(l.at().millis() / 1000.0);
             }
         }
         run.record().trajectories().forEach((v, tr) -> {
@@ -158,7 +190,8 @@ public final class RunAssert {
                         reg = r;
                     }
                 }
-                if (reg == null || !Double.isFinite(reg[1]) || home.getOrDefault(v, Double.POSITIVE_INFINITY) <= t && reg[0] <= home.get(v)) {
+                double from = reg == null ? 0 : reg[0];
+                if (reg == null || !Double.isFinite(reg[1]) || home.getOrDefault(v, List.of()).stream().anyMatch(h -> from <= h && h <= t)) {
                     continue;
                 }
                 double left = reg[1] - (t - reg[0]);

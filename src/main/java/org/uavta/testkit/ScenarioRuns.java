@@ -6,6 +6,7 @@ import java.util.Objects;
 import java.util.Optional;
 
 import org.uavta.control.ControllerConfig;
+import org.uavta.control.Journal;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.Objective;
 import org.uavta.planning.PlanningBackend;
@@ -136,13 +137,49 @@ public final class ScenarioRuns {
         return this;
     }
 
-    /** Plays the scenario. */
-    public RunResult run() {
+    /** The player's options of this run. */
+    public ScenarioPlayer.Options options() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
         ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
                 true, 40, 30, seed).withStability(stability).withCommitment(commitSeconds);
-        ScenarioPlayer.Options o = new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000,
-                ScenarioPlayer.Progress.NONE);
-        return new RunResult(scenario, ScenarioPlayer.play(scenario, o));
+        return new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000, ScenarioPlayer.Progress.NONE);
+    }
+
+    /** Plays the scenario. */
+    public RunResult run() {
+        return new RunResult(scenario, ScenarioPlayer.play(scenario, options()));
+    }
+
+    /**
+     * Plays the scenario with an operation journal, stops it at {@code crash} as a crash would
+     * (nothing more is written), and resumes it from the journal alone: the result is the
+     * resumed run's, which reports the whole operation.
+     *
+     * @throws java.io.UncheckedIOException if the journal cannot be written or read
+     * @throws AssertionError               if the journal cannot be resumed
+     */
+    public RunResult runWithRestartAt(Duration crash) {
+        ScenarioPlayer.Options o = options();
+        try {
+            java.nio.file.Path j = java.nio.file.Files.createTempFile("uavta-journal-", ".jsonl");
+            try {
+                ScenarioPlayer.Options first = new ScenarioPlayer.Options(o.backend(), o.controller(), o.simulator(),
+                        Optional.of(AbsoluteTime.ofMillis(crash.toMillis())), false, o.sampleMillis(), o.progress());
+                try (Journal w = Journal.open(j, 1000, System::nanoTime)) {
+                    ScenarioPlayer.play(scenario, first, w);
+                }
+                Journal.Read read = Journal.read(j);
+                try {
+                    return new RunResult(scenario, ScenarioPlayer.resume(scenario, o, read, null));
+                } catch (InvalidInputException e) {
+                    throw new AssertionError("the journal of " + scenario.name() + " stopped at " + crash + " cannot be resumed: "
+                            + e.getMessage(), e);
+                }
+            } finally {
+                java.nio.file.Files.deleteIfExists(j);
+            }
+        } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
     }
 }

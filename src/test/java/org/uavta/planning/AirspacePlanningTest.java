@@ -7,6 +7,8 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.lns.NativeBackend;
@@ -41,6 +43,49 @@ class AirspacePlanningTest {
         problem().leftOutByAirspace().forEach(u -> reasons.put(u.taskId(), u.reason()));
         assertThat(reasons).containsOnly(Map.entry("inside", Unassigned.Reason.IN_NO_FLY_ZONE),
                 Map.entry("across", Unassigned.Reason.IN_NO_FLY_ZONE), Map.entry("pocket", Unassigned.Reason.NO_PATH));
+    }
+
+    /**
+     * Each vehicle keeps its own clearance: a patrol segment 30 m beside a zone lies inside a
+     * fixed-wing's (twice its 33.4 m turn radius) but outside a quad's (the scenario's 10 m):
+     * the quad flies it, the fixed-wing may not, and a fleet of fixed-wings alone leaves it out.
+     */
+    @ParameterizedTest
+    @ValueSource(strings = {"straight", "turn-aware"})
+    void aTaskInsideOneVehiclesClearanceStaysPlannableForAnother(String travel) {
+        TravelModel base = travel.equals("straight") ? TravelModel.STRAIGHT_LINE : TravelModel.TURN_AWARE;
+        Airspace zone = Airspace.of(List.of(Airspace.polygon(List.of(Point.of(0, 0), Point.of(100, 0), Point.of(100, 100),
+                Point.of(0, 100)))), 10);
+        ProblemVehicle quad = new ProblemVehicle("QUAD", Point.of(-200, 200), 0, Double.POSITIVE_INFINITY, 0, 8, 10);
+        ProblemVehicle wing = new ProblemVehicle("WING", Point.of(-200, -200), 0, Double.POSITIVE_INFINITY, 15, 20, 25,
+                org.uavta.model.Payload.EMPTY, 33.4, 0);
+        java.util.function.Function<List<ProblemVehicle>, PlanningProblem> problem = vs -> {
+            PlanningProblem.Builder b = PlanningProblem.builder("clearance", Timeline.SIMULATION).travel(base.avoiding(zone))
+                    .task(ProblemTask.flight("beside", "P", Point.of(130, 0), Point.of(130, 100)))
+                    .task(ProblemTask.flight("far", "P", Point.of(-100, -100), Point.of(-100, -300)));
+            vs.forEach(b::vehicle);
+            return b.build();
+        };
+        PlanningProblem mixed = problem.apply(List.of(quad, wing));
+        assertThat(mixed.leftOutByAirspace()).isEmpty();
+        assertThat(mixed.airspaceAllows(quad, mixed.task("beside").orElseThrow())).isTrue();
+        assertThat(mixed.airspaceAllows(wing, mixed.task("beside").orElseThrow())).isFalse();
+        Plan plan = TestProblems.solvedAndValid(mixed, new NativeBackend().solve(mixed, SolveLimits.iterations(200, 1)));
+        assertThat(plan.vehicleOf("beside")).contains("QUAD");
+        assertThat(plan.unassigned()).isEmpty();
+        // the validator holds each vehicle to its own clearance: the fixed-wing flying it fails
+        Plan wingBeside = new Plan(mixed.timeline(), Map.of("WING", List.of(new PlanElement.TaskStep("beside", Point.of(130, 0),
+                Point.of(130, 100), 0, 100 / 20.0))), List.of());
+        assertThat(PlanValidator.validate(mixed, wingBeside)).anyMatch(v -> v.rule() == Violation.Rule.AIRSPACE);
+        // the PDDL problem lets only the quad fly it
+        String pddl = ProblemBuilder.build(mixed).text();
+        assertThat(pddl).containsPattern("\\(can-do \\S*quad\\S* \\S*beside\\S*\\)").doesNotContainPattern("\\(can-do \\S*wing\\S* \\S*beside\\S*\\)");
+        PlanningProblem wings = problem.apply(List.of(wing));
+        assertThat(wings.leftOutByAirspace()).singleElement().satisfies(u -> {
+            assertThat(u.taskId()).isEqualTo("beside");
+            assertThat(u.reason()).isEqualTo(Unassigned.Reason.IN_NO_FLY_ZONE);
+            assertThat(u.detail()).contains("for every vehicle");
+        });
     }
 
     @Test

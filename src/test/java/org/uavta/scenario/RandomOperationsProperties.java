@@ -110,6 +110,112 @@ class RandomOperationsProperties {
         }
     }
 
+    /**
+     * Everything together, under the command line's defaults (turn-aware travel): a fleet of
+     * quads and fixed-wings with payloads, missions of every kind that require sensors or
+     * equipment, zones from the start and zones added during the run (some ending), losses,
+     * rejoins, links down, landings, short endurance, and a crash at a random moment resumed from
+     * the journal. Over the whole operation: every plan after the restart valid, the books
+     * straight (every task ends once, across the restart), no flown position inside an active
+     * zone, nothing planned for a vehicle out, none below its reserve unless heading home, no task
+     * flown by two vehicles at once.
+     */
+    @Property(tries = 200, seed = "20261219")
+    void everythingTogetherSurvivesARestart(@ForAll @LongRange(min = 1, max = 1_000_000) long seed) {
+        SplittableRandom rnd = new SplittableRandom(seed);
+        Scenario s = withZones(rnd, withFaults(rnd, withPayloads(rnd, operation(rnd, "together-" + seed))));
+        long end = s.endAt().orElseThrow().millis();
+        java.time.Duration crash = java.time.Duration.ofMillis(6_000 + rnd.nextLong(end - 6_000));
+        RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).runWithRestartAt(crash);
+        RunAssert a = RunAssert.assertThat(r).booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut().neverBelowReserve()
+                .noTaskFlownByTwoVehicles();
+        if (!r.record().replannings().isEmpty()) {
+            a.everyPlanIsValid();
+        }
+        Statistics.label("zone added").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.ZoneAdded z
+                && z.at().millis() > 0));
+        Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
+        Statistics.label("replanned before the crash").collect(!r.record().earlier().isEmpty());
+        Statistics.label("replanned before the crash").coverage(c -> c.check(true).percentage(p -> p > 0));
+    }
+
+    /** The fleet of the payload scenario's types (quads and a fixed-wing, cameras of two spectra, gas, radios), missions requiring them. */
+    static Scenario withPayloads(SplittableRandom rnd, Scenario base) {
+        UavTypeCatalog types = ((LoadResult.Loaded<UavTypeCatalog>) UavTypeCatalog.load(org.uavta.TestScenarios.path("payload")
+                .resolveSibling("payload-types.json"))).value();
+        List<String> names = List.of("quad-rgb", "quad-ir", "quad-gas", "wing-wide");
+        List<FleetEntry> fleet = new ArrayList<>();
+        for (FleetEntry f : base.fleet()) {
+            UavType t = types.type(names.get(rnd.nextInt(names.size()))).orElseThrow();
+            fleet.add(new FleetEntry(t.name(), t.vehicle(f.id(), f.vehicle().position(), t.endurance())));
+        }
+        List<ScenarioEvent> events = new ArrayList<>();
+        for (ScenarioEvent e : base.events()) {
+            if (e instanceof ScenarioEvent.AddMission a && rnd.nextInt(3) == 0) {
+                Mission m = requiring(a.mission(), rnd);
+                events.add(new ScenarioEvent.AddMission(a.at(), m, m.defaultPriority()));
+            } else {
+                events.add(e);
+            }
+        }
+        return new Scenario(base.name(), base.description() + ", payloads", WORLD, Constants.DEFAULT, base.spawnAt(), fleet, events,
+                base.endAt());
+    }
+
+    private static Mission requiring(Mission m, SplittableRandom rnd) {
+        org.uavta.model.Requirement ir = new org.uavta.model.Requirement(Optional.of("camera"), Optional.of("ir"),
+                java.util.OptionalDouble.empty(), java.util.Map.of());
+        org.uavta.model.Requirement gas = new org.uavta.model.Requirement(Optional.of("gas"), Optional.empty(),
+                java.util.OptionalDouble.empty(), java.util.Map.of());
+        org.uavta.model.Requirement radio = new org.uavta.model.Requirement(Optional.empty(), Optional.empty(),
+                java.util.OptionalDouble.empty(), java.util.Map.of("radioRangeM", 2000.0));
+        org.uavta.model.Requirement r = List.of(ir, gas, radio).get(rnd.nextInt(3));
+        if (m instanceof MappingMission x) {
+            return new MappingMission(x.id(), x.area(), x.rez(), r == gas ? ir : r);
+        } else if (m instanceof SearchMission x) {
+            return new SearchMission(x.id(), x.area(), x.rez(), x.start(), r == gas ? ir : r);
+        } else if (m instanceof MeasurementMission x) {
+            return new MeasurementMission(x.id(), x.area(), x.spacing(), x.height(), x.duration(), r);
+        } else if (m instanceof PatrolMission x) {
+            return new PatrolMission(x.id(), x.route(), x.height(), x.period(), r);
+        } else if (m instanceof TrackingMission x) {
+            return new TrackingMission(x.id(), x.target(), x.vMin(), x.vMax(), x.deadline(), r);
+        }
+        return m;
+    }
+
+    /**
+     * One to three small zones from the start, away from where the fleet starts and rejoins, and zero to two
+     * announced during the run (active a minute after they become known), some of them ending.
+     */
+    static Scenario withZones(SplittableRandom rnd, Scenario base) {
+        List<ScenarioEvent> events = new ArrayList<>();
+        long end = base.endAt().orElseThrow().millis();
+        int n = 0;
+        for (int k = 1 + rnd.nextInt(3) + rnd.nextInt(3); k > 0; k--) {
+            boolean later = n > 0 && rnd.nextBoolean();
+            Point c = point(rnd, 150);
+            // away from where the fleet starts and rejoins
+            if (base.fleet().stream().anyMatch(f -> f.vehicle().position().distanceTo(c) < 250) || base.events().stream()
+                    .anyMatch(e -> e instanceof ScenarioEvent.Rejoin r && r.vehicle().position().distanceTo(c) < 250)) {
+                continue;
+            }
+            double h = 20 + rnd.nextDouble() * 50;
+            List<Point> ring = List.of(Point.of(c.x() - h, c.y() - h), Point.of(c.x() + h, c.y() - h), Point.of(c.x() + h, c.y() + h),
+                    Point.of(c.x() - h, c.y() + h));
+            long known = later ? 10_000 + rnd.nextLong(end / 2) : 0;
+            long from = later ? known + 60_000 : 0;
+            Optional<AbsoluteTime> until = rnd.nextInt(3) == 0 ? Optional.of(AbsoluteTime.ofMillis(from + 30_000 + rnd.nextLong(120_000)))
+                    : Optional.empty();
+            events.add(new ScenarioEvent.AddZone(AbsoluteTime.ofMillis(known), new org.uavta.model.NoFlyZone("Z" + n++, ring,
+                    AbsoluteTime.ofMillis(from), until)));
+        }
+        events.addAll(base.events());
+        events.sort(java.util.Comparator.comparing(ScenarioEvent::at));
+        return new Scenario(base.name(), base.description() + ", zones", WORLD, Constants.DEFAULT, base.spawnAt(), base.fleet(), events,
+                base.endAt());
+    }
+
     /** The operation with faults at random times, and one vehicle in four short of endurance. */
     static Scenario withFaults(SplittableRandom rnd, Scenario base) {
         List<FleetEntry> fleet = new ArrayList<>();

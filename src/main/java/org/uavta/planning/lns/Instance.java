@@ -133,7 +133,7 @@ final class Instance {
             latest[t] = pt.latest();
             priority[t] = pt.priority();
             for (int v = 0; v < nV; v++) {
-                capable[v][t] = pt.capable(vs.get(v));
+                capable[v][t] = pt.capable(vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
                 durations[v * nT + t] = pt.duration(vs.get(v));
             }
         }
@@ -196,7 +196,8 @@ final class Instance {
         for (int v = 0; v < nV; v++) {
             ProblemVehicle pv = vs.get(v);
             turnGroup[v] = -1;
-            if (turnAware && pv.turnRadius() > 0) {
+            // under straight travel too, a fixed-wing whose clearance is wider than the problem's has paths of its own
+            if (pv.turnRadius() > 0 && (turnAware || p.travel().airspace(pv) != p.travel().airspace())) {
                 for (int g = 0; g < groups.size() && turnGroup[v] < 0; g++) {
                     if (groups.get(g).turnRadius() == pv.turnRadius()) {
                         turnGroup[v] = g;

@@ -160,7 +160,7 @@ public final class NativeBackend implements PlanningBackend {
             excluded[t] = true;
             ProblemTask pt = tasks.get(t);
             if (!anyCapable) {
-                out.add(new Unassigned(pt.id(), Unassigned.Reason.NO_CAPABLE_VEHICLE, noCapableVehicle(pt, vs)));
+                out.add(new Unassigned(pt.id(), Unassigned.Reason.NO_CAPABLE_VEHICLE, noCapableVehicle(in.problem, pt, vs)));
             } else if (!windowOk) {
                 out.add(new Unassigned(pt.id(), Unassigned.Reason.WINDOW_UNREACHABLE, String.format(Locale.ROOT,
                         "the earliest any capable vehicle can end it is %.2f s; its deadline is %.2f s", bestEnd, pt.latest())));
@@ -176,12 +176,15 @@ public final class NativeBackend implements PlanningBackend {
     }
 
     /** Why no vehicle may take a task: the payload it requires, or a track's speed range. */
-    static String noCapableVehicle(ProblemTask pt, List<ProblemVehicle> vs) {
+    static String noCapableVehicle(org.uavta.planning.PlanningProblem p, ProblemTask pt, List<ProblemVehicle> vs) {
         if (vs.isEmpty()) {
             return "no vehicle is left in the operation";
         }
         if (!pt.requires().isNone() && vs.stream().noneMatch(v -> pt.requires().metBy(v.payload()))) {
             return "it requires " + pt.requires().describe() + "; no vehicle carries it";
+        }
+        if (vs.stream().anyMatch(v -> pt.capable(v)) && vs.stream().filter(pt::capable).noneMatch(v -> p.airspaceAllows(v, pt))) {
+            return "the vehicles that could fly it keep a clearance from the no-fly zones it lies within (their turns need it)";
         }
         return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s; no vehicle%s has vMin <= %.1f and vMax >= %.1f",
                 pt.targetMinSpeed(), pt.targetMaxSpeed(), pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(),

@@ -218,7 +218,7 @@ public final class ProblemBuilder {
         for (ProblemVehicle v : p.vehicles()) {
             StringBuilder line = new StringBuilder();
             for (ProblemTask t : tasks) {
-                if (t.requires().metBy(v.payload())) {
+                if (t.requires().metBy(v.payload()) && p.airspaceAllows(v, t)) {
                     line.append(line.length() == 0 ? "   " : "").append(" (can-do ").append(names.name("vehicle", v.id())).append(' ')
                             .append(names.name("task", t.id())).append(')');
                 }
@@ -228,10 +228,12 @@ public final class ProblemBuilder {
             }
         }
         double[][] between = p.travel().distances(distinct);
-        // per vehicle: the straight matrix, or under turn-aware travel each turn radius's own (computed once per radius)
+        // per vehicle: the straight matrix, or under turn-aware travel (or an airspace of its own: a fixed-wing's wider
+        // clearance) each turn radius's own, computed once per radius
         Map<Double, double[][]> byRadius = new java.util.HashMap<>();
         for (ProblemVehicle v : p.vehicles()) {
-            double[][] d = !turns || v.turnRadius() <= 0 ? between : byRadius.computeIfAbsent(v.turnRadius(), r -> {
+            boolean own = (turns || p.travel().airspace(v) != p.travel().airspace()) && v.turnRadius() > 0;
+            double[][] d = !own ? between : byRadius.computeIfAbsent(v.turnRadius(), r -> {
                 double[][] m = new double[distinct.size()][distinct.size()];
                 for (int i = 0; i < distinct.size(); i++) {
                     for (int j = 0; j < distinct.size(); j++) {

@@ -55,6 +55,9 @@ public final class Airspace {
     public static final Airspace NONE = new Airspace(List.of(), 0);
 
     private final double clearance;
+    private final List<Polygon> zones;
+    /** The same zones under other clearances (a vehicle whose turn needs more), made once each. */
+    private final Map<Double, Airspace> wider = new java.util.concurrent.ConcurrentHashMap<>();
     private final Geometry obstacles;
     private final PreparedGeometry prepared;
     private final Obstacle[] parts;
@@ -67,6 +70,7 @@ public final class Airspace {
             throw new IllegalArgumentException("clearance must be >= 0 m, got " + clearance);
         }
         this.clearance = clearance;
+        this.zones = List.copyOf(zones);
         List<Geometry> grown = new ArrayList<>();
         for (Polygon z : zones) {
             if (!z.isValid()) {
@@ -121,6 +125,27 @@ public final class Airspace {
      */
     public static Airspace ahead(OperationModel model) {
         return of(model.zonesAhead().stream().map(NoFlyZone::polygon).toList(), model.clearance());
+    }
+
+    /**
+     * The same zones grown by {@code other} metres instead (this airspace itself for its own
+     * clearance); each clearance's airspace is made once and kept.
+     */
+    public Airspace withClearance(double other) {
+        if (other == clearance || zones.isEmpty()) {
+            return this;
+        }
+        return wider.computeIfAbsent(other, c -> of(zones, c));
+    }
+
+    /**
+     * The airspace a vehicle of turn radius {@code rho} keeps out of: the zones grown by this
+     * clearance or, if more, by twice its radius ({@link org.uavta.model.Constants#clearanceFor}):
+     * a fixed-wing that turns at a zone's corner swings out by up to its radius. Hovering
+     * vehicles ({@code rho} 0) keep this clearance.
+     */
+    public Airspace forTurnRadius(double rho) {
+        return withClearance(Math.max(clearance, 2 * rho));
     }
 
     /** A polygon of local points, for {@link #of}; the ring is closed if it is not. */

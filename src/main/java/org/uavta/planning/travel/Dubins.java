@@ -289,9 +289,10 @@ public final class Dubins {
         switch (w) {
             case LSL -> {
                 double pSq = 2 + dd - 2 * cab + 2 * d * (sa - sb);
-                if (pSq < 0) {
+                if (pSq < -ANGLE_EPS) {
                     return false;
                 }
+                pSq = Math.max(0, pSq);
                 double a = Math.atan2(cb - ca, d + sa - sb);
                 out[0] = mod2pi(a - alpha);
                 out[1] = Math.sqrt(pSq);
@@ -299,9 +300,10 @@ public final class Dubins {
             }
             case RSR -> {
                 double pSq = 2 + dd - 2 * cab + 2 * d * (sb - sa);
-                if (pSq < 0) {
+                if (pSq < -ANGLE_EPS) {
                     return false;
                 }
+                pSq = Math.max(0, pSq);
                 double a = Math.atan2(ca - cb, d - sa + sb);
                 out[0] = mod2pi(alpha - a);
                 out[1] = Math.sqrt(pSq);
@@ -309,9 +311,10 @@ public final class Dubins {
             }
             case LSR -> {
                 double pSq = -2 + dd + 2 * cab + 2 * d * (sa + sb);
-                if (pSq < 0) {
+                if (pSq < -ANGLE_EPS) {
                     return false;
                 }
+                pSq = Math.max(0, pSq);
                 double p = Math.sqrt(pSq);
                 double a = Math.atan2(-ca - cb, d + sa + sb) - Math.atan2(-2.0, p);
                 out[0] = mod2pi(a - alpha);
@@ -320,9 +323,10 @@ public final class Dubins {
             }
             case RSL -> {
                 double pSq = -2 + dd + 2 * cab - 2 * d * (sa + sb);
-                if (pSq < 0) {
+                if (pSq < -ANGLE_EPS) {
                     return false;
                 }
+                pSq = Math.max(0, pSq);
                 double p = Math.sqrt(pSq);
                 double a = Math.atan2(ca + cb, d - sa - sb) - Math.atan2(2.0, p);
                 out[0] = mod2pi(alpha - a);
@@ -331,9 +335,10 @@ public final class Dubins {
             }
             case RLR -> {
                 double c = (6 - dd + 2 * cab + 2 * d * (sa - sb)) / 8;
-                if (Math.abs(c) > 1) {
+                if (Math.abs(c) > 1 + ANGLE_EPS) {
                     return false;
                 }
+                c = Math.max(-1, Math.min(1, c));
                 double p = mod2pi(TWO_PI - Math.acos(c));
                 out[0] = mod2pi(alpha - Math.atan2(ca - cb, d - sa + sb) + p / 2);
                 out[1] = p;
@@ -341,9 +346,10 @@ public final class Dubins {
             }
             case LRL -> {
                 double c = (6 - dd + 2 * cab + 2 * d * (sb - sa)) / 8;
-                if (Math.abs(c) > 1) {
+                if (Math.abs(c) > 1 + ANGLE_EPS) {
                     return false;
                 }
+                c = Math.max(-1, Math.min(1, c));
                 double p = mod2pi(TWO_PI - Math.acos(c));
                 out[0] = mod2pi(-alpha - Math.atan2(ca - cb, d + sa - sb) + p / 2);
                 out[1] = p;
@@ -368,6 +374,16 @@ public final class Dubins {
     /** An angle in [0, 2 pi). */
     static double mod2pi(double a) {
         double r = a % TWO_PI;
-        return r < 0 ? r + TWO_PI : r;
+        r = r < 0 ? r + TWO_PI : r;
+        // an angle a rounding short of a full turn is none: else an arc of no length becomes a loop, and two
+        // headings equal but for the last bit give paths a loop apart
+        return r > TWO_PI - ANGLE_EPS ? 0 : r;
     }
+
+    /**
+     * Angles closer than this to a full turn, radians, are no turn; a word whose feasibility test
+     * misses by less than this (circles that touch, rounded) is feasible: else two headings equal
+     * but for the last bit give paths a loop apart.
+     */
+    private static final double ANGLE_EPS = 1e-9;
 }
