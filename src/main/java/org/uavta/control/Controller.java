@@ -15,7 +15,6 @@ import java.util.concurrent.CompletableFuture;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.uavta.model.AbsoluteTime;
-import org.uavta.model.FlightTask;
 import org.uavta.model.Mission;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
@@ -23,7 +22,6 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
-import org.uavta.model.VisitTask;
 import org.uavta.planning.Cancellation;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
@@ -47,10 +45,6 @@ public final class Controller implements SimulationListener {
 
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
-    private record Pending(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, ProblemPair pair,
-                           Cancellation cancellation, CompletableFuture<Planner.Result> result, int worldVersion,
-                           Set<String> brokenPromises) {
-    }
 
     private final OperationModel model;
     private final Planner planner;
@@ -58,42 +52,19 @@ public final class Controller implements SimulationListener {
     private final RunRecorder recorder;
     private final SplittableRandom rng;
     private Simulator sim;
-    private final Map<String, Vehicle> registered = new LinkedHashMap<>();
-    private final Map<String, AbsoluteTime> registeredAt = new HashMap<>();
-    private final Map<String, Double> fullEndurance = new HashMap<>();
-    /** Per task without a deadline, the end the first plan that held it promised (see {@link ControllerConfig#commitSeconds()}). */
-    private final Map<String, AbsoluteTime> promised = new HashMap<>();
-    private final Map<String, List<WayPoint>> remaining = new HashMap<>();
-    private final Map<String, String> tracking = new HashMap<>();
-    private final Map<String, Point> trackTarget = new HashMap<>();
+    /** Each vehicle's state, in one place. */
+    private final FleetState fleet = new FleetState();
+    private final FlightPlans flightPlans;
     /** When the hold of each visit being measured began (from its way-point's arrival). */
     private final Map<String, AbsoluteTime> visitHoldStart = new HashMap<>();
     /** The vehicle executing each task that is executing. */
     private final Map<String, String> executingBy = new HashMap<>();
     private Optional<Plan> current = Optional.empty();
-    private long generation;
-    private Pending pending;
+    private final ReplanPipeline pipeline;
     private final List<String> reasons = new ArrayList<>();
     /** Counts the zones added and the vehicles lost or sent home: a plan made before the last is not applied. */
     private int worldVersion;
-    /** Real time: how long the last late plan took to come, simulated s (halved by each plan in time); a replanning plans from at least that far ahead. */
-    private double planLeadSeconds;
-    private long leadMeasured;
-    /** Vehicles held out of a zone just added, until the next plan, and where. */
-    private final Map<String, Point> holding = new LinkedHashMap<>();
-    /** Vehicles out of the operation (lost, link lost, gone home), with why. */
-    private final Map<String, String> out = new LinkedHashMap<>();
-    /** Vehicles taken as lost because nothing was heard from them, since when they were last heard. */
-    private final Map<String, AbsoluteTime> silent = new HashMap<>();
-    /** When each vehicle was last heard (only vehicles whose simulator reports telemetry). */
-    private final Map<String, AbsoluteTime> lastHeard = new HashMap<>();
-    /** Vehicles on their way home. */
-    private final Set<String> goingHome = new HashSet<>();
-    /** Zones whose end has been recorded. */
-    private final Set<String> zonesEnded = new HashSet<>();
-    private List<org.uavta.model.NoFlyZone> airspaceZones = List.of();
-    private double airspaceClearance = Double.NaN;
-    private org.uavta.planning.travel.Airspace airspace = org.uavta.planning.travel.Airspace.NONE;
+    private final AirspaceGuard guard;
 
     /**
      * A controller.
@@ -109,6 +80,9 @@ public final class Controller implements SimulationListener {
         this.config = Objects.requireNonNull(config, "config");
         this.recorder = Objects.requireNonNull(recorder, "recorder");
         this.rng = new SplittableRandom(config.seed());
+        this.flightPlans = new FlightPlans(model);
+        this.guard = new AirspaceGuard(model, fleet, recorder);
+        this.pipeline = new ReplanPipeline(model, planner, recorder);
     }
 
     /**
@@ -141,29 +115,27 @@ public final class Controller implements SimulationListener {
 
     /** Vehicles tracking a target, with their tracking mission. */
     public Map<String, String> tracking() {
-        return Map.copyOf(tracking);
+        return Map.copyOf(fleet.tracking());
     }
 
     /** Whether a vehicle is still on its way home. */
     public boolean homeward() {
-        return !goingHome.isEmpty();
+        return fleet.anyGoingHome();
     }
 
     /** When the plan of the replanning under way is to start (its t_offset), if one is under way. */
     public Optional<AbsoluteTime> planDue() {
-        Pending p = pending;
-        return p == null ? Optional.empty() : Optional.of(p.offset());
+        return pipeline.pending().map(ReplanPipeline.Pending::offset);
     }
 
     /** Whether the plan of the replanning under way is there (waiting for its offset or, late, for the next tick). */
     public boolean planInHand() {
-        Pending p = pending;
-        return p != null && p.result().isDone();
+        return pipeline.inHand();
     }
 
     /** Whether a replanning is under way or due. */
     public boolean busy() {
-        return pending != null || !reasons.isEmpty();
+        return pipeline.pending().isPresent() || !reasons.isEmpty();
     }
 
     // ------------------------------------------------------------------ simulator side
@@ -171,9 +143,7 @@ public final class Controller implements SimulationListener {
     @Override
     public void vehicleRegistered(Vehicle description) {
         String id = description.id();
-        boolean again = registered.containsKey(id);
-        registered.put(id, description);
-        registeredAt.put(id, sim.now());
+        boolean again = fleet.register(description, sim.now());
         model.putVehicle(description);
         if (model.home(id).isEmpty()) {
             model.setHome(id, description.position());
@@ -182,14 +152,8 @@ public final class Controller implements SimulationListener {
             recorder.event(new RunEvent.VehicleRegistered(sim.now(), id));
             return;
         }
-        fullEndurance.remove(id);
-        out.remove(id);
-        silent.remove(id);
-        goingHome.remove(id);
-        lastHeard.put(id, sim.now());
-        remaining.put(id, new ArrayList<>());
-        // the plan being flown knows nothing of it: the next one starts it where it is
-        holding.put(id, description.position());
+        // its fault state and flight home are cleared; the plan being flown knows nothing of it: the next one starts
+        // it where it is (FleetState.register)
         recorder.event(new RunEvent.VehicleRejoined(sim.now(), id, description.position()));
         LOG.info("{} rejoined at {}", id, description.position());
         if (!model.openTasks().isEmpty()) {
@@ -208,8 +172,8 @@ public final class Controller implements SimulationListener {
     public void adopt(Map<String, Map.Entry<String, Point>> trackers, String why) {
         created(model.tasks());
         trackers.forEach((v, t) -> {
-            tracking.put(v, t.getKey());
-            trackTarget.put(v, t.getValue());
+            fleet.of(v).trackingMission = t.getKey();
+            fleet.of(v).trackTarget = t.getValue();
         });
         reasons.add(why);
     }
@@ -221,10 +185,10 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not registered
      */
     public void outBeforeRestart(String vehicleId, String why) {
-        if (!registered.containsKey(vehicleId)) {
+        if (!fleet.has(vehicleId)) {
             throw new IllegalArgumentException("no vehicle " + vehicleId);
         }
-        if (!out.containsKey(vehicleId)) {
+        if (!fleet.isOut(vehicleId)) {
             sim.land(vehicleId);
             takeOut(vehicleId, sim.now(), why);
         }
@@ -237,21 +201,18 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not registered
      */
     public void unheardBeforeRestart(String vehicleId, AbsoluteTime since) {
-        if (!registered.containsKey(vehicleId)) {
+        if (!fleet.has(vehicleId)) {
             throw new IllegalArgumentException("no vehicle " + vehicleId);
         }
-        if (!out.containsKey(vehicleId)) {
-            silent.put(vehicleId, since);
+        if (!fleet.isOut(vehicleId)) {
+            fleet.of(vehicleId).silentSince = since;
             takeOut(vehicleId, sim.now(), "link lost before the restart, not heard since");
         }
     }
 
     /** A resumed run numbers its replannings on from the last one journaled before its restart. */
     public void continueGenerations(long last) {
-        if (last < generation) {
-            throw new IllegalArgumentException("generation " + last + " is before this controller's " + generation);
-        }
-        generation = last;
+        pipeline.continueFrom(last);
     }
 
     /**
@@ -262,18 +223,17 @@ public final class Controller implements SimulationListener {
         if (!(seconds >= 0)) {
             throw new IllegalArgumentException("endurance (" + seconds + ") of " + vehicleId + " must be >= 0");
         }
-        fullEndurance.put(Objects.requireNonNull(vehicleId, "vehicleId"), seconds);
+        fleet.setFullEndurance(Objects.requireNonNull(vehicleId, "vehicleId"), seconds);
     }
 
     /** The endurance a vehicle keeps in reserve, s: the scenario's share of its endurance at take-off. */
     private double reserve(Vehicle v) {
-        return model.constants().enduranceReserve() * fullEndurance.getOrDefault(v.id(), v.tRem());
+        return fleet.reserve(v.id(), model.constants().enduranceReserve());
     }
 
     /** The endurance a vehicle has left at {@code now}, s (NaN for one not registered). */
     public double enduranceLeft(String vehicleId, AbsoluteTime now) {
-        Vehicle v = registered.get(vehicleId);
-        return v == null ? Double.NaN : Math.max(0, v.tRem() - now.secondsSince(registeredAt.get(vehicleId)));
+        return fleet.enduranceLeft(vehicleId, now);
     }
 
     /** Where a vehicle goes home to (default: where it registered first). */
@@ -283,32 +243,37 @@ public final class Controller implements SimulationListener {
 
     /** The vehicles out of the operation (lost, link lost, gone home), with why. */
     public Map<String, String> outOfOperation() {
-        return Map.copyOf(out);
+        return Map.copyOf(fleet.out());
     }
 
     @Override
     public void vehicleLost(String vehicleId, AbsoluteTime at) {
-        if (registered.containsKey(vehicleId) && !out.containsKey(vehicleId)) {
+        if (fleet.has(vehicleId) && !fleet.isOut(vehicleId)) {
             takeOut(vehicleId, at, "lost");
         }
     }
 
     @Override
     public void heard(String vehicleId, AbsoluteTime at) {
-        lastHeard.put(vehicleId, at);
-        AbsoluteTime since = silent.remove(vehicleId);
-        if (since != null && !goingHome.contains(vehicleId)) {
+        if (!fleet.has(vehicleId)) {
+            return;
+        }
+        FleetState.VehicleState vs = fleet.of(vehicleId);
+        vs.lastHeard = at;
+        AbsoluteTime since = vs.silentSince;
+        vs.silentSince = null;
+        if (since != null && !vs.goingHome) {
             // back: it takes tasks again from where it is, with the endurance it has left
-            out.remove(vehicleId);
-            Vehicle v = registered.get(vehicleId);
-            double used = at.secondsSince(registeredAt.get(vehicleId));
+            vs.outWhy = null;
+            Vehicle v = vs.description;
+            double used = at.secondsSince(vs.registeredAt);
             Point where = sim.position(vehicleId);
             model.putVehicle(v.at(where).withRemaining(Math.max(0, v.tRem() - used)));
             // what it flew while unheard is not known to the plan: it holds where it is until the next plan
             WayPoint hold = WayPoint.waitAt(where, 100, at.plusSeconds(config.waitLoopSeconds()));
-            remaining.put(vehicleId, new ArrayList<>(List.of(hold)));
+            vs.remaining = new ArrayList<>(List.of(hold));
             sim.replaceFlightPlan(vehicleId, at, List.of(hold));
-            holding.put(vehicleId, where);
+            vs.holding = where;
             double gap = at.secondsSince(since);
             recorder.event(new RunEvent.LinkRestored(at, vehicleId, gap));
             LOG.info("{} heard again after {} s", vehicleId, gap);
@@ -342,8 +307,11 @@ public final class Controller implements SimulationListener {
                 returned.add(s.taskId());
             }
         }));
-        String mission = tracking.remove(v);
-        Point target = trackTarget.remove(v);
+        FleetState.VehicleState vs = fleet.of(v);
+        String mission = vs.trackingMission;
+        Point target = vs.trackTarget;
+        vs.trackingMission = null;
+        vs.trackTarget = null;
         if (mission != null && model.mission(mission).isPresent()) {
             Task done = model.tasksOf(mission).stream().filter(t -> t instanceof TrackTask).reduce((a, b) -> b).orElseThrow();
             Task fresh = model.handOverTracking(done.id(), target);
@@ -352,14 +320,14 @@ public final class Controller implements SimulationListener {
             LOG.info("tracking of {} held by {} handed over: new task {}", mission, v, fresh.id());
         }
         // what it was to do is promised anew by the plan that gives it to another
-        promised.keySet().removeAll(returned);
+        pipeline.forgetPromises(returned);
         return returned;
     }
 
     private void takeOut(String v, AbsoluteTime now, String why) {
-        out.put(v, why);
+        fleet.of(v).outWhy = why;
         List<String> returned = release(v, now);
-        remaining.put(v, new ArrayList<>());
+        fleet.of(v).remaining = new ArrayList<>();
         recorder.event(new RunEvent.VehicleLost(now, v, why, returned));
         LOG.warn("{} out of the operation ({}); {} tasks go back to the problem", v, why, returned.size());
         reasons.add(v + " " + why);
@@ -373,27 +341,20 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not in the operation
      */
     public void sendHome(String vehicleId, String why) {
-        if (!registered.containsKey(vehicleId) || out.containsKey(vehicleId)) {
+        if (!fleet.has(vehicleId) || fleet.isOut(vehicleId)) {
             throw new IllegalArgumentException("vehicle " + vehicleId + " is not in the operation");
         }
         AbsoluteTime now = sim.now();
-        goingHome.add(vehicleId);
-        out.put(vehicleId, "gone home: " + why);
+        fleet.of(vehicleId).goingHome = true;
+        fleet.of(vehicleId).outWhy = "gone home: " + why;
         List<String> returned = release(vehicleId, now);
         Point home = model.home(vehicleId).orElseThrow();
-        org.uavta.planning.travel.Airspace air = airspaceOf(vehicleId);
-        Point at = sim.position(vehicleId);
-        List<Point> path = air.path(at, home).orElse(List.of(at, home));
-        List<WayPoint> wps = new ArrayList<>();
-        for (Point q : path.subList(1, path.size() - 1)) {
-            wps.add(WayPoint.through(q, 100, Optional.empty()));
-        }
-        wps.add(WayPoint.through(home, 100, Optional.empty()).withEnd(Optional.of(HOME)));
-        remaining.put(vehicleId, new ArrayList<>(wps));
+        List<WayPoint> wps = FlightPlans.home(airspaceOf(vehicleId), sim.position(vehicleId), home, HOME);
+        fleet.of(vehicleId).remaining = new ArrayList<>(wps);
         sim.replaceFlightPlan(vehicleId, now, wps);
         recorder.event(new RunEvent.VehicleSentHome(now, vehicleId, why, home, returned));
         LOG.info("{} sent home to {}: {}", vehicleId, home, why);
-        if (!model.openTasks().isEmpty() || pending != null) {
+        if (!model.openTasks().isEmpty() || pipeline.pending().isPresent()) {
             reasons.add(vehicleId + " sent home (" + why + ")");
         }
     }
@@ -407,33 +368,34 @@ public final class Controller implements SimulationListener {
      * from before that is not heard for the link timeout is taken as lost.
      */
     private void watchFleet(AbsoluteTime now) {
-        for (Vehicle v : List.copyOf(registered.values())) {
+        for (Vehicle v : fleet.descriptions()) {
             String id = v.id();
-            if (goingHome.contains(id) && v.tRem() - now.secondsSince(registeredAt.get(id)) <= 0) {
+            FleetState.VehicleState vs = fleet.of(id);
+            if (vs.goingHome && v.tRem() - now.secondsSince(vs.registeredAt) <= 0) {
                 // on its way home with no endurance left: it is down where it is, not flying on
                 sim.land(id);
-                goingHome.remove(id);
-                out.remove(id);
+                vs.goingHome = false;
+                vs.outWhy = null;
                 takeOut(id, now, "down: its endurance ran out");
                 continue;
             }
-            if (out.containsKey(id)) {
+            if (vs.outWhy != null) {
                 continue;
             }
-            AbsoluteTime heard = lastHeard.get(id);
+            AbsoluteTime heard = vs.lastHeard;
             if (heard != null && now.secondsSince(heard) > config.linkTimeoutSeconds()) {
-                silent.put(id, heard);
+                vs.silentSince = heard;
                 takeOut(id, now, String.format(java.util.Locale.ROOT, "link lost: nothing heard for %.1f s", now.secondsSince(heard)));
                 continue;
             }
-            double left = v.tRem() - now.secondsSince(registeredAt.get(id));
+            double left = v.tRem() - now.secondsSince(vs.registeredAt);
             if (!Double.isFinite(left)) {
                 continue;
             }
             if (left <= 0) {
                 // no endurance left: it is down where it is, not flying on
                 sim.land(id);
-                goingHome.remove(id);
+                vs.goingHome = false;
                 takeOut(id, now, "down: its endurance ran out");
                 continue;
             }
@@ -452,16 +414,20 @@ public final class Controller implements SimulationListener {
     public void wayPointReached(WayPointEvent e) {
         String v = e.vehicleId();
         WayPoint wp = e.wayPoint();
-        if (goingHome.contains(v)) {
+        if (!fleet.has(v)) {
+            return;
+        }
+        FleetState.VehicleState vs = fleet.of(v);
+        if (vs.goingHome) {
             if (wp.endsTask().filter(HOME::equals).isPresent()) {
-                goingHome.remove(v);
+                vs.goingHome = false;
                 sim.land(v);
                 recorder.event(new RunEvent.VehicleLanded(e.arrivedAt(), v, wp.point()));
                 LOG.info("{} landed at {}", v, wp.point());
             }
             return;
         }
-        if (out.containsKey(v)) {
+        if (vs.outWhy != null) {
             return;
         }
         boolean visit = wp.startsTask().isPresent() && wp.startsTask().equals(wp.endsTask());
@@ -476,7 +442,7 @@ public final class Controller implements SimulationListener {
             }
             return;
         }
-        List<WayPoint> rest = remaining.getOrDefault(v, new ArrayList<>());
+        List<WayPoint> rest = vs.remaining;
         int i = rest.indexOf(wp);
         if (i >= 0) {
             rest.subList(0, i + 1).clear();
@@ -490,8 +456,8 @@ public final class Controller implements SimulationListener {
             wp.endsTask().ifPresent(t -> complete(t, v, e.arrivedAt()));
             wp.startsTask().ifPresent(t -> start(t, v, e.doneAt()));
         }
-        if (tracking.containsKey(v) && (wp.tracking() || wp.endsTask().isPresent())) {
-            Point c = trackTarget.get(v);
+        if (vs.trackingMission != null && (wp.tracking() || wp.endsTask().isPresent())) {
+            Point c = vs.trackTarget;
             double ang = rng.nextDouble() * 2 * Math.PI;
             double r = config.trackingRadius() * Math.sqrt(rng.nextDouble());
             WayPoint next = WayPoint.tracking(Point.of(c.x() + r * Math.cos(ang), c.y() + r * Math.sin(ang)), wp.height());
@@ -503,7 +469,7 @@ public final class Controller implements SimulationListener {
 
     private void append(String v, WayPoint wp) {
         WayPoint sent = keptOut(v, List.of(wp)).get(0);
-        remaining.computeIfAbsent(v, k -> new ArrayList<>()).add(sent);
+        fleet.of(v).remaining.add(sent);
         sim.appendWayPoints(v, List.of(sent));
     }
 
@@ -529,11 +495,11 @@ public final class Controller implements SimulationListener {
                 ? String.format(java.util.Locale.ROOT, "done %.1f s after its deadline", at.secondsSince(deadline.get())) : "");
         recorder.event(new RunEvent.TaskCompleted(at, taskId, vehicle, late));
         if (t.get() instanceof TrackTask k) {
-            tracking.put(vehicle, k.missionId());
-            trackTarget.put(vehicle, k.at());
+            fleet.of(vehicle).trackingMission = k.missionId();
+            fleet.of(vehicle).trackTarget = k.at();
             recorder.event(new RunEvent.TrackingStarted(at, k.missionId(), vehicle));
             // the vehicle now tracks: nothing else is planned for it
-            remaining.put(vehicle, new ArrayList<>());
+            fleet.of(vehicle).remaining = new ArrayList<>();
             sim.replaceFlightPlan(vehicle, at, List.of());
         }
     }
@@ -583,12 +549,12 @@ public final class Controller implements SimulationListener {
             recorder.ended(t.id(), TaskOutcome.DROPPED, now, "mission " + missionId + " ended by the operator");
         }
         recorder.event(new RunEvent.MissionEnded(now, missionId, dropped.stream().map(Task::id).toList()));
-        for (String v : new ArrayList<>(tracking.keySet())) {
-            if (tracking.get(v).equals(missionId)) {
-                tracking.remove(v);
-                trackTarget.remove(v);
+        for (String v : fleet.tracking().keySet()) {
+            if (fleet.of(v).trackingMission.equals(missionId)) {
+                fleet.of(v).trackingMission = null;
+                fleet.of(v).trackTarget = null;
                 WayPoint hold = WayPoint.waitAt(sim.position(v), 100, now.plusSeconds(config.waitLoopSeconds()));
-                remaining.put(v, new ArrayList<>(List.of(hold)));
+                fleet.of(v).remaining = new ArrayList<>(List.of(hold));
                 sim.replaceFlightPlan(v, now, List.of(hold));
             }
         }
@@ -610,29 +576,8 @@ public final class Controller implements SimulationListener {
         worldVersion++;
         sim.setNoFlyZones(model.zones());
         recorder.event(new RunEvent.ZoneAdded(now, z.id(), z.from(), z.until().orElse(null)));
-        for (String v : registered.keySet()) {
-            if (tracking.containsKey(v) || out.containsKey(v)) {
-                continue;
-            }
-            org.uavta.planning.travel.Airspace air = airspaceOf(v);
-            Point at = sim.position(v);
-            boolean crosses = air.inside(at);
-            Point prev = at;
-            for (WayPoint w : remaining.getOrDefault(v, List.of())) {
-                crosses |= air.blocked(prev, w.point());
-                prev = w.point();
-            }
-            if (crosses) {
-                Point safe = air.outside(at);
-                WayPoint hold = WayPoint.waitAt(safe, 100, now.plusSeconds(config.waitLoopSeconds()));
-                remaining.put(v, new ArrayList<>(List.of(hold)));
-                sim.replaceFlightPlan(v, now, List.of(hold));
-                holding.put(v, safe);
-                recorder.event(new RunEvent.VehicleHeld(now, v, z.id(), safe));
-                LOG.info("{} held at {}: its way ahead crosses no-fly zone {}", v, safe, z.id());
-            }
-        }
-        if (!model.openTasks().isEmpty() || pending != null) {
+        guard.holdOutOf(z, now, sim, config.waitLoopSeconds());
+        if (!model.openTasks().isEmpty() || pipeline.pending().isPresent()) {
             reasons.add("no-fly zone " + z.id() + " added");
         }
     }
@@ -647,8 +592,7 @@ public final class Controller implements SimulationListener {
         model.advanceTo(now);
         model.endZone(zoneId);
         sim.setNoFlyZones(model.zones());
-        zonesEnded.add(zoneId);
-        recorder.event(new RunEvent.ZoneEnded(now, zoneId));
+        guard.ended(zoneId, now);
         if (!model.openTasks().isEmpty()) {
             reasons.add("no-fly zone " + zoneId + " ended");
         }
@@ -660,40 +604,17 @@ public final class Controller implements SimulationListener {
         LOG.warn("{} entered no-fly zone {} at {} ({})", vehicleId, zoneId, where, at);
     }
 
-    /** The restricted airspace plans avoid now: the zones active now or later, grown by the clearance. */
+    /** The restricted airspace plans avoid now: the zones active now or later, grown by the fleet's least clearance. */
     public org.uavta.planning.travel.Airspace airspace() {
-        List<org.uavta.model.NoFlyZone> ahead = model.zonesAhead();
-        double c = model.clearance();
-        if (!ahead.equals(airspaceZones) || c != airspaceClearance) {
-            airspaceZones = ahead;
-            airspaceClearance = c;
-            airspace = org.uavta.planning.travel.Airspace.ahead(model);
-        }
-        return airspace;
+        return guard.airspace();
     }
 
-    /** The restricted airspace vehicle {@code v} keeps out of: {@link #airspace()} grown by what its turn needs. */
     private org.uavta.planning.travel.Airspace airspaceOf(String v) {
-        return airspace().forTurnRadius(registered.containsKey(v) ? registered.get(v).turnRadius() : 0);
+        return guard.of(v);
     }
 
-    /** Way-points as sent: any inside restricted airspace is moved out of it (and said so). */
     private List<WayPoint> keptOut(String v, List<WayPoint> wps) {
-        org.uavta.planning.travel.Airspace air = airspaceOf(v);
-        if (air.isEmpty()) {
-            return wps;
-        }
-        List<WayPoint> out = new ArrayList<>(wps.size());
-        for (WayPoint w : wps) {
-            Point q = air.outside(w.point());
-            if (q != w.point()) {
-                recorder.event(new RunEvent.WayPointMoved(sim.now(), v, w.point(), q));
-                LOG.warn("way-point {} of {} lies in restricted airspace; sent at {}", w.point(), v, q);
-                w = w.at(q);
-            }
-            out.add(w);
-        }
-        return out;
+        return guard.keptOut(v, wps, sim.now());
     }
 
     /**
@@ -702,17 +623,7 @@ public final class Controller implements SimulationListener {
      * gone. Call it when the run ends.
      */
     public void stop() {
-        if (pending != null) {
-            Pending p = pending;
-            pending = null;
-            p.cancellation().cancel();
-            try {
-                p.result().join();
-            } catch (java.util.concurrent.CompletionException e) {
-                LOG.warn("replanning {} failed while it was cancelled", p.generation(), e.getCause());
-            }
-            superseded(p);
-        }
+        pipeline.stop();
     }
 
     /**
@@ -758,30 +669,17 @@ public final class Controller implements SimulationListener {
         }
         dropExpired(now);
         watchFleet(now);
-        for (org.uavta.model.NoFlyZone z : model.zones()) {
-            if (z.until().filter(u -> !u.isAfter(now)).isPresent() && zonesEnded.add(z.id())) {
-                recorder.event(new RunEvent.ZoneEnded(now, z.id()));
-                sim.setNoFlyZones(model.zones());
-                if (!model.openTasks().isEmpty()) {
-                    reasons.add("no-fly zone " + z.id() + " ended");
-                }
+        for (String z : guard.endsPassed(now)) {
+            sim.setNoFlyZones(model.zones());
+            if (!model.openTasks().isEmpty()) {
+                reasons.add("no-fly zone " + z + " ended");
             }
         }
-        if (pending != null && !config.waitForPlans() && pending.result().isDone() && leadMeasured != pending.generation()) {
-            leadMeasured = pending.generation();
-            // a plan that came late: the next ones plan from as far ahead as it took; one in time halves that
-            planLeadSeconds = now.secondsSince(pending.offset()) > LATE_S ? now.secondsSince(pending.requestedAt()) : planLeadSeconds / 2;
-        }
         // a plan is applied at its offset; in real time a late one as soon as it is there; never one made before a zone was added
-        if (pending != null && pending.worldVersion() == worldVersion && !pending.offset().isAfter(now)
-                && (config.waitForPlans() || pending.result().isDone())) {
-            apply(pending, pending.result().join(), now);
-            pending = null;
-        }
-        // real time: a replanning still searching is not cut short by the next one (plans slower than t_rep would
-        // never come); what happened meanwhile is planned once its plan is there, unless that plan can no longer apply
-        boolean searching = pending != null && !config.waitForPlans() && !pending.result().isDone() && pending.worldVersion() == worldVersion;
-        if (!reasons.isEmpty() && !searching) {
+        pipeline.due(now, config, worldVersion).ifPresent(p -> apply(p, p.result().join(), now));
+        // real time: a replanning still searching is not cut short by the next one; what happened meanwhile is
+        // planned once its plan is there, unless that plan can no longer apply
+        if (!reasons.isEmpty() && !pipeline.searching(config, worldVersion)) {
             replan(now, String.join("; ", reasons));
             reasons.clear();
         }
@@ -829,16 +727,16 @@ public final class Controller implements SimulationListener {
     /** Whether the vehicle executing a task still has the way-point that ends it. */
     private boolean stillFlown(String taskId) {
         String v = executingBy.get(taskId);
-        return v != null && remaining.getOrDefault(v, List.of()).stream().anyMatch(w -> w.endsTask().filter(taskId::equals).isPresent());
+        return v != null && fleet.remaining(v).stream().anyMatch(w -> w.endsTask().filter(taskId::equals).isPresent());
     }
 
     /** The vehicles in the operation where they are now, with the endurance they have left less their reserve. */
     private void refreshVehicles(AbsoluteTime now) {
-        for (Vehicle v : registered.values()) {
-            if (out.containsKey(v.id())) {
+        for (Vehicle v : fleet.descriptions()) {
+            if (fleet.isOut(v.id())) {
                 continue;
             }
-            double used = now.secondsSince(registeredAt.get(v.id()));
+            double used = now.secondsSince(fleet.of(v.id()).registeredAt);
             double reserve = reserve(v);
             model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used - reserve)));
         }
@@ -856,99 +754,17 @@ public final class Controller implements SimulationListener {
 
     private void replan(AbsoluteTime now, String reason) {
         refreshVehicles(now);
-        long gen = ++generation;
-        AbsoluteTime offset = now.plusSeconds(Math.max(config.tRepSeconds(), LEAD_MARGIN * planLeadSeconds));
-        ProblemPair built = ProblemFactory.build(model, current, offset, config.objective(), config.travel().avoiding(airspace()),
-                "plan-" + gen, new HashSet<>(tracking.keySet()), Map.copyOf(holding));
-        ProblemPair free = current.map(c -> ProblemFactory.withStability(built, c, config.stability(), ownMoveWeights())).orElse(built);
-        // promises: a promise past its slack is renewed by the next plan
-        promised.values().removeIf(at -> at.plusSeconds(config.commitSeconds()).isBefore(offset));
-        Set<String> committed = new HashSet<>();
-        ProblemPair pair = ProblemFactory.withPromises(free, Map.copyOf(promised), config.commitSeconds(), committed);
-        recorder.event(new RunEvent.ReplanningStarted(now, gen, offset, reason));
-        LOG.info("replanning {} at {} (plan from {}): {}", gen, now, offset, reason);
-        if (pending != null) {
-            // superseded: its search stops and its planner processes end now, before the new one runs
-            Pending old = pending;
-            old.cancellation().cancel();
-            if (config.waitForPlans()) {
-                // virtual time: wait for it to stop, so that runs repeat exactly
-                old.result().join();
-                superseded(old);
-            } else {
-                old.result().whenComplete((r, e) -> superseded(old));
-            }
-            pending = null;
-        }
-        Cancellation cancel = Cancellation.create();
-        org.uavta.planning.SolveLimits limits = config.limits().withSeed(config.limits().seed() + gen).withCancellation(cancel);
-        java.util.function.Consumer<Planner.Result> ready = r -> LOG.debug("plan {} is ready after {} ms", r.generation(),
-                r.planningTime().toMillis());
-        Set<String> broken = java.util.concurrent.ConcurrentHashMap.newKeySet();
-        CompletableFuture<Planner.Result> f = planner.planAsync(gen, pair, limits, ready).thenCompose(r -> {
-            // a promise no plan kept: planned again without the promises, each task it leaves promised anew
-            Set<String> left = new HashSet<>(committed);
-            left.retainAll(r.plan().map(pl -> pl.unassigned().stream().map(org.uavta.planning.Unassigned::taskId).toList())
-                    .orElse(List.copyOf(committed)));
-            if (left.isEmpty() || cancel.isCancelled()) {
-                return CompletableFuture.completedFuture(r);
-            }
-            broken.addAll(left);
-            LOG.warn("replanning {}: no plan keeps the promises of {}; planned without promises", gen, left);
-            return planner.planAsync(gen, free, limits, ready);
-        });
-        pending = new Pending(gen, now, offset, reason, pair, cancel, f, worldVersion, broken);
+        pipeline.start(now, reason, config, current, (gen, offset) -> ProblemFactory.build(model, current, offset, config.objective(),
+                config.travel().avoiding(airspace()), "plan-" + gen, new HashSet<>(fleet.tracking().keySet()), Map.copyOf(fleet.holding())),
+                ownMoveWeights(), worldVersion);
     }
-
-    /**
-     * The promises of an applied plan: each task without a deadline that it plans, and that has
-     * no promise yet (or one no plan could keep), is promised to end when this plan says.
-     */
-    private void promise(Plan plan, Set<String> broken) {
-        promised.keySet().removeAll(broken);
-        if (!Double.isFinite(config.commitSeconds())) {
-            return;
-        }
-        for (String v : plan.routes().keySet()) {
-            for (PlanElement.TaskStep s : plan.taskSteps(v)) {
-                model.task(s.taskId()).filter(t -> !t.window().hasDeadline()).ifPresent(t -> promised.putIfAbsent(t.id(),
-                        plan.timeline().toAbsolute(org.uavta.model.PlanTime.ofSeconds(s.end()))));
-            }
-        }
-        promised.keySet().removeIf(id -> model.task(id).map(t -> !t.isOpen()).orElse(true));
-    }
-
-    /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
-    private void superseded(Pending p) {
-        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
-                Optional.empty(), Double.NaN, Double.NaN, java.time.Duration.ZERO, p.pair().interrupting(), Optional.empty(), false, true,
-                List.of()));
-        recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "a newer replanning started; this one was cancelled"));
-    }
-
-    /** Records a replanning; {@code discarded} says why its plan was not applied (null: it was). */
-    private void record(Pending p, Planner.Result r, String discarded, AbsoluteTime at) {
-        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
-                r.chosen(), r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
-                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), discarded == null, false,
-                r.plan().map(Plan::unassigned).orElse(List.of())));
-        if (discarded != null) {
-            recorder.event(new RunEvent.PlanDiscarded(at, p.generation(), discarded));
-        }
-    }
-
-    /** Real time: how much longer than its planning took a replanning plans ahead (the plan comes when it is due). */
-    private static final double LEAD_MARGIN = 1.25;
-
-    /** A plan that comes this much after its offset, s, is checked against what the fleet did since it was made. */
-    private static final double LATE_S = 0.5;
 
     /**
      * What a plan that came late would undo: a task it plans that ended since it was made, or
      * that a vehicle has started since (or, in the interrupting plan, is flying): applied, it
      * would start again a task that is being flown, or give it to a second vehicle.
      */
-    private List<String> overtaken(Pending p, Plan plan, Variant variant) {
+    private List<String> overtaken(ReplanPipeline.Pending p, Plan plan, Variant variant) {
         List<String> why = new ArrayList<>();
         for (String v : plan.routes().keySet()) {
             for (PlanElement.TaskStep s : plan.taskSteps(v)) {
@@ -964,48 +780,26 @@ public final class Controller implements SimulationListener {
         return why;
     }
 
-    private void apply(Pending p, Planner.Result r, AbsoluteTime now) {
+    private void apply(ReplanPipeline.Pending p, Planner.Result r, AbsoluteTime now) {
         if (r.plan().isEmpty()) {
-            record(p, r, "no plan was found", p.offset());
+            pipeline.record(p, r, "no plan was found", p.offset());
             LOG.warn("replanning {} found no plan; the vehicles go on with the current one", p.generation());
             return;
         }
         Plan plan = r.plan().get();
         Variant variant = r.chosen().orElseThrow();
-        double late = now.secondsSince(p.offset());
-        if (!config.waitForPlans() && late > LATE_S) {
-            List<String> overtaken = overtaken(p, plan, variant);
-            if (!overtaken.isEmpty()) {
-                String why = String.format(java.util.Locale.ROOT, "it came %.1f s late (after its start) and the fleet has moved on: %s", late,
-                        String.join(", ", overtaken.subList(0, Math.min(5, overtaken.size())))
-                                + (overtaken.size() > 5 ? " and " + (overtaken.size() - 5) + " more" : ""));
-                record(p, r, why, now);
-                LOG.warn("plan {} discarded: {}", p.generation(), why);
-                reasons.add("plan " + p.generation() + " came late");
-                return;
-            }
+        if (discardedAsLate(p, r, plan, variant, now)) {
+            return;
         }
-        record(p, r, null, now);
+        pipeline.record(p, r, null, now);
         current = Optional.of(plan);
         if (!p.brokenPromises().isEmpty()) {
             recorder.event(new RunEvent.PromisesBroken(now, p.generation(), p.brokenPromises().stream().sorted().toList()));
         }
-        promise(plan, p.brokenPromises());
-        holding.clear();
+        pipeline.promise(plan, p.brokenPromises(), config);
+        fleet.states().forEach(x -> x.holding = null);
         model.rebaseTo(plan.timeline());
-        Set<String> planned = new HashSet<>();
-        for (var route : plan.routes().entrySet()) {
-            for (PlanElement.TaskStep s : plan.taskSteps(route.getKey())) {
-                planned.add(s.taskId());
-                recorder.planned(s.taskId(), route.getKey());
-                if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
-                    // interrupted: it starts again as the new plan says
-                    model.setState(s.taskId(), TaskState.PENDING);
-                    executingBy.remove(s.taskId());
-                    visitHoldStart.remove(s.taskId());
-                }
-            }
-        }
+        Set<String> planned = interruptPlanned(plan);
         Map<String, String> keepExecuting = new HashMap<>(variant == Variant.NON_INTERRUPTING ? p.pair().executingAtOffset() : Map.of());
         // a task its vehicle is flying that the plan does not give anyone (the plan took it as done
         // by its start, or left it out): the vehicle finishes it; a plan never takes a started
@@ -1018,34 +812,10 @@ public final class Controller implements SimulationListener {
         abandon(now, plan, planned, keepExecuting);
         // a visit being measured that the new plan does not let its vehicle finish starts afresh when it is done again
         visitHoldStart.keySet().removeIf(t -> !keepExecuting.containsKey(t));
-        for (String v : registered.keySet()) {
-            if (tracking.containsKey(v) || out.containsKey(v)) {
-                continue;
+        for (String v : fleet.ids()) {
+            if (!fleet.tracks(v) && !fleet.isOut(v)) {
+                send(p, plan, variant, v, keepExecuting);
             }
-            List<WayPoint> wps = new ArrayList<>();
-            Point from = sim.position(v);
-            for (var e : keepExecuting.entrySet()) {
-                if (e.getValue().equals(v)) {
-                    // the unchangeable part: the way-points up to the end of the task it finishes
-                    List<WayPoint> rest = remaining.getOrDefault(v, List.of());
-                    for (int k = 0; k < rest.size(); k++) {
-                        WayPoint end = rest.get(k);
-                        if (end.endsTask().filter(e.getKey()::equals).isPresent()) {
-                            wps.addAll(rest.subList(0, k));
-                            // the old plan's next task and hold, merged into this way-point, are not kept
-                            boolean visit = end.startsTask().equals(end.endsTask());
-                            wps.add(visit ? rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
-                                    .withEnd(end.endsTask()));
-                            from = end.point();
-                            break;
-                        }
-                    }
-                }
-            }
-            wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
-            wps = keptOut(v, wps);
-            remaining.put(v, new ArrayList<>(wps));
-            sim.replaceFlightPlan(v, p.offset(), wps);
         }
         recorder.event(new RunEvent.PlanApplied(now, p.generation(), variant.name().toLowerCase(java.util.Locale.ROOT)));
         Set<String> leftOut = new HashSet<>();
@@ -1055,6 +825,77 @@ public final class Controller implements SimulationListener {
         if (missing) {
             reasons.add("tasks the plan assumed done are not done yet");
         }
+    }
+
+    /**
+     * Real time: a plan that came after its start and would undo what the fleet did since
+     * ({@link #overtaken}) is recorded as discarded, and a replanning starts; true then.
+     */
+    private boolean discardedAsLate(ReplanPipeline.Pending p, Planner.Result r, Plan plan, Variant variant, AbsoluteTime now) {
+        double late = now.secondsSince(p.offset());
+        if (config.waitForPlans() || late <= ReplanPipeline.LATE_S) {
+            return false;
+        }
+        List<String> overtaken = overtaken(p, plan, variant);
+        if (overtaken.isEmpty()) {
+            return false;
+        }
+        String why = String.format(java.util.Locale.ROOT, "it came %.1f s late (after its start) and the fleet has moved on: %s", late,
+                String.join(", ", overtaken.subList(0, Math.min(5, overtaken.size())))
+                        + (overtaken.size() > 5 ? " and " + (overtaken.size() - 5) + " more" : ""));
+        pipeline.record(p, r, why, now);
+        LOG.warn("plan {} discarded: {}", p.generation(), why);
+        reasons.add("plan " + p.generation() + " came late");
+        return true;
+    }
+
+    /** The tasks a plan gives to vehicles, recorded so; one being executed is interrupted: it starts again as the plan says. */
+    private Set<String> interruptPlanned(Plan plan) {
+        Set<String> planned = new HashSet<>();
+        for (var route : plan.routes().entrySet()) {
+            for (PlanElement.TaskStep s : plan.taskSteps(route.getKey())) {
+                planned.add(s.taskId());
+                recorder.planned(s.taskId(), route.getKey());
+                if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
+                    model.setState(s.taskId(), TaskState.PENDING);
+                    executingBy.remove(s.taskId());
+                    visitHoldStart.remove(s.taskId());
+                }
+            }
+        }
+        return planned;
+    }
+
+    /**
+     * Sends vehicle {@code v} its way-points of an applied plan, from the plan's offset: the
+     * way-points it still has up to the end of a task it finishes (the unchangeable part), then
+     * its part of the plan, kept out of restricted airspace.
+     */
+    private void send(ReplanPipeline.Pending p, Plan plan, Variant variant, String v, Map<String, String> keepExecuting) {
+        List<WayPoint> wps = new ArrayList<>();
+        Point from = sim.position(v);
+        for (var e : keepExecuting.entrySet()) {
+            if (!e.getValue().equals(v)) {
+                continue;
+            }
+            List<WayPoint> rest = fleet.remaining(v);
+            for (int k = 0; k < rest.size(); k++) {
+                WayPoint end = rest.get(k);
+                if (end.endsTask().filter(e.getKey()::equals).isPresent()) {
+                    wps.addAll(rest.subList(0, k));
+                    // the old plan's next task and hold, merged into this way-point, are not kept
+                    boolean visit = end.startsTask().equals(end.endsTask());
+                    wps.add(visit ? rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
+                            .withEnd(end.endsTask()));
+                    from = end.point();
+                    break;
+                }
+            }
+        }
+        wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
+        wps = keptOut(v, wps);
+        fleet.of(v).remaining = new ArrayList<>(wps);
+        sim.replaceFlightPlan(v, p.offset(), wps);
     }
 
     /**
@@ -1098,68 +939,6 @@ public final class Controller implements SimulationListener {
 
     /** A vehicle's way-points of a plan: along the planned turns of a fixed-wing under turn-aware travel. */
     private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
-        Optional<org.uavta.planning.ProblemVehicle> pv = pair.get(variant).vehicle(v);
-        double rho = pv.map(org.uavta.planning.ProblemVehicle::turnRadius).orElse(0.0);
-        // the vehicle's own airspace: the zones grown by what its turn needs, as its plan was made in
-        org.uavta.planning.travel.Airspace air = pair.get(variant).travel().airspace().forTurnRadius(rho);
-        boolean turns = config.travel().turnAware() && rho > 0;
-        if (!turns && air.isEmpty()) {
-            return WayPoints.of(plan.route(v), plan.timeline(), from, this::heightOf, this::isVisit);
-        }
-        WayPoints.Curve curve = new WayPoints.Curve() {
-            @Override
-            public List<Point> between(Point a, double ha, Point b, double hb) {
-                if (air.blocked(a, b)) {
-                    // around the no-fly zones: a way-point at every corner of the planned path
-                    List<Point> path = air.path(a, b).orElse(List.of(a, b));
-                    return path.subList(1, path.size() - 1);
-                }
-                if (!turns || Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
-                    return List.of();   // the heading it leaves with is not known: it turns as it must
-                }
-                List<Point> pts = org.uavta.planning.travel.Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M);
-                return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
-            }
-
-            @Override
-            public boolean turns() {
-                return turns;
-            }
-
-            @Override
-            public double flyByRadius() {
-                return turns ? rho : 0;
-            }
-
-            @Override
-            public boolean free(Point a, Point b) {
-                return org.uavta.planning.travel.Approach.clearOf(air).test(a, b);
-            }
-
-            @Override
-            public org.uavta.planning.travel.Approach approach() {
-                return turns ? org.uavta.planning.travel.Approach.of(rho, pv.get().vMax()) : org.uavta.planning.travel.Approach.NONE;
-            }
-        };
-        double heading = pv.map(org.uavta.planning.ProblemVehicle::startHeading).orElse(Double.NaN);
-        return WayPoints.of(plan.route(v), plan.timeline(), from, turns ? heading : Double.NaN, this::heightOf, this::isVisit, curve);
-    }
-
-    /** Way-points along a planned turn are this far apart, metres. */
-    private static final double CURVE_STEP_M = 10;
-
-    private double heightOf(String taskId) {
-        Optional<Task> t = model.task(taskId);
-        if (t.isPresent() && t.get() instanceof FlightTask f) {
-            return f.height();
-        }
-        if (t.isPresent() && t.get() instanceof VisitTask v) {
-            return v.height();
-        }
-        return 100;
-    }
-
-    private boolean isVisit(String taskId) {
-        return model.task(taskId).filter(t -> t instanceof VisitTask).isPresent();
+        return flightPlans.of(plan, pair.get(variant), v, from, config.travel().turnAware());
     }
 }
