@@ -55,10 +55,7 @@ public final class Controller implements SimulationListener {
     /** Each vehicle's state, in one place. */
     private final FleetState fleet = new FleetState();
     private final FlightPlans flightPlans;
-    /** When the hold of each visit being measured began (from its way-point's arrival). */
-    private final Map<String, AbsoluteTime> visitHoldStart = new HashMap<>();
-    /** The vehicle executing each task that is executing. */
-    private final Map<String, String> executingBy = new HashMap<>();
+    private final TaskProgress progress;
     private Optional<Plan> current = Optional.empty();
     private final ReplanPipeline pipeline;
     private final List<String> reasons = new ArrayList<>();
@@ -83,6 +80,7 @@ public final class Controller implements SimulationListener {
         this.flightPlans = new FlightPlans(model);
         this.guard = new AirspaceGuard(model, fleet, recorder);
         this.pipeline = new ReplanPipeline(model, planner, recorder);
+        this.progress = new TaskProgress(model, fleet, recorder);
     }
 
     /**
@@ -292,10 +290,9 @@ public final class Controller implements SimulationListener {
         model.removeVehicle(v);
         worldVersion++;
         List<String> returned = new ArrayList<>();
-        for (var e : new ArrayList<>(executingBy.entrySet())) {
+        for (var e : progress.executing().entrySet()) {
             if (e.getValue().equals(v)) {
-                executingBy.remove(e.getKey());
-                visitHoldStart.remove(e.getKey());
+                progress.stop(e.getKey());
                 if (model.task(e.getKey()).filter(Task::isOpen).isPresent()) {
                     model.setState(e.getKey(), TaskState.PENDING);
                     returned.add(e.getKey());
@@ -438,7 +435,7 @@ public final class Controller implements SimulationListener {
             }
             if (visit) {
                 // the visit's measurement runs from here: a plan applied during it keeps what is done
-                visitHoldStart.putIfAbsent(wp.startsTask().get(), e.holdStart());
+                progress.holdBegan(wp.startsTask().get(), e.holdStart());
             }
             return;
         }
@@ -448,13 +445,12 @@ public final class Controller implements SimulationListener {
             rest.subList(0, i + 1).clear();
         }
         if (visit) {
-            AbsoluteTime began = visitHoldStart.getOrDefault(wp.startsTask().get(), e.holdStart());
-            visitHoldStart.remove(wp.startsTask().get());
-            start(wp.startsTask().get(), v, began.isAfter(e.holdStart()) ? e.holdStart() : began);
+            AbsoluteTime began = progress.holdEnded(wp.startsTask().get(), e.holdStart());
+            progress.start(wp.startsTask().get(), v, began.isAfter(e.holdStart()) ? e.holdStart() : began);
             complete(wp.endsTask().get(), v, e.doneAt());
         } else {
             wp.endsTask().ifPresent(t -> complete(t, v, e.arrivedAt()));
-            wp.startsTask().ifPresent(t -> start(t, v, e.doneAt()));
+            wp.startsTask().ifPresent(t -> progress.start(t, v, e.doneAt()));
         }
         if (vs.trackingMission != null && (wp.tracking() || wp.endsTask().isPresent())) {
             Point c = vs.trackTarget;
@@ -473,28 +469,10 @@ public final class Controller implements SimulationListener {
         sim.appendWayPoints(v, List.of(sent));
     }
 
-    private void start(String taskId, String vehicle, AbsoluteTime at) {
-        if (model.task(taskId).filter(Task::isOpen).isPresent()) {
-            model.setState(taskId, TaskState.EXECUTING);
-            executingBy.put(taskId, vehicle);
-            recorder.started(taskId, at);
-            recorder.event(new RunEvent.TaskStarted(at, taskId, vehicle));
-        }
-    }
-
+    /** A vehicle completed a task; one that completes a track task tracks from now on. */
     private void complete(String taskId, String vehicle, AbsoluteTime at) {
-        Optional<Task> t = model.task(taskId);
-        if (t.isEmpty() || !t.get().isOpen()) {
-            return;
-        }
-        model.setState(taskId, TaskState.COMPLETED);
-        executingBy.remove(taskId);
-        Optional<AbsoluteTime> deadline = deadline(t.get());
-        boolean late = deadline.isPresent() && at.secondsSince(deadline.get()) > RunRecord.LATE_TOLERANCE_S;
-        recorder.completed(taskId, vehicle, at, late ? TaskOutcome.DONE_LATE : TaskOutcome.DONE, late
-                ? String.format(java.util.Locale.ROOT, "done %.1f s after its deadline", at.secondsSince(deadline.get())) : "");
-        recorder.event(new RunEvent.TaskCompleted(at, taskId, vehicle, late));
-        if (t.get() instanceof TrackTask k) {
+        Optional<Task> t = progress.complete(taskId, vehicle, at);
+        if (t.isPresent() && t.get() instanceof TrackTask k) {
             fleet.of(vehicle).trackingMission = k.missionId();
             fleet.of(vehicle).trackTarget = k.at();
             recorder.event(new RunEvent.TrackingStarted(at, k.missionId(), vehicle));
@@ -504,13 +482,8 @@ public final class Controller implements SimulationListener {
         }
     }
 
-    /** When a task's window closes, if it has a deadline. */
-    private static Optional<AbsoluteTime> deadline(Task t) {
-        return t.window().hasDeadline() ? Optional.of(t.timeline().toAbsolute(t.window().deadline())) : Optional.empty();
-    }
-
     private void created(List<Task> tasks) {
-        tasks.forEach(t -> recorder.task(t.id(), t.missionId(), deadline(t)));
+        progress.created(tasks);
     }
 
     // ------------------------------------------------------------------ operator side
@@ -545,7 +518,7 @@ public final class Controller implements SimulationListener {
         AbsoluteTime now = sim.now();
         List<Task> dropped = model.removeMission(missionId);
         for (Task t : dropped) {
-            executingBy.remove(t.id());
+            progress.stop(t.id());
             recorder.ended(t.id(), TaskOutcome.DROPPED, now, "mission " + missionId + " ended by the operator");
         }
         recorder.event(new RunEvent.MissionEnded(now, missionId, dropped.stream().map(Task::id).toList()));
@@ -667,7 +640,7 @@ public final class Controller implements SimulationListener {
             reasons.add(grown.size() + (grown.size() == 1 ? " new task" : " new tasks") + " (of new patrol periods, or of a mission"
                     + " decomposed again as the zones or the fleet changed)");
         }
-        dropExpired(now);
+        progress.dropExpired(now, current);
         watchFleet(now);
         for (String z : guard.endsPassed(now)) {
             sim.setNoFlyZones(model.zones());
@@ -685,50 +658,6 @@ public final class Controller implements SimulationListener {
         }
     }
 
-    /**
-     * Records as missed every open task whose window has closed (by more than
-     * {@link RunRecord#LATE_TOLERANCE_S}), unless a vehicle is still flying it: that one ends
-     * done late, or missed if it is abandoned.
-     */
-    private void dropExpired(AbsoluteTime now) {
-        List<String> expired = new ArrayList<>();
-        for (Task t : model.openTasks()) {
-            Optional<AbsoluteTime> d = deadline(t);
-            if (d.isEmpty() || now.secondsSince(d.get()) <= RunRecord.LATE_TOLERANCE_S) {
-                continue;
-            }
-            if (t.state() == TaskState.EXECUTING && stillFlown(t.id())) {
-                continue;
-            }
-            expired.add(t.id());
-        }
-        Map<String, List<String>> byReason = new LinkedHashMap<>();
-        for (String id : expired) {
-            Optional<String> v = current.flatMap(pl -> pl.vehicleOf(id));
-            Optional<Unassigned> u = current.flatMap(pl -> pl.unassigned().stream().filter(x -> x.taskId().equals(id)).findFirst());
-            String why = v.map(x -> "its window closed before " + x + ", which the plan gave it to, did it")
-                    .or(() -> u.map(x -> "its window closed; the plan left it out: " + x.reason()))
-                    .orElse("its window closed before a plan gave it to a vehicle");
-            byReason.computeIfAbsent(why, k -> new ArrayList<>()).add(id);
-        }
-        byReason.forEach((why, ids) -> missed(now, ids, why));
-    }
-
-    private void missed(AbsoluteTime now, List<String> ids, String why) {
-        model.dropTasks(ids);
-        for (String id : ids) {
-            executingBy.remove(id);
-            recorder.ended(id, TaskOutcome.MISSED, now, why);
-        }
-        recorder.event(new RunEvent.TasksMissed(now, ids, why));
-        LOG.info("{} tasks missed: {} ({})", ids.size(), ids, why);
-    }
-
-    /** Whether the vehicle executing a task still has the way-point that ends it. */
-    private boolean stillFlown(String taskId) {
-        String v = executingBy.get(taskId);
-        return v != null && fleet.remaining(v).stream().anyMatch(w -> w.endsTask().filter(taskId::equals).isPresent());
-    }
 
     /** The vehicles in the operation where they are now, with the endurance they have left less their reserve. */
     private void refreshVehicles(AbsoluteTime now) {
@@ -769,7 +698,7 @@ public final class Controller implements SimulationListener {
         for (String v : plan.routes().keySet()) {
             for (PlanElement.TaskStep s : plan.taskSteps(v)) {
                 Optional<Task> t = model.task(s.taskId());
-                String by = executingBy.get(s.taskId());
+                String by = progress.executor(s.taskId()).orElse(null);
                 if (t.isEmpty() || !t.get().isOpen()) {
                     why.add(s.taskId() + " ended");
                 } else if (by != null && (variant == Variant.INTERRUPTING || !by.equals(p.pair().executingAtOffset().get(s.taskId())))) {
@@ -804,14 +733,14 @@ public final class Controller implements SimulationListener {
         // a task its vehicle is flying that the plan does not give anyone (the plan took it as done
         // by its start, or left it out): the vehicle finishes it; a plan never takes a started
         // task from its vehicle only to leave it out
-        executingBy.forEach((task, v) -> {
-            if (!planned.contains(task) && stillFlown(task)) {
+        progress.executing().forEach((task, v) -> {
+            if (!planned.contains(task) && progress.stillFlown(task)) {
                 keepExecuting.putIfAbsent(task, v);
             }
         });
-        abandon(now, plan, planned, keepExecuting);
+        progress.abandon(now, plan, planned, keepExecuting);
         // a visit being measured that the new plan does not let its vehicle finish starts afresh when it is done again
-        visitHoldStart.keySet().removeIf(t -> !keepExecuting.containsKey(t));
+        progress.keepHoldsOf(keepExecuting.keySet());
         for (String v : fleet.ids()) {
             if (!fleet.tracks(v) && !fleet.isOut(v)) {
                 send(p, plan, variant, v, keepExecuting);
@@ -858,8 +787,7 @@ public final class Controller implements SimulationListener {
                 recorder.planned(s.taskId(), route.getKey());
                 if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
                     model.setState(s.taskId(), TaskState.PENDING);
-                    executingBy.remove(s.taskId());
-                    visitHoldStart.remove(s.taskId());
+                    progress.stop(s.taskId());
                 }
             }
         }
@@ -885,7 +813,7 @@ public final class Controller implements SimulationListener {
                     wps.addAll(rest.subList(0, k));
                     // the old plan's next task and hold, merged into this way-point, are not kept
                     boolean visit = end.startsTask().equals(end.endsTask());
-                    wps.add(visit ? rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
+                    wps.add(visit ? progress.rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
                             .withEnd(end.endsTask()));
                     from = end.point();
                     break;
@@ -898,44 +826,6 @@ public final class Controller implements SimulationListener {
         sim.replaceFlightPlan(v, p.offset(), wps);
     }
 
-    /**
-     * A task a vehicle is executing that the applied plan neither plans again nor lets it
-     * finish is abandoned: said in the events, open again, or missed if its window has closed.
-     */
-    private void abandon(AbsoluteTime now, Plan plan, Set<String> planned, Map<String, String> keepExecuting) {
-        List<String> closed = new ArrayList<>();
-        for (Task t : model.openTasks()) {
-            if (t.state() != TaskState.EXECUTING || planned.contains(t.id()) || keepExecuting.containsKey(t.id())) {
-                continue;
-            }
-            String why = plan.unassigned().stream().filter(u -> u.taskId().equals(t.id())).findFirst()
-                    .map(u -> "the new plan leaves it out: " + u.reason() + (u.detail().isEmpty() ? "" : " (" + u.detail() + ")"))
-                    .orElse("the new plan does not hold it: its window closes before the plan starts");
-            String v = executingBy.getOrDefault(t.id(), "?");
-            recorder.event(new RunEvent.TaskAbandoned(now, t.id(), v, why));
-            LOG.warn("task {} abandoned by {}: {}", t.id(), v, why);
-            model.setState(t.id(), TaskState.PENDING);
-            executingBy.remove(t.id());
-            if (deadline(t).filter(d -> now.secondsSince(d) > RunRecord.LATE_TOLERANCE_S).isPresent()) {
-                closed.add(t.id());
-            }
-        }
-        if (!closed.isEmpty()) {
-            missed(now, closed, "abandoned after its window closed");
-        }
-    }
-
-    /**
-     * A visit's way-point as it is sent again with a new plan that starts at {@code from}: the
-     * part of its hold already done by then is not held again.
-     */
-    private WayPoint rest(WayPoint visit, AbsoluteTime from) {
-        AbsoluteTime began = visitHoldStart.get(visit.startsTask().orElseThrow());
-        if (began == null || began.isAfter(from)) {
-            return visit;
-        }
-        return visit.withHoldSeconds(Math.max(0, visit.holdSeconds() - from.secondsSince(began)));
-    }
 
     /** A vehicle's way-points of a plan: along the planned turns of a fixed-wing under turn-aware travel. */
     private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
