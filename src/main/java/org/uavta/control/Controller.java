@@ -10,7 +10,6 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 import java.util.SplittableRandom;
-import java.util.concurrent.CompletableFuture;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -22,7 +21,6 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
-import org.uavta.planning.Cancellation;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.Planner;
@@ -62,6 +60,7 @@ public final class Controller implements SimulationListener {
     /** Counts the zones added and the vehicles lost or sent home: a plan made before the last is not applied. */
     private int worldVersion;
     private final AirspaceGuard guard;
+    private final FleetWatch watch;
 
     /**
      * A controller.
@@ -81,6 +80,32 @@ public final class Controller implements SimulationListener {
         this.guard = new AirspaceGuard(model, fleet, recorder);
         this.pipeline = new ReplanPipeline(model, planner, recorder);
         this.progress = new TaskProgress(model, fleet, recorder);
+        this.watch = new FleetWatch(model, fleet, progress, pipeline, guard, recorder, new FleetWatch.Hooks() {
+            @Override
+            public Simulator sim() {
+                return sim;
+            }
+
+            @Override
+            public ControllerConfig config() {
+                return Controller.this.config;
+            }
+
+            @Override
+            public Optional<Plan> current() {
+                return current;
+            }
+
+            @Override
+            public void replanBecause(String why) {
+                reasons.add(why);
+            }
+
+            @Override
+            public void worldChanged() {
+                worldVersion++;
+            }
+        });
     }
 
     /**
@@ -183,13 +208,7 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not registered
      */
     public void outBeforeRestart(String vehicleId, String why) {
-        if (!fleet.has(vehicleId)) {
-            throw new IllegalArgumentException("no vehicle " + vehicleId);
-        }
-        if (!fleet.isOut(vehicleId)) {
-            sim.land(vehicleId);
-            takeOut(vehicleId, sim.now(), why);
-        }
+        watch.outBeforeRestart(vehicleId, why);
     }
 
     /**
@@ -199,13 +218,7 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not registered
      */
     public void unheardBeforeRestart(String vehicleId, AbsoluteTime since) {
-        if (!fleet.has(vehicleId)) {
-            throw new IllegalArgumentException("no vehicle " + vehicleId);
-        }
-        if (!fleet.isOut(vehicleId)) {
-            fleet.of(vehicleId).silentSince = since;
-            takeOut(vehicleId, sim.now(), "link lost before the restart, not heard since");
-        }
+        watch.unheardBeforeRestart(vehicleId, since);
     }
 
     /** A resumed run numbers its replannings on from the last one journaled before its restart. */
@@ -222,11 +235,6 @@ public final class Controller implements SimulationListener {
             throw new IllegalArgumentException("endurance (" + seconds + ") of " + vehicleId + " must be >= 0");
         }
         fleet.setFullEndurance(Objects.requireNonNull(vehicleId, "vehicleId"), seconds);
-    }
-
-    /** The endurance a vehicle keeps in reserve, s: the scenario's share of its endurance at take-off. */
-    private double reserve(Vehicle v) {
-        return fleet.reserve(v.id(), model.constants().enduranceReserve());
     }
 
     /** The endurance a vehicle has left at {@code now}, s (NaN for one not registered). */
@@ -246,88 +254,12 @@ public final class Controller implements SimulationListener {
 
     @Override
     public void vehicleLost(String vehicleId, AbsoluteTime at) {
-        if (fleet.has(vehicleId) && !fleet.isOut(vehicleId)) {
-            takeOut(vehicleId, at, "lost");
-        }
+        watch.vehicleLost(vehicleId, at);
     }
 
     @Override
     public void heard(String vehicleId, AbsoluteTime at) {
-        if (!fleet.has(vehicleId)) {
-            return;
-        }
-        FleetState.VehicleState vs = fleet.of(vehicleId);
-        vs.lastHeard = at;
-        AbsoluteTime since = vs.silentSince;
-        vs.silentSince = null;
-        if (since != null && !vs.goingHome) {
-            // back: it takes tasks again from where it is, with the endurance it has left
-            vs.outWhy = null;
-            Vehicle v = vs.description;
-            double used = at.secondsSince(vs.registeredAt);
-            Point where = sim.position(vehicleId);
-            model.putVehicle(v.at(where).withRemaining(Math.max(0, v.tRem() - used)));
-            // what it flew while unheard is not known to the plan: it holds where it is until the next plan
-            WayPoint hold = WayPoint.waitAt(where, 100, at.plusSeconds(config.waitLoopSeconds()));
-            vs.remaining = new ArrayList<>(List.of(hold));
-            sim.replaceFlightPlan(vehicleId, at, List.of(hold));
-            vs.holding = where;
-            double gap = at.secondsSince(since);
-            recorder.event(new RunEvent.LinkRestored(at, vehicleId, gap));
-            LOG.info("{} heard again after {} s", vehicleId, gap);
-            if (!model.openTasks().isEmpty()) {
-                reasons.add(vehicleId + " heard again");
-            }
-        }
-    }
-
-    /**
-     * Takes a vehicle out of the operation now: the tasks it was executing or was given go back
-     * to the next problem (one it was executing counts as not done), a tracking it held is handed
-     * over, a plan made before is not applied, and a replanning starts.
-     */
-    private List<String> release(String v, AbsoluteTime now) {
-        model.removeVehicle(v);
-        worldVersion++;
-        List<String> returned = new ArrayList<>();
-        for (var e : progress.executing().entrySet()) {
-            if (e.getValue().equals(v)) {
-                progress.stop(e.getKey());
-                if (model.task(e.getKey()).filter(Task::isOpen).isPresent()) {
-                    model.setState(e.getKey(), TaskState.PENDING);
-                    returned.add(e.getKey());
-                }
-            }
-        }
-        current.ifPresent(pl -> pl.taskSteps(v).forEach(s -> {
-            if (model.task(s.taskId()).filter(Task::isOpen).isPresent() && !returned.contains(s.taskId())) {
-                returned.add(s.taskId());
-            }
-        }));
-        FleetState.VehicleState vs = fleet.of(v);
-        String mission = vs.trackingMission;
-        Point target = vs.trackTarget;
-        vs.trackingMission = null;
-        vs.trackTarget = null;
-        if (mission != null && model.mission(mission).isPresent()) {
-            Task done = model.tasksOf(mission).stream().filter(t -> t instanceof TrackTask).reduce((a, b) -> b).orElseThrow();
-            Task fresh = model.handOverTracking(done.id(), target);
-            created(List.of(fresh));
-            recorder.event(new RunEvent.TrackingHandedOver(now, mission, v, fresh.id()));
-            LOG.info("tracking of {} held by {} handed over: new task {}", mission, v, fresh.id());
-        }
-        // what it was to do is promised anew by the plan that gives it to another
-        pipeline.forgetPromises(returned);
-        return returned;
-    }
-
-    private void takeOut(String v, AbsoluteTime now, String why) {
-        fleet.of(v).outWhy = why;
-        List<String> returned = release(v, now);
-        fleet.of(v).remaining = new ArrayList<>();
-        recorder.event(new RunEvent.VehicleLost(now, v, why, returned));
-        LOG.warn("{} out of the operation ({}); {} tasks go back to the problem", v, why, returned.size());
-        reasons.add(v + " " + why);
+        watch.heard(vehicleId, at);
     }
 
     /**
@@ -338,73 +270,7 @@ public final class Controller implements SimulationListener {
      * @throws IllegalArgumentException for a vehicle that is not in the operation
      */
     public void sendHome(String vehicleId, String why) {
-        if (!fleet.has(vehicleId) || fleet.isOut(vehicleId)) {
-            throw new IllegalArgumentException("vehicle " + vehicleId + " is not in the operation");
-        }
-        AbsoluteTime now = sim.now();
-        fleet.of(vehicleId).goingHome = true;
-        fleet.of(vehicleId).outWhy = "gone home: " + why;
-        List<String> returned = release(vehicleId, now);
-        Point home = model.home(vehicleId).orElseThrow();
-        List<WayPoint> wps = FlightPlans.home(airspaceOf(vehicleId), sim.position(vehicleId), home, HOME);
-        fleet.of(vehicleId).remaining = new ArrayList<>(wps);
-        sim.replaceFlightPlan(vehicleId, now, wps);
-        recorder.event(new RunEvent.VehicleSentHome(now, vehicleId, why, home, returned));
-        LOG.info("{} sent home to {}: {}", vehicleId, home, why);
-        if (!model.openTasks().isEmpty() || pipeline.pending().isPresent()) {
-            reasons.add(vehicleId + " sent home (" + why + ")");
-        }
-    }
-
-    /** The end marker of the way-point home: no task has this id. */
-    private static final String HOME = "#home";
-
-    /**
-     * The failsafe: a vehicle whose remaining endurance is down to its flight home (around the
-     * zones, at v_opt) plus its reserve goes home, whatever the plan says; and a vehicle heard
-     * from before that is not heard for the link timeout is taken as lost.
-     */
-    private void watchFleet(AbsoluteTime now) {
-        for (Vehicle v : fleet.descriptions()) {
-            String id = v.id();
-            FleetState.VehicleState vs = fleet.of(id);
-            if (vs.goingHome && v.tRem() - now.secondsSince(vs.registeredAt) <= 0) {
-                // on its way home with no endurance left: it is down where it is, not flying on
-                sim.land(id);
-                vs.goingHome = false;
-                vs.outWhy = null;
-                takeOut(id, now, "down: its endurance ran out");
-                continue;
-            }
-            if (vs.outWhy != null) {
-                continue;
-            }
-            AbsoluteTime heard = vs.lastHeard;
-            if (heard != null && now.secondsSince(heard) > config.linkTimeoutSeconds()) {
-                vs.silentSince = heard;
-                takeOut(id, now, String.format(java.util.Locale.ROOT, "link lost: nothing heard for %.1f s", now.secondsSince(heard)));
-                continue;
-            }
-            double left = v.tRem() - now.secondsSince(vs.registeredAt);
-            if (!Double.isFinite(left)) {
-                continue;
-            }
-            if (left <= 0) {
-                // no endurance left: it is down where it is, not flying on
-                sim.land(id);
-                vs.goingHome = false;
-                takeOut(id, now, "down: its endurance ran out");
-                continue;
-            }
-            Point at = sim.position(id);
-            Point h = model.home(id).orElseThrow();
-            double home = HomeFlight.seconds(v, at, h, airspaceOf(id));
-            double reserve = reserve(v);
-            if (left <= home + reserve) {
-                sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
-                        left, home, reserve));
-            }
-        }
+        watch.sendHome(vehicleId, why);
     }
 
     @Override
@@ -416,7 +282,7 @@ public final class Controller implements SimulationListener {
         }
         FleetState.VehicleState vs = fleet.of(v);
         if (vs.goingHome) {
-            if (wp.endsTask().filter(HOME::equals).isPresent()) {
+            if (wp.endsTask().filter(FleetWatch.HOME::equals).isPresent()) {
                 vs.goingHome = false;
                 sim.land(v);
                 recorder.event(new RunEvent.VehicleLanded(e.arrivedAt(), v, wp.point()));
@@ -641,7 +507,7 @@ public final class Controller implements SimulationListener {
                     + " decomposed again as the zones or the fleet changed)");
         }
         progress.dropExpired(now, current);
-        watchFleet(now);
+        watch.watchFleet(now);
         for (String z : guard.endsPassed(now)) {
             sim.setNoFlyZones(model.zones());
             if (!model.openTasks().isEmpty()) {
@@ -659,18 +525,6 @@ public final class Controller implements SimulationListener {
     }
 
 
-    /** The vehicles in the operation where they are now, with the endurance they have left less their reserve. */
-    private void refreshVehicles(AbsoluteTime now) {
-        for (Vehicle v : fleet.descriptions()) {
-            if (fleet.isOut(v.id())) {
-                continue;
-            }
-            double used = now.secondsSince(fleet.of(v.id()).registeredAt);
-            double reserve = reserve(v);
-            model.putVehicle(v.at(sim.position(v.id())).withRemaining(Math.max(0, v.tRem() - used - reserve)));
-        }
-    }
-
     /** The open tasks of missions with their own stability weight, and that weight. */
     private Map<String, Double> ownMoveWeights() {
         Map<String, Double> out = new HashMap<>();
@@ -682,7 +536,7 @@ public final class Controller implements SimulationListener {
     }
 
     private void replan(AbsoluteTime now, String reason) {
-        refreshVehicles(now);
+        watch.refreshVehicles(now);
         pipeline.start(now, reason, config, current, (gen, offset) -> ProblemFactory.build(model, current, offset, config.objective(),
                 config.travel().avoiding(airspace()), "plan-" + gen, new HashSet<>(fleet.tracking().keySet()), Map.copyOf(fleet.holding())),
                 ownMoveWeights(), worldVersion);
