@@ -205,6 +205,11 @@
       <resource>
         <directory>src/main/resources</directory>
       </resource>
+      <!-- the version the build gives, for uavta version -->
+      <resource>
+        <directory>src/main/filtered</directory>
+        <filtering>true</filtering>
+      </resource>
       <resource>
         <directory>config</directory>
         <targetPath>config</targetPath>

@@ -6,7 +6,7 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
 /** Entry point of the {@code uavta} command. */
-@Command(name = "uavta", mixinStandardHelpOptions = true, version = "uavta 0.1.0",
+@Command(name = "uavta", mixinStandardHelpOptions = true, versionProvider = Main.Version.class,
         description = "Mission decomposition, task allocation and replanning for a team of heterogeneous UAVs.",
         subcommands = {RunCommand.class, ServeCommand.class, DecomposeCommand.class, PlanCommand.class, PddlCommand.class, ValidateCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Runnable {
@@ -20,6 +20,26 @@ public final class Main implements Runnable {
 
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
+
+    /** The version the build wrote into {@code org/uavta/version.properties}. */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() throws java.io.IOException {
+            return new String[]{"uavta " + of()};
+        }
+
+        /** The project's version, as the build gives it ("unknown" for classes not built by Maven). */
+        static String of() throws java.io.IOException {
+            java.util.Properties p = new java.util.Properties();
+            try (java.io.InputStream in = Main.class.getResourceAsStream("/org/uavta/version.properties")) {
+                if (in == null) {
+                    return "unknown";
+                }
+                p.load(in);
+            }
+            return p.getProperty("version", "unknown");
+        }
+    }
 
     @Override
     public void run() {

@@ -8,8 +8,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
-import java.util.Set;
-import java.util.SplittableRandom;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -18,22 +16,24 @@ import org.uavta.model.Mission;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
-import org.uavta.model.TaskState;
-import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
 import org.uavta.planning.Plan;
-import org.uavta.planning.PlanElement;
 import org.uavta.planning.Planner;
 import org.uavta.planning.ProblemFactory;
-import org.uavta.planning.ProblemPair;
 import org.uavta.planning.Unassigned;
-import org.uavta.planning.Variant;
 
 /**
  * The controller (thesis 6.3): holds the model, the planner and the current plan; registers
  * vehicles; adds and ends missions for the operator and replans on each change, and when
  * patrols need their next periods; applies the newest plan as way-points; follows way-point
  * completion.
+ *
+ * <p>It is the facade of its parts, each of which owns one kind of state: {@link FleetState}
+ * (each vehicle), {@link TaskProgress} (who executes what), {@link ReplanPipeline} (the
+ * replanning under way, promises), {@link AirspaceGuard} (the airspace plans avoid),
+ * {@link FleetWatch} (losses, silence, the flight home), {@link PlanApplication} (applying a
+ * plan), {@link Arrivals} (way-points reached); the controller itself holds the plan being flown,
+ * the reasons to replan and the world version (docs/architecture.md).
  *
  * <p>Threads: every method is called on the simulation thread. Planning runs on the
  * planner's threads; a result is applied on the simulation thread by {@link #tick}, at its
@@ -43,16 +43,12 @@ public final class Controller implements SimulationListener {
 
     private static final Logger LOG = LoggerFactory.getLogger(Controller.class);
 
-
     private final OperationModel model;
-    private final Planner planner;
     private ControllerConfig config;
     private final RunRecorder recorder;
-    private final SplittableRandom rng;
     private Simulator sim;
     /** Each vehicle's state, in one place. */
     private final FleetState fleet = new FleetState();
-    private final FlightPlans flightPlans;
     private final TaskProgress progress;
     private Optional<Plan> current = Optional.empty();
     private final ReplanPipeline pipeline;
@@ -61,6 +57,8 @@ public final class Controller implements SimulationListener {
     private int worldVersion;
     private final AirspaceGuard guard;
     private final FleetWatch watch;
+    private final PlanApplication application;
+    private final Arrivals arrivals;
 
     /**
      * A controller.
@@ -72,15 +70,12 @@ public final class Controller implements SimulationListener {
      */
     public Controller(OperationModel model, Planner planner, ControllerConfig config, RunRecorder recorder) {
         this.model = Objects.requireNonNull(model, "model");
-        this.planner = Objects.requireNonNull(planner, "planner");
         this.config = Objects.requireNonNull(config, "config");
         this.recorder = Objects.requireNonNull(recorder, "recorder");
-        this.rng = new SplittableRandom(config.seed());
-        this.flightPlans = new FlightPlans(model);
         this.guard = new AirspaceGuard(model, fleet, recorder);
-        this.pipeline = new ReplanPipeline(model, planner, recorder);
+        this.pipeline = new ReplanPipeline(model, Objects.requireNonNull(planner, "planner"), recorder);
         this.progress = new TaskProgress(model, fleet, recorder);
-        this.watch = new FleetWatch(model, fleet, progress, pipeline, guard, recorder, new FleetWatch.Hooks() {
+        ControlHooks hooks = new ControlHooks() {
             @Override
             public Simulator sim() {
                 return sim;
@@ -105,7 +100,10 @@ public final class Controller implements SimulationListener {
             public void worldChanged() {
                 worldVersion++;
             }
-        });
+        };
+        this.watch = new FleetWatch(model, fleet, progress, pipeline, guard, recorder, hooks);
+        this.application = new PlanApplication(model, fleet, progress, pipeline, guard, recorder, hooks);
+        this.arrivals = new Arrivals(fleet, progress, guard, recorder, hooks, config.seed());
     }
 
     /**
@@ -275,77 +273,7 @@ public final class Controller implements SimulationListener {
 
     @Override
     public void wayPointReached(WayPointEvent e) {
-        String v = e.vehicleId();
-        WayPoint wp = e.wayPoint();
-        if (!fleet.has(v)) {
-            return;
-        }
-        FleetState.VehicleState vs = fleet.of(v);
-        if (vs.goingHome) {
-            if (wp.endsTask().filter(FleetWatch.HOME::equals).isPresent()) {
-                vs.goingHome = false;
-                sim.land(v);
-                recorder.event(new RunEvent.VehicleLanded(e.arrivedAt(), v, wp.point()));
-                LOG.info("{} landed at {}", v, wp.point());
-            }
-            return;
-        }
-        if (vs.outWhy != null) {
-            return;
-        }
-        boolean visit = wp.startsTask().isPresent() && wp.startsTask().equals(wp.endsTask());
-        if (e.phase() == WayPointEvent.Phase.ARRIVED) {
-            // a flight or a track ends on arrival, even where the vehicle then holds
-            if (wp.endsTask().isPresent() && !visit) {
-                complete(wp.endsTask().get(), v, e.arrivedAt());
-            }
-            if (visit) {
-                // the visit's measurement runs from here: a plan applied during it keeps what is done
-                progress.holdBegan(wp.startsTask().get(), e.holdStart());
-            }
-            return;
-        }
-        List<WayPoint> rest = vs.remaining;
-        int i = rest.indexOf(wp);
-        if (i >= 0) {
-            rest.subList(0, i + 1).clear();
-        }
-        if (visit) {
-            AbsoluteTime began = progress.holdEnded(wp.startsTask().get(), e.holdStart());
-            progress.start(wp.startsTask().get(), v, began.isAfter(e.holdStart()) ? e.holdStart() : began);
-            complete(wp.endsTask().get(), v, e.doneAt());
-        } else {
-            wp.endsTask().ifPresent(t -> complete(t, v, e.arrivedAt()));
-            wp.startsTask().ifPresent(t -> progress.start(t, v, e.doneAt()));
-        }
-        if (vs.trackingMission != null && (wp.tracking() || wp.endsTask().isPresent())) {
-            Point c = vs.trackTarget;
-            double ang = rng.nextDouble() * 2 * Math.PI;
-            double r = config.trackingRadius() * Math.sqrt(rng.nextDouble());
-            WayPoint next = WayPoint.tracking(Point.of(c.x() + r * Math.cos(ang), c.y() + r * Math.sin(ang)), wp.height());
-            append(v, next);
-        } else if (rest.isEmpty()) {
-            append(v, WayPoint.waitAt(sim.position(v), wp.height(), sim.now().plusSeconds(config.waitLoopSeconds())));
-        }
-    }
-
-    private void append(String v, WayPoint wp) {
-        WayPoint sent = keptOut(v, List.of(wp)).get(0);
-        fleet.of(v).remaining.add(sent);
-        sim.appendWayPoints(v, List.of(sent));
-    }
-
-    /** A vehicle completed a task; one that completes a track task tracks from now on. */
-    private void complete(String taskId, String vehicle, AbsoluteTime at) {
-        Optional<Task> t = progress.complete(taskId, vehicle, at);
-        if (t.isPresent() && t.get() instanceof TrackTask k) {
-            fleet.of(vehicle).trackingMission = k.missionId();
-            fleet.of(vehicle).trackTarget = k.at();
-            recorder.event(new RunEvent.TrackingStarted(at, k.missionId(), vehicle));
-            // the vehicle now tracks: nothing else is planned for it
-            fleet.of(vehicle).remaining = new ArrayList<>();
-            sim.replaceFlightPlan(vehicle, at, List.of());
-        }
+        arrivals.reached(e);
     }
 
     private void created(List<Task> tasks) {
@@ -448,14 +376,6 @@ public final class Controller implements SimulationListener {
         return guard.airspace();
     }
 
-    private org.uavta.planning.travel.Airspace airspaceOf(String v) {
-        return guard.of(v);
-    }
-
-    private List<WayPoint> keptOut(String v, List<WayPoint> wps) {
-        return guard.keptOut(v, wps, sim.now());
-    }
-
     /**
      * Ends the operation's planning: a replanning still under way is cancelled and recorded as
      * superseded, and this returns once its search has stopped and its planner processes are
@@ -542,147 +462,7 @@ public final class Controller implements SimulationListener {
                 ownMoveWeights(), worldVersion);
     }
 
-    /**
-     * What a plan that came late would undo: a task it plans that ended since it was made, or
-     * that a vehicle has started since (or, in the interrupting plan, is flying): applied, it
-     * would start again a task that is being flown, or give it to a second vehicle.
-     */
-    private List<String> overtaken(ReplanPipeline.Pending p, Plan plan, Variant variant) {
-        List<String> why = new ArrayList<>();
-        for (String v : plan.routes().keySet()) {
-            for (PlanElement.TaskStep s : plan.taskSteps(v)) {
-                Optional<Task> t = model.task(s.taskId());
-                String by = progress.executor(s.taskId()).orElse(null);
-                if (t.isEmpty() || !t.get().isOpen()) {
-                    why.add(s.taskId() + " ended");
-                } else if (by != null && (variant == Variant.INTERRUPTING || !by.equals(p.pair().executingAtOffset().get(s.taskId())))) {
-                    why.add(by + " is flying " + s.taskId());
-                }
-            }
-        }
-        return why;
-    }
-
     private void apply(ReplanPipeline.Pending p, Planner.Result r, AbsoluteTime now) {
-        if (r.plan().isEmpty()) {
-            pipeline.record(p, r, "no plan was found", p.offset());
-            LOG.warn("replanning {} found no plan; the vehicles go on with the current one", p.generation());
-            return;
-        }
-        Plan plan = r.plan().get();
-        Variant variant = r.chosen().orElseThrow();
-        if (discardedAsLate(p, r, plan, variant, now)) {
-            return;
-        }
-        pipeline.record(p, r, null, now);
-        current = Optional.of(plan);
-        if (!p.brokenPromises().isEmpty()) {
-            recorder.event(new RunEvent.PromisesBroken(now, p.generation(), p.brokenPromises().stream().sorted().toList()));
-        }
-        pipeline.promise(plan, p.brokenPromises(), config);
-        fleet.states().forEach(x -> x.holding = null);
-        model.rebaseTo(plan.timeline());
-        Set<String> planned = interruptPlanned(plan);
-        Map<String, String> keepExecuting = new HashMap<>(variant == Variant.NON_INTERRUPTING ? p.pair().executingAtOffset() : Map.of());
-        // a task its vehicle is flying that the plan does not give anyone (the plan took it as done
-        // by its start, or left it out): the vehicle finishes it; a plan never takes a started
-        // task from its vehicle only to leave it out
-        progress.executing().forEach((task, v) -> {
-            if (!planned.contains(task) && progress.stillFlown(task)) {
-                keepExecuting.putIfAbsent(task, v);
-            }
-        });
-        progress.abandon(now, plan, planned, keepExecuting);
-        // a visit being measured that the new plan does not let its vehicle finish starts afresh when it is done again
-        progress.keepHoldsOf(keepExecuting.keySet());
-        for (String v : fleet.ids()) {
-            if (!fleet.tracks(v) && !fleet.isOut(v)) {
-                send(p, plan, variant, v, keepExecuting);
-            }
-        }
-        recorder.event(new RunEvent.PlanApplied(now, p.generation(), variant.name().toLowerCase(java.util.Locale.ROOT)));
-        Set<String> leftOut = new HashSet<>();
-        plan.unassigned().stream().map(Unassigned::taskId).forEach(leftOut::add);
-        boolean missing = model.openTasks().stream().anyMatch(t -> t.state() == TaskState.PENDING
-                && !planned.contains(t.id()) && !leftOut.contains(t.id()) && !keepExecuting.containsKey(t.id()));
-        if (missing) {
-            reasons.add("tasks the plan assumed done are not done yet");
-        }
-    }
-
-    /**
-     * Real time: a plan that came after its start and would undo what the fleet did since
-     * ({@link #overtaken}) is recorded as discarded, and a replanning starts; true then.
-     */
-    private boolean discardedAsLate(ReplanPipeline.Pending p, Planner.Result r, Plan plan, Variant variant, AbsoluteTime now) {
-        double late = now.secondsSince(p.offset());
-        if (config.waitForPlans() || late <= ReplanPipeline.LATE_S) {
-            return false;
-        }
-        List<String> overtaken = overtaken(p, plan, variant);
-        if (overtaken.isEmpty()) {
-            return false;
-        }
-        String why = String.format(java.util.Locale.ROOT, "it came %.1f s late (after its start) and the fleet has moved on: %s", late,
-                String.join(", ", overtaken.subList(0, Math.min(5, overtaken.size())))
-                        + (overtaken.size() > 5 ? " and " + (overtaken.size() - 5) + " more" : ""));
-        pipeline.record(p, r, why, now);
-        LOG.warn("plan {} discarded: {}", p.generation(), why);
-        reasons.add("plan " + p.generation() + " came late");
-        return true;
-    }
-
-    /** The tasks a plan gives to vehicles, recorded so; one being executed is interrupted: it starts again as the plan says. */
-    private Set<String> interruptPlanned(Plan plan) {
-        Set<String> planned = new HashSet<>();
-        for (var route : plan.routes().entrySet()) {
-            for (PlanElement.TaskStep s : plan.taskSteps(route.getKey())) {
-                planned.add(s.taskId());
-                recorder.planned(s.taskId(), route.getKey());
-                if (model.task(s.taskId()).filter(t -> t.state() == TaskState.EXECUTING).isPresent()) {
-                    model.setState(s.taskId(), TaskState.PENDING);
-                    progress.stop(s.taskId());
-                }
-            }
-        }
-        return planned;
-    }
-
-    /**
-     * Sends vehicle {@code v} its way-points of an applied plan, from the plan's offset: the
-     * way-points it still has up to the end of a task it finishes (the unchangeable part), then
-     * its part of the plan, kept out of restricted airspace.
-     */
-    private void send(ReplanPipeline.Pending p, Plan plan, Variant variant, String v, Map<String, String> keepExecuting) {
-        List<WayPoint> wps = new ArrayList<>();
-        Point from = sim.position(v);
-        for (var e : keepExecuting.entrySet()) {
-            if (!e.getValue().equals(v)) {
-                continue;
-            }
-            List<WayPoint> rest = fleet.remaining(v);
-            for (int k = 0; k < rest.size(); k++) {
-                WayPoint end = rest.get(k);
-                if (end.endsTask().filter(e.getKey()::equals).isPresent()) {
-                    wps.addAll(rest.subList(0, k));
-                    // the old plan's next task and hold, merged into this way-point, are not kept
-                    boolean visit = end.startsTask().equals(end.endsTask());
-                    wps.add(visit ? progress.rest(end, p.offset()) : WayPoint.through(end.point(), end.height(), end.expectedAt())
-                            .withEnd(end.endsTask()));
-                    from = end.point();
-                    break;
-                }
-            }
-        }
-        wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
-        wps = keptOut(v, wps);
-        fleet.of(v).remaining = new ArrayList<>(wps);
-        sim.replaceFlightPlan(v, p.offset(), wps);
-    }
-
-
-    /** A vehicle's way-points of a plan: along the planned turns of a fixed-wing under turn-aware travel. */
-    private List<WayPoint> wayPoints(Plan plan, ProblemPair pair, Variant variant, String v, Point from) {
-        return flightPlans.of(plan, pair.get(variant), v, from, config.travel().turnAware());
+        application.apply(p, r, now).ifPresent(plan -> current = Optional.of(plan));
     }
 }

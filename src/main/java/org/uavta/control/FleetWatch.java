@@ -2,7 +2,6 @@ package org.uavta.control;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Optional;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -13,7 +12,6 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
-import org.uavta.planning.Plan;
 
 /**
  * The controller's watch over the fleet: vehicles lost, unheard for the link timeout and heard
@@ -29,32 +27,16 @@ final class FleetWatch {
     /** The end marker of the way-point home: no task has this id. */
     static final String HOME = "#home";
 
-    /** What the watch needs of the controller it serves. */
-    interface Hooks {
-        Simulator sim();
-
-        ControllerConfig config();
-
-        /** The plan being flown, if any. */
-        Optional<Plan> current();
-
-        /** A replanning is to start, for {@code why}. */
-        void replanBecause(String why);
-
-        /** The fleet changed: a plan made before is not applied. */
-        void worldChanged();
-    }
-
     private final OperationModel model;
     private final FleetState fleet;
     private final TaskProgress progress;
     private final ReplanPipeline pipeline;
     private final AirspaceGuard guard;
     private final RunRecorder recorder;
-    private final Hooks hooks;
+    private final ControlHooks hooks;
 
     FleetWatch(OperationModel model, FleetState fleet, TaskProgress progress, ReplanPipeline pipeline, AirspaceGuard guard,
-               RunRecorder recorder, Hooks hooks) {
+               RunRecorder recorder, ControlHooks hooks) {
         this.model = model;
         this.fleet = fleet;
         this.progress = progress;

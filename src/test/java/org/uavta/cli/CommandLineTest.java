@@ -50,6 +50,18 @@ class CommandLineTest {
      * Every vehicle lost: the operation goes on without one, a mission added then waits for one
      * and says so, the run ends with exit 1 and its reports, and its journal resumes.
      */
+    /** The version is the build's, not one written in the code. */
+    @Test
+    void theVersionIsTheBuildsOwn() throws Exception {
+        String pom = java.nio.file.Files.readString(org.uavta.TestScenarios.root().resolve("pom.xml"));
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("<artifactId>uav-task-allocation</artifactId>\\s*<version>([^<]+)</version>")
+                .matcher(pom);
+        assertThat(m.find()).as("the project's version in pom.xml").isTrue();
+        Run r = run("--version");
+        assertThat(r.code()).isZero();
+        assertThat(r.out().trim()).isEqualTo("uavta " + m.group(1));
+    }
+
     @Test
     void anOperationThatLosesEveryVehicleGoesOnAndEndsWithItsReports() throws Exception {
         Path p = dir.resolve("all-lost.json");

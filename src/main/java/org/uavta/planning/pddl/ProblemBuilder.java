@@ -79,209 +79,255 @@ public final class ProblemBuilder {
      * @throws PddlTooLargeException if it would hold more than {@link #MAX_DISTANCE_FACTS} distances
      */
     public static PddlProblem build(PlanningProblem p) {
-        PddlNames names = new PddlNames();
-        Map<String, Point> locations = new LinkedHashMap<>();
-        Map<String, Double> locHeadings = new LinkedHashMap<>();
-        List<Point> distinct = new ArrayList<>();
-        List<Double> headings = new ArrayList<>();
-        List<String> locNames = new ArrayList<>();
-        boolean turns = p.travel().turnAware();
-        Locations locs = new Locations(names, distinct, headings, locNames, locations, locHeadings);
-        Map<String, String> vehicleLoc = new LinkedHashMap<>();
-        Map<String, String[]> taskLoc = new LinkedHashMap<>();
-        List<ProblemTask> tasks = new ArrayList<>();
-        List<Unassigned> left = new ArrayList<>();
-        Set<String> forbidden = new HashSet<>();
-        for (Unassigned u : p.leftOutByAirspace()) {
-            left.add(u);
-            forbidden.add(u.taskId());
-        }
-        for (ProblemTask t : p.tasks()) {
-            if (forbidden.contains(t.id())) {
-                continue;
-            }
-            if (t.latest() <= 0) {
-                left.add(new Unassigned(t.id(), Unassigned.Reason.WINDOW_UNREACHABLE,
-                        String.format(Locale.ROOT, "its deadline (%.3f s) lies before the plan starts", t.latest())));
-            } else {
-                tasks.add(t);
-            }
-        }
-        // the flights (from, to) of every direction: their distance is their straight length
-        Set<List<String>> flights = new HashSet<>();
-        for (ProblemTask t : tasks) {
-            boolean directed = turns && t.kind() == org.uavta.planning.TaskKind.FLIGHT && t.a().distanceTo(t.b()) > 0;
-            double h = directed ? t.a().headingTo(t.b()) : Double.NaN;
-            String a = locs.of(t.a(), h);
-            String b = locs.of(t.b(), h);
-            if (directed && t.reversible()) {
-                // flown B to A, its ends face the other way
-                double back = Math.IEEEremainder(h + Math.PI, 2 * Math.PI);
-                taskLoc.put(t.id(), new String[]{a, b, locs.of(t.b(), back), locs.of(t.a(), back)});
-            } else {
-                taskLoc.put(t.id(), new String[]{a, b, b, a});
-            }
-            if (t.kind() == org.uavta.planning.TaskKind.FLIGHT) {
-                String[] l = taskLoc.get(t.id());
-                flights.add(List.of(l[0], l[1]));
-                flights.add(List.of(l[2], l[3]));
-            }
-        }
-        for (ProblemVehicle v : p.vehicles()) {
-            double h = turns && v.turnRadius() > 0 ? v.startHeading() : Double.NaN;
-            vehicleLoc.put(v.id(), locs.find(v.start(), h).orElseGet(() -> locs.add(v.start(), h, "s-" + v.id())));
-        }
-        long distances = (long) p.vehicles().size() * distinct.size() * Math.max(0, distinct.size() - 1);
-        if (distances > MAX_DISTANCE_FACTS) {
-            throw new PddlTooLargeException(String.format(Locale.ROOT, "the PDDL problem of %s would hold %,d distances (%d vehicles x %d"
-                    + " locations x %d), more than the %,d a PDDL planner is given (ProblemBuilder.MAX_DISTANCE_FACTS)", p.name(), distances,
-                    p.vehicles().size(), distinct.size(), distinct.size() - 1, MAX_DISTANCE_FACTS));
+        return new Writer(p).problem();
+    }
+
+    /** One problem's text, written a section at a time. */
+    private static final class Writer {
+        private final PlanningProblem p;
+        private final PddlNames names = new PddlNames();
+        private final Map<String, Point> locations = new LinkedHashMap<>();
+        private final Map<String, Double> locHeadings = new LinkedHashMap<>();
+        private final List<Point> distinct = new ArrayList<>();
+        private final List<Double> headings = new ArrayList<>();
+        private final List<String> locNames = new ArrayList<>();
+        private final boolean turns;
+        private final Locations locs;
+        private final Map<String, String> vehicleLoc = new LinkedHashMap<>();
+        private final Map<String, String[]> taskLoc = new LinkedHashMap<>();
+        private final List<ProblemTask> tasks = new ArrayList<>();
+        private final List<Unassigned> left = new ArrayList<>();
+        /** The flights (from, to) of every direction: their distance is their straight length. */
+        private final Set<List<String>> flights = new HashSet<>();
+        private final StringBuilder sb = new StringBuilder();
+
+        Writer(PlanningProblem p) {
+            this.p = p;
+            this.turns = p.travel().turnAware();
+            this.locs = new Locations(names, distinct, headings, locNames, locations, locHeadings);
         }
 
-        StringBuilder sb = new StringBuilder();
-        sb.append("; ").append(p.name()).append(": ").append(p.vehicles().size()).append(" vehicles, ")
-                .append(tasks.size()).append(" tasks, plan time 0 = ").append(p.timeline().offset().millis()).append(" ms\n");
-        sb.append("(define (problem ").append(PddlNames.sanitise(p.name())).append(") (:domain uav-tasks)\n");
-        sb.append("  (:objects\n   ");
-        for (ProblemVehicle v : p.vehicles()) {
-            sb.append(' ').append(names.name("vehicle", v.id()));
+        PddlProblem problem() {
+            tasksAndPlaces();
+            objects();
+            sb.append(")\n  (:init\n    (= (move-time) 0)\n");
+            vehicles();
+            taskFacts();
+            canDo();
+            distances();
+            goal();
+            return new PddlProblem(p, sb.toString(), left, locations, locHeadings, view());
         }
-        sb.append(" - vehicle\n   ");
-        for (String l : locNames) {
-            sb.append(' ').append(l);
-        }
-        sb.append(" - location");
-        if (!tasks.isEmpty()) {
-            sb.append("\n   ");
+
+        /** The tasks to write (not those airspace forbids, nor those already late), their places and the vehicles' starts. */
+        private void tasksAndPlaces() {
+            Set<String> forbidden = new HashSet<>();
+            for (Unassigned u : p.leftOutByAirspace()) {
+                left.add(u);
+                forbidden.add(u.taskId());
+            }
+            for (ProblemTask t : p.tasks()) {
+                if (forbidden.contains(t.id())) {
+                    continue;
+                }
+                if (t.latest() <= 0) {
+                    left.add(new Unassigned(t.id(), Unassigned.Reason.WINDOW_UNREACHABLE,
+                            String.format(Locale.ROOT, "its deadline (%.3f s) lies before the plan starts", t.latest())));
+                } else {
+                    tasks.add(t);
+                }
+            }
             for (ProblemTask t : tasks) {
-                sb.append(' ').append(names.name("task", t.id()));
+                boolean directed = turns && t.kind() == org.uavta.planning.TaskKind.FLIGHT && t.a().distanceTo(t.b()) > 0;
+                double h = directed ? t.a().headingTo(t.b()) : Double.NaN;
+                String a = locs.of(t.a(), h);
+                String b = locs.of(t.b(), h);
+                if (directed && t.reversible()) {
+                    // flown B to A, its ends face the other way
+                    double back = Math.IEEEremainder(h + Math.PI, 2 * Math.PI);
+                    taskLoc.put(t.id(), new String[]{a, b, locs.of(t.b(), back), locs.of(t.a(), back)});
+                } else {
+                    taskLoc.put(t.id(), new String[]{a, b, b, a});
+                }
+                if (t.kind() == org.uavta.planning.TaskKind.FLIGHT) {
+                    String[] l = taskLoc.get(t.id());
+                    flights.add(List.of(l[0], l[1]));
+                    flights.add(List.of(l[2], l[3]));
+                }
             }
-            sb.append(" - task");
+            for (ProblemVehicle v : p.vehicles()) {
+                double h = turns && v.turnRadius() > 0 ? v.startHeading() : Double.NaN;
+                vehicleLoc.put(v.id(), locs.find(v.start(), h).orElseGet(() -> locs.add(v.start(), h, "s-" + v.id())));
+            }
+            long distances = (long) p.vehicles().size() * distinct.size() * Math.max(0, distinct.size() - 1);
+            if (distances > MAX_DISTANCE_FACTS) {
+                throw new PddlTooLargeException(String.format(Locale.ROOT, "the PDDL problem of %s would hold %,d distances (%d vehicles x %d"
+                        + " locations x %d), more than the %,d a PDDL planner is given (ProblemBuilder.MAX_DISTANCE_FACTS)", p.name(), distances,
+                        p.vehicles().size(), distinct.size(), distinct.size() - 1, MAX_DISTANCE_FACTS));
+            }
         }
-        sb.append(")\n  (:init\n    (= (move-time) 0)\n");
-        for (ProblemVehicle v : p.vehicles()) {
-            String n = names.name("vehicle", v.id());
-            sb.append("    (is-at ").append(n).append(' ').append(vehicleLoc.get(v.id())).append(')');
-            if (v.availableFrom() > 0) {
-                sb.append(" (at ").append(num(v.availableFrom())).append(" (available ").append(n).append("))");
-            } else {
-                sb.append(" (available ").append(n).append(')');
+
+        private void objects() {
+            sb.append("; ").append(p.name()).append(": ").append(p.vehicles().size()).append(" vehicles, ")
+                    .append(tasks.size()).append(" tasks, plan time 0 = ").append(p.timeline().offset().millis()).append(" ms\n");
+            sb.append("(define (problem ").append(PddlNames.sanitise(p.name())).append(") (:domain uav-tasks)\n");
+            sb.append("  (:objects\n   ");
+            for (ProblemVehicle v : p.vehicles()) {
+                sb.append(' ').append(names.name("vehicle", v.id()));
             }
-            sb.append(" (has-endurance ").append(n).append(')');
-            if (Double.isFinite(v.enduranceEnd())) {
-                // with a home: early enough to fly home from the farthest place a route may end at (a timed literal cannot follow the route)
-                double back = 0;
-                if (v.home().isPresent()) {
+            sb.append(" - vehicle\n   ");
+            for (String l : locNames) {
+                sb.append(' ').append(l);
+            }
+            sb.append(" - location");
+            if (!tasks.isEmpty()) {
+                sb.append("\n   ");
+                for (ProblemTask t : tasks) {
+                    sb.append(' ').append(names.name("task", t.id()));
+                }
+                sb.append(" - task");
+            }
+        }
+
+        private void vehicles() {
+            for (ProblemVehicle v : p.vehicles()) {
+                String n = names.name("vehicle", v.id());
+                sb.append("    (is-at ").append(n).append(' ').append(vehicleLoc.get(v.id())).append(')');
+                if (v.availableFrom() > 0) {
+                    sb.append(" (at ").append(num(v.availableFrom())).append(" (available ").append(n).append("))");
+                } else {
+                    sb.append(" (available ").append(n).append(')');
+                }
+                sb.append(" (has-endurance ").append(n).append(')');
+                if (Double.isFinite(v.enduranceEnd())) {
+                    // with a home: early enough to fly home from the farthest place a route may end at (a timed literal cannot follow the route)
+                    double back = 0;
+                    if (v.home().isPresent()) {
+                        for (int i = 0; i < distinct.size(); i++) {
+                            double hq = turns && v.turnRadius() > 0 ? headings.get(i) : Double.NaN;
+                            back = Math.max(back, p.travel().distance(v, distinct.get(i), hq, v.home().get(), Double.NaN) / v.vOpt());
+                        }
+                    }
+                    double end = Math.max(0.001, v.enduranceEnd() - (Double.isFinite(back) ? back : 0));
+                    sb.append(" (at ").append(num(end + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
+                }
+                sb.append(" (= (speed ").append(n).append(") ").append(num(v.vOpt())).append(')');
+                sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin())).append(')');
+                sb.append(" (= (max-speed ").append(n).append(") ").append(num(v.vMax())).append(")\n");
+            }
+        }
+
+        private void taskFacts() {
+            for (ProblemTask t : tasks) {
+                String n = names.name("task", t.id());
+                String[] l = taskLoc.get(t.id());
+                sb.append("    (can-start ").append(n).append(')');
+                List<String> facts = new ArrayList<>();
+                switch (t.kind()) {
+                    case FLIGHT -> {
+                        facts.add("(t-flight " + n + " " + l[0] + " " + l[1] + ")");
+                        if (t.reversible()) {
+                            facts.add("(t-flight " + n + " " + l[2] + " " + l[3] + ")");
+                        }
+                    }
+                    case VISIT -> {
+                        facts.add("(t-visit " + n + " " + l[0] + ")");
+                        sb.append(" (= (visit-duration ").append(n).append(") ").append(num(t.visitDuration())).append(')');
+                    }
+                    case TRACK -> {
+                        facts.add("(t-track " + n + " " + l[0] + ")");
+                        sb.append(" (= (target-min-speed ").append(n).append(") ").append(num(t.targetMinSpeed())).append(')');
+                        sb.append(" (= (target-max-speed ").append(n).append(") ").append(num(t.targetMaxSpeed())).append(')');
+                    }
+                }
+                for (String f : facts) {
+                    sb.append(' ').append(t.earliest() > 0 ? "(at " + num(t.earliest()) + " " + f + ")" : f);
+                    if (t.hasDeadline()) {
+                        sb.append(" (at ").append(num(t.latest() + PlanValidator.WINDOW_SLACK)).append(" (not ").append(f).append("))");
+                    }
+                }
+                sb.append('\n');
+            }
+        }
+
+        /** Which vehicle carries what each task requires (and whose airspace allows it). */
+        private void canDo() {
+            for (ProblemVehicle v : p.vehicles()) {
+                StringBuilder line = new StringBuilder();
+                for (ProblemTask t : tasks) {
+                    if (t.requires().metBy(v.payload()) && p.airspaceAllows(v, t)) {
+                        line.append(line.length() == 0 ? "   " : "").append(" (can-do ").append(names.name("vehicle", v.id())).append(' ')
+                                .append(names.name("task", t.id())).append(')');
+                    }
+                }
+                if (line.length() > 0) {
+                    sb.append(' ').append(line).append('\n');
+                }
+            }
+        }
+
+        private void distances() {
+            double[][] between = p.travel().distances(distinct);
+            // per vehicle: the straight matrix, or under turn-aware travel (or an airspace of its own: a fixed-wing's wider
+            // clearance) each turn radius's own, computed once per radius
+            Map<Double, double[][]> byRadius = new java.util.HashMap<>();
+            for (ProblemVehicle v : p.vehicles()) {
+                boolean own = (turns || p.travel().airspace(v) != p.travel().airspace()) && v.turnRadius() > 0;
+                double[][] d = !own ? between : byRadius.computeIfAbsent(v.turnRadius(), r -> {
+                    double[][] m = new double[distinct.size()][distinct.size()];
                     for (int i = 0; i < distinct.size(); i++) {
-                        double hq = turns && v.turnRadius() > 0 ? headings.get(i) : Double.NaN;
-                        back = Math.max(back, p.travel().distance(v, distinct.get(i), hq, v.home().get(), Double.NaN) / v.vOpt());
+                        for (int j = 0; j < distinct.size(); j++) {
+                            boolean flight = flights.contains(List.of(locNames.get(i), locNames.get(j)));
+                            m[i][j] = i == j || !Double.isFinite(between[i][j]) || flight ? between[i][j]
+                                    : p.travel().distance(v, distinct.get(i), headings.get(i), distinct.get(j), headings.get(j));
+                        }
                     }
-                }
-                double end = Math.max(0.001, v.enduranceEnd() - (Double.isFinite(back) ? back : 0));
-                sb.append(" (at ").append(num(end + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
-            }
-            sb.append(" (= (speed ").append(n).append(") ").append(num(v.vOpt())).append(')');
-            sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin())).append(')');
-            sb.append(" (= (max-speed ").append(n).append(") ").append(num(v.vMax())).append(")\n");
-        }
-        for (ProblemTask t : tasks) {
-            String n = names.name("task", t.id());
-            String[] l = taskLoc.get(t.id());
-            sb.append("    (can-start ").append(n).append(')');
-            List<String> facts = new ArrayList<>();
-            switch (t.kind()) {
-                case FLIGHT -> {
-                    facts.add("(t-flight " + n + " " + l[0] + " " + l[1] + ")");
-                    if (t.reversible()) {
-                        facts.add("(t-flight " + n + " " + l[2] + " " + l[3] + ")");
-                    }
-                }
-                case VISIT -> {
-                    facts.add("(t-visit " + n + " " + l[0] + ")");
-                    sb.append(" (= (visit-duration ").append(n).append(") ").append(num(t.visitDuration())).append(')');
-                }
-                case TRACK -> {
-                    facts.add("(t-track " + n + " " + l[0] + ")");
-                    sb.append(" (= (target-min-speed ").append(n).append(") ").append(num(t.targetMinSpeed())).append(')');
-                    sb.append(" (= (target-max-speed ").append(n).append(") ").append(num(t.targetMaxSpeed())).append(')');
-                }
-            }
-            for (String f : facts) {
-                sb.append(' ').append(t.earliest() > 0 ? "(at " + num(t.earliest()) + " " + f + ")" : f);
-                if (t.hasDeadline()) {
-                    sb.append(" (at ").append(num(t.latest() + PlanValidator.WINDOW_SLACK)).append(" (not ").append(f).append("))");
-                }
-            }
-            sb.append('\n');
-        }
-        // which vehicle carries what each task requires
-        for (ProblemVehicle v : p.vehicles()) {
-            StringBuilder line = new StringBuilder();
-            for (ProblemTask t : tasks) {
-                if (t.requires().metBy(v.payload()) && p.airspaceAllows(v, t)) {
-                    line.append(line.length() == 0 ? "   " : "").append(" (can-do ").append(names.name("vehicle", v.id())).append(' ')
-                            .append(names.name("task", t.id())).append(')');
-                }
-            }
-            if (line.length() > 0) {
-                sb.append(' ').append(line).append('\n');
-            }
-        }
-        double[][] between = p.travel().distances(distinct);
-        // per vehicle: the straight matrix, or under turn-aware travel (or an airspace of its own: a fixed-wing's wider
-        // clearance) each turn radius's own, computed once per radius
-        Map<Double, double[][]> byRadius = new java.util.HashMap<>();
-        for (ProblemVehicle v : p.vehicles()) {
-            boolean own = (turns || p.travel().airspace(v) != p.travel().airspace()) && v.turnRadius() > 0;
-            double[][] d = !own ? between : byRadius.computeIfAbsent(v.turnRadius(), r -> {
-                double[][] m = new double[distinct.size()][distinct.size()];
+                    return m;
+                });
+                String vn = names.name("vehicle", v.id());
                 for (int i = 0; i < distinct.size(); i++) {
                     for (int j = 0; j < distinct.size(); j++) {
-                        boolean flight = flights.contains(List.of(locNames.get(i), locNames.get(j)));
-                        m[i][j] = i == j || !Double.isFinite(between[i][j]) || flight ? between[i][j]
-                                : p.travel().distance(v, distinct.get(i), headings.get(i), distinct.get(j), headings.get(j));
-                    }
-                }
-                return m;
-            });
-            String vn = names.name("vehicle", v.id());
-            for (int i = 0; i < distinct.size(); i++) {
-                for (int j = 0; j < distinct.size(); j++) {
-                    // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
-                    if (i != j && Double.isFinite(d[i][j])) {
-                        sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
-                                .append(") ").append(num(Math.max(d[i][j], shortest(v)))).append(")\n");
+                        // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
+                        if (i != j && Double.isFinite(d[i][j])) {
+                            sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
+                                    .append(") ").append(num(Math.max(d[i][j], shortest(v)))).append(")\n");
+                        }
                     }
                 }
             }
         }
-        sb.append("  )\n  (:goal (and");
-        for (ProblemTask t : tasks) {
-            sb.append(" (completed ").append(names.name("task", t.id())).append(')');
+
+        private void goal() {
+            sb.append("  )\n  (:goal (and");
+            for (ProblemTask t : tasks) {
+                sb.append(" (completed ").append(names.name("task", t.id())).append(')');
+            }
+            sb.append("))\n  (:metric minimize (+ (total-time) (move-time))))\n");
         }
-        sb.append("))\n  (:metric minimize (+ (total-time) (move-time))))\n");
-        PddlProblem.PddlNamesView view = new PddlProblem.PddlNamesView() {
-            @Override
-            public Optional<String> vehicle(String name) {
-                return names.id("vehicle", name);
-            }
 
-            @Override
-            public Optional<String> task(String name) {
-                return names.id("task", name);
-            }
+        private PddlProblem.PddlNamesView view() {
+            return new PddlProblem.PddlNamesView() {
+                @Override
+                public Optional<String> vehicle(String name) {
+                    return names.id("vehicle", name);
+                }
 
-            @Override
-            public String vehicleName(String id) {
-                return names.name("vehicle", id);
-            }
+                @Override
+                public Optional<String> task(String name) {
+                    return names.id("task", name);
+                }
 
-            @Override
-            public String taskName(String id) {
-                return names.name("task", id);
-            }
-        };
-        return new PddlProblem(p, sb.toString(), left, locations, locHeadings, view);
+                @Override
+                public String vehicleName(String id) {
+                    return names.name("vehicle", id);
+                }
+
+                @Override
+                public String taskName(String id) {
+                    return names.name("task", id);
+                }
+            };
+        }
     }
 
     /** Whether two headings are one (radians, NaN: any; NaN is only the same as NaN). */
