@@ -16,7 +16,6 @@ import java.util.concurrent.TimeoutException;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.javalin.Javalin;
 import io.javalin.http.Context;
@@ -24,11 +23,7 @@ import io.javalin.http.sse.SseClient;
 import io.javalin.http.staticfiles.Location;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
-import org.uavta.control.RunEvent;
 import org.uavta.model.NoFlyZone;
-import org.uavta.model.OperationModel;
-import org.uavta.model.Point;
-import org.uavta.model.Task;
 import org.uavta.planning.PlanJson;
 import org.uavta.scenario.Json;
 import org.uavta.scenario.LoadResult;
@@ -99,7 +94,7 @@ public final class ConsoleServer implements AutoCloseable {
         this.local = host.equals("127.0.0.1") || host.equals("localhost") || host.equals("::1");
         this.token = token != null ? token : HexFormat.of().formatHex(new SecureRandom().generateSeed(16));
         this.guard = new ConsoleGuard(this.token, local, this::port);
-        op.listen(e -> pendingEvents.add(event(e)));
+        op.listen(e -> pendingEvents.add(ConsoleViews.event(e)));
         this.app = Javalin.create(config -> {
             config.jetty.host = host;
             config.jetty.port = port;
@@ -108,35 +103,12 @@ public final class ConsoleServer implements AutoCloseable {
             config.staticFiles.add("/console", Location.CLASSPATH);
             config.routes.before(guard::check);
             config.routes.before("/api/*", guard::checkToken);
-            config.routes.get("/api/world", ctx -> ctx.json(call(w -> {
-                ObjectNode n = JSON.createObjectNode();
-                n.put("scenario", w.scenario().name());
-                n.put("now", w.sim().now().millis());
-                n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
-                n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
-                w.scenario().origin().ifPresent(o -> {
-                    n.putObject("origin").put("lat", o.latitude()).put("lon", o.longitude());
-                    if (tiles != null) {
-                        n.putObject("tiles").put("attribution", tiles.equals(Tiles.OSM) ? Tiles.OSM_ATTRIBUTION : "map tiles: "
-                                + tiles.replaceAll("^(https?://[^/]+).*$", "$1"));
-                    }
-                });
-                return n;
-            })));
-            config.routes.get("/api/fleet", ctx -> ctx.json(call(w -> fleet(w))));
-            config.routes.get("/api/tiles", ctx -> ctx.json(call(w -> {
-                ArrayNode out = JSON.createArrayNode();
-                if (tiles != null && w.scenario().origin().isPresent()) {
-                    for (Tiles.Tile t : Tiles.covering(w.scenario().world(), w.scenario().origin().get(), tiles)) {
-                        out.addObject().put("url", t.url()).put("z", t.z()).put("x", t.x()).put("y", t.y())
-                                .put("west", t.nw().x()).put("north", t.nw().y()).put("east", t.se().x()).put("south", t.se().y());
-                    }
-                }
-                return out;
-            })));
-            config.routes.get("/api/missions", ctx -> ctx.json(call(w -> missions(w.model()))));
-            config.routes.get("/api/tasks", ctx -> ctx.json(call(w -> tasks(w.model()))));
-            config.routes.get("/api/zones", ctx -> ctx.json(call(w -> zones(w.model()))));
+            config.routes.get("/api/world", ctx -> ctx.json(call(w -> ConsoleViews.world(w, tiles))));
+            config.routes.get("/api/fleet", ctx -> ctx.json(call(ConsoleViews::fleet)));
+            config.routes.get("/api/tiles", ctx -> ctx.json(call(w -> ConsoleViews.tiles(w, tiles))));
+            config.routes.get("/api/missions", ctx -> ctx.json(call(w -> ConsoleViews.missions(w.model()))));
+            config.routes.get("/api/tasks", ctx -> ctx.json(call(w -> ConsoleViews.tasks(w.model()))));
+            config.routes.get("/api/zones", ctx -> ctx.json(call(w -> ConsoleViews.zones(w.model()))));
             config.routes.get("/api/plan", ctx -> ctx.json(call(w -> w.controller().currentPlan()
                     .<JsonNode>map(PlanJson::toTree).orElse(JSON.nullNode()))));
             config.routes.post("/api/missions", this::addMission);
@@ -163,8 +135,8 @@ public final class ConsoleServer implements AutoCloseable {
                     return Map.of("ended", id);
                 }));
             });
-            config.routes.get("/api/replannings", ctx -> ctx.json(call(w -> replannings(w))));
-            config.routes.get("/api/settings", ctx -> ctx.json(call(w -> settings(w.controller().config()))));
+            config.routes.get("/api/replannings", ctx -> ctx.json(call(ConsoleViews::replannings)));
+            config.routes.get("/api/settings", ctx -> ctx.json(call(w -> ConsoleViews.settings(w.controller().config()))));
             config.routes.put("/api/settings", this::settings);
             config.routes.post("/api/vehicles/{id}/lose", ctx -> vehicle(ctx, "lose"));
             config.routes.post("/api/vehicles/{id}/home", ctx -> vehicle(ctx, "home"));
@@ -337,31 +309,7 @@ public final class ConsoleServer implements AutoCloseable {
         return n;
     }
 
-    private static ArrayNode replannings(LiveOperation.World w) {
-        ArrayNode out = JSON.createArrayNode();
-        for (var r : w.recorder().replannings()) {
-            ObjectNode n = out.addObject();
-            n.put("generation", r.generation());
-            n.put("at", r.requestedAt().millis());
-            n.put("reason", r.reason());
-            n.put("backend", r.backend());
-            n.put("variant", r.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT)).orElse("none"));
-            n.put("metric", r.plan().map(org.uavta.planning.Plan::thesisMetric).orElse(Double.NaN));
-            n.put("planningMs", r.planningTime().toMillis());
-            n.put("applied", r.applied());
-            n.put("superseded", r.superseded());
-            n.put("leftOut", r.unassigned().size());
-        }
-        return out;
-    }
 
-    private static ObjectNode settings(org.uavta.control.ControllerConfig c) {
-        ObjectNode n = JSON.createObjectNode();
-        n.put("tRep", c.tRepSeconds());
-        n.put("budgetMs", c.limits().wallClock().toMillis());
-        n.put("iterations", c.limits().maxIterations());
-        return n;
-    }
 
     /** {@code {"tRep": s, "budgetMs": ms}}, either or both: t_rep in [0, 600] s, the planning budget in [10, 600000] ms. */
     private void settings(Context ctx) {
@@ -388,7 +336,7 @@ public final class ConsoleServer implements AutoCloseable {
             var limits = b == null ? c.limits() : new org.uavta.planning.SolveLimits(java.time.Duration.ofMillis(b.asLong()),
                     c.limits().maxIterations(), c.limits().stallIterations(), c.limits().seed(), c.limits().threads());
             w.controller().reconfigure(c.with(t == null ? c.tRepSeconds() : t.asDouble(), limits));
-            return settings(w.controller().config());
+            return ConsoleViews.settings(w.controller().config());
         }));
     }
 
@@ -412,76 +360,10 @@ public final class ConsoleServer implements AutoCloseable {
         }));
     }
 
-    private static ArrayNode fleet(LiveOperation.World w) {
-        ArrayNode out = JSON.createArrayNode();
-        Map<String, String> gone = w.controller().outOfOperation();
-        for (var f : w.scenario().fleet()) {
-            ObjectNode v = out.addObject();
-            v.put("id", f.id());
-            v.put("type", f.type());
-            Point p = w.sim().position(f.id());
-            v.put("x", p.x());
-            v.put("y", p.y());
-            v.put("tracking", w.controller().tracking().getOrDefault(f.id(), null));
-            v.put("out", gone.getOrDefault(f.id(), null));
-            v.put("vOpt", f.vehicle().vOpt());
-        }
-        return out;
-    }
 
-    private static ArrayNode missions(OperationModel m) {
-        ArrayNode out = JSON.createArrayNode();
-        for (var e : m.missions()) {
-            ObjectNode n = out.addObject();
-            n.put("id", e.mission().id());
-            n.put("kind", e.mission().kind());
-            n.put("addedAt", e.addedAt().millis());
-            n.put("priority", e.priority());
-            e.stability().ifPresent(x -> n.put("stability", x));
-            if (e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()) {
-                n.put("deadline", t.deadline().get().millis());
-            }
-            List<Task> ts = m.tasksOf(e.mission().id());
-            n.put("tasks", ts.size());
-            n.put("done", ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count());
-            ArrayNode g = n.putArray("geometry");
-            e.mission().geometry().forEach(p -> g.addArray().add(p.x()).add(p.y()));
-        }
-        return out;
-    }
 
-    private static ArrayNode tasks(OperationModel m) {
-        ArrayNode out = JSON.createArrayNode();
-        for (Task t : m.tasks()) {
-            ObjectNode n = out.addObject();
-            n.put("id", t.id());
-            n.put("mission", t.missionId());
-            n.put("state", t.state().name());
-            n.put("x", t.start().x());
-            n.put("y", t.start().y());
-        }
-        return out;
-    }
 
-    private static ArrayNode zones(OperationModel m) {
-        ArrayNode out = JSON.createArrayNode();
-        for (NoFlyZone z : m.zones()) {
-            ObjectNode n = out.addObject();
-            n.put("id", z.id());
-            n.put("active", z.activeAt(m.now()));
-            ArrayNode r = n.putArray("ring");
-            z.ring().forEach(p -> r.addArray().add(p.x()).add(p.y()));
-        }
-        return out;
-    }
 
-    private static ObjectNode event(RunEvent e) {
-        ObjectNode n = JSON.createObjectNode();
-        n.put("type", org.uavta.control.RunEventJson.type(e));
-        n.put("at", e.at().millis());
-        n.put("text", e.toString());
-        return n;
-    }
 
     /** Sends what happened since the last time and where the vehicles are to every open page. */
     private void stream() {
@@ -499,7 +381,7 @@ public final class ConsoleServer implements AutoCloseable {
             ObjectNode now = op.call(w -> {
                 ObjectNode n = JSON.createObjectNode();
                 n.put("now", w.sim().now().millis());
-                n.set("fleet", fleet(w));
+                n.set("fleet", ConsoleViews.fleet(w));
                 return n;
             }).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
             pos.setAll(now);

@@ -1,0 +1,148 @@
+package org.uavta.serve;
+
+import java.util.List;
+import java.util.Map;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.uavta.control.RunEvent;
+import org.uavta.model.NoFlyZone;
+import org.uavta.model.OperationModel;
+import org.uavta.model.Point;
+import org.uavta.model.Task;
+
+/** What the console's read routes answer, as JSON: the world, the fleet, the missions, tasks and zones, the replannings, the settings, an event. */
+final class ConsoleViews {
+
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private ConsoleViews() {
+    }
+
+    /** The operation's frame, its time, its origin on the earth and the tiles' attribution (if any). */
+    static ObjectNode world(LiveOperation.World w, String tiles) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("scenario", w.scenario().name());
+        n.put("now", w.sim().now().millis());
+        n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
+        n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
+        w.scenario().origin().ifPresent(o -> {
+            n.putObject("origin").put("lat", o.latitude()).put("lon", o.longitude());
+            if (tiles != null) {
+                n.putObject("tiles").put("attribution", tiles.equals(Tiles.OSM) ? Tiles.OSM_ATTRIBUTION : "map tiles: "
+                        + tiles.replaceAll("^(https?://[^/]+).*$", "$1"));
+            }
+        });
+        return n;
+    }
+
+    /** The map tiles that cover the world, with their places in the local frame (none without tiles or an origin). */
+    static ArrayNode tiles(LiveOperation.World w, String tiles) {
+        ArrayNode out = JSON.createArrayNode();
+        if (tiles != null && w.scenario().origin().isPresent()) {
+            for (Tiles.Tile t : Tiles.covering(w.scenario().world(), w.scenario().origin().get(), tiles)) {
+                out.addObject().put("url", t.url()).put("z", t.z()).put("x", t.x()).put("y", t.y())
+                        .put("west", t.nw().x()).put("north", t.nw().y()).put("east", t.se().x()).put("south", t.se().y());
+            }
+        }
+        return out;
+    }
+
+    static ArrayNode replannings(LiveOperation.World w) {
+        ArrayNode out = JSON.createArrayNode();
+        for (var r : w.recorder().replannings()) {
+            ObjectNode n = out.addObject();
+            n.put("generation", r.generation());
+            n.put("at", r.requestedAt().millis());
+            n.put("reason", r.reason());
+            n.put("backend", r.backend());
+            n.put("variant", r.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT)).orElse("none"));
+            n.put("metric", r.plan().map(org.uavta.planning.Plan::thesisMetric).orElse(Double.NaN));
+            n.put("planningMs", r.planningTime().toMillis());
+            n.put("applied", r.applied());
+            n.put("superseded", r.superseded());
+            n.put("leftOut", r.unassigned().size());
+        }
+        return out;
+    }
+
+    static ObjectNode settings(org.uavta.control.ControllerConfig c) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("tRep", c.tRepSeconds());
+        n.put("budgetMs", c.limits().wallClock().toMillis());
+        n.put("iterations", c.limits().maxIterations());
+        return n;
+    }
+
+    static ArrayNode fleet(LiveOperation.World w) {
+        ArrayNode out = JSON.createArrayNode();
+        Map<String, String> gone = w.controller().outOfOperation();
+        for (var f : w.scenario().fleet()) {
+            ObjectNode v = out.addObject();
+            v.put("id", f.id());
+            v.put("type", f.type());
+            Point p = w.sim().position(f.id());
+            v.put("x", p.x());
+            v.put("y", p.y());
+            v.put("tracking", w.controller().tracking().getOrDefault(f.id(), null));
+            v.put("out", gone.getOrDefault(f.id(), null));
+            v.put("vOpt", f.vehicle().vOpt());
+        }
+        return out;
+    }
+
+    static ArrayNode missions(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (var e : m.missions()) {
+            ObjectNode n = out.addObject();
+            n.put("id", e.mission().id());
+            n.put("kind", e.mission().kind());
+            n.put("addedAt", e.addedAt().millis());
+            n.put("priority", e.priority());
+            e.stability().ifPresent(x -> n.put("stability", x));
+            if (e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()) {
+                n.put("deadline", t.deadline().get().millis());
+            }
+            List<Task> ts = m.tasksOf(e.mission().id());
+            n.put("tasks", ts.size());
+            n.put("done", ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count());
+            ArrayNode g = n.putArray("geometry");
+            e.mission().geometry().forEach(p -> g.addArray().add(p.x()).add(p.y()));
+        }
+        return out;
+    }
+
+    static ArrayNode tasks(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (Task t : m.tasks()) {
+            ObjectNode n = out.addObject();
+            n.put("id", t.id());
+            n.put("mission", t.missionId());
+            n.put("state", t.state().name());
+            n.put("x", t.start().x());
+            n.put("y", t.start().y());
+        }
+        return out;
+    }
+
+    static ArrayNode zones(OperationModel m) {
+        ArrayNode out = JSON.createArrayNode();
+        for (NoFlyZone z : m.zones()) {
+            ObjectNode n = out.addObject();
+            n.put("id", z.id());
+            n.put("active", z.activeAt(m.now()));
+            ArrayNode r = n.putArray("ring");
+            z.ring().forEach(p -> r.addArray().add(p.x()).add(p.y()));
+        }
+        return out;
+    }
+
+    static ObjectNode event(RunEvent e) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("type", org.uavta.control.RunEventJson.type(e));
+        n.put("at", e.at().millis());
+        n.put("text", e.toString());
+        return n;
+    }
+}
