@@ -102,9 +102,8 @@ final class RunCommand extends ScenarioCommand {
         }
         o.println("planner: " + sel.how());
         double tRepSeconds = realtime ? tRep.paced(po.limits().wallClock(), speed, o) : tRep.seconds;
-        ControllerConfig cc = new ControllerConfig(tRepSeconds, po.limits(), po.objective(), po.travel,
-                !realtime, 40, 30, po.seed).withCommitment(commitSeconds)
-                .withStability(stability.stability());
+        ControllerConfig cc = ControllerConfig.builder().tRep(tRepSeconds).limits(po.limits()).objective(po.objective()).travel(po.travel)
+                .waitForPlans(!realtime).seed(po.seed).commit(commitSeconds).stability(stability.stability()).build();
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
         long[] lastLine = {-30_000};

@@ -97,9 +97,9 @@ final class ServeCommand extends ScenarioCommand {
         PlannerOptions po = options.options;
         Backends.Selection sel = po.backend(spec.commandLine());
         o.println("planner: " + sel.how());
-        ControllerConfig cc = new ControllerConfig(tRep.paced(po.limits().wallClock(), speed, o), po.limits(), po.objective(), po.travel, false, 40, 30,
-                po.seed).withCommitment(commitSeconds)
-                .withStability(stability.stability());
+        ControllerConfig cc = ControllerConfig.builder().tRep(tRep.paced(po.limits().wallClock(), speed, o)).limits(po.limits())
+                .objective(po.objective()).travel(po.travel).waitForPlans(false).seed(po.seed).commit(commitSeconds)
+                .stability(stability.stability()).build();
         org.uavta.control.Journal journal;
         try {
             journal = journaling.open();

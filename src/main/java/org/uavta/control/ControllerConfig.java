@@ -89,6 +89,111 @@ public record ControllerConfig(double tRepSeconds, SolveLimits limits, Objective
 
     /** The thesis' settings (t_rep 15 s) with these limits, waiting for plans in virtual time. */
     public static ControllerConfig thesis(SolveLimits limits) {
-        return new ControllerConfig(15, limits, Objective.THESIS, TravelModel.STRAIGHT_LINE, true, 40, 30, limits.seed());
+        return builder().limits(limits).build();
+    }
+
+    /** Default {@link #trackingRadius()}: way-points drawn within 40 m of a tracked target. */
+    public static final double TRACKING_RADIUS_M = 40;
+
+    /** Default {@link #waitLoopSeconds()}: a vehicle with nothing to do holds for 30 s at a time. */
+    public static final double WAIT_LOOP_S = 30;
+
+    /**
+     * A builder: t_rep 15 s, the thesis' objective, straight lines, virtual time (waiting for
+     * plans), the default tracking radius, hold, link timeout, promise and no stability term,
+     * the seed of the limits; the limits must be given.
+     */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** Builds a {@link ControllerConfig}; see {@link #builder()} for its defaults. */
+    public static final class Builder {
+        private double tRep = 15;
+        private SolveLimits limits;
+        private Objective objective = Objective.THESIS;
+        private TravelModel travel = TravelModel.STRAIGHT_LINE;
+        private boolean waitForPlans = true;
+        private double trackingRadius = TRACKING_RADIUS_M;
+        private double waitLoop = WAIT_LOOP_S;
+        private Long seed;
+        private double linkTimeout = LINK_TIMEOUT_S;
+        private Stability stability = Stability.NONE;
+        private double commit = COMMIT_S;
+
+        private Builder() {
+        }
+
+        public Builder tRep(double seconds) {
+            this.tRep = seconds;
+            return this;
+        }
+
+        public Builder limits(SolveLimits l) {
+            this.limits = Objects.requireNonNull(l, "limits");
+            return this;
+        }
+
+        public Builder objective(Objective o) {
+            this.objective = Objects.requireNonNull(o, "objective");
+            return this;
+        }
+
+        public Builder travel(TravelModel t) {
+            this.travel = Objects.requireNonNull(t, "travel");
+            return this;
+        }
+
+        /** Virtual time (true: the simulation waits for each plan at its offset) or real time. */
+        public Builder waitForPlans(boolean wait) {
+            this.waitForPlans = wait;
+            return this;
+        }
+
+        public Builder trackingRadius(double metres) {
+            this.trackingRadius = metres;
+            return this;
+        }
+
+        public Builder waitLoop(double seconds) {
+            this.waitLoop = seconds;
+            return this;
+        }
+
+        /** The seed of the controller's own draws (default: the limits'). */
+        public Builder seed(long s) {
+            this.seed = s;
+            return this;
+        }
+
+        public Builder linkTimeout(double seconds) {
+            this.linkTimeout = seconds;
+            return this;
+        }
+
+        public Builder stability(Stability s) {
+            this.stability = Objects.requireNonNull(s, "stability");
+            return this;
+        }
+
+        /** The promise's slack, s ({@code +inf}: no promises). */
+        public Builder commit(double seconds) {
+            this.commit = seconds;
+            return this;
+        }
+
+        /**
+         * The configuration.
+         *
+         * @throws IllegalStateException    without limits
+         * @throws IllegalArgumentException for a value out of its range
+         */
+        public ControllerConfig build() {
+            if (limits == null) {
+                throw new IllegalStateException("a controller configuration needs its planning limits");
+            }
+            return new ControllerConfig(tRep, limits, objective, travel, waitForPlans, trackingRadius, waitLoop,
+                    seed == null ? limits.seed() : seed, linkTimeout, stability, commit);
+        }
     }
 }

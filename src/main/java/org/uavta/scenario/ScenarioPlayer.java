@@ -15,12 +15,10 @@ import org.uavta.control.ControllerConfig;
 import org.uavta.control.Journal;
 import org.uavta.control.RunRecord;
 import org.uavta.control.RunRecorder;
-import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Vehicle;
-import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.sim.FlightSimulator;
 
@@ -98,22 +96,20 @@ public final class ScenarioPlayer {
 
     /** Plays the scenario, writing the operation journal to {@code journal} (null for none). */
     public static RunRecord play(Scenario s, Options o, Journal journal) {
-        FlightSimulator sim = new FlightSimulator(simulatorConfig(s, o));
-        RunRecorder recorder = new RunRecorder();
-        startJournal(s, recorder, journal);
-        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
-        AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
-        try (Planner planner = new Planner(o.backend())) {
-            Controller controller = new Controller(model, planner, o.controller(), recorder);
-            controller.attach(sim);
-            sim.setListener(controller);
-            s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
+        return play(Operation.of(s).journal(journal), o);
+    }
+
+    /** Plays the operation {@code b} puts together (fresh or restored) with the player's options, up to their end. */
+    private static RunRecord play(Operation.Builder b, Options o) {
+        try (Operation op = b.backend(o.backend()).controller(o.controller()).simulator(o.simulator()).build()) {
+            Scenario s = op.scenario();
+            AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
             try {
-                loop(s, s.events(), false, o, sim, recorder, model, controller, end, journal);
+                loop(s, op.toPlay(), op.spawned(), o, op.sim(), op.recorder(), op.model(), op.controller(), end, op.journal());
             } finally {
-                controller.finish();
+                op.controller().finish();
             }
-            return recorder.snapshot(sim.now(), model);
+            return op.recorder().snapshot(op.sim().now(), op.model());
         }
     }
 
@@ -219,20 +215,7 @@ public final class ScenarioPlayer {
 
     /** Goes on with the restored run {@code r} of the journal {@code read} in the bundled simulator. */
     public static RunRecord resume(Restoration r, Options o, Journal.Read read, Journal journal) {
-        Scenario s = r.scenario();
-        AbsoluteTime t = r.at();
-        FlightSimulator sim = new FlightSimulator(simulatorConfig(s, o), t);
-        RunRecorder recorder = new RunRecorder();
-        AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
-        try (Planner planner = new Planner(o.backend())) {
-            Controller controller = r.controller(sim, planner, o.controller(), recorder, journal, read, c -> connect(r, sim, c));
-            try {
-                loop(s, r.later(), true, o, sim, recorder, r.model(), controller, end, journal);
-            } finally {
-                controller.finish();
-            }
-            return recorder.snapshot(sim.now(), r.model());
-        }
+        return play(Operation.restored(r, read).journal(journal), o);
     }
 
     /**

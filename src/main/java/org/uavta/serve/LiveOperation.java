@@ -15,10 +15,9 @@ import org.uavta.control.ControllerConfig;
 import org.uavta.control.Journal;
 import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecorder;
-import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.OperationModel;
-import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningBackend;
+import org.uavta.scenario.Operation;
 import org.uavta.scenario.Restoration;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
@@ -55,7 +54,7 @@ public final class LiveOperation implements AutoCloseable {
     }
 
     private final World world;
-    private final Planner planner;
+    private final Operation operation;
     private final double speed;
     private final BlockingQueue<Runnable> commands = new LinkedBlockingQueue<>();
     private final Thread thread;
@@ -81,20 +80,7 @@ public final class LiveOperation implements AutoCloseable {
      * @param speed simulated seconds per wall-clock second, &gt; 0
      */
     public LiveOperation(Scenario s, PlanningBackend backend, ControllerConfig config, double speed, Journal journal) {
-        this.speed = checked(speed);
-        FlightSimulator sim = new FlightSimulator(ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT));
-        OperationModel model = new OperationModel(s.constants(), StandardDecomposer.standard());
-        RunRecorder recorder = new RunRecorder();
-        ScenarioPlayer.startJournal(s, recorder, journal);
-        this.planner = new Planner(backend);
-        Controller controller = new Controller(model, planner, config, recorder);
-        controller.attach(sim);
-        sim.setListener(controller);
-        s.fleet().forEach(f -> controller.setHome(f.id(), f.home()));
-        this.world = new World(s, sim, controller, model, recorder, journal);
-        this.toPlay = new ArrayList<>(s.events());
-        this.spawned = false;
-        this.thread = start();
+        this(Operation.of(s).backend(backend).controller(config).journal(journal), speed);
     }
 
     /**
@@ -104,15 +90,16 @@ public final class LiveOperation implements AutoCloseable {
      * @param speed simulated seconds per wall-clock second, &gt; 0
      */
     public LiveOperation(Restoration r, Journal.Read read, PlanningBackend backend, ControllerConfig config, double speed, Journal journal) {
+        this(Operation.restored(r, read).backend(backend).controller(config).journal(journal), speed);
+    }
+
+    private LiveOperation(Operation.Builder b, double speed) {
         this.speed = checked(speed);
-        Scenario s = r.scenario();
-        FlightSimulator sim = new FlightSimulator(ScenarioPlayer.simulatorConfig(s, FlightSimulator.Config.DEFAULT), r.at());
-        RunRecorder recorder = new RunRecorder();
-        this.planner = new Planner(backend);
-        Controller controller = r.controller(sim, planner, config, recorder, journal, read, c -> ScenarioPlayer.connect(r, sim, c));
-        this.world = new World(s, sim, controller, r.model(), recorder, journal);
-        this.toPlay = new ArrayList<>(r.later());
-        this.spawned = true;
+        this.operation = b.build();
+        Operation op = operation;
+        this.world = new World(op.scenario(), op.sim(), op.controller(), op.model(), op.recorder(), op.journal());
+        this.toPlay = new ArrayList<>(op.toPlay());
+        this.spawned = op.spawned();
         this.thread = start();
     }
 
@@ -246,7 +233,7 @@ public final class LiveOperation implements AutoCloseable {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
-        planner.close();
+        operation.close();
     }
 
     /** For messages. */

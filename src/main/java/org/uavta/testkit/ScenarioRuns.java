@@ -140,8 +140,8 @@ public final class ScenarioRuns {
     /** The player's options of this run. */
     public ScenarioPlayer.Options options() {
         SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
-        ControllerConfig cc = new ControllerConfig(tRep, limits, objective, travel,
-                true, 40, 30, seed).withStability(stability).withCommitment(commitSeconds);
+        ControllerConfig cc = ControllerConfig.builder().tRep(tRep).limits(limits).objective(objective).travel(travel).seed(seed)
+                .stability(stability).commit(commitSeconds).build();
         return new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000, ScenarioPlayer.Progress.NONE);
     }
 
