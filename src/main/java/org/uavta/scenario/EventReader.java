@@ -1,0 +1,240 @@
+package org.uavta.scenario;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import com.fasterxml.jackson.databind.JsonNode;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Area;
+import org.uavta.model.NoFlyZone;
+import org.uavta.model.Point;
+import org.uavta.model.Vehicle;
+
+/**
+ * Reads a scenario's events (missions added and ended, zones added and removed, faults: losses,
+ * landings, links down, rejoins), each error named by its JSON path.
+ */
+final class EventReader {
+
+    private EventReader() {
+    }
+
+    static List<ScenarioEvent> events(JsonInput in, JsonNode n, String path, long spawnAt, Map<String, String> missionPaths,
+                                              MissionReader.Vocabulary words, MissionReader.MissionCrs crsOf, Map<String, String> zonePaths, List<FleetEntry> fleet,
+                                              MissionReader.Crs crs) {
+        List<ScenarioEvent> out = new ArrayList<>();
+        Map<String, FleetEntry> fleetIds = new java.util.LinkedHashMap<>();
+        fleet.forEach(f -> fleetIds.put(f.id(), f));
+        // vehicles lost or landed by the events so far (a rejoin needs one), by when
+        Map<String, Long> gone = new HashMap<>();
+        FaultContext fctx = new FaultContext(fleetIds, gone, crs);
+        Map<String, Long> addedAt = new HashMap<>();
+        Map<String, Integer> autoIds = new HashMap<>();
+        List<JsonNode> items = in.array(n, path).orElse(List.of());
+        List<Integer> order = new ArrayList<>();
+        for (int i = 0; i < items.size(); i++) {
+            order.add(i);
+        }
+        // stable time order; ids of ended missions are resolved against earlier additions
+        order.sort(Comparator.comparingLong(i -> {
+            JsonNode at = items.get(i).get("at");
+            return at != null && at.isIntegralNumber() ? at.longValue() : Long.MAX_VALUE;
+        }));
+        for (int i : order) {
+            String p = path + "[" + i + "]";
+            in.object(items.get(i), p).ifPresent(o -> {
+                Optional<Long> at = o.integer("at", true, 0);
+                boolean hasAdd = o.has("add");
+                boolean hasEnd = o.has("end");
+                boolean hasAddZone = o.has("addZone");
+                boolean hasRemoveZone = o.has("removeZone");
+                List<String> faults = List.of("lose", "land", "linkLoss", "rejoin");
+                long nFaults = faults.stream().filter(o::has).count();
+                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0) + (int) nFaults;
+                if (kinds != 1) {
+                    in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone),"
+                            + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\" or \"rejoin\"");
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "stability", "lose", "land", "linkLoss", "rejoin")) {
+                        o.field(k, false);
+                    }
+                    o.done();
+                    return;
+                }
+                if (nFaults == 1) {
+                    fault(in, o, at, fctx, out);
+                    return;
+                }
+                if (hasAddZone) {
+                    Optional<JsonNode> zn = o.field("addZone", true);
+                    o.done();
+                    zn.flatMap(z -> zone(in, z, o.path("addZone"), crsOf, zonePaths)).ifPresent(z -> at.ifPresent(t -> {
+                        NoFlyZone known = z.from().millis() < t ? new NoFlyZone(z.id(), z.ring(), AbsoluteTime.ofMillis(t), z.until()) : z;
+                        if (known.until().isPresent() && !known.until().get().isAfter(known.from())) {
+                            in.report(o.path("addZone") + ".until", "value " + known.until().get().millis()
+                                    + " ms does not lie after the event's time " + t + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.AddZone(AbsoluteTime.ofMillis(t), known));
+                        }
+                    }));
+                    return;
+                }
+                if (hasRemoveZone) {
+                    Optional<String> id = o.text("removeZone", true);
+                    o.done();
+                    if (id.isPresent() && at.isPresent()) {
+                        if (!zonePaths.containsKey(id.get())) {
+                            in.report(o.path("removeZone"), "no no-fly zone \"" + id.get() + "\" is added before " + at.get() + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.EndZone(AbsoluteTime.ofMillis(at.get()), id.get()));
+                        }
+                    }
+                    return;
+                }
+                if (hasAdd) {
+                    Optional<JsonNode> m = o.field("add", true);
+                    Optional<Double> priority = o.number("priority", false, v -> v > 0, "> 0");
+                    Optional<Double> stability = o.number("stability", false, v -> v >= 0, ">= 0");
+                    o.done();
+                    at.ifPresent(t -> {
+                        if (t < spawnAt) {
+                            in.report(o.path("at"), "value " + t + " lies before spawnAt (" + spawnAt
+                                    + "): a mission needs the fleet in the air");
+                        }
+                    });
+                    m.flatMap(mn -> MissionReader.mission(in, mn, o.path("add"), autoIds, words, crsOf)).ifPresent(mission -> {
+                        if (addedAt.containsKey(mission.id())) {
+                            in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
+                        } else if (at.isPresent()) {
+                            addedAt.put(mission.id(), at.get());
+                            missionPaths.put(mission.id(), o.path("add"));
+                            out.add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
+                                    priority.orElse(mission.defaultPriority()),
+                                    stability.map(java.util.OptionalDouble::of).orElse(java.util.OptionalDouble.empty())));
+                        }
+                    });
+                } else {
+                    Optional<String> id = o.text("end", true);
+                    o.done();
+                    if (id.isPresent() && at.isPresent()) {
+                        Long added = addedAt.get(id.get());
+                        if (added == null) {
+                            in.report(o.path("end"), "no mission \"" + id.get() + "\" is added before " + at.get() + " ms");
+                        } else {
+                            out.add(new ScenarioEvent.EndMission(AbsoluteTime.ofMillis(at.get()), id.get()));
+                        }
+                    }
+                }
+            });
+        }
+        return out;
+    }
+    /** What a vehicle fault event is read against. */
+    record FaultContext(Map<String, FleetEntry> fleet, Map<String, Long> gone, MissionReader.Crs crs) {
+    }
+    /**
+     * A vehicle fault: {@code "lose": id}, {@code "land": id}, {@code "linkLoss": {"vehicle": id,
+     * "seconds": s}}, {@code "rejoin": {"vehicle": id, "position": [x, y], "endurance": s}} (the
+     * vehicle's type and payload as in the fleet; endurance default its type's).
+     */
+    static void fault(JsonInput in, JsonInput.Obj o, Optional<Long> at, FaultContext c, List<ScenarioEvent> out) {
+        Optional<String> lose = o.text("lose", false);
+        Optional<String> land = o.text("land", false);
+        Optional<JsonNode> link = o.field("linkLoss", false);
+        Optional<JsonNode> rejoin = o.field("rejoin", false);
+        o.done();
+        if (at.isEmpty()) {
+            return;
+        }
+        AbsoluteTime t = AbsoluteTime.ofMillis(at.get());
+        java.util.function.BiFunction<String, String, Optional<FleetEntry>> vehicle = (id, path) -> {
+            FleetEntry f = c.fleet().get(id);
+            if (f == null) {
+                in.report(path, "no vehicle \"" + id + "\" in the fleet (known: " + String.join(", ", c.fleet().keySet()) + ")");
+            }
+            return Optional.ofNullable(f);
+        };
+        if (lose.isPresent() || land.isPresent()) {
+            String key = lose.isPresent() ? "lose" : "land";
+            String id = lose.orElseGet(land::get);
+            vehicle.apply(id, o.path(key)).ifPresent(f -> {
+                if (c.gone().containsKey(id)) {
+                    in.report(o.path(key), "vehicle " + id + " is gone already (at " + c.gone().get(id) + " ms)");
+                    return;
+                }
+                c.gone().put(id, at.get());
+                out.add(lose.isPresent() ? new ScenarioEvent.Lose(t, id) : new ScenarioEvent.Land(t, id));
+            });
+            return;
+        }
+        if (link.isPresent()) {
+            in.object(link.get(), o.path("linkLoss")).ifPresent(l -> {
+                Optional<String> id = l.text("vehicle", true);
+                Optional<Double> secs = l.number("seconds", true, v -> v > 0 && v <= 86_400, "in (0, 86400] s");
+                l.done();
+                if (id.isPresent() && secs.isPresent() && vehicle.apply(id.get(), l.path("vehicle")).isPresent()) {
+                    out.add(new ScenarioEvent.LinkLoss(t, id.get(), secs.get()));
+                }
+            });
+            return;
+        }
+        in.object(rejoin.orElseThrow(), o.path("rejoin")).ifPresent(r -> {
+            Optional<String> id = r.text("vehicle", true);
+            Optional<Point> pos = r.field("position", true).flatMap(v -> MissionReader.point(in, v, r.path("position"), c.crs()));
+            Optional<Double> endurance = r.number("endurance", false, v -> v >= 0, ">= 0 s");
+            r.done();
+            if (id.isEmpty() || pos.isEmpty()) {
+                return;
+            }
+            vehicle.apply(id.get(), r.path("vehicle")).ifPresent(f -> {
+                if (!c.gone().containsKey(id.get())) {
+                    in.report(r.path("vehicle"), "vehicle " + id.get() + " is not lost or landed before " + at.get() + " ms; only such a vehicle rejoins");
+                    return;
+                }
+                c.gone().remove(id.get());
+                Vehicle v = f.vehicle();
+                out.add(new ScenarioEvent.Rejoin(t, new Vehicle(v.id(), pos.get(), endurance.orElse(v.tRem()), v.vMin(), v.vOpt(), v.vMax(),
+                        v.payload(), v.turnRateDegPerS())));
+            });
+        });
+    }
+    /**
+     * A no-fly zone: {@code id}, {@code area} (a bounding box or a simple polygon, in the
+     * scenario's or the zone's own {@code crs}), and optionally {@code from} and {@code until}
+     * (ms) when it is active.
+     */
+    static Optional<NoFlyZone> zone(JsonInput in, JsonNode n, String path, MissionReader.MissionCrs crsOf, Map<String, String> zonePaths) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<String> id = o.text("id", true);
+            boolean asksCrs = o.has("crs");
+            Optional<MissionReader.Crs> own = o.text("crs", false).flatMap(c -> MissionReader.Crs.read(in, c, o.path("crs"), crsOf.origin(), crsOf.originGiven()));
+            MissionReader.Crs crs = own.orElse(crsOf.scenario());
+            Optional<Area> area = o.field("area", true).flatMap(a -> asksCrs && own.isEmpty() ? Optional.empty() : MissionReader.area(in, a, o.path("area"), crs));
+            Optional<Long> from = o.integer("from", false, 0);
+            Optional<Long> until = o.integer("until", false, 0);
+            o.done();
+            if (id.isPresent() && zonePaths.containsKey(id.get())) {
+                in.report(o.path("id"), "duplicate no-fly zone id \"" + id.get() + "\" (first at " + zonePaths.get(id.get()) + ")");
+                return Optional.empty();
+            }
+            if (id.isEmpty() || area.isEmpty()) {
+                return Optional.empty();
+            }
+            if (until.isPresent() && until.get() <= from.orElse(0L)) {
+                in.report(o.path("until"), "value " + until.get() + " ms must lie after \"from\" (" + from.orElse(0L) + " ms)");
+                return Optional.empty();
+            }
+            try {
+                NoFlyZone z = new NoFlyZone(id.get(), area.get().vertices(), AbsoluteTime.ofMillis(from.orElse(0L)),
+                        until.map(AbsoluteTime::ofMillis));
+                zonePaths.put(z.id(), path);
+                return Optional.of(z);
+            } catch (IllegalArgumentException e) {
+                in.report(o.path("area"), e.getMessage());
+                return Optional.empty();
+            }
+        });
+    }
+}
