@@ -204,9 +204,8 @@ final class ReplanPipeline {
 
     /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
     private void superseded(Pending p) {
-        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
-                Optional.empty(), Double.NaN, Double.NaN, java.time.Duration.ZERO, p.pair().interrupting(), Optional.empty(), false, true,
-                List.of()));
+        recorder.replanning(RunRecord.Replanning.superseded(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
+                p.pair().interrupting()));
         recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "a newer replanning started; this one was cancelled"));
     }
 

@@ -69,6 +69,13 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
                              Duration planningTime, PlanningProblem problem, Optional<Plan> plan, boolean applied,
                              boolean superseded, List<Unassigned> unassigned) {
 
+        /** A replanning that a newer one cancelled before it found a plan: nothing of its search is kept. */
+        public static Replanning superseded(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend,
+                                            PlanningProblem problem) {
+            return new Replanning(generation, requestedAt, offset, reason, backend, Optional.empty(), Double.NaN, Double.NaN,
+                    Duration.ZERO, problem, Optional.empty(), false, true, List.of());
+        }
+
         /** What the journal keeps of it. */
         public ReplanningDigest digest() {
             return new ReplanningDigest(generation, requestedAt, offset, reason, backend, chosen, costInterrupting, costNonInterrupting,

@@ -281,44 +281,38 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         Map<String, String> out = new LinkedHashMap<>();
         Map<String, String> homeward = new LinkedHashMap<>();
         Map<String, AbsoluteTime> unheard = new LinkedHashMap<>();
-        for (JsonNode e : read.entries()) {
-            String v = e.path("vehicleId").asText();
-            switch (e.path("type").asText()) {
-                case "TrackingStarted" -> {
-                    String mission = e.path("missionId").asText();
-                    Point where = model.tasksOf(mission).stream().filter(x -> x instanceof TrackTask).map(Task::start)
-                            .reduce((a, b) -> b).orElse(positions.getOrDefault(v, Point.of(0, 0)));
-                    trackers.put(v, Map.entry(mission, where));
+        List<RunEvent> events = events(read);
+        for (RunEvent e : events) {
+            if (e instanceof RunEvent.TrackingStarted ts) {
+                Point where = model.tasksOf(ts.missionId()).stream().filter(x -> x instanceof TrackTask).map(Task::start)
+                        .reduce((a, b) -> b).orElse(positions.getOrDefault(ts.vehicleId(), Point.of(0, 0)));
+                trackers.put(ts.vehicleId(), Map.entry(ts.missionId(), where));
+            } else if (e instanceof RunEvent.TrackingHandedOver h) {
+                trackers.remove(h.fromVehicle());
+            } else if (e instanceof RunEvent.MissionEnded m) {
+                trackers.values().removeIf(x -> x.getKey().equals(m.missionId()));
+            } else if (e instanceof RunEvent.VehicleLost l) {
+                // one whose link was down is heard again after the restart, or taken out again by its silence
+                if (!l.why().startsWith("link lost")) {
+                    out.put(l.vehicleId(), "out before the restart: " + l.why());
+                    homeward.remove(l.vehicleId());
+                    unheard.remove(l.vehicleId());
+                } else {
+                    unheard.put(l.vehicleId(), l.at());
                 }
-                case "TrackingHandedOver" -> trackers.remove(e.path("fromVehicle").asText());
-                case "MissionEnded" -> trackers.values().removeIf(m -> m.getKey().equals(e.path("missionId").asText()));
-                case "VehicleLost" -> {
-                    // one whose link was down is heard again after the restart, or taken out again by its silence
-                    if (!e.path("why").asText().startsWith("link lost")) {
-                        out.put(v, "out before the restart: " + e.path("why").asText());
-                        homeward.remove(v);
-                        unheard.remove(v);
-                    } else {
-                        unheard.put(v, AbsoluteTime.ofMillis(e.path("at").asLong()));
-                    }
-                    trackers.remove(v);
-                }
-                case "VehicleSentHome" -> {
-                    homeward.put(v, e.path("why").asText());
-                    trackers.remove(v);
-                }
-                case "VehicleLanded" -> {
-                    homeward.remove(v);
-                    unheard.remove(v);
-                    out.put(v, "out before the restart: landed at home");
-                }
-                case "VehicleRejoined", "LinkRestored" -> {
-                    out.remove(v);
-                    homeward.remove(v);
-                    unheard.remove(v);
-                }
-                default -> {
-                }
+                trackers.remove(l.vehicleId());
+            } else if (e instanceof RunEvent.VehicleSentHome h) {
+                homeward.put(h.vehicleId(), h.why());
+                trackers.remove(h.vehicleId());
+            } else if (e instanceof RunEvent.VehicleLanded l) {
+                homeward.remove(l.vehicleId());
+                unheard.remove(l.vehicleId());
+                out.put(l.vehicleId(), "out before the restart: landed at home");
+            } else if (e instanceof RunEvent.VehicleRejoined || e instanceof RunEvent.LinkRestored) {
+                String v = e instanceof RunEvent.VehicleRejoined r ? r.vehicleId() : ((RunEvent.LinkRestored) e).vehicleId();
+                out.remove(v);
+                homeward.remove(v);
+                unheard.remove(v);
             }
         }
         for (String v : concat(out.keySet(), homeward.keySet())) {
@@ -327,7 +321,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             }
         }
         return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
-                read.ofType("MissionEnded"), unheard, events(read), replannings(read), headings);
+                read.ofType("MissionEnded"), unheard, events, replannings(read), headings);
     }
 
     /**
