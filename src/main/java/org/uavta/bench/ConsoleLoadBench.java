@@ -70,8 +70,8 @@ public final class ConsoleLoadBench {
         double speed = 10;
         double simSeconds = 60;
         // real time: a plan is applied when it is there; half a second of planning each
-        ControllerConfig cc = new ControllerConfig(15, new SolveLimits(Duration.ofMillis(500), Long.MAX_VALUE, 2000, 1, 1),
-                org.uavta.planning.Objective.THESIS, org.uavta.planning.TravelModel.STRAIGHT_LINE, false, 40, 30, 1);
+        ControllerConfig cc = ControllerConfig.builder().limits(SolveLimits.wallClock(Duration.ofMillis(500)).withStall(2000).withThreads(1))
+                .waitForPlans(false).build();
         // a first operation warms the JVM up (class loading, the JIT): what is measured is serving, not start-up
         try (LiveOperation warm = new LiveOperation(scenario(), new NativeBackend(), cc, speed)) {
             Thread.sleep(3000);

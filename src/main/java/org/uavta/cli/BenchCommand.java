@@ -142,24 +142,7 @@ final class BenchCommand implements Callable<Integer> {
             return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
         }
         if (replan || replanLarge) {
-            if (!atLeastOne("--replan-seeds", replanSeeds, err)) {
-                return Main.EXIT_BAD_INPUT;
-            }
-            var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
-            if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
-                rej.problems().forEach(err::println);
-                return Main.EXIT_BAD_INPUT;
-            }
-            org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
-            boolean met = true;
-            if (replan) {
-                met = org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
-            }
-            if (replanLarge) {
-                met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,
-                        driftIterations, seed, replanSeeds, out);
-            }
-            return met ? 0 : Main.EXIT_FAILED;
+            return replanTables(out, err);
         }
         if (turns) {
             List<BenchInstance> which = instances(org.uavta.bench.TurnsBench.INSTANCES, err);
@@ -177,7 +160,7 @@ final class BenchCommand implements Callable<Integer> {
             }
             out.printf(Locale.ROOT, "machine: %d cores, Java %s; embedded planner %d ms per instance, seed %d%n",
                     Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"), budget.toMillis(), seed);
-            return org.uavta.bench.BoundsBench.table(which, new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads), out)
+            return org.uavta.bench.BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads), out)
                     ? 0 : Main.EXIT_FAILED;
         }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
@@ -192,6 +175,64 @@ final class BenchCommand implements Callable<Integer> {
         if (list == null) {
             return Main.EXIT_BAD_INPUT;
         }
+        List<PlanningBackend> bs = backends(out, err);
+        if (bs == null) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        out.printf(Locale.ROOT, "machine: %d cores, Java %s, max heap %d MiB; budget %d ms per run, seed %d, %d native threads%n",
+                Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
+                Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed, threads);
+        SolveLimits limits = SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads);
+        list = withTravel(list);
+        List<BenchRow> rows = Bench.run(list, bs, limits, out);
+        if (seeds > 1) {
+            out.printf(Locale.ROOT, "%nspread over seeds %d-%d (complete valid plans only):%n", seed, seed + seeds - 1);
+            Bench.spread(list, bs, limits, seeds, out);
+        }
+        if (convergence) {
+            convergenceRuns(limits, out);
+        }
+        long peak = 0;
+        for (MemoryPoolMXBean p : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (p.getType() == MemoryType.HEAP && p.getPeakUsage() != null) {
+                peak += p.getPeakUsage().getUsed();
+            }
+        }
+        out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
+        out.flush();
+        List<String> invalid = rows.stream().filter(r -> r.violations() > 0).map(r -> r.backend() + " on " + r.instance()).toList();
+        if (!invalid.isEmpty()) {
+            err.println("the validator rejected " + invalid.size() + " plan(s) of the table: " + String.join(", ", invalid)
+                    + " (marked INVALID)");
+            return Main.EXIT_FAILED;
+        }
+        return 0;
+    }
+
+    /** {@code --replan} and {@code --replan-large}: churn and price of the stability settings on operation-16 (and its 50-UAV form). */
+    private Integer replanTables(PrintWriter out, PrintWriter err) {
+        if (!atLeastOne("--replan-seeds", replanSeeds, err)) {
+            return Main.EXIT_BAD_INPUT;
+        }
+        var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
+        if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
+            rej.problems().forEach(err::println);
+            return Main.EXIT_BAD_INPUT;
+        }
+        org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
+        boolean met = true;
+        if (replan) {
+            met = org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
+        }
+        if (replanLarge) {
+            met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,
+                    driftIterations, seed, replanSeeds, out);
+        }
+        return met ? 0 : Main.EXIT_FAILED;
+    }
+
+    /** The backends {@code --backends} names that can run here (peers only when built in), or null after saying why one cannot be had. */
+    private List<PlanningBackend> backends(PrintWriter out, PrintWriter err) {
         List<PlanningBackend> bs = new ArrayList<>();
         java.util.Map<String, PeerBackend> peers = new java.util.LinkedHashMap<>();
         for (var it = java.util.ServiceLoader.load(PeerBackend.class).iterator(); ; ) {
@@ -221,7 +262,7 @@ final class BenchCommand implements Callable<Integer> {
                 c = BackendChoice.parse(b);
             } catch (IllegalArgumentException e) {
                 err.println("--backends: " + e.getMessage());
-                return Main.EXIT_BAD_INPUT;
+                return null;
             }
             Backends.Selection sel = Backends.select(c, Backends.Paths.fromEnvironment());
             boolean runs = sel.installed();
@@ -230,56 +271,34 @@ final class BenchCommand implements Callable<Integer> {
                 bs.add(sel.backend());
             }
         }
-        out.printf(Locale.ROOT, "machine: %d cores, Java %s, max heap %d MiB; budget %d ms per run, seed %d, %d native threads%n",
-                Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"),
-                Runtime.getRuntime().maxMemory() >> 20, budget.toMillis(), seed, threads);
-        SolveLimits limits = new SolveLimits(budget, Long.MAX_VALUE, Long.MAX_VALUE, seed, threads);
-        list = withTravel(list);
-        List<BenchRow> rows = Bench.run(list, bs, limits, out);
-        if (seeds > 1) {
-            out.printf(Locale.ROOT, "%nspread over seeds %d-%d (complete valid plans only):%n", seed, seed + seeds - 1);
-            Bench.spread(list, bs, limits, seeds, out);
+        return bs;
+    }
+
+    /** {@code --convergence}: the embedded planner's first plan and its metric after the short and the long budget, per seed. */
+    private void convergenceRuns(SolveLimits limits, PrintWriter out) throws Exception {
+        ConvergenceTarget c = CONVERGENCE.get(convergenceOn);
+        BenchInstance big = BenchInstances.load(scenarios, List.of(c.instance())).get(0);
+        NativeBackend nb = new NativeBackend();
+        double[] shortRuns = new double[convergenceSeeds];
+        double[] longRuns = new double[convergenceSeeds];
+        String shortLabel = c.shortBudget().toSeconds() + " s";
+        String longLabel = c.longBudget().toSeconds() + " s";
+        for (int i = 0; i < convergenceSeeds; i++) {
+            long sd = seed + i;
+            BenchRow first = measured(nb, big, limits.withSeed(sd));
+            BenchRow shortRun = measured(nb, big, SolveLimits.wallClock(c.shortBudget()).withSeed(sd).withThreads(threads));
+            BenchRow longRun = measured(nb, big, SolveLimits.wallClock(c.longBudget()).withSeed(sd).withThreads(threads));
+            shortRuns[i] = shortRun.metric();
+            longRuns[i] = longRun.metric();
+            out.printf(Locale.ROOT, "convergence %s, seed %d: first plan after %.3f s; %.2f after %d ms, %.2f after %s "
+                    + "(%d left out), %.2f after %s (%d left out): %s is %.2f %% above %s%n", big.name(), sd, first.firstPlanS(),
+                    first.metric(), budget.toMillis(), shortRuns[i], shortLabel, shortRun.unassigned(), longRuns[i], longLabel,
+                    longRun.unassigned(), shortLabel, Convergence.gapPercent(shortRuns[i], longRuns[i]), longLabel);
+            out.flush();
         }
-        if (convergence) {
-            ConvergenceTarget c = CONVERGENCE.get(convergenceOn);
-            BenchInstance big = BenchInstances.load(scenarios, List.of(c.instance())).get(0);
-            NativeBackend nb = new NativeBackend();
-            double[] shortRuns = new double[convergenceSeeds];
-            double[] longRuns = new double[convergenceSeeds];
-            String shortLabel = c.shortBudget().toSeconds() + " s";
-            String longLabel = c.longBudget().toSeconds() + " s";
-            for (int i = 0; i < convergenceSeeds; i++) {
-                long sd = seed + i;
-                BenchRow first = measured(nb, big, limits.withSeed(sd));
-                BenchRow shortRun = measured(nb, big, new SolveLimits(c.shortBudget(), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                BenchRow longRun = measured(nb, big, new SolveLimits(c.longBudget(), Long.MAX_VALUE, Long.MAX_VALUE, sd, threads));
-                shortRuns[i] = shortRun.metric();
-                longRuns[i] = longRun.metric();
-                out.printf(Locale.ROOT, "convergence %s, seed %d: first plan after %.3f s; %.2f after %d ms, %.2f after %s "
-                        + "(%d left out), %.2f after %s (%d left out): %s is %.2f %% above %s%n", big.name(), sd, first.firstPlanS(),
-                        first.metric(), budget.toMillis(), shortRuns[i], shortLabel, shortRun.unassigned(), longRuns[i], longLabel,
-                        longRun.unassigned(), shortLabel, Convergence.gapPercent(shortRuns[i], longRuns[i]), longLabel);
-                out.flush();
-            }
-            if (convergenceSeeds > 1) {
-                new Convergence(shortRuns, longRuns).summary(shortLabel, longLabel, c.targetPercent()).forEach(out::println);
-            }
+        if (convergenceSeeds > 1) {
+            new Convergence(shortRuns, longRuns).summary(shortLabel, longLabel, c.targetPercent()).forEach(out::println);
         }
-        long peak = 0;
-        for (MemoryPoolMXBean p : ManagementFactory.getMemoryPoolMXBeans()) {
-            if (p.getType() == MemoryType.HEAP && p.getPeakUsage() != null) {
-                peak += p.getPeakUsage().getUsed();
-            }
-        }
-        out.printf(Locale.ROOT, "peak heap use (sum of pool peaks): %d MiB%n", peak >> 20);
-        out.flush();
-        List<String> invalid = rows.stream().filter(r -> r.violations() > 0).map(r -> r.backend() + " on " + r.instance()).toList();
-        if (!invalid.isEmpty()) {
-            err.println("the validator rejected " + invalid.size() + " plan(s) of the table: " + String.join(", ", invalid)
-                    + " (marked INVALID)");
-            return Main.EXIT_FAILED;
-        }
-        return 0;
     }
 
     /** The target: after 10 s within this many per cent of what the same search reaches in 60 s. */

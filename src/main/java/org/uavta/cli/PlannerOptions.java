@@ -149,7 +149,8 @@ final class PlannerOptions {
         if (stall < 1) {
             throw new CommandLine.ParameterException(new CommandLine(this), "--stall: value " + stall + " must be >= 1");
         }
-        return new SolveLimits(budget, iterations == null ? Long.MAX_VALUE : iterations, stall, seed, threads);
+        return SolveLimits.wallClock(budget).withIterations(iterations == null ? Long.MAX_VALUE : iterations).withStall(stall)
+                .withSeed(seed).withThreads(threads);
     }
 
     /** The objective the options name. */

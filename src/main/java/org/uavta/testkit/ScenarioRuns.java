@@ -139,7 +139,7 @@ public final class ScenarioRuns {
 
     /** The player's options of this run. */
     public ScenarioPlayer.Options options() {
-        SolveLimits limits = new SolveLimits(budget, iterations, Long.MAX_VALUE, seed, 1);
+        SolveLimits limits = SolveLimits.wallClock(budget).withIterations(iterations).withSeed(seed).withThreads(1);
         ControllerConfig cc = ControllerConfig.builder().tRep(tRep).limits(limits).objective(objective).travel(travel).seed(seed)
                 .stability(stability).commit(commitSeconds).build();
         return new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000, ScenarioPlayer.Progress.NONE);
