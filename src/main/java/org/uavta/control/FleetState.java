@@ -113,24 +113,12 @@ public final class FleetState {
 
     /** The vehicles out of the operation, with why, in registration order. */
     public Map<String, String> out() {
-        Map<String, String> m = new LinkedHashMap<>();
-        vehicles.forEach((id, s) -> {
-            if (s.outWhy != null) {
-                m.put(id, s.outWhy);
-            }
-        });
-        return m;
+        return each(s -> s.outWhy);
     }
 
     /** The vehicles that track, with the mission each tracks for. */
     public Map<String, String> tracking() {
-        Map<String, String> m = new LinkedHashMap<>();
-        vehicles.forEach((id, s) -> {
-            if (s.trackingMission != null) {
-                m.put(id, s.trackingMission);
-            }
-        });
-        return m;
+        return each(s -> s.trackingMission);
     }
 
     /** Whether the vehicle tracks. */
@@ -141,10 +129,16 @@ public final class FleetState {
 
     /** The vehicles that hold out of a zone until the next plan, and where. */
     public Map<String, Point> holding() {
-        Map<String, Point> m = new LinkedHashMap<>();
+        return each(s -> s.holding);
+    }
+
+    /** Per vehicle that has one (not null), {@code what} of its state, in registration order. */
+    private <T> Map<String, T> each(java.util.function.Function<VehicleState, T> what) {
+        Map<String, T> m = new LinkedHashMap<>();
         vehicles.forEach((id, s) -> {
-            if (s.holding != null) {
-                m.put(id, s.holding);
+            T t = what.apply(s);
+            if (t != null) {
+                m.put(id, t);
             }
         });
         return m;
