@@ -196,10 +196,11 @@ es.addEventListener("positions", m => {
   const p = JSON.parse(m.data);
   // the operation's clock: forms count "start in s" and "deadline in s" from it, not from the last refresh
   world.now = p.now;
+  document.getElementById("clock").textContent = "t = " + (p.now / 1000).toFixed(1) + " s";
   drawFleet(p.fleet);
 });
 es.addEventListener("run", m => {
   const e = JSON.parse(m.data);
-  log((e.at / 1000).toFixed(1) + " s " + e.type);
+  log((e.at / 1000).toFixed(1) + " s " + (e.text || e.type));
   if (["PlanApplied", "MissionAdded", "MissionEnded", "ZoneAdded", "ZoneEnded", "TaskCompleted", "VehicleLost"].includes(e.type)) refresh();
 });

@@ -47,6 +47,8 @@ class ConsoleBrowserIT {
             wait.until(b -> b.findElements(By.cssSelector("circle[data-vehicle]")).size() == 3);
             // the scenario's own mission M1 comes at 6 s: end it, so that the drawn one is what the UAVs fly
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
+            // the operation's clock runs
+            wait.until(b -> b.findElement(By.id("clock")).getText().matches("t = \\d+\\.\\d s"));
             endMission(browser, "M1");
             shot(browser, "console-fleet.png");
             WebElement map = browser.findElement(By.id("map"));
@@ -56,6 +58,8 @@ class ConsoleBrowserIT {
             new Actions(browser).moveToElement(map, -w / 4, -h / 4).clickAndHold().moveByOffset(w / 8, h / 8).release().perform();
             browser.findElement(By.id("add")).click();
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M2"));
+            // the log says what happened, not only its type
+            wait.until(b -> b.findElement(By.id("log")).getText().contains("MissionAdded[at="));
             assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
             // a replanning gives the new strips to the UAVs: the plan holds M2's tasks, drawn on the map
             wait.until(b -> plan(base).toString().contains("\"M2."));
