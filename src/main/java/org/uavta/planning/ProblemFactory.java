@@ -97,15 +97,17 @@ public final class ProblemFactory {
                 continue;
             }
             java.util.Optional<Point> home = model.home(v.id());
-            intr.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
-                    v.turnRadius(), e.heading, home));
+            ProblemVehicle where = ProblemVehicle.builder(v.id(), e.position).enduranceEnd(endurance).speeds(v.vMin(), v.vOpt(), v.vMax())
+                    .payload(v.payload()).turns(v.turnRadius(), e.heading).home(home).build();
+            intr.vehicle(where);
             if (e.executing != null) {
+                // the non-interrupting problem: where and when the task it executes ends
                 executing.put(e.executing, v.id());
-                non.vehicle(new ProblemVehicle(v.id(), e.executingEnd, e.executingRemaining, endurance, v.vMin(), v.vOpt(), v.vMax(),
-                        v.payload(), v.turnRadius(), e.executingHeading, home));
+                non.vehicle(ProblemVehicle.builder(v.id(), e.executingEnd).availableFrom(e.executingRemaining).enduranceEnd(endurance)
+                        .speeds(v.vMin(), v.vOpt(), v.vMax()).payload(v.payload()).turns(v.turnRadius(), e.executingHeading).home(home)
+                        .build());
             } else {
-                non.vehicle(new ProblemVehicle(v.id(), e.position, 0.0, endurance, v.vMin(), v.vOpt(), v.vMax(), v.payload(),
-                        v.turnRadius(), e.heading, home));
+                non.vehicle(where);
             }
         }
         for (Task t : model.openTasks()) {

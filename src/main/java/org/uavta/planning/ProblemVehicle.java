@@ -70,4 +70,76 @@ public record ProblemVehicle(String id, Point start, double availableFrom, doubl
                     + ", vMax " + vMax + "] and be > 0");
         }
     }
+
+    /**
+     * A builder of a vehicle at {@code start}: available at once, no endurance limit, carrying
+     * nothing, hovering (no turn radius, any heading), without a home; its speeds must be given.
+     */
+    public static Builder builder(String id, Point start) {
+        return new Builder(id, start);
+    }
+
+    /** Builds a {@link ProblemVehicle}; see {@link #builder} for its defaults. */
+    public static final class Builder {
+        private final String id;
+        private final Point start;
+        private double availableFrom;
+        private double enduranceEnd = Double.POSITIVE_INFINITY;
+        private double vMin = Double.NaN;
+        private double vOpt = Double.NaN;
+        private double vMax = Double.NaN;
+        private Payload payload = Payload.EMPTY;
+        private double turnRadius;
+        private double startHeading = Double.NaN;
+        private java.util.Optional<Point> home = java.util.Optional.empty();
+
+        private Builder(String id, Point start) {
+            this.id = id;
+            this.start = start;
+        }
+
+        /** Its minimal, cruise and maximal speeds, m/s. */
+        public Builder speeds(double min, double opt, double max) {
+            this.vMin = min;
+            this.vOpt = opt;
+            this.vMax = max;
+            return this;
+        }
+
+        public Builder availableFrom(double seconds) {
+            this.availableFrom = seconds;
+            return this;
+        }
+
+        public Builder enduranceEnd(double seconds) {
+            this.enduranceEnd = seconds;
+            return this;
+        }
+
+        public Builder payload(Payload p) {
+            this.payload = p;
+            return this;
+        }
+
+        /** A fixed-wing's turn radius, metres, and its heading at the start (NaN: any). */
+        public Builder turns(double radius, double heading) {
+            this.turnRadius = radius;
+            this.startHeading = heading;
+            return this;
+        }
+
+        public Builder home(java.util.Optional<Point> h) {
+            this.home = Objects.requireNonNull(h, "home");
+            return this;
+        }
+
+        /**
+         * The vehicle.
+         *
+         * @throws IllegalArgumentException for a value out of its range (speeds not given among them)
+         */
+        public ProblemVehicle build() {
+            return new ProblemVehicle(id, start, availableFrom, enduranceEnd, vMin, vOpt, vMax, payload, turnRadius, startHeading, home);
+        }
+    }
 }
