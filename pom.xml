@@ -62,15 +62,20 @@
       <scope>runtime</scope>
       <optional>true</optional>
     </dependency>
+    <!-- the run folder's charts (report.folder.ReportWriter: map.svg, timeline.png): the command
+         line's; optional, so that they are in the shaded uavta.jar but not on the class path of a
+         project using the library (the library jar, classifier "core", holds no class that needs them) -->
     <dependency>
       <groupId>org.jfree</groupId>
       <artifactId>jfreechart</artifactId>
       <version>1.5.6</version>
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.jfree</groupId>
       <artifactId>org.jfree.svg</artifactId>
       <version>5.0.6</version>
+      <optional>true</optional>
     </dependency>
     <!-- WGS84 longitude/latitude for a scenario's local metres: a maintained projection library
          instead of hand-written geodesy -->
@@ -101,10 +106,12 @@
       <version>7.3.0</version>
       <optional>true</optional>
     </dependency>
+    <!-- the command line (uavta): optional, as above -->
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
       <version>${picocli.version}</version>
+      <optional>true</optional>
     </dependency>
 
     <dependency>
@@ -258,6 +265,32 @@
               <goal>integration-test</goal>
               <goal>verify</goal>
             </goals>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- the library jar (classifier "core"): the packages a program that embeds the planner or the
+           controller uses, without the command line, the console, the bench and the run folder's
+           charts; CoreJarIT proves with jdeps that it needs none of picocli, JFreeChart, Javalin -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <version>3.4.2</version>
+        <executions>
+          <execution>
+            <id>core</id>
+            <phase>package</phase>
+            <goals><goal>jar</goal></goals>
+            <configuration>
+              <classifier>core</classifier>
+              <excludes>
+                <exclude>org/uavta/cli/**</exclude>
+                <exclude>org/uavta/serve/**</exclude>
+                <exclude>org/uavta/bench/**</exclude>
+                <exclude>org/uavta/report/folder/**</exclude>
+                <exclude>console/**</exclude>
+                <exclude>uavta-logback.xml</exclude>
+              </excludes>
+            </configuration>
           </execution>
         </executions>
       </plugin>

@@ -159,7 +159,20 @@ function drawFleet(fleet) {
     el("circle", { cx: sx(v.x), cy: sy(v.y), r: 6, fill: v.out ? "#999" : c, "data-vehicle": v.id }, gf);
     const t = el("text", { x: sx(v.x) + 8, y: sy(v.y) + 4, "font-size": 11 }, gf); t.textContent = v.id;
     const li = document.createElement("li");
-    li.textContent = v.id + " " + v.type + (v.tracking ? " tracking " + v.tracking : "") + (v.out ? " — " + v.out : "");
+    li.textContent = v.id + " " + v.type + (v.tracking ? " tracking " + v.tracking : "") + (v.out ? " — " + v.out : "") + " ";
+    li.dataset.vehicle = v.id; li.dataset.state = v.state || "";
+    const st = document.createElement("div"); st.className = "status";
+    st.textContent = (v.state || "") + (v.task ? ", " + v.task : "") + (v.speed != null ? ", " + v.speed.toFixed(1) + " m/s" : "")
+      + (v.enduranceLeft != null ? ", " + v.enduranceLeft.toFixed(0) + " s left (reserve " + v.reserve.toFixed(0) + " s)" : "")
+      + (v.heardAgo != null ? ", heard " + v.heardAgo.toFixed(1) + " s ago" : "");
+    // the way-points its last plan sent, as an autopilot mission (docs/autopilot.md)
+    for (const f of ["plan", "waypoints"]) {
+      const a = document.createElement("a");
+      a.href = "/api/vehicles/" + encodeURIComponent(v.id) + "/mission?format=" + f + (token ? "&token=" + encodeURIComponent(token) : "");
+      a.download = v.id + "." + f; a.textContent = "." + f; a.className = "mission"; a.style.marginLeft = "4px";
+      li.appendChild(a);
+    }
+    li.appendChild(st);
     fl.appendChild(li);
   });
 }
@@ -199,8 +212,18 @@ es.addEventListener("positions", m => {
   document.getElementById("clock").textContent = "t = " + (p.now / 1000).toFixed(1) + " s";
   drawFleet(p.fleet);
 });
+/** An alert the operator dismisses: missed and late tasks, tasks left out, holds, incursions, losses, late plans. */
+function alert(e) {
+  const box = document.getElementById("alerts");
+  const d = document.createElement("div"); d.dataset.type = e.type;
+  const x = document.createElement("button"); x.textContent = "×"; x.title = "dismiss"; x.addEventListener("click", () => d.remove());
+  d.appendChild(x); d.appendChild(document.createTextNode((e.at / 1000).toFixed(1) + " s " + e.alert));
+  box.insertBefore(d, box.firstChild);
+  while (box.children.length > 8) box.removeChild(box.lastChild);
+}
 es.addEventListener("run", m => {
   const e = JSON.parse(m.data);
   log((e.at / 1000).toFixed(1) + " s " + (e.text || e.type));
+  if (e.alert) alert(e);
   if (["PlanApplied", "MissionAdded", "MissionEnded", "ZoneAdded", "ZoneEnded", "TaskCompleted", "VehicleLost"].includes(e.type)) refresh();
 });

@@ -36,6 +36,11 @@ final class PlanCommand extends ScenarioCommand {
             + " a first comment line names the problem file"})
     boolean pddl;
 
+    @Option(names = "--mavlink", paramLabel = "DIR", description = {"also write each vehicle's way-points of the plan as an"
+            + " autopilot mission into DIR: plan-1-VEHICLE.plan (QGroundControl) and plan-1-VEHICLE.waypoints (QGC WPL 110);"
+            + " see docs/autopilot.md"})
+    java.nio.file.Path mavlink;
+
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
@@ -80,11 +85,42 @@ final class PlanCommand extends ScenarioCommand {
                 PlanPrinter.summary(out, r);
             }
             out.flush();
+            if (mavlink != null && r.plan().isPresent()) {
+                try {
+                    int n = writeMissions(s.get(), pair, r);
+                    err.println("missions: " + n + " files in " + mavlink);
+                } catch (java.io.IOException | RuntimeException e) {
+                    err.println("--mavlink: " + mavlink + ": " + e.getMessage());
+                    return Main.EXIT_BAD_INPUT;
+                }
+            }
             if (r.plan().isEmpty()) {
                 err.println("no plan: " + PlanPrinter.describe(r.interrupting()));
                 return Main.EXIT_FAILED;
             }
             return r.plan().get().unassigned().isEmpty() ? 0 : Main.EXIT_FAILED;
         }
+    }
+
+    /** Each vehicle's way-points of the plan as a mission in {@link #mavlink}; returns the files written. */
+    private int writeMissions(Scenario s, ProblemPair pair, Planner.Result r) throws java.io.IOException {
+        java.nio.file.Files.createDirectories(mavlink);
+        var plan = r.plan().orElseThrow();
+        var problem = r.chosenProblem().orElseThrow();
+        var model = ScenarioModels.at(s, ScenarioModels.firstEvent(s));
+        var at = problem.timeline().offset();
+        int n = 0;
+        for (String v : plan.routes().keySet()) {
+            if (plan.route(v).isEmpty()) {
+                continue;
+            }
+            var wps = org.uavta.control.WayPoints.forPlan(model, plan, problem, v, options.options.travel.turnAware());
+            var f = new org.uavta.control.RunRecord.FlightPlan(1, v, at, problem.vehicle(v).orElseThrow().start(), wps);
+            var m = org.uavta.report.AutopilotMission.of(s, f);
+            if (m.isPresent()) {
+                n += m.get().write(mavlink, "plan-1-" + v);
+            }
+        }
+        return n;
     }
 }

@@ -13,7 +13,7 @@ import org.uavta.control.ControllerConfig;
 import org.uavta.control.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.backends.Backends;
-import org.uavta.report.ReportWriter;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.report.RunSummary;
 import org.uavta.scenario.Restoration;
 import org.uavta.scenario.Scenario;

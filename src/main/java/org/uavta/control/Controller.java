@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.OptionalDouble;
 
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -238,6 +239,21 @@ public final class Controller implements SimulationListener {
     /** The endurance a vehicle has left at {@code now}, s (NaN for one not registered). */
     public double enduranceLeft(String vehicleId, AbsoluteTime now) {
         return fleet.enduranceLeft(vehicleId, now);
+    }
+
+    /** A vehicle's status at {@code now}: its state, its task, its endurance and reserve, how long ago it was heard. */
+    public VehicleStatus status(String vehicleId, AbsoluteTime now) {
+        FleetState.VehicleState s = fleet.has(vehicleId) ? fleet.of(vehicleId) : null;
+        if (s == null) {
+            return new VehicleStatus(vehicleId, "not registered", Optional.empty(), Optional.empty(), Double.NaN, 0, OptionalDouble.empty());
+        }
+        Optional<String> task = progress.executing().entrySet().stream().filter(e -> e.getValue().equals(vehicleId))
+                .map(Map.Entry::getKey).sorted().findFirst();
+        String state = s.outWhy != null ? "out" : s.goingHome ? "going home" : s.holding != null ? "held"
+                : s.trackingMission != null ? "tracking" : s.remaining.isEmpty() ? "idle" : "flying";
+        OptionalDouble heard = s.lastHeard == null ? OptionalDouble.empty() : OptionalDouble.of(Math.max(0, now.secondsSince(s.lastHeard)));
+        return new VehicleStatus(vehicleId, state, Optional.ofNullable(s.outWhy), task, fleet.enduranceLeft(vehicleId, now),
+                fleet.reserve(vehicleId, model.constants().enduranceReserve()), heard);
     }
 
     /** Where a vehicle goes home to (default: where it registered first). */

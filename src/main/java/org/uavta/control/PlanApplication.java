@@ -189,6 +189,9 @@ final class PlanApplication {
         wps.addAll(wayPoints(plan, p.pair(), variant, v, from));
         wps = guard.keptOut(v, wps, hooks.sim().now());
         fleet.of(v).remaining = new ArrayList<>(wps);
+        AbsoluteTime now = hooks.sim().now();
+        recorder.flightPlan(new RunRecord.FlightPlan(p.generation(), v, p.offset().isAfter(now) ? p.offset() : now,
+                hooks.sim().position(v), wps));
         hooks.sim().replaceFlightPlan(v, p.offset(), wps);
     }
 

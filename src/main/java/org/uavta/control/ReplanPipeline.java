@@ -206,7 +206,7 @@ final class ReplanPipeline {
     private void superseded(Pending p) {
         recorder.replanning(RunRecord.Replanning.superseded(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
                 p.pair().interrupting()));
-        recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), "a newer replanning started; this one was cancelled"));
+        recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), RunEvent.PlanDiscarded.SUPERSEDED));
     }
 
     /** Records a replanning; {@code discarded} says why its plan was not applied (null: it was). */

@@ -38,6 +38,8 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
 
     /** A plan arrived after a newer replanning had started, or without a plan; not applied. */
     record PlanDiscarded(AbsoluteTime at, long generation, String why) implements RunEvent {
+        /** The reason of a plan whose replanning a newer one cancelled (routine: replanning goes on). */
+        public static final String SUPERSEDED = "a newer replanning started; this one was cancelled";
     }
 
     /** A vehicle began a task. */

@@ -24,10 +24,12 @@ import org.uavta.planning.Variant;
  * @param modelStates  the operation model's state of every task when the run stopped (empty when not taken)
  * @param earlier      the replannings of the same operation before a restart (a run resumed from its journal),
  *                     as the journal keeps them; empty for a run that was not resumed
+ * @param flightPlans  the way-points each applied plan sent each vehicle, in the order they were sent
  */
 public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> tasks,
                         Map<String, List<Sample>> trajectories, List<RunEvent> events, AbsoluteTime end,
-                        Map<String, org.uavta.model.TaskState> modelStates, List<ReplanningDigest> earlier) {
+                        Map<String, org.uavta.model.TaskState> modelStates, List<ReplanningDigest> earlier,
+                        List<FlightPlan> flightPlans) {
 
     /**
      * How late, in seconds, a completion may come after its deadline and still count as in
@@ -39,6 +41,7 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
     public RunRecord {
         replannings = List.copyOf(replannings);
         earlier = List.copyOf(earlier);
+        flightPlans = List.copyOf(flightPlans);
         tasks = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(tasks));
         trajectories = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(trajectories));
         events = List.copyOf(events);
@@ -152,6 +155,21 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
      * @param point where
      */
     public record Sample(AbsoluteTime at, Point point) {
+    }
+
+    /**
+     * The way-points an applied plan sent a vehicle.
+     *
+     * @param generation the replanning whose plan it is
+     * @param vehicleId  the vehicle
+     * @param at         when the vehicle begins to fly them (the plan's start, or when they were sent if that is later)
+     * @param from       where the vehicle was when they were sent
+     * @param wayPoints  the way-points, in order
+     */
+    public record FlightPlan(long generation, String vehicleId, AbsoluteTime at, Point from, List<WayPoint> wayPoints) {
+        public FlightPlan {
+            wayPoints = List.copyOf(wayPoints);
+        }
     }
 
     /**

@@ -17,6 +17,7 @@ public final class RunRecorder {
     private final Map<String, RunRecord.TaskRecord> tasks = new LinkedHashMap<>();
     private final Map<String, List<RunRecord.Sample>> trajectories = new LinkedHashMap<>();
     private final List<RunEvent> events = new ArrayList<>();
+    private final List<RunRecord.FlightPlan> flightPlans = new ArrayList<>();
     private Journal journal;
     private final List<java.util.function.Consumer<RunEvent>> listeners = new java.util.concurrent.CopyOnWriteArrayList<>();
 
@@ -127,6 +128,21 @@ public final class RunRecorder {
     }
 
     /** A trajectory sample. */
+    /** Records the way-points an applied plan sent a vehicle. */
+    public synchronized void flightPlan(RunRecord.FlightPlan f) {
+        flightPlans.add(f);
+    }
+
+    /** The way-points the last applied plan sent {@code vehicleId}, if one did. */
+    public synchronized Optional<RunRecord.FlightPlan> lastFlightPlan(String vehicleId) {
+        for (int k = flightPlans.size() - 1; k >= 0; k--) {
+            if (flightPlans.get(k).vehicleId().equals(vehicleId)) {
+                return Optional.of(flightPlans.get(k));
+            }
+        }
+        return Optional.empty();
+    }
+
     public synchronized void sample(String vehicleId, AbsoluteTime at, Point p) {
         trajectories.computeIfAbsent(vehicleId, k -> new ArrayList<>()).add(new RunRecord.Sample(at, p));
     }
@@ -148,6 +164,6 @@ public final class RunRecorder {
         trajectories.forEach((k, v) -> tr.put(k, List.copyOf(v)));
         List<RunEvent> ev = new ArrayList<>(events);
         ev.sort(java.util.Comparator.comparing(RunEvent::at));
-        return new RunRecord(replannings, tasks, tr, ev, end, states, earlier);
+        return new RunRecord(replannings, tasks, tr, ev, end, states, earlier, flightPlans);
     }
 }

@@ -72,6 +72,18 @@ public final class WayPoints {
         }
     }
 
+    /**
+     * The way-points the controller sends vehicle {@code v} for {@code plan}, made for {@code problem},
+     * from where the problem starts it (around the zones; along the planned turns of a fixed-wing
+     * when {@code turnAware}); the tasks' heights come from {@code model}.
+     */
+    public static List<WayPoint> forPlan(org.uavta.model.OperationModel model, org.uavta.planning.Plan plan,
+                                         org.uavta.planning.PlanningProblem problem, String v, boolean turnAware) {
+        Point from = problem.vehicle(v).map(org.uavta.planning.ProblemVehicle::start)
+                .orElseThrow(() -> new IllegalArgumentException("the problem has no vehicle " + v));
+        return new FlightPlans(model).of(plan, problem, v, from, turnAware);
+    }
+
     /** The way-points of a route whose moves are straight; see {@link #of(List, Timeline, Point, double, Function, Function, Curve)}. */
     public static List<WayPoint> of(List<PlanElement> route, Timeline timeline, Point from, Function<String, Double> heightOf,
                                     Function<String, Boolean> isVisit) {

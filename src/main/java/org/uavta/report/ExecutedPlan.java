@@ -1,7 +1,9 @@
 package org.uavta.report;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 
 import org.uavta.control.RunRecord;
 import org.uavta.model.PlanTime;
@@ -94,5 +96,27 @@ public final class ExecutedPlan {
     private static double flightHeading(PlanElement e) {
         return e instanceof PlanElement.TaskStep && e.from().distanceTo(e.to()) > 1e-9
                 ? e.from().headingTo(e.to()) : Double.NaN;
+    }
+
+    /** By vehicle: the path of the plan it flew (the pieces of each plan up to the next applied one), waits left out. */
+    public static Map<String, List<Point>> paths(RunRecord r) {
+        Map<String, List<Point>> planned = new LinkedHashMap<>();
+        List<ExecutedPlan.Piece> pieces = ExecutedPlan.of(r);
+        Map<String, List<ExecutedPlan.Piece>> byVehicle = new LinkedHashMap<>();
+        pieces.forEach(p -> byVehicle.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>()).add(p));
+        byVehicle.forEach((v, mine) -> {
+            for (int k = 0; k < mine.size(); k++) {
+                if (mine.get(k).element() instanceof PlanElement.Wait) {
+                    continue;
+                }
+                List<Point> line = planned.computeIfAbsent(v, x -> new ArrayList<>());
+                for (Point q : ExecutedPlan.line(r, mine, k)) {
+                    if (line.isEmpty() || !line.get(line.size() - 1).equals(q)) {
+                        line.add(q);
+                    }
+                }
+            }
+        });
+        return planned;
     }
 }

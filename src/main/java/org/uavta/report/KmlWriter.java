@@ -29,14 +29,14 @@ import org.uavta.scenario.ScenarioEvent;
  * KML is plain XML, and the Java API for KML (JAK) on Maven Central has had no release in years,
  * so a dependency would buy nothing.
  */
-final class KmlWriter {
+public final class KmlWriter {
 
     static final String NS = "http://www.opengis.net/kml/2.2";
 
     private KmlWriter() {
     }
 
-    static String kml(Scenario s, RunRecord r, Map<String, List<Point>> planned) throws IOException {
+    public static String kml(Scenario s, RunRecord r, Map<String, List<Point>> planned) throws IOException {
         StringWriter out = new StringWriter();
         try {
             XMLStreamWriter w = XMLOutputFactory.newFactory().createXMLStreamWriter(out);

@@ -70,7 +70,7 @@ public final class MapRenderer {
     static final long GAP_MS = 5_000;
 
     /** The scenario's no-fly zones, in the order they become known, each ending where an event ends it. */
-    static List<org.uavta.model.NoFlyZone> zones(Scenario s) {
+    public static List<org.uavta.model.NoFlyZone> zones(Scenario s) {
         Map<String, org.uavta.model.NoFlyZone> zs = new LinkedHashMap<>();
         for (ScenarioEvent e : s.events()) {
             if (e instanceof ScenarioEvent.AddZone a) {

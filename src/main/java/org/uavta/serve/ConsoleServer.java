@@ -140,6 +140,7 @@ public final class ConsoleServer implements AutoCloseable {
             config.routes.put("/api/settings", this::settings);
             config.routes.post("/api/vehicles/{id}/lose", ctx -> vehicle(ctx, "lose"));
             config.routes.post("/api/vehicles/{id}/home", ctx -> vehicle(ctx, "home"));
+            config.routes.get("/api/vehicles/{id}/mission", this::mission);
             config.routes.sse("/api/events", client -> {
                 client.keepAlive();
                 clients.add(client);
@@ -150,6 +151,28 @@ public final class ConsoleServer implements AutoCloseable {
         }).start();
         streamer.scheduleAtFixedRate(this::stream, 0, 1000 / STREAM_HZ, TimeUnit.MILLISECONDS);
         LOG.info("console on http://{}:{}/ ({})", host, port(), local ? "this machine only" : "token required");
+    }
+
+    /**
+     * {@code GET /api/vehicles/{id}/mission?format=plan|waypoints}: the way-points the last applied
+     * plan sent the vehicle, as a QGroundControl plan file (the default) or a QGC WPL 110 mission, to download.
+     */
+    private void mission(io.javalin.http.Context ctx) {
+        String id = ctx.pathParam("id");
+        String format = java.util.Optional.ofNullable(ctx.queryParam("format")).orElse("plan");
+        if (!format.equals("plan") && !format.equals("waypoints")) {
+            throw new BadRequest("format", "\"" + format + "\" is not plan or waypoints");
+        }
+        String text = call(w -> {
+            if (w.scenario().fleet().stream().noneMatch(f -> f.id().equals(id)) && w.model().vehicle(id).isEmpty()) {
+                throw new BadRequest("$", "no vehicle \"" + id + "\" in the operation");
+            }
+            var m = w.recorder().lastFlightPlan(id).flatMap(f -> org.uavta.report.AutopilotMission.of(w.scenario(), f))
+                    .orElseThrow(() -> new BadRequest("$", "no plan has sent \"" + id + "\" way-points yet"));
+            return format.equals("plan") ? m.qgcPlan() : m.wpl();
+        });
+        ctx.header("Content-Disposition", "attachment; filename=\"" + id.replaceAll("[^A-Za-z0-9_.-]", "_") + "." + format + "\"");
+        ctx.contentType(format.equals("plan") ? "application/json" : "text/plain; charset=utf-8").result(text);
     }
 
     /** The port served. */

@@ -88,6 +88,17 @@ final class ConsoleViews {
             v.put("tracking", w.controller().tracking().getOrDefault(f.id(), null));
             v.put("out", gone.getOrDefault(f.id(), null));
             v.put("vOpt", f.vehicle().vOpt());
+            var st = w.controller().status(f.id(), w.sim().now());
+            v.put("state", st.state());
+            v.put("task", st.task().orElse(null));
+            v.put("speed", w.sim().speed(f.id()));
+            v.put("enduranceLeft", Double.isNaN(st.enduranceLeft()) ? null : Math.round(st.enduranceLeft() * 10) / 10.0);
+            v.put("reserve", Math.round(st.reserve() * 10) / 10.0);
+            if (st.heardAgo().isPresent()) {
+                v.put("heardAgo", Math.round(st.heardAgo().getAsDouble() * 10) / 10.0);
+            } else {
+                v.putNull("heardAgo");
+            }
         }
         return out;
     }
@@ -143,6 +154,38 @@ final class ConsoleViews {
         n.put("type", org.uavta.control.RunEventJson.type(e));
         n.put("at", e.at().millis());
         n.put("text", e.toString());
+        alert(e).ifPresent(a -> n.put("alert", a));
         return n;
+    }
+
+    /** What an operator must see of an event, in words, for the alert bar; empty for the events that need no attention. */
+    static java.util.Optional<String> alert(RunEvent e) {
+        String text = null;
+        if (e instanceof RunEvent.TasksMissed m) {
+            text = m.taskIds().size() + " task(s) missed (" + m.why() + "): " + ids(m.taskIds());
+        } else if (e instanceof RunEvent.TasksLeftOut l && !l.reasons().isEmpty()) {
+            text = l.reasons().size() + " task(s) left out of the plan: " + l.reasons().entrySet().stream().limit(3)
+                    .map(x -> x.getKey() + " (" + x.getValue() + ")").collect(java.util.stream.Collectors.joining(", "))
+                    + (l.reasons().size() > 3 ? ", ..." : "");
+        } else if (e instanceof RunEvent.TaskCompleted c && c.late()) {
+            text = c.taskId() + " done late by " + c.vehicleId();
+        } else if (e instanceof RunEvent.VehicleHeld h) {
+            text = h.vehicleId() + " holds out of zone " + h.zoneId() + " until the next plan";
+        } else if (e instanceof RunEvent.Incursion i) {
+            text = i.vehicleId() + " entered no-fly zone " + i.zoneId();
+        } else if (e instanceof RunEvent.VehicleLost l) {
+            text = l.vehicleId() + " lost (" + l.why() + ")" + (l.returned().isEmpty() ? "" : ": " + l.returned().size() + " task(s) replanned");
+        } else if (e instanceof RunEvent.VehicleSentHome h) {
+            text = h.vehicleId() + " sent home (" + h.why() + ")";
+        } else if (e instanceof RunEvent.PlanDiscarded d && !d.why().equals(RunEvent.PlanDiscarded.SUPERSEDED)) {
+            text = "plan " + d.generation() + " discarded: " + d.why();
+        } else if (e instanceof RunEvent.PromisesBroken b && !b.taskIds().isEmpty()) {
+            text = "plan " + b.generation() + " puts off " + b.taskIds().size() + " task(s) past their promised end: " + ids(b.taskIds());
+        }
+        return java.util.Optional.ofNullable(text);
+    }
+
+    private static String ids(java.util.List<String> ids) {
+        return ids.stream().limit(5).collect(java.util.stream.Collectors.joining(", ")) + (ids.size() > 5 ? ", ..." : "");
     }
 }

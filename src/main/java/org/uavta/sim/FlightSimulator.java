@@ -139,6 +139,11 @@ public final class FlightSimulator implements Simulator {
         return body(vehicleId).heading;
     }
 
+    /** The vehicle's speed over the ground, m/s. */
+    public double speed(String vehicleId) {
+        return body(vehicleId).speed;
+    }
+
     /** Turns a registered vehicle to {@code heading} (radians counter-clockwise from east): where a restart finds it heading. */
     public void setHeading(String vehicleId, double heading) {
         if (!Double.isFinite(heading)) {

@@ -10,6 +10,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.TestScenarios;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;

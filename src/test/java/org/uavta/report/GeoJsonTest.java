@@ -12,6 +12,7 @@ import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.geom.GeometryCollection;
 import org.locationtech.jts.io.geojson.GeoJsonReader;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.TestScenarios;
 import org.uavta.model.Point;
 import org.uavta.scenario.GeoFrame;

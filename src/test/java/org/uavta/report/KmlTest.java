@@ -10,6 +10,7 @@ import javax.xml.parsers.DocumentBuilderFactory;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.TestScenarios;
 import org.uavta.model.Point;
 import org.uavta.scenario.GeoFrame;
@@ -42,7 +43,7 @@ class KmlTest {
             names.add(((Element) marks.item(i)).getElementsByTagNameNS(KmlWriter.NS, "name").item(0).getTextContent());
         }
         List<String> expected = new ArrayList<>(List.of("M1 (mapping)"));
-        var planned = ReportWriter.plannedPaths(r.record());
+        var planned = ExecutedPlan.paths(r.record());
         for (var v : r.scenario().fleet()) {
             if (planned.getOrDefault(v.id(), List.of()).size() >= 2) {
                 expected.add(v.id() + " planned path");

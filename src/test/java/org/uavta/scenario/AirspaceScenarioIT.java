@@ -15,7 +15,7 @@ import org.locationtech.jts.io.geojson.GeoJsonReader;
 import org.uavta.TestScenarios;
 import org.uavta.control.RunEvent;
 import org.uavta.model.Point;
-import org.uavta.report.ReportWriter;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;

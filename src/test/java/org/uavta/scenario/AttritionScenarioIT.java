@@ -6,6 +6,7 @@ import java.util.List;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.TestScenarios;
 import org.uavta.control.RunEvent;
 import org.uavta.report.RunSummary;
@@ -86,7 +87,7 @@ class AttritionScenarioIT {
     /** The reports show it too: the timeline marks each fault on its UAV's row, the map where it happened. */
     @Test
     void theTimelineAndTheMapMarkTheFaults(@org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
-        org.uavta.report.ReportWriter.write(dir, run.scenario(), run.record(), run.summary());
+        org.uavta.report.folder.ReportWriter.write(dir, run.scenario(), run.record(), run.summary());
         String timeline = java.nio.file.Files.readString(dir.resolve("timeline.svg"));
         for (String mark : List.of(">link lost<", ">link back<", ">sent home<", ">landed<", ">rejoined<",
                 ">lost, T1 handed over (T1.track.h1)<")) {

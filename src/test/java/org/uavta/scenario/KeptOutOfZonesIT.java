@@ -17,7 +17,7 @@ import org.uavta.model.NoFlyZone;
 import org.uavta.model.Point;
 import org.uavta.model.TrackingMission;
 import org.uavta.planning.travel.Airspace;
-import org.uavta.report.ReportWriter;
+import org.uavta.report.folder.ReportWriter;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;

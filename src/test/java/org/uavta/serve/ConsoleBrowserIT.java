@@ -66,6 +66,10 @@ class ConsoleBrowserIT {
             wait.until(b -> !b.findElements(By.cssSelector("#plan line")).isEmpty());
             wait.until(b -> !b.findElements(By.cssSelector("#timeline rect")).isEmpty());
             shot(browser, "console-planned.png");
+            // each vehicle's line links its mission for an autopilot; the page's own credential fetches it
+            wait.until(b -> String.valueOf(((org.openqa.selenium.JavascriptExecutor) b).executeAsyncScript(
+                    "const done = arguments[arguments.length - 1]; const a = document.querySelector('#fleetList a.mission');"
+                    + " fetch(a.href).then(r => r.text()).then(done).catch(e => done('error ' + e));")).contains("\"fileType\" : \"Plan\""));
             // a measurement over a polygon clicked corner by corner
             new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("measurement");
             new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("shape"))).selectByValue("poly");
@@ -192,6 +196,42 @@ class ConsoleBrowserIT {
                         + get(base, "/api/replannings") + ", tasks " + get(base, "/api/tasks"), e);
             }
             shot(browser, "console-replan-by-hand.png");
+        });
+    }
+
+    /**
+     * A tracking no UAV can reach by its deadline raises an alert in words (missed or left out, with
+     * the task), which the operator dismisses; each vehicle's status line says its state, speed,
+     * endurance and reserve.
+     */
+    @Test
+    void aTaskThatCannotBeDoneInTimeRaisesAnAlert() throws Exception {
+        Scenario replan = TestScenarios.load("replan");
+        Scenario patrolOnly = new Scenario(replan.name(), replan.description(), replan.world(), replan.constants(), replan.spawnAt(),
+                replan.fleet(), replan.events().stream().filter(e -> !(e instanceof ScenarioEvent.AddMission a
+                        && a.mission().id().equals("T1"))).toList(), Optional.empty(), replan.origin());
+        browse(patrolOnly, null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
+            wait.until(b -> plan(base).toString().contains("\"P1."));
+            wait.until(b -> b.findElement(By.id("fleetList")).getText().matches("(?s).*(flying|idle).*m/s, \\d+ s left \\(reserve \\d+ s\\).*"));
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("tracking");
+            for (String[] f : new String[][]{{"vMin", "15"}, {"vMax", "15"}, {"deadline in s", "2"}}) {
+                WebElement in = browser.findElement(By.cssSelector("#fields input[data-name='" + f[0] + "']"));
+                in.clear();
+                in.sendKeys(f[1]);
+            }
+            click(browser, 900, 550);
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("tracking"));
+            By alert = By.cssSelector("#alerts div[data-type='TasksMissed'], #alerts div[data-type='TasksLeftOut']");
+            wait.until(b -> !b.findElements(alert).isEmpty());
+            WebElement shown = browser.findElements(alert).get(0);
+            assertThat(shown.getText()).matches("(?s).*\\d+\\.\\d s \\d+ task\\(s\\) (missed|left out of the plan).*T\\d.*");
+            shot(browser, "console-alert.png");
+            int before = browser.findElements(By.cssSelector("#alerts div")).size();
+            shown.findElement(By.tagName("button")).click();
+            wait.until(b -> b.findElements(By.cssSelector("#alerts div")).size() < before
+                    || b.findElements(By.cssSelector("#alerts div")).size() == 8);
         });
     }
 

@@ -128,6 +128,30 @@ class ConsoleServerTest {
         assertThat(send("POST", "/api/vehicles/U9/lose", null).statusCode()).isEqualTo(400);
     }
 
+    /** The way-points the last plan sent a vehicle download as an autopilot mission, in both formats. */
+    @Test
+    void aVehiclesMissionDownloads() throws Exception {
+        assertThat(send("GET", "/api/vehicles/U9/mission", null).statusCode()).isEqualTo(400);
+        HttpResponse<String> bad = send("GET", "/api/vehicles/UAV_1/mission?format=kml", null);
+        assertThat(bad.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(bad.body()).path("errors").get(0).asText()).isEqualTo("format: \"kml\" is not plan or waypoints");
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        HttpResponse<String> plan = send("GET", "/api/vehicles/UAV_1/mission", null);
+        while (plan.statusCode() != 200 && System.nanoTime() < deadline) {
+            assertThat(plan.body()).contains("no plan has sent");
+            Thread.sleep(200);
+            plan = send("GET", "/api/vehicles/UAV_1/mission", null);
+        }
+        assertThat(plan.statusCode()).as(plan.body()).isEqualTo(200);
+        assertThat(plan.headers().firstValue("Content-Disposition").orElse("")).contains("UAV_1.plan");
+        JsonNode file = JSON.readTree(plan.body());
+        assertThat(file.path("fileType").asText()).isEqualTo("Plan");
+        assertThat(file.path("mission").path("items").size()).isPositive();
+        HttpResponse<String> wpl = send("GET", "/api/vehicles/UAV_1/mission?format=waypoints", null);
+        assertThat(wpl.statusCode()).isEqualTo(200);
+        assertThat(wpl.body()).startsWith("QGC WPL 110\n0\t0\t0\t16\t");
+    }
+
     /** A scenario placed on the Earth lists the tiles under it; one that is not, or a server without tiles, lists none. */
     @Test
     void theTilesOfAScenarioWithAnOrigin() throws Exception {

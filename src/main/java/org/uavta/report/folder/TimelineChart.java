@@ -1,4 +1,4 @@
-package org.uavta.report;
+package org.uavta.report.folder;
 
 import java.awt.BasicStroke;
 import java.awt.Color;
@@ -22,6 +22,8 @@ import org.jfree.data.xy.XYIntervalSeries;
 import org.jfree.data.xy.XYIntervalSeriesCollection;
 import org.uavta.control.RunRecord;
 import org.uavta.planning.PlanElement;
+import org.uavta.report.ExecutedPlan;
+import org.uavta.report.Palette;
 import org.uavta.scenario.FleetEntry;
 import org.uavta.scenario.Scenario;
 

@@ -1,4 +1,4 @@
-package org.uavta.report;
+package org.uavta.report.folder;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -34,5 +34,24 @@ class ReportWriterTest {
                 .contains("&lt;img src=x onerror=&quot;alert(&#39;x&#39;)&quot;&gt;&amp;amp;")
                 .contains("<h1>a&quot;b&lt;i&gt;</h1>").contains("U&lt;1&gt;").contains("T&#39;1");
         assertThat(ReportWriter.esc("<>&\"'x")).isEqualTo("&lt;&gt;&amp;&quot;&#39;x");
+    }
+
+    /** An earlier run's folder, its autopilot missions too, is cleared for the next; a folder holding anything else is refused, untouched. */
+    @Test
+    void anEarlierRunsFolderIsClearedWithItsMissions() throws Exception {
+        RunResult r = ScenarioRuns.of(org.uavta.TestScenarios.load("tracking")).iterations(50).run();
+        Path out = dir.resolve("run");
+        ReportWriter.write(out, r.scenario(), r.record(), r.summary());
+        try (var m = Files.list(out.resolve("missions"))) {
+            assertThat(m.map(p -> p.getFileName().toString())).isNotEmpty().allMatch(n -> n.matches("plan-\\d+-UAV_\\d\\.(plan|waypoints)"));
+        }
+        assertThat(ReportWriter.prepare(out)).isGreaterThan(10);
+        try (var left = Files.list(out)) {
+            assertThat(left).isEmpty();
+        }
+        ReportWriter.write(out, r.scenario(), r.record(), r.summary());
+        Files.writeString(out.resolve("missions").resolve("notes.txt"), "mine");
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> ReportWriter.prepare(out)).hasMessageContaining("missions/notes.txt");
+        assertThat(out.resolve("report.html")).exists();
     }
 }

@@ -1,4 +1,4 @@
-package org.uavta.report;
+package org.uavta.report.folder;
 
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
@@ -38,6 +38,13 @@ import org.uavta.planning.PlanElement;
 import org.uavta.planning.PlanJson;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.TaskKind;
+import org.uavta.report.AutopilotMission;
+import org.uavta.report.Drift;
+import org.uavta.report.ExecutedPlan;
+import org.uavta.report.KmlWriter;
+import org.uavta.report.MapRenderer;
+import org.uavta.report.Palette;
+import org.uavta.report.RunSummary;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
 
@@ -106,8 +113,38 @@ public final class ReportWriter {
         out.add(events);
         out.add(writeString(dir.resolve("summary.json"), JSON.writeValueAsString(summaryTree(summary))));
         out.add(writeString(dir.resolve("plan.geojson"), JSON.writeValueAsString(geoJson(s, r))));
-        out.add(writeString(dir.resolve("plan.kml"), KmlWriter.kml(s, r, plannedPaths(r))));
+        out.add(writeString(dir.resolve("plan.kml"), KmlWriter.kml(s, r, ExecutedPlan.paths(r))));
         out.add(writeString(dir.resolve("report.html"), html(s, summary)));
+        out.addAll(writeMissions(dir.resolve(MISSIONS), s, r));
+        return out;
+    }
+
+    /** The folder of the autopilot missions, in the run's folder. */
+    static final String MISSIONS = "missions";
+
+    /** Names of the files in {@link #MISSIONS}. */
+    private static final java.util.regex.Pattern MISSION_FILE = java.util.regex.Pattern.compile("plan-\\d+-[A-Za-z0-9_.-]+\\.(plan|waypoints)");
+
+    /**
+     * Each applied plan's way-points of each vehicle as an autopilot mission ({@link AutopilotMission}):
+     * {@code plan-K-VEHICLE.plan} (QGroundControl) and {@code plan-K-VEHICLE.waypoints} (QGC WPL 110).
+     */
+    public static List<Path> writeMissions(Path dir, Scenario s, RunRecord r) throws IOException {
+        List<Path> out = new ArrayList<>();
+        if (r.flightPlans().isEmpty()) {
+            return out;
+        }
+        Files.createDirectories(dir);
+        for (RunRecord.FlightPlan f : r.flightPlans()) {
+            java.util.Optional<AutopilotMission> m = AutopilotMission.of(s, f);
+            if (m.isEmpty()) {
+                continue;
+            }
+            String name = "plan-" + f.generation() + "-" + f.vehicleId().replaceAll("[^A-Za-z0-9_.-]", "_");
+            m.get().write(dir, name);
+            out.add(dir.resolve(name + ".plan"));
+            out.add(dir.resolve(name + ".waypoints"));
+        }
         return out;
     }
 
@@ -131,18 +168,26 @@ public final class ReportWriter {
             throw new IOException("it is not a folder");
         }
         List<Path> ours = new ArrayList<>();
-        try (java.util.stream.Stream<Path> entries = Files.list(dir)) {
-            for (Path p : (Iterable<Path>) entries.sorted()::iterator) {
-                if (!Files.isRegularFile(p) || !REPORT_FILE.matcher(p.getFileName().toString()).matches()) {
-                    throw new IOException("it holds " + p.getFileName() + ", which is not a report of a run: give an empty or a new folder");
-                }
-                ours.add(p);
-            }
-        }
+        collect(dir, REPORT_FILE, "", ours);
         for (Path p : ours) {
             Files.delete(p);
         }
         return ours.size();
+    }
+
+    /** Adds the files of {@code dir} to {@code ours} (the missions' folder's, then the folder); refused if one is not a report's. */
+    private static void collect(Path dir, java.util.regex.Pattern names, String prefix, List<Path> ours) throws IOException {
+        try (java.util.stream.Stream<Path> entries = Files.list(dir)) {
+            for (Path p : (Iterable<Path>) entries.sorted()::iterator) {
+                String name = p.getFileName().toString();
+                if (prefix.isEmpty() && name.equals(MISSIONS) && Files.isDirectory(p, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+                    collect(p, MISSION_FILE, MISSIONS + "/", ours);
+                } else if (!Files.isRegularFile(p, java.nio.file.LinkOption.NOFOLLOW_LINKS) || !names.matcher(name).matches()) {
+                    throw new IOException("it holds " + prefix + name + ", which is not a report of a run: give an empty or a new folder");
+                }
+                ours.add(p);
+            }
+        }
     }
 
     private static Path writeString(Path p, String text) throws IOException {
@@ -257,7 +302,7 @@ public final class ReportWriter {
                 feature(fs, s.frame(), "Point", t.a(), props);
             }
         }
-        plannedPaths(r).forEach((v, line) -> {
+        ExecutedPlan.paths(r).forEach((v, line) -> {
             if (line.size() >= 2) {
                 feature(fs, s.frame(), "LineString", line, Map.of("vehicle", v, "role", "planned path"));
             }
@@ -269,28 +314,6 @@ public final class ReportWriter {
             }
         });
         return root;
-    }
-
-    /** By vehicle: the path of the plan it flew (the pieces of each plan up to the next applied one), waits left out. */
-    static Map<String, List<Point>> plannedPaths(RunRecord r) {
-        Map<String, List<Point>> planned = new LinkedHashMap<>();
-        List<ExecutedPlan.Piece> pieces = ExecutedPlan.of(r);
-        Map<String, List<ExecutedPlan.Piece>> byVehicle = new LinkedHashMap<>();
-        pieces.forEach(p -> byVehicle.computeIfAbsent(p.vehicleId(), k -> new ArrayList<>()).add(p));
-        byVehicle.forEach((v, mine) -> {
-            for (int k = 0; k < mine.size(); k++) {
-                if (mine.get(k).element() instanceof PlanElement.Wait) {
-                    continue;
-                }
-                List<Point> line = planned.computeIfAbsent(v, x -> new ArrayList<>());
-                for (Point q : ExecutedPlan.line(r, mine, k)) {
-                    if (line.isEmpty() || !line.get(line.size() - 1).equals(q)) {
-                        line.add(q);
-                    }
-                }
-            }
-        });
-        return planned;
     }
 
     /** A GeoJSON feature; its local points as WGS84 longitude/latitude (RFC 7946), to 1e-8 degree (about 1 mm). */
