@@ -38,7 +38,15 @@ function showFields() {
   }
   draft = []; drawDraft();
 }
-function num(name) { const i = document.querySelector("#fields input[data-name='" + name + "']"); return Number(i.value); }
+// a field that is not a number is named before anything is sent ("rez: not a number"), not sent as null
+let notNumbers = [];
+function num(name, optional) {
+  const v = document.querySelector("#fields input[data-name='" + name + "']").value.trim();
+  if (optional && v === "") return 0;
+  const x = Number(v);
+  if (v === "" || !Number.isFinite(x)) notNumbers.push(name + ": not a number (" + JSON.stringify(v) + ")");
+  return x;
+}
 function drawDraft() {
   const g = document.getElementById("draft"); g.innerHTML = "";
   if (draft.length === 0) return;
@@ -64,6 +72,7 @@ document.getElementById("clear").addEventListener("click", () => { draft = []; d
 document.getElementById("add").addEventListener("click", async () => {
   const kind = document.getElementById("kind").value;
   const m = { type: kind };
+  notNumbers = [];
   const r2 = v => Math.round(v * 100) / 100;
   const d = draft.map(p => [r2(p[0]), r2(p[1])]);
   if (kind === "mapping" || kind === "search" || kind === "measurement") m.area = d;
@@ -74,8 +83,9 @@ document.getElementById("add").addEventListener("click", async () => {
   if (kind === "tracking") {
     m.target = d[0]; m.vMin = num("vMin"); m.vMax = num("vMax");
     // reached within this many seconds from now (0 or empty: no deadline)
-    if (num("deadline in s") > 0) m.deadline = Math.round(world.now + num("deadline in s") * 1000);
+    if (num("deadline in s", true) > 0) m.deadline = Math.round(world.now + num("deadline in s", true) * 1000);
   }
+  if (notNumbers.length) { document.getElementById("errors").textContent = notNumbers.join("\n"); return; }
   // optional: the mission's priority and its own stability weight (empty: the defaults)
   const q = new URLSearchParams();
   for (const k of ["priority", "stability"]) {
@@ -110,7 +120,11 @@ async function refresh() {
     const li = document.createElement("li");
     li.textContent = m.id + " " + m.kind + " " + m.done + " / " + m.tasks;
     const b = document.createElement("button"); b.textContent = "end";
-    b.onclick = async () => { await api("/api/missions/" + encodeURIComponent(m.id), { method: "DELETE" }); refresh(); };
+    b.onclick = async () => {
+      // ending drops the mission's open tasks: asked first
+      if (!confirm("End mission " + m.id + "? Its open tasks are dropped; this cannot be undone.")) return;
+      await api("/api/missions/" + encodeURIComponent(m.id), { method: "DELETE" }); refresh();
+    };
     li.appendChild(b); ml.appendChild(li);
   }
   fleet.forEach((v, i) => fleetIndex[v.id] = i);

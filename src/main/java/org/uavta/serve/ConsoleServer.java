@@ -146,6 +146,10 @@ public final class ConsoleServer implements AutoCloseable {
                 clients.add(client);
                 client.onClose(() -> clients.remove(client));
             });
+            // Javalin's own refusals (a body over the limit: 413) answered as every other error, in JSON
+            config.routes.exception(io.javalin.http.HttpResponseException.class, (e, ctx) -> ctx.status(e.getStatus())
+                    .json(Map.of("errors", List.of(e.getStatus() == 413 ? "$: the request body is larger than " + MAX_BODY + " bytes"
+                            : "$: " + e.getMessage()))));
             config.routes.exception(BadRequest.class, (e, ctx) -> ctx.status(400).json(Map.of("errors", e.errors)));
             config.routes.exception(ConsoleGuard.Refused.class, (e, ctx) -> ctx.status(e.status).json(Map.of("errors", List.of(e.getMessage()))));
         }).start();
@@ -276,6 +280,13 @@ public final class ConsoleServer implements AutoCloseable {
                 throw BadRequest.of(rej.problems());
             }
             org.uavta.model.Mission m = ((LoadResult.Loaded<org.uavta.model.Mission>) r).value();
+            var world = w.scenario().world();
+            java.util.Optional<org.uavta.model.Point> outside = m.geometry().stream().filter(p -> !world.contains(p)).findFirst();
+            if (outside.isPresent()) {
+                throw new BadRequest("$", String.format(java.util.Locale.ROOT, "mission %s reaches (%.1f, %.1f), outside the world"
+                        + " (x in [%.0f, %.0f], y in [%.0f, %.0f]): the operator's map shows only the world", m.id(), outside.get().x(),
+                        outside.get().y(), world.xMin(), world.xMax(), world.yMin(), world.yMax()));
+            }
             if (w.sim().now().isBefore(w.scenario().spawnAt())) {
                 throw new BadRequest("$", "the fleet is not in the air yet (it spawns at " + w.scenario().spawnAt().millis()
                         + " ms, now " + w.sim().now().millis() + " ms): a mission needs it");

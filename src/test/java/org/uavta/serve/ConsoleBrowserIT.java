@@ -49,6 +49,10 @@ class ConsoleBrowserIT {
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
             // the operation's clock runs
             wait.until(b -> b.findElement(By.id("clock")).getText().matches("t = \\d+\\.\\d s"));
+            // ending asks first: answered no, the mission stays
+            endMissionButCancel(browser, "M1");
+            Thread.sleep(500);
+            assertThat(get(base, "/api/missions").toString()).contains("\"M1\"");
             endMission(browser, "M1");
             shot(browser, "console-fleet.png");
             WebElement map = browser.findElement(By.id("map"));
@@ -84,6 +88,12 @@ class ConsoleBrowserIT {
             endMission(browser, "ME1");
             endMission(browser, "M2");
             wait.until(b -> !b.findElement(By.id("missionList")).getText().contains("M2"));
+            // a field that is not a number is named as such, and nothing is sent
+            browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
+            browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("fine");
+            new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(40, 40).release().perform();
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("errors")).getText().equals("rez: not a number (\"fine\")"));
             // a bad mission's errors come back beside the form
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("-1");
@@ -324,8 +334,25 @@ class ConsoleBrowserIT {
         return out.toByteArray();
     }
 
-    /** Clicks a mission's end button; the list is redrawn as events come, so a button gone stale is looked up again. */
+    /**
+     * Clicks a mission's end button and confirms; the list is redrawn as events come, so a button
+     * gone stale is looked up again.
+     */
     private static void endMission(WebDriver browser, String id) {
+        clickEnd(browser, id);
+        org.openqa.selenium.Alert ask = new WebDriverWait(browser, Duration.ofSeconds(10))
+                .until(org.openqa.selenium.support.ui.ExpectedConditions.alertIsPresent());
+        assertThat(ask.getText()).startsWith("End mission " + id + "?");
+        ask.accept();
+    }
+
+    /** Clicks a mission's end button and answers no: the mission stays. */
+    private static void endMissionButCancel(WebDriver browser, String id) {
+        clickEnd(browser, id);
+        new WebDriverWait(browser, Duration.ofSeconds(10)).until(org.openqa.selenium.support.ui.ExpectedConditions.alertIsPresent()).dismiss();
+    }
+
+    private static void clickEnd(WebDriver browser, String id) {
         new WebDriverWait(browser, Duration.ofSeconds(10)).until(b -> {
             try {
                 for (WebElement li : b.findElements(By.cssSelector("#missionList li"))) {

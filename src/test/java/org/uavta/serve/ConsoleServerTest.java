@@ -107,7 +107,13 @@ class ConsoleServerTest {
         assertThat(send("POST", "/api/missions?stability=lots", "{\"type\": \"mapping\", \"area\": [0, 0, 100, 100], \"rez\": 0.2}")
                 .statusCode()).isEqualTo(400);
         String big = "{\"type\": \"patrol\", \"route\": [" + "[1, 1], ".repeat(20_000) + "[2, 2]], \"period\": 60, \"height\": 100}";
-        assertThat(send("POST", "/api/missions", big).statusCode()).isEqualTo(413);
+        HttpResponse<String> tooBig = send("POST", "/api/missions", big);
+        assertThat(tooBig.statusCode()).isEqualTo(413);
+        assertThat(JSON.readTree(tooBig.body()).path("errors").get(0).asText()).startsWith("$: the request body is larger than ");
+        // a mission beyond the world's edge is refused, not planned off the map
+        HttpResponse<String> away = send("POST", "/api/missions", "{\"id\": \"FAR\", \"type\": \"mapping\", \"area\": [5000, 0, 5200, 200], \"rez\": 0.2}");
+        assertThat(away.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(away.body()).path("errors").get(0).asText()).contains("mission FAR reaches (").contains("outside the world");
         HttpResponse<String> ok = send("POST", "/api/missions", "{\"id\": \"W1\", \"type\": \"mapping\", \"area\": [-400, 100, -100, 300], \"rez\": 0.2}");
         assertThat(ok.statusCode()).as(ok.body()).isEqualTo(201);
         assertThat(JSON.readTree(ok.body()).path("tasks").asInt()).isPositive();
