@@ -107,6 +107,13 @@
       <optional>true</optional>
     </dependency>
     <!-- the command line (uavta): optional, as above -->
+    <!-- the console's map: Leaflet (pan, zoom, scale, layers), served from the jar as a WebJar (no CDN); optional, as Javalin -->
+    <dependency>
+      <groupId>org.webjars.npm</groupId>
+      <artifactId>leaflet</artifactId>
+      <version>1.9.4</version>
+      <optional>true</optional>
+    </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>

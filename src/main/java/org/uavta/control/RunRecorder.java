@@ -133,6 +133,32 @@ public final class RunRecorder {
         flightPlans.add(f);
     }
 
+    /** The record of a task, if it was created. */
+    public synchronized Optional<RunRecord.TaskRecord> task(String taskId) {
+        return Optional.ofNullable(tasks.get(taskId));
+    }
+
+    /**
+     * By vehicle, the flown track: the samples' points, at most {@code most} of them (evenly
+     * thinned out, the last one kept).
+     */
+    public synchronized Map<String, List<Point>> tracks(int most) {
+        Map<String, List<Point>> out = new LinkedHashMap<>();
+        trajectories.forEach((v, samples) -> {
+            int n = samples.size();
+            int stride = Math.max(1, (n + most - 1) / Math.max(1, most));
+            List<Point> pts = new ArrayList<>();
+            for (int k = 0; k < n; k += stride) {
+                pts.add(samples.get(k).point());
+            }
+            if (n > 0 && (n - 1) % stride != 0) {
+                pts.add(samples.get(n - 1).point());
+            }
+            out.put(v, pts);
+        });
+        return out;
+    }
+
     /** The way-points the last applied plan sent {@code vehicleId}, if one did. */
     public synchronized Optional<RunRecord.FlightPlan> lastFlightPlan(String vehicleId) {
         for (int k = flightPlans.size() - 1; k >= 0; k--) {

@@ -51,13 +51,13 @@ final class EventReader {
                 boolean hasEnd = o.has("end");
                 boolean hasAddZone = o.has("addZone");
                 boolean hasRemoveZone = o.has("removeZone");
-                List<String> faults = List.of("lose", "land", "linkLoss", "rejoin");
+                List<String> faults = List.of("lose", "land", "linkLoss", "rejoin", "setHome");
                 long nFaults = faults.stream().filter(o::has).count();
                 int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0) + (int) nFaults;
                 if (kinds != 1) {
                     in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone),"
-                            + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\" or \"rejoin\"");
-                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "stability", "lose", "land", "linkLoss", "rejoin")) {
+                            + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\", \"rejoin\" or \"setHome\"");
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "stability", "lose", "land", "linkLoss", "rejoin", "setHome")) {
                         o.field(k, false);
                     }
                     o.done();
@@ -137,13 +137,15 @@ final class EventReader {
     /**
      * A vehicle fault: {@code "lose": id}, {@code "land": id}, {@code "linkLoss": {"vehicle": id,
      * "seconds": s}}, {@code "rejoin": {"vehicle": id, "position": [x, y], "endurance": s}} (the
-     * vehicle's type and payload as in the fleet; endurance default its type's).
+     * vehicle's type and payload as in the fleet; endurance default its type's), {@code "setHome":
+     * {"vehicle": id, "position": [x, y]}}.
      */
     static void fault(JsonInput in, JsonInput.Obj o, Optional<Long> at, FaultContext c, List<ScenarioEvent> out) {
         Optional<String> lose = o.text("lose", false);
         Optional<String> land = o.text("land", false);
         Optional<JsonNode> link = o.field("linkLoss", false);
         Optional<JsonNode> rejoin = o.field("rejoin", false);
+        Optional<JsonNode> setHome = o.field("setHome", false);
         o.done();
         if (at.isEmpty()) {
             return;
@@ -176,6 +178,17 @@ final class EventReader {
                 l.done();
                 if (id.isPresent() && secs.isPresent() && vehicle.apply(id.get(), l.path("vehicle")).isPresent()) {
                     out.add(new ScenarioEvent.LinkLoss(t, id.get(), secs.get()));
+                }
+            });
+            return;
+        }
+        if (setHome.isPresent()) {
+            in.object(setHome.get(), o.path("setHome")).ifPresent(h -> {
+                Optional<String> id = h.text("vehicle", true);
+                Optional<Point> pos = h.field("position", true).flatMap(v -> MissionReader.point(in, v, h.path("position"), c.crs()));
+                h.done();
+                if (id.isPresent() && pos.isPresent() && vehicle.apply(id.get(), h.path("vehicle")).isPresent()) {
+                    out.add(new ScenarioEvent.SetHome(t, id.get(), pos.get()));
                 }
             });
             return;

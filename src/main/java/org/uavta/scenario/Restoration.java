@@ -172,6 +172,9 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
         scenario.fleet().forEach(f -> controller.setFullEndurance(f.id(), f.vehicle().tRem()));
         scenario.events().stream().filter(e -> !e.at().isAfter(at) && e instanceof ScenarioEvent.Rejoin)
                 .map(e -> ((ScenarioEvent.Rejoin) e).vehicle()).forEach(v -> controller.setFullEndurance(v.id(), v.tRem()));
+        // the homes the operator moved before the restart
+        scenario.events().stream().filter(e -> !e.at().isAfter(at) && e instanceof ScenarioEvent.SetHome)
+                .map(e -> (ScenarioEvent.SetHome) e).forEach(h -> controller.setHome(h.vehicleId(), h.home()));
         connect.accept(controller);
         sim.setNoFlyZones(model.zones());
         controller.adopt(trackers, "resumed from the journal at " + at);

@@ -7,7 +7,7 @@ import org.uavta.model.Mission;
 
 /** A timed action of the operator in a scenario (the thesis' ScenarioPlayer). */
 public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission, ScenarioEvent.AddZone,
-        ScenarioEvent.EndZone, ScenarioEvent.Lose, ScenarioEvent.Land, ScenarioEvent.LinkLoss, ScenarioEvent.Rejoin {
+        ScenarioEvent.EndZone, ScenarioEvent.Lose, ScenarioEvent.Land, ScenarioEvent.LinkLoss, ScenarioEvent.SetHome, ScenarioEvent.Rejoin {
 
     /** When it happens, absolute. */
     AbsoluteTime at();
@@ -102,6 +102,15 @@ public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, Scenario
         public Rejoin {
             Objects.requireNonNull(at, "at");
             Objects.requireNonNull(vehicle, "vehicle");
+        }
+    }
+
+    /** A vehicle's home moves: where it flies when it is sent home (the operator's "set home"). */
+    record SetHome(AbsoluteTime at, String vehicleId, org.uavta.model.Point home) implements ScenarioEvent {
+        public SetHome {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(vehicleId, "vehicleId");
+            Objects.requireNonNull(home, "home");
         }
     }
 }

@@ -241,6 +241,8 @@ public final class ScenarioPlayer {
                 sim.cutLink(l.vehicleId(), l.seconds());
             } else if (e instanceof ScenarioEvent.Rejoin r) {
                 sim.rejoin(r.vehicle());
+            } else if (e instanceof ScenarioEvent.SetHome h) {
+                controller.setHome(h.vehicleId(), h.home());
             }
         } catch (IllegalArgumentException ex) {
             if (e instanceof ScenarioEvent.AddMission || e instanceof ScenarioEvent.EndMission || e instanceof ScenarioEvent.AddZone

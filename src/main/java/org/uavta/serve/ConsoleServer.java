@@ -101,13 +101,17 @@ public final class ConsoleServer implements AutoCloseable {
             config.http.maxRequestSize = MAX_BODY;
             config.startup.showJavalinBanner = false;
             config.staticFiles.add("/console", Location.CLASSPATH);
+            // Leaflet, from its WebJar in the jar (/webjars/leaflet/VERSION/dist/...): no CDN
+            config.staticFiles.enableWebjars();
             config.routes.before(guard::check);
             config.routes.before("/api/*", guard::checkToken);
             config.routes.get("/api/world", ctx -> ctx.json(call(w -> ConsoleViews.world(w, tiles))));
             config.routes.get("/api/fleet", ctx -> ctx.json(call(ConsoleViews::fleet)));
             config.routes.get("/api/tiles", ctx -> ctx.json(call(w -> ConsoleViews.tiles(w, tiles))));
             config.routes.get("/api/missions", ctx -> ctx.json(call(w -> ConsoleViews.missions(w.model()))));
-            config.routes.get("/api/tasks", ctx -> ctx.json(call(w -> ConsoleViews.tasks(w.model()))));
+            config.routes.get("/api/tasks", ctx -> ctx.json(call(ConsoleViews::tasks)));
+            config.routes.get("/api/paths", ctx -> ctx.json(call(ConsoleViews::paths)));
+            config.routes.get("/api/tracks", ctx -> ctx.json(call(w -> ConsoleViews.tracks(w, TRACK_POINTS))));
             config.routes.get("/api/zones", ctx -> ctx.json(call(w -> ConsoleViews.zones(w.model()))));
             config.routes.get("/api/plan", ctx -> ctx.json(call(w -> w.controller().currentPlan()
                     .<JsonNode>map(PlanJson::toTree).orElse(JSON.nullNode()))));
@@ -140,6 +144,7 @@ public final class ConsoleServer implements AutoCloseable {
             config.routes.put("/api/settings", this::settings);
             config.routes.post("/api/vehicles/{id}/lose", ctx -> vehicle(ctx, "lose"));
             config.routes.post("/api/vehicles/{id}/home", ctx -> vehicle(ctx, "home"));
+            config.routes.put("/api/vehicles/{id}/home", this::setHome);
             config.routes.get("/api/vehicles/{id}/mission", this::mission);
             config.routes.sse("/api/events", client -> {
                 client.keepAlive();
@@ -177,6 +182,35 @@ public final class ConsoleServer implements AutoCloseable {
         });
         ctx.header("Content-Disposition", "attachment; filename=\"" + id.replaceAll("[^A-Za-z0-9_.-]", "_") + "." + format + "\"");
         ctx.contentType(format.equals("plan") ? "application/json" : "text/plain; charset=utf-8").result(text);
+    }
+
+    /** The most points of a vehicle's flown track {@code GET /api/tracks} answers. */
+    static final int TRACK_POINTS = 2000;
+
+    /** {@code PUT /api/vehicles/{id}/home {"position": [x, y]}}: where the vehicle flies when it is sent home. */
+    private void setHome(Context ctx) {
+        String id = ctx.pathParam("id");
+        JsonNode n = body(ctx);
+        JsonNode pos = n.path("position");
+        if (!pos.isArray() || pos.size() != 2 || !pos.get(0).isNumber() || !pos.get(1).isNumber()
+                || !Double.isFinite(pos.get(0).asDouble()) || !Double.isFinite(pos.get(1).asDouble())) {
+            throw new BadRequest("$.position", (pos.isMissingNode() ? "missing" : "value " + pos + " is not")
+                    + " a point [x, y] in local metres");
+        }
+        org.uavta.model.Point home = org.uavta.model.Point.of(pos.get(0).asDouble(), pos.get(1).asDouble());
+        ctx.json(call(w -> {
+            if (w.scenario().fleet().stream().noneMatch(f -> f.id().equals(id))) {
+                throw new BadRequest("$", "no vehicle \"" + id + "\" in the fleet");
+            }
+            if (!w.scenario().world().contains(home)) {
+                throw new BadRequest("$.position", String.format(java.util.Locale.ROOT, "(%.1f, %.1f) lies outside the world", home.x(), home.y()));
+            }
+            w.controller().setHome(id, home);
+            ObjectNode c = command(w);
+            c.putObject("setHome").put("vehicle", id).putArray("position").add(home.x()).add(home.y());
+            w.journalCommand(c);
+            return Map.of("home", List.of(home.x(), home.y()), "vehicle", id);
+        }));
     }
 
     /** The port served. */

@@ -27,6 +27,9 @@ final class ConsoleViews {
         n.put("now", w.sim().now().millis());
         n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
         n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
+        // where the local frame lies on the Earth (the scenario's origin, or the default one), for the cursor's lon/lat
+        n.putObject("frame").put("lat", w.scenario().frame().latitude()).put("lon", w.scenario().frame().longitude())
+                .put("given", w.scenario().origin().isPresent());
         w.scenario().origin().ifPresent(o -> {
             n.putObject("origin").put("lat", o.latitude()).put("lon", o.longitude());
             if (tiles != null) {
@@ -124,16 +127,69 @@ final class ConsoleViews {
         return out;
     }
 
-    static ArrayNode tasks(OperationModel m) {
+    static ArrayNode tasks(LiveOperation.World w) {
         ArrayNode out = JSON.createArrayNode();
+        OperationModel m = w.model();
+        java.util.Map<String, String> planned = new java.util.HashMap<>();
+        w.controller().currentPlan().ifPresent(p -> p.routes().keySet().forEach(v -> p.taskSteps(v).forEach(s -> planned.put(s.taskId(), v))));
+        java.util.Set<String> open = new java.util.HashSet<>();
         for (Task t : m.tasks()) {
+            open.add(t.id());
             ObjectNode n = out.addObject();
             n.put("id", t.id());
             n.put("mission", t.missionId());
             n.put("state", t.state().name());
+            var rec = w.recorder().task(t.id());
+            String status = switch (t.state()) {
+                case COMPLETED -> rec.flatMap(RunRecordView::outcome).orElse("done");
+                case EXECUTING -> "flying";
+                default -> planned.containsKey(t.id()) ? "planned" : "pending";
+            };
+            n.put("status", status);
+            n.put("vehicle", t.state() == org.uavta.model.TaskState.PENDING ? planned.get(t.id())
+                    : rec.flatMap(r -> r.doneBy().or(r::plannedFor)).orElse(planned.get(t.id())));
             n.put("x", t.start().x());
             n.put("y", t.start().y());
+            if (t instanceof org.uavta.model.FlightTask f) {
+                n.putArray("to").add(f.b().x()).add(f.b().y());
+            }
         }
+        return out;
+    }
+
+    /** How a task's record says it ended, as the page names it. */
+    private static final class RunRecordView {
+        static java.util.Optional<String> outcome(org.uavta.control.RunRecord.TaskRecord r) {
+            return r.outcome().map(o -> switch (o) {
+                case DONE -> "done";
+                case DONE_LATE -> "late";
+                case MISSED -> "missed";
+                case DROPPED -> "dropped";
+                case LEFT_OUT -> "left out";
+            });
+        }
+    }
+
+    /** By vehicle: the path the last plan sent it, as its way-points (the planned turns as flown), from where it was. */
+    static ObjectNode paths(LiveOperation.World w) {
+        ObjectNode out = JSON.createObjectNode();
+        for (var f : w.scenario().fleet()) {
+            w.recorder().lastFlightPlan(f.id()).ifPresent(fp -> {
+                ArrayNode line = out.putArray(f.id());
+                line.addArray().add(fp.from().x()).add(fp.from().y());
+                fp.wayPoints().forEach(p -> line.addArray().add(p.point().x()).add(p.point().y()));
+            });
+        }
+        return out;
+    }
+
+    /** By vehicle: the flown track, at most {@code most} points each. */
+    static ObjectNode tracks(LiveOperation.World w, int most) {
+        ObjectNode out = JSON.createObjectNode();
+        w.recorder().tracks(most).forEach((v, pts) -> {
+            ArrayNode line = out.putArray(v);
+            pts.forEach(p -> line.addArray().add(p.x()).add(p.y()));
+        });
         return out;
     }
 

@@ -72,4 +72,22 @@ class FaultInputTest {
         assertThat(s.events()).filteredOn(e -> e instanceof ScenarioEvent.Rejoin).hasSize(1);
         assertThat(s.fleet().get(1).home()).isEqualTo(Point.of(600, -500));
     }
+
+    /** The operator's "set home" as a scenario event: read, played, and refused with its path when wrong. */
+    @Test
+    void aHomeMovesAtItsTime() throws IOException {
+        Scenario s = ((LoadResult.Loaded<Scenario>) load("[{\"at\": 2000, \"setHome\": {\"vehicle\": \"U2\", \"position\": [-40, 30]}}]", ""))
+                .value();
+        assertThat(s.events()).containsExactly(new ScenarioEvent.SetHome(org.uavta.model.AbsoluteTime.ofMillis(2000), "U2", Point.of(-40, 30)));
+        org.uavta.model.OperationModel model = ScenarioModels.at(s, org.uavta.model.AbsoluteTime.ofMillis(2000));
+        org.uavta.control.Controller c = new org.uavta.control.Controller(model, new org.uavta.planning.Planner(
+                new org.uavta.planning.lns.NativeBackend()), org.uavta.control.ControllerConfig.builder()
+                .limits(org.uavta.planning.SolveLimits.iterations(10, 1)).build(), new org.uavta.control.RunRecorder());
+        ScenarioPlayer.play(s.events().get(0), c, null);
+        assertThat(model.home("U2")).hasValue(Point.of(-40, 30));
+        assertThat(problems("[{\"at\": 1000, \"setHome\": {\"vehicle\": \"U9\", \"position\": [0, 0]}},"
+                + " {\"at\": 1000, \"setHome\": {\"vehicle\": \"U1\"}}]"))
+                .anySatisfy(x -> assertThat(x).startsWith("$.events[0].setHome.vehicle: no vehicle \"U9\" in the fleet"))
+                .anySatisfy(x -> assertThat(x).startsWith("$.events[1].setHome.position: "));
+    }
 }

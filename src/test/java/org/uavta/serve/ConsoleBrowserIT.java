@@ -44,7 +44,7 @@ class ConsoleBrowserIT {
     void anOperatorDrawsAMappingAreaSeesItPlannedAndEndsIt() throws Exception {
         browse(TestScenarios.load("mapping"), null, (browser, base) -> {
             WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
-            wait.until(b -> b.findElements(By.cssSelector("circle[data-vehicle]")).size() == 3);
+            wait.until(b -> b.findElements(By.cssSelector(".uav[data-vehicle]")).size() == 3);
             // the scenario's own mission M1 comes at 6 s: end it, so that the drawn one is what the UAVs fly
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
             // the operation's clock runs
@@ -59,7 +59,7 @@ class ConsoleBrowserIT {
             // drag a rectangle in the map's upper left quarter
             int w = map.getSize().getWidth();
             int h = map.getSize().getHeight();
-            new Actions(browser).moveToElement(map, -w / 4, -h / 4).clickAndHold().moveByOffset(w / 8, h / 8).release().perform();
+            drag(browser, -w / 4, -h / 4, w / 8, h / 8);
             browser.findElement(By.id("add")).click();
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M2"));
             // the log says what happened, not only its type
@@ -67,7 +67,7 @@ class ConsoleBrowserIT {
             assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
             // a replanning gives the new strips to the UAVs: the plan holds M2's tasks, drawn on the map
             wait.until(b -> plan(base).toString().contains("\"M2."));
-            wait.until(b -> !b.findElements(By.cssSelector("#plan line")).isEmpty());
+            wait.until(b -> !b.findElements(By.cssSelector("path.uav-planned")).isEmpty());
             wait.until(b -> !b.findElements(By.cssSelector("#timeline rect")).isEmpty());
             shot(browser, "console-planned.png");
             // each vehicle's line links its mission for an autopilot; the page's own credential fetches it
@@ -91,13 +91,13 @@ class ConsoleBrowserIT {
             // a field that is not a number is named as such, and nothing is sent
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("fine");
-            new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(40, 40).release().perform();
+            drag(browser, 0, 0, 40, 40);
             browser.findElement(By.id("add")).click();
             wait.until(b -> b.findElement(By.id("errors")).getText().equals("rez: not a number (\"fine\")"));
             // a bad mission's errors come back beside the form
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).clear();
             browser.findElement(By.cssSelector("#fields input[data-name='rez']")).sendKeys("-1");
-            new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(40, 40).release().perform();
+            drag(browser, 0, 0, 40, 40);
             browser.findElement(By.id("add")).click();
             wait.until(b -> b.findElement(By.id("errors")).getText().contains("$.rez"));
         });
@@ -144,7 +144,7 @@ class ConsoleBrowserIT {
             assertThat(get(base, "/api/fleet").toString()).doesNotContain("home");
             // and the console's own page, opened again by its address, still commands it
             browser.get(base + "/");
-            new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector("circle[data-vehicle]")).isEmpty());
+            new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector(".uav[data-vehicle]")).isEmpty());
             assertThat(browser.findElement(By.id("auth")).isDisplayed()).isFalse();
         });
     }
@@ -157,11 +157,7 @@ class ConsoleBrowserIT {
      */
     @Test
     void theReplanExperimentByHandAddsTheTrackingByAClick() throws Exception {
-        Scenario replan = TestScenarios.load("replan");
-        Scenario patrolOnly = new Scenario(replan.name(), replan.description(), replan.world(), replan.constants(), replan.spawnAt(),
-                replan.fleet(), replan.events().stream().filter(e -> !(e instanceof ScenarioEvent.AddMission a
-                        && a.mission().id().equals("T1"))).toList(), Optional.empty(), replan.origin());
-        browse(patrolOnly, null, (browser, base) -> {
+        browse(patrolOnly(), null, (browser, base) -> {
             WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
             wait.until(b -> b.findElement(By.id("missionList")).getText().contains("P1"));
             wait.until(b -> plan(base).toString().contains("\"P1."));
@@ -216,11 +212,7 @@ class ConsoleBrowserIT {
      */
     @Test
     void aTaskThatCannotBeDoneInTimeRaisesAnAlert() throws Exception {
-        Scenario replan = TestScenarios.load("replan");
-        Scenario patrolOnly = new Scenario(replan.name(), replan.description(), replan.world(), replan.constants(), replan.spawnAt(),
-                replan.fleet(), replan.events().stream().filter(e -> !(e instanceof ScenarioEvent.AddMission a
-                        && a.mission().id().equals("T1"))).toList(), Optional.empty(), replan.origin());
-        browse(patrolOnly, null, (browser, base) -> {
+        browse(patrolOnly(), null, (browser, base) -> {
             WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
             wait.until(b -> plan(base).toString().contains("\"P1."));
             wait.until(b -> b.findElement(By.id("fleetList")).getText().matches("(?s).*(flying|idle).*m/s, \\d+ s left \\(reserve \\d+ s\\).*"));
@@ -245,6 +237,103 @@ class ConsoleBrowserIT {
         });
     }
 
+    /**
+     * The map at two window sizes: the whole world fits, missions and UAVs are labelled, the
+     * zoom buttons zoom (the scale bar says so), a drag pans, the cursor's place reads in metres
+     * and in longitude/latitude; a screenshot of each size.
+     */
+    @Test
+    void theMapFitsZoomsPansAndLabelsAtTwoSizes() throws Exception {
+        browse(TestScenarios.load("mapping"), null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
+            org.openqa.selenium.JavascriptExecutor js = (org.openqa.selenium.JavascriptExecutor) browser;
+            wait.until(b -> b.findElement(By.id("missionList")).getText().contains("M1"));
+            // planned: the paths the plan sent are drawn, and the first strips are flown
+            wait.until(b -> !b.findElements(By.cssSelector("path.uav-planned")).isEmpty());
+            wait.until(b -> !b.findElements(By.cssSelector("path.uav-task[data-status='done']")).isEmpty());
+            for (int[] size : new int[][]{{1280, 800}, {1600, 600}}) {
+                browser.manage().window().setSize(new org.openqa.selenium.Dimension(size[0], size[1]));
+                js.executeScript("map.invalidateSize(); fitWorld();");
+                Thread.sleep(400);
+                WebElement map = browser.findElement(By.id("map"));
+                double[] corners = {((Number) js.executeScript("return sx(world.xMin);")).doubleValue(),
+                    ((Number) js.executeScript("return sx(world.xMax);")).doubleValue(),
+                    ((Number) js.executeScript("return sy(world.yMax);")).doubleValue(),
+                    ((Number) js.executeScript("return sy(world.yMin);")).doubleValue()};
+                String at = size[0] + "x" + size[1];
+                assertThat(corners[0]).as(at + ": west edge in view").isGreaterThanOrEqualTo(0);
+                assertThat(corners[1]).as(at + ": east edge in view").isLessThanOrEqualTo(map.getSize().getWidth());
+                assertThat(corners[2]).as(at + ": north edge in view").isGreaterThanOrEqualTo(0);
+                assertThat(corners[3]).as(at + ": south edge in view").isLessThanOrEqualTo(map.getSize().getHeight());
+                java.util.List<String> labels = browser.findElements(By.cssSelector(".leaflet-tooltip.label")).stream()
+                        .map(WebElement::getText).toList();
+                assertThat(labels).as(at).contains("M1 mapping", "UAV_1", "UAV_2", "UAV_3");
+                shot(browser, "console-" + at + ".png");
+                String scale = browser.findElement(By.cssSelector(".leaflet-control-scale-line")).getText();
+                double zoom = ((Number) js.executeScript("return map.getZoom();")).doubleValue();
+                browser.findElement(By.cssSelector(".leaflet-control-zoom-in")).click();
+                wait.until(b -> ((Number) js.executeScript("return map.getZoom();")).doubleValue() > zoom);
+                wait.until(b -> !b.findElement(By.cssSelector(".leaflet-control-scale-line")).getText().equals(scale));
+                double x0 = ((Number) js.executeScript("return map.getCenter().lng;")).doubleValue();
+                new Actions(browser).moveToElement(map, 0, 0).clickAndHold().moveByOffset(60, 0).moveByOffset(60, 0).release().perform();
+                wait.until(b -> ((Number) js.executeScript("return map.getCenter().lng;")).doubleValue() < x0 - 1);
+                new Actions(browser).moveToElement(map, 10, 10).perform();
+                wait.until(b -> b.findElement(By.id("cursor")).getText().matches("x -?\\d+\\.\\d m, y -?\\d+\\.\\d m · \\d+\\.\\d{6} N, \\d+\\.\\d{6} E.*"));
+            }
+        });
+    }
+
+    /**
+     * The operator draws a no-fly zone and removes it (asked first), sets t_rep (a number out of
+     * range refused in the page), moves a UAV's home by a click and sends it home (asked first).
+     */
+    @Test
+    void zonesSettingsAndVehicleActionsFromThePage() throws Exception {
+        browse(patrolOnly(), null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(30));
+            wait.until(b -> plan(base).toString().contains("\"P1."));
+            new org.openqa.selenium.support.ui.Select(browser.findElement(By.id("kind"))).selectByValue("zone");
+            drag(browser, -200, -150, 60, 40);
+            browser.findElement(By.id("add")).click();
+            wait.until(b -> b.findElement(By.id("zoneList")).getText().contains("Z1 active"));
+            assertThat(browser.findElements(By.cssSelector("path.uav-zone"))).isNotEmpty();
+            assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
+            browser.findElement(By.cssSelector("#zoneList li button")).click();
+            org.openqa.selenium.Alert ask = wait.until(org.openqa.selenium.support.ui.ExpectedConditions.alertIsPresent());
+            assertThat(ask.getText()).startsWith("Remove no-fly zone Z1?");
+            ask.accept();
+            wait.until(b -> !b.findElement(By.id("zoneList")).getText().contains("Z1 active"));
+
+            WebElement tRep = browser.findElement(By.id("tRep"));
+            tRep.clear();
+            tRep.sendKeys("900");
+            browser.findElement(By.id("applySettings")).click();
+            wait.until(b -> b.findElement(By.id("settingsNote")).getText().equals("tRep: 900 out of range [0, 600]"));
+            tRep.clear();
+            tRep.sendKeys("12");
+            browser.findElement(By.id("applySettings")).click();
+            wait.until(b -> b.findElement(By.id("settingsNote")).getText().startsWith("applied"));
+            assertThat(get(base, "/api/settings").path("tRep").asDouble()).isEqualTo(12.0);
+
+            WebElement uav = browser.findElement(By.cssSelector("#fleetList li[data-vehicle='UAV_2']"));
+            uav.findElements(By.tagName("button")).stream().filter(x -> x.getText().equals("set home")).findFirst().orElseThrow().click();
+            wait.until(b -> b.findElement(By.id("homeHint")).getText().contains("UAV_2"));
+            click(browser, -300, 200);
+            try {
+                wait.until(b -> b.findElement(By.id("log")).getText().matches("(?s).*UAV_2 home set to \\(-(29\\d|30\\d)\\.\\d, (19\\d|20\\d)\\.\\d\\).*"));
+            } catch (org.openqa.selenium.TimeoutException e) {
+                throw new AssertionError("no home set: errors " + browser.findElement(By.id("errors")).getText() + "; hint "
+                        + browser.findElement(By.id("homeHint")).getText() + "; log " + browser.findElement(By.id("log")).getText().lines().limit(3).toList(), e);
+            }
+            uav.findElements(By.tagName("button")).stream().filter(x -> x.getText().equals("send home")).findFirst().orElseThrow().click();
+            org.openqa.selenium.Alert home = wait.until(org.openqa.selenium.support.ui.ExpectedConditions.alertIsPresent());
+            assertThat(home.getText()).startsWith("Send UAV_2 home");
+            home.accept();
+            wait.until(b -> "going home".equals(b.findElement(By.cssSelector("#fleetList li[data-vehicle='UAV_2']")).getAttribute("data-state"))
+                    || b.findElement(By.id("log")).getText().contains("VehicleSentHome"));
+        });
+    }
+
     /** A scenario placed on the Earth shows its map: the page draws the tiles (from a tile server on this machine) and their attribution. */
     @Test
     void aScenarioOnTheEarthShowsItsMapTiles() throws Exception {
@@ -265,16 +354,30 @@ class ConsoleBrowserIT {
             String template = "http://127.0.0.1:" + tiles.getAddress().getPort() + "/t/{z}/{x}/{y}.png";
             browse(TestScenarios.load("prague"), template, (browser, base) -> {
                 WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
-                wait.until(b -> !b.findElements(By.cssSelector("#tiles image")).isEmpty());
-                int drawn = browser.findElements(By.cssSelector("#tiles image")).size();
+                wait.until(b -> !b.findElements(By.cssSelector("img.uav-tile")).isEmpty());
+                int drawn = browser.findElements(By.cssSelector("img.uav-tile")).size();
                 assertThat(drawn).isEqualTo(get(base, "/api/tiles").size());
                 wait.until(b -> served.get() >= drawn);
                 assertThat(browser.findElement(By.id("attribution")).getText()).startsWith("map tiles: http://127.0.0.1:");
                 shot(browser, "console-tiles.png");
             });
+            // no tile server there: a plain background with the grid, and a note that says why
+            browse(TestScenarios.load("prague"), "http://127.0.0.1:1/t/{z}/{x}/{y}.png", (browser, base) -> {
+                WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
+                wait.until(b -> b.findElement(By.id("tileNote")).getText().matches("\\d+ of \\d+ map tiles could not be loaded from .*grid instead"));
+                assertThat(browser.findElements(By.cssSelector(".leaflet-overlay-pane path")).size()).as("the grid and the world").isGreaterThan(4);
+            });
         } finally {
             tiles.stop(0);
         }
+    }
+
+    /** The thesis' replan experiment without its tracking T1: the patrol alone, for the operator to add to. */
+    private static Scenario patrolOnly() {
+        Scenario replan = TestScenarios.load("replan");
+        return new Scenario(replan.name(), replan.description(), replan.world(), replan.constants(), replan.spawnAt(),
+                replan.fleet(), replan.events().stream().filter(e -> !(e instanceof ScenarioEvent.AddMission a
+                        && a.mission().id().equals("T1"))).toList(), Optional.empty(), replan.origin());
     }
 
     /** Runs {@code body} against a live operation of {@code s} and its console (tiles from {@code tiles}, null: none) in headless Chromium. */
@@ -289,7 +392,7 @@ class ConsoleBrowserIT {
                 String base = "http://127.0.0.1:" + server.port();
                 // the address `uavta serve` prints: it carries the token
                 browser.get(base + "/?token=" + server.token());
-                new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector("circle[data-vehicle]")).isEmpty());
+                new WebDriverWait(browser, Duration.ofSeconds(20)).until(b -> !b.findElements(By.cssSelector(".uav[data-vehicle]")).isEmpty());
                 body.run(browser, base);
             } finally {
                 browser.quit();
@@ -300,6 +403,16 @@ class ConsoleBrowserIT {
     @FunctionalInterface
     interface BrowserBody {
         void run(WebDriver browser, String base) throws Exception;
+    }
+
+    /** Drags a rectangle on the map from (x, y) pixels off its centre by (dx, dy), drawing on (a drag moves the map otherwise). */
+    private static void drag(WebDriver browser, int x, int y, int dx, int dy) {
+        WebElement draw = browser.findElement(By.id("draw"));
+        if (draw.getText().equals("draw")) {
+            draw.click();
+        }
+        new Actions(browser).moveToElement(browser.findElement(By.id("map")), x, y).clickAndHold().moveByOffset(dx / 2, dy / 2)
+                .moveByOffset(dx - dx / 2, dy - dy / 2).release().perform();
     }
 
     /** Clicks the map at a point of the world (local metres), through the page's own projection. */

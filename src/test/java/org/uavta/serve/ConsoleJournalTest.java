@@ -97,6 +97,7 @@ class ConsoleJournalTest {
             assertThat(send(server, "POST", "/api/zones", "{\"id\": \"ZA\", \"area\": [-900, 400, -800, 500]}")).isEqualTo(201);
             until(op, 70_000);
             assertThat(send(server, "DELETE", "/api/zones/ZA", null)).isEqualTo(200);
+            assertThat(send(server, "PUT", "/api/vehicles/UAV_1/home", "{\"position\": [-500, 100]}")).isEqualTo(200);
             until(op, 90_000);
             world = op.call(w -> w).get();
         }
@@ -106,7 +107,8 @@ class ConsoleJournalTest {
         Journal.Read read = Journal.read(j);
         assertThat(read.entries().get(0).path("type").asText()).isEqualTo("Operation");
         assertThat(read.ofType("Command")).extracting(c -> c.get("event").has("add") ? "add" : c.get("event").has("addZone") ? "addZone"
-                : c.get("event").has("removeZone") ? "removeZone" : "?").containsExactly("add", "addZone", "removeZone");
+                : c.get("event").has("removeZone") ? "removeZone" : c.get("event").has("setHome") ? "setHome" : "?")
+                .containsExactly("add", "addZone", "removeZone", "setHome");
         String added = read.ofType("Command").get(0).get("event").get("add").path("id").asText();
         assertThat(read.ofType("Command").get(0).get("event").path("priority").asDouble()).isEqualTo(2.0);
         assertThat(read.ofType("Command").get(0).get("event").path("stability").asDouble()).isEqualTo(4.0);
@@ -130,12 +132,13 @@ class ConsoleJournalTest {
             until(op, t0 + 20_000);
             assertThat(op.call(w -> w.recorder().replannings().get(0).reason()).get()).startsWith("resumed from the journal");
             assertThat(op.call(w -> w.model().mission(added).isPresent()).get()).isTrue();
+            assertThat(op.call(w -> w.model().home("UAV_1")).get()).as("the home the operator set").hasValue(org.uavta.model.Point.of(-500, 100));
             assertThat(op.call(w -> doneAfter.stream().allMatch(id -> w.model().task(id).orElseThrow().state() == TaskState.COMPLETED)).get())
                     .as("done before the restart, done after").isTrue();
         }
         Journal.Read second = Journal.read(j2);
         assertThat(second.operation()).as("a resumed run journaled to a new file can be resumed from it alone").isPresent();
-        assertThat(second.ofType("Command")).hasSize(3);
+        assertThat(second.ofType("Command")).hasSize(4);
         assertThat(second.ofType("Resumed")).hasSize(1);
         assertThat(Restoration.of(second).model().mission(added)).isPresent();
     }

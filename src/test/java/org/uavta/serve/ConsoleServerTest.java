@@ -132,6 +132,36 @@ class ConsoleServerTest {
         assertThat(send("GET", "/api/zones", null).body()).contains("\"ZA\"");
         assertThat(send("DELETE", "/api/zones/ZA", null).statusCode()).isEqualTo(200);
         assertThat(send("POST", "/api/vehicles/U9/lose", null).statusCode()).isEqualTo(400);
+        HttpResponse<String> noPoint = send("PUT", "/api/vehicles/UAV_1/home", "{\"position\": [1, \"x\"]}");
+        assertThat(noPoint.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(noPoint.body()).path("errors").get(0).asText()).isEqualTo("$.position: value [1,\"x\"] is not a point [x, y] in local metres");
+        assertThat(JSON.readTree(send("PUT", "/api/vehicles/UAV_1/home", "{\"position\": [9000, 0]}").body()).path("errors").get(0).asText())
+                .isEqualTo("$.position: (9000.0, 0.0) lies outside the world");
+        assertThat(send("PUT", "/api/vehicles/U9/home", "{\"position\": [0, 0]}").statusCode()).isEqualTo(400);
+    }
+
+    /** Every task with its state as the map draws it; the planned paths and the flown tracks by vehicle. */
+    @Test
+    void tasksPathsAndTracksForTheMap() throws Exception {
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        JsonNode paths = JSON.readTree(send("GET", "/api/paths", null).body());
+        while (paths.isEmpty() && System.nanoTime() < deadline) {
+            Thread.sleep(200);
+            paths = JSON.readTree(send("GET", "/api/paths", null).body());
+        }
+        assertThat(paths.path("UAV_1").size()).as("a planned path from where it was").isGreaterThanOrEqualTo(2);
+        JsonNode tasks = JSON.readTree(send("GET", "/api/tasks", null).body());
+        assertThat(tasks).isNotEmpty();
+        for (JsonNode t : tasks) {
+            assertThat(t.path("status").asText()).isIn("pending", "planned", "flying", "done", "late", "missed", "dropped", "left out");
+        }
+        assertThat(tasks.findValuesAsText("status")).containsAnyOf("planned", "flying", "done");
+        JsonNode tracks = JSON.readTree(send("GET", "/api/tracks", null).body());
+        while (tracks.path("UAV_1").size() < 2 && System.nanoTime() < deadline) {
+            Thread.sleep(200);
+            tracks = JSON.readTree(send("GET", "/api/tracks", null).body());
+        }
+        assertThat(tracks.path("UAV_1").size()).isBetween(2, ConsoleServer.TRACK_POINTS + 1);
     }
 
     /** The way-points the last plan sent a vehicle download as an autopilot mission, in both formats. */
