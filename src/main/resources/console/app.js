@@ -109,6 +109,8 @@ async function drawTiles() {
   document.getElementById("attribution").textContent = world.tiles.attribution;
 }
 function label() { return { permanent: true, direction: "right", className: "label", offset: [6, 0] }; }
+/** A tooltip's content as text: Leaflet writes a string as HTML, and ids come from files and requests. */
+function text(s) { const d = document.createElement("span"); d.textContent = s; return d; }
 
 // ---- drawing a mission or a zone
 function areaKind() { return ["mapping", "search", "measurement", "zone"].includes(document.getElementById("kind").value); }
@@ -276,7 +278,7 @@ function drawZones(zones) {
   const zl = document.getElementById("zoneList"); zl.innerHTML = "";
   for (const z of zones) {
     L.polygon(z.ring.map(p => ll(p[0], p[1])), { color: "#c81e1e", weight: 2, fillOpacity: z.active ? 0.25 : 0.06,
-      dashArray: z.active ? null : "5 4", className: "uav-zone" }).bindTooltip(z.id + (z.active ? "" : " (not active)"), label()).addTo(layer.zones);
+      dashArray: z.active ? null : "5 4", className: "uav-zone" }).bindTooltip(text(z.id + (z.active ? "" : " (not active)")), label()).addTo(layer.zones);
     const li = document.createElement("li"); li.textContent = z.id + (z.active ? " active" : " not active now");
     const b = document.createElement("button"); b.textContent = "remove";
     b.onclick = async () => {
@@ -295,7 +297,7 @@ function drawMissions(missions, tasks) {
     const style = { color: "#557", weight: 1, fillColor: "#5a78a0", fillOpacity: 0.1, interactive: false };
     const shape = m.kind === "tracking" ? L.circleMarker(g[0], Object.assign({ radius: 9, fill: false }, style))
       : m.kind === "patrol" ? L.polyline(g.concat([g[0]]), style) : L.polygon(g, style);
-    shape.bindTooltip(name, label()).addTo(layer.missions);
+    shape.bindTooltip(text(name), label()).addTo(layer.missions);
     const mine = tasks.filter(t => t.mission === m.id), count = s => mine.filter(t => t.status === s).length;
     const li = document.createElement("li");
     li.textContent = name + " " + (count("done") + count("late")) + " / " + m.tasks + " done"
@@ -317,7 +319,7 @@ function drawTasks(tasks) {
     const tip = t.id + ": " + t.status + (t.vehicle ? " (" + t.vehicle + ")" : "");
     const o = t.to ? L.polyline([ll(t.x, t.y), ll(t.to[0], t.to[1])], { color: c, weight: t.status === "flying" ? 4 : 2.5, opacity: 0.85,
       className: "uav-task" }) : L.circleMarker(ll(t.x, t.y), { radius: 4, color: c, weight: 1.5, fillOpacity: 0.8, className: "uav-task" });
-    o.bindTooltip(tip).addTo(layer.tasks);
+    o.bindTooltip(text(tip)).addTo(layer.tasks);
     const node = o.getElement();
     if (node) { node.dataset.status = t.status; node.dataset.task = t.id; }
   }
@@ -331,12 +333,13 @@ function drawFleet(fleet) {
     if (!trackLines[v.id]) trackLines[v.id] = L.polyline([], { color: c, weight: 1.6, opacity: 0.75, interactive: false }).addTo(layer.tracks);
     trackLines[v.id].setLatLngs(t.map(p => ll(p[0], p[1])));
     if (!markers[v.id]) {
-      const icon = L.divIcon({ className: "", iconSize: [16, 16], html: "<div class=\"uav\" data-vehicle=\"" + v.id.replace(/[<>&"]/g, "") + "\" style=\"background:" + c + "\"></div>" });
-      markers[v.id] = L.marker(at, { icon: icon, keyboard: false }).bindTooltip(v.id, label()).addTo(layer.fleet);
+      const dot = document.createElement("div"); dot.className = "uav"; dot.dataset.vehicle = v.id; dot.style.background = c;
+      const icon = L.divIcon({ className: "", iconSize: [16, 16], html: dot });
+      markers[v.id] = L.marker(at, { icon: icon, keyboard: false }).bindTooltip(text(v.id), label()).addTo(layer.fleet);
     }
     markers[v.id].setLatLng(at);
-    const dot = markers[v.id].getElement() && markers[v.id].getElement().querySelector(".uav");
-    if (dot) dot.classList.toggle("out", !!v.out);
+    const shown = markers[v.id].getElement() && markers[v.id].getElement().querySelector(".uav");
+    if (shown) shown.classList.toggle("out", !!v.out);
     let item = fleetItems[v.id];
     if (!item) {
       const li = document.createElement("li"); li.dataset.vehicle = v.id;

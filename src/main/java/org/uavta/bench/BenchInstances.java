@@ -54,7 +54,7 @@ public final class BenchInstances {
                 case "grid-49" -> first(scenarios, "measurement-49", n, 588.25);
                 case "grid-64" -> first(scenarios, "measurement-64", n, Double.NaN);
                 case "grid-81" -> first(scenarios, "measurement-81", n, 787.85);
-                case "mapping", "patrol" -> first(scenarios, n, n, Double.NaN);
+                case "mapping", "patrol", "tracking", "search" -> first(scenarios, n, n, Double.NaN);
                 case "replan" -> replan(scenarios);
                 case "gen-200-10" -> new BenchInstance(n, InstanceGenerator.generate(n, 200, 10, 200), OptionalDouble.empty());
                 case "gen-500-20" -> new BenchInstance(n, InstanceGenerator.generate(n, 500, 20, 500), OptionalDouble.empty());

@@ -1,44 +1,55 @@
 package org.uavta.bench;
 
 import java.io.PrintWriter;
+import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
+import java.util.Optional;
 
 import org.uavta.planning.LowerBound;
+import org.uavta.planning.Plan;
 import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.lns.NativeBackend;
 
 /**
- * How far from optimal: per instance, the best metric known (the best any solver found, or the
- * embedded planner's of this run if lower), the proven lower bound ({@link LowerBound}) with its
- * two parts, the gap between them, and whether the best is proven optimal.
+ * How far from optimal: per instance, the best metric known (the best any solver found, the
+ * embedded planner's of this run, or the exact solver's if lower), the proven lower bound of the
+ * linear relaxation ({@link LowerBound}), and, with an exact solver built in ({@link ExactSolver},
+ * profile {@code peers}), its proven optimum or its best bound after its budget, seeded with the
+ * embedded planner's plan; the gap of the embedded planner's plan to the best bound, and whether
+ * it is proven optimal. Every plan is validated; a bound above a valid plan fails the table.
  */
 public final class BoundsBench {
 
-    /** The instances the table is about: the grids and the thesis' scenarios. */
-    public static final List<String> INSTANCES = List.of("grid-25", "grid-36", "grid-49", "grid-64", "grid-81", "mapping", "patrol", "replan");
+    /** The instances the table is about: the thesis' scenarios, the grids and a generated instance. */
+    public static final List<String> INSTANCES = List.of("mapping", "tracking", "search", "patrol", "replan", "grid-25", "grid-36",
+            "grid-49", "grid-64", "grid-81", "gen-200-10");
 
     private BoundsBench() {
     }
 
     /**
-     * Prints the table; the embedded planner runs each instance with {@code limits}, every plan validated.
+     * Prints the table; the embedded planner runs each instance with {@code limits}, the exact
+     * solver (if given) with {@code exactBudget} from its plan.
      *
-     * @return false if a plan broke a rule or the bound exceeded a valid plan's metric (the bound would be wrong)
+     * @return false if a plan broke a rule or a bound exceeded a valid plan's metric (the bound would be wrong)
      */
-    public static boolean table(List<BenchInstance> instances, SolveLimits limits, PrintWriter out) {
-        out.printf(Locale.ROOT, "| %-11s | %5s | %4s | %10s | %10s | %10s | %13s | %13s | %7s | %-7s |%n", "instance", "tasks", "uavs",
-                "best known", "this run", "bound", "makespan LB", "move time LB", "gap", "optimal");
+    public static boolean table(List<BenchInstance> instances, SolveLimits limits, Optional<ExactSolver> exact, Duration exactBudget,
+                                PrintWriter out) {
+        String head = "| %-11s | %5s | %4s | %10s | %10s | %10s | %-33s | %8s | %7s | %-7s |%n";
+        out.printf(Locale.ROOT, head, "instance", "tasks", "uavs", "best known", "this run", "LP bound",
+                exact.map(e -> e.name() + " optimum / bound").orElse("exact (not built in)"), "exact s", "gap", "optimal");
         out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(13), "-".repeat(7), "-".repeat(6), "-".repeat(12),
-                "-".repeat(12), "-".repeat(12), "-".repeat(15), "-".repeat(15), "-".repeat(9), "-".repeat(9));
+                "-".repeat(12), "-".repeat(12), "-".repeat(35), "-".repeat(10), "-".repeat(9), "-".repeat(9));
         boolean ok = true;
         for (BenchInstance in : instances) {
             long t0 = System.nanoTime();
             LowerBound lb = LowerBound.of(in.problem());
             double boundMs = (System.nanoTime() - t0) / 1e6;
             double run = Double.NaN;
+            Optional<Plan> runPlan = Optional.empty();
             PlanningOutcome o = new NativeBackend().solve(in.problem(), limits);
             if (o instanceof PlanningOutcome.Solved s && s.plan().unassigned().isEmpty()) {
                 if (!PlanValidator.validate(in.problem(), s.plan()).isEmpty()) {
@@ -46,22 +57,51 @@ public final class BoundsBench {
                     ok = false;
                 } else {
                     run = s.plan().thesisMetric();
+                    runPlan = Optional.of(s.plan());
                 }
             }
             double best = Math.min(in.bestKnown().orElse(Double.POSITIVE_INFINITY), Double.isNaN(run) ? Double.POSITIVE_INFINITY : run);
+            double bound = lb.value();
+            String exactCell = "-";
+            String exactSecs = "-";
+            boolean optimal = Double.isFinite(best) && lb.proves(best);
+            if (exact.isPresent()) {
+                ExactSolver.Result r = exact.get().solve(in.problem(), runPlan, exactBudget, limits.threads());
+                exactSecs = String.format(Locale.ROOT, "%.1f", r.seconds());
+                double exactPlan = Double.NaN;
+                if (r.plan().isPresent()) {
+                    if (PlanValidator.validate(in.problem(), r.plan().get()).isEmpty()) {
+                        exactPlan = r.plan().get().thesisMetric();
+                        best = Math.min(best, exactPlan);
+                    } else {
+                        out.println("  (the exact plan of " + in.name() + " breaks a rule by the model's millisecond rounding: not counted)");
+                    }
+                }
+                if (Double.isFinite(r.bound())) {
+                    bound = Math.max(bound, Math.min(r.bound(), Double.isNaN(exactPlan) ? r.bound() : exactPlan));
+                }
+                optimal = optimal || r.optimal() && !Double.isNaN(exactPlan) && exactPlan <= best + 1e-6;
+                exactCell = r.optimal() && !Double.isNaN(exactPlan) ? String.format(Locale.ROOT, "= %.2f", exactPlan)
+                        : String.format(Locale.ROOT, ">= %.2f%s (%s)", r.bound(),
+                        Double.isNaN(exactPlan) ? "" : String.format(Locale.ROOT, ", plan %.2f", exactPlan), r.status().toLowerCase(Locale.ROOT));
+            }
             boolean have = Double.isFinite(best);
-            if (have && lb.value() > best + 1e-6 * best) {
-                out.println("BOUND ABOVE A VALID PLAN on " + in.name() + ": " + lb + " > " + best);
+            // the exact optimum is rounded down to whole milliseconds per step: a valid plan may lie a little below
+            double slack = 1e-6 * Math.max(1, best) + 0.001 * in.problem().tasks().size();
+            if (have && bound > best + slack) {
+                out.println("BOUND ABOVE A VALID PLAN on " + in.name() + ": " + bound + " > " + best);
                 ok = false;
             }
-            out.printf(Locale.ROOT, "| %-11s | %5d | %4d | %10s | %10s | %10.2f | %13.2f | %13.2f | %7s | %-7s |%n", in.name(),
+            double gap = Double.isNaN(run) ? Double.NaN : run <= 0 ? 0 : Math.max(0, (run - bound) / run);
+            out.printf(Locale.ROOT, "| %-11s | %5d | %4d | %10s | %10s | %10.2f | %-33s | %8s | %7s | %-7s |%n", in.name(),
                     in.problem().tasks().size(), in.problem().vehicles().size(),
-                    in.bestKnown().isPresent() ? String.format(Locale.ROOT, "%.2f", in.bestKnown().getAsDouble()) : "-",
-                    Double.isNaN(run) ? "-" : String.format(Locale.ROOT, "%.2f", run), lb.value(), lb.makespan(), lb.moveTime(),
-                    have ? String.format(Locale.ROOT, "%.2f %%", 100 * lb.gap(best)) : "-", have && lb.proves(best) ? "yes" : "no");
+                    have ? String.format(Locale.ROOT, "%.2f", best) : "-",
+                    Double.isNaN(run) ? "-" : String.format(Locale.ROOT, "%.2f", run), lb.value(), exactCell, exactSecs,
+                    Double.isNaN(gap) ? "-" : String.format(Locale.ROOT, "%.2f %%", 100 * gap),
+                    optimal ? (Double.isNaN(run) || run > best + slack ? "best" : "yes") : "no");
             out.flush();
             if (boundMs > 1000) {
-                out.printf(Locale.ROOT, "  (bound of %s took %.0f ms)%n", in.name(), boundMs);
+                out.printf(Locale.ROOT, "  (LP bound of %s took %.0f ms)%n", in.name(), boundMs);
             }
         }
         return ok;

@@ -115,6 +115,11 @@ final class BenchCommand implements Callable<Integer> {
             "(--budget, --seed), the gap and whether the best is proven optimal (docs/bounds.md)"})
     boolean bounds;
 
+    @Option(names = "--exact-budget", paramLabel = "DURATION", defaultValue = "10s", converter = DurationConverter.class,
+            description = {"with --bounds: the exact solver's budget per instance (CP-SAT, when built with the profile peers;",
+                    "default: ${DEFAULT-VALUE})"})
+    java.time.Duration exactBudget;
+
     @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
             "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
     boolean airspace;
@@ -160,8 +165,11 @@ final class BenchCommand implements Callable<Integer> {
             }
             out.printf(Locale.ROOT, "machine: %d cores, Java %s; embedded planner %d ms per instance, seed %d%n",
                     Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"), budget.toMillis(), seed);
-            return org.uavta.bench.BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads), out)
-                    ? 0 : Main.EXIT_FAILED;
+            var exact = org.uavta.bench.ExactSolver.find();
+            out.println(exact.map(e -> "exact solver: " + e.name() + ", " + exactBudget.toSeconds() + " s per instance, seeded with the"
+                    + " embedded planner's plan").orElse("exact solver: not built in (mvn -Ppeers package)"));
+            return org.uavta.bench.BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads), exact,
+                    exactBudget, out) ? 0 : Main.EXIT_FAILED;
         }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {

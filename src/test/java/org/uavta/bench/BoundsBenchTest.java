@@ -18,7 +18,8 @@ class BoundsBenchTest {
     void eachRowGivesTheBoundTheGapAndWhetherTheBestIsProvenOptimal() throws Exception {
         List<BenchInstance> instances = BenchInstances.load(TestScenarios.path("mapping").getParent(), List.of("grid-25", "mapping"));
         StringWriter w = new StringWriter();
-        boolean ok = BoundsBench.table(instances, SolveLimits.iterations(300, 1), new PrintWriter(w));
+        boolean ok = BoundsBench.table(instances, SolveLimits.iterations(300, 1), java.util.Optional.empty(), java.time.Duration.ZERO,
+                new PrintWriter(w));
         assertThat(ok).as(w.toString()).isTrue();
         List<String> lines = w.toString().lines().toList();
         assertThat(lines.get(0)).contains("bound").contains("gap").contains("optimal");
@@ -33,9 +34,12 @@ class BoundsBenchTest {
             // the printed bound is the bound, below the best plan, and the gap is theirs
             assertThat(bound).isCloseTo(LowerBound.of(in.problem()).value(), org.assertj.core.data.Offset.offset(0.01));
             assertThat(bound).isPositive().isLessThanOrEqualTo(best);
-            assertThat(Double.parseDouble(cells[9].replace("%", "").trim())).isCloseTo(100 * (best - bound) / best,
+            // without an exact solver its cells are empty
+            assertThat(cells[7].trim()).isEqualTo("-");
+            // the gap is the embedded planner's plan of this run to the bound
+            assertThat(Double.parseDouble(cells[9].replace("%", "").trim())).isCloseTo(100 * (run - bound) / run,
                     org.assertj.core.data.Offset.offset(0.01));
-            assertThat(cells[10].trim()).isEqualTo(bound >= best - 1e-6 * best ? "yes" : "no");
+            assertThat(cells[10].trim()).isEqualTo(bound >= best - 1e-6 * best ? (run <= best + 1e-3 ? "yes" : "best") : "no");
         }
     }
 }

@@ -334,6 +334,29 @@ class ConsoleBrowserIT {
         });
     }
 
+    /** Markup in a scenario's ids is shown as text on the map and in the lists, never made into elements. */
+    @Test
+    void markupInIdsIsShownAsText(@org.junit.jupiter.api.io.TempDir Path dir) throws Exception {
+        Path file = dir.resolve("markup.json");
+        Files.writeString(file, """
+                {"name": "markup", "spawnAt": 0,
+                 "fleet": [{"id": "U<b>1</b>", "type": "fast", "position": [0, 0]}],
+                 "events": [{"at": 1000, "add": {"id": "M<i>1</i>", "type": "mapping", "area": [-300, -200, 300, 200], "rez": 0.2}}]}
+                """);
+        Scenario s = org.uavta.scenario.ScenarioLoader.load(file).orElseThrow();
+        browse(s, null, (browser, base) -> {
+            WebDriverWait wait = new WebDriverWait(browser, Duration.ofSeconds(20));
+            // read in the page at once: the labels are drawn again as the operation goes on
+            org.openqa.selenium.JavascriptExecutor js = (org.openqa.selenium.JavascriptExecutor) browser;
+            String labels = "return Array.from(document.querySelectorAll('.leaflet-tooltip.label')).map(e => e.textContent);";
+            wait.until(b -> js.executeScript(labels).toString().contains("M<i>1</i> mapping"));
+            assertThat(js.executeScript(labels).toString()).contains("U<b>1</b>");
+            assertThat(js.executeScript("return document.querySelectorAll('.leaflet-tooltip i, .leaflet-tooltip b, #missionList i,"
+                    + " #fleetList b').length;")).isEqualTo(0L);
+            assertThat(browser.findElement(By.id("missionList")).getText()).startsWith("M<i>1</i> mapping");
+        });
+    }
+
     /** A scenario placed on the Earth shows its map: the page draws the tiles (from a tile server on this machine) and their attribution. */
     @Test
     void aScenarioOnTheEarthShowsItsMapTiles() throws Exception {

@@ -1,0 +1,45 @@
+package org.uavta.bench;
+
+import java.time.Duration;
+import java.util.Optional;
+
+import org.uavta.planning.Plan;
+import org.uavta.planning.PlanningProblem;
+
+/**
+ * An exact solver of the thesis' problem, to prove optima and bounds in {@code uavta bench
+ * --bounds}: CP-SAT's model in the Maven profile {@code peers} ({@code bench.peers.CpSatExact}),
+ * found through {@link java.util.ServiceLoader}; the bench runs without it.
+ */
+public interface ExactSolver {
+
+    /**
+     * What it proved.
+     *
+     * @param status  the solver's status: OPTIMAL (the plan is optimal), FEASIBLE (a plan and a bound), INFEASIBLE, UNKNOWN
+     * @param plan    the best plan found, if any (to be validated)
+     * @param bound   the proven lower bound of the optimum, seconds
+     * @param seconds wall clock
+     */
+    record Result(String status, Optional<Plan> plan, double bound, double seconds) {
+        /** Whether the plan is proven optimal. */
+        public boolean optimal() {
+            return status.equals("OPTIMAL");
+        }
+    }
+
+    /** Its name in the table. */
+    String name();
+
+    /** Solves {@code p} within {@code budget} on {@code threads} threads, from {@code hint} if given. */
+    Result solve(PlanningProblem p, Optional<Plan> hint, Duration budget, int threads);
+
+    /** The exact solver built in, if one is. */
+    static Optional<ExactSolver> find() {
+        try {
+            return java.util.ServiceLoader.load(ExactSolver.class).findFirst();
+        } catch (java.util.ServiceConfigurationError e) {
+            return Optional.empty();
+        }
+    }
+}
