@@ -160,11 +160,20 @@ public final class ReplanBench {
      * @param iterations iteration budget of every planning
      */
     public static boolean table(Scenario s, List<Variant> variants, long iterations, long seed, int seeds, PrintWriter out) {
+        return table(s.name(), List.of(s), variants, iterations, seed, seeds, out);
+    }
+
+    /**
+     * The same over several operations, pooled ({@code title} names them): each variant flies
+     * every one with every seed.
+     */
+    public static boolean table(String title, List<Scenario> operations, List<Variant> variants, long iterations, long seed, int seeds,
+                                PrintWriter out) {
         if (seeds < 1) {
             throw new IllegalArgumentException("seeds (" + seeds + ") must be >= 1");
         }
         out.printf(Locale.ROOT, "replanning %s in virtual time, %d iterations per planning, %s; price: thesis metric over the"
-                + " from-scratch plan of the same problem%n", s.name(), iterations,
+                + " from-scratch plan of the same problem%n", title, iterations,
                 seeds == 1 ? "seed " + seed : "seeds " + seed + "-" + (seed + seeds - 1) + " pooled");
         out.printf(Locale.ROOT, "| %-18s | %5s | %6s | %7s | %9s | %10s | %10s | %6s | %-6s |%n", "variant", "plans", "common", "moved",
                 "shifted", "price mean", "price max", "covers", "target");
@@ -174,8 +183,10 @@ public final class ReplanBench {
         List<String> thirds = new ArrayList<>();
         for (Variant v : variants) {
             Tally t = new Tally();
-            for (long k = seed; k < seed + seeds; k++) {
-                t.add(s, v, iterations, k);
+            for (Scenario s : operations) {
+                for (long k = seed; k < seed + seeds; k++) {
+                    t.add(s, v, iterations, k);
+                }
             }
             double churn = t.common == 0 ? 0 : (double) t.moved / t.common;
             double mean = t.priced == 0 ? 0 : t.priceSum / t.priced;

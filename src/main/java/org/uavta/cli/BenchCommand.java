@@ -101,6 +101,11 @@ final class BenchCommand implements Callable<Integer> {
             "more UAVs: 50), from scratch, with warm start and warm with the two stability weights that came nearest the target"})
     boolean replanLarge;
 
+    @Option(names = "--replan-random", paramLabel = "N", defaultValue = "0", description = {"like --replan, on N random operations",
+            "(the property tests' generator, testkit.RandomOperations, seeds --seed .. --seed + N - 1: 2-20 UAVs, 1-10 missions of",
+            "every kind), pooled in one table"})
+    int replanRandom;
+
     @Option(names = "--replan-seeds", paramLabel = "N", defaultValue = "1",
             description = {"with --replan or --replan-50: fly each variant with seeds --seed .. --seed + N - 1 and pool the runs",
                 "in its row (default: ${DEFAULT-VALUE}; each run's plans make its next problems, so runs differ)"})
@@ -146,7 +151,7 @@ final class BenchCommand implements Callable<Integer> {
         if (console) {
             return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
         }
-        if (replan || replanLarge) {
+        if (replan || replanLarge || replanRandom != 0) {
             return replanTables(out, err);
         }
         if (turns) {
@@ -229,8 +234,22 @@ final class BenchCommand implements Callable<Integer> {
         }
         org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
         boolean met = true;
+        if (replanRandom < 0) {
+            err.println("--replan-random: a number of operations >= 0, got " + replanRandom);
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (replanRandom > 0) {
+            List<org.uavta.scenario.Scenario> ops = new ArrayList<>();
+            for (long k = seed; k < seed + replanRandom; k++) {
+                ops.add(org.uavta.testkit.RandomOperations.operation(new java.util.SplittableRandom(k), "random-" + k));
+            }
+            String sizes = ops.stream().map(o -> o.fleet().size() + "/" + o.events().stream()
+                    .filter(e -> e instanceof org.uavta.scenario.ScenarioEvent.AddMission).count()).collect(java.util.stream.Collectors.joining(" "));
+            met = org.uavta.bench.ReplanBench.table(replanRandom + " random operations (UAVs/missions: " + sizes + ")", ops,
+                    org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, 1, out);
+        }
         if (replan) {
-            met = org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
+            met &= org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
         }
         if (replanLarge) {
             met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,

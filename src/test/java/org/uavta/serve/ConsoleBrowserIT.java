@@ -265,9 +265,9 @@ class ConsoleBrowserIT {
                 assertThat(corners[1]).as(at + ": east edge in view").isLessThanOrEqualTo(map.getSize().getWidth());
                 assertThat(corners[2]).as(at + ": north edge in view").isGreaterThanOrEqualTo(0);
                 assertThat(corners[3]).as(at + ": south edge in view").isLessThanOrEqualTo(map.getSize().getHeight());
-                java.util.List<String> labels = browser.findElements(By.cssSelector(".leaflet-tooltip.label")).stream()
-                        .map(WebElement::getText).toList();
-                assertThat(labels).as(at).contains("M1 mapping", "UAV_1", "UAV_2", "UAV_3");
+                // the labels, read in the page at once (a refresh draws them again)
+                wait.until(b -> ((java.util.List<?>) js.executeScript("return Array.from(document.querySelectorAll("
+                        + "'.leaflet-tooltip.label')).map(e => e.textContent);")).containsAll(java.util.List.of("M1 mapping", "UAV_1", "UAV_2", "UAV_3")));
                 shot(browser, "console-" + at + ".png");
                 String scale = browser.findElement(By.cssSelector(".leaflet-control-scale-line")).getText();
                 double zoom = ((Number) js.executeScript("return map.getZoom();")).doubleValue();
@@ -298,7 +298,15 @@ class ConsoleBrowserIT {
             wait.until(b -> b.findElement(By.id("zoneList")).getText().contains("Z1 active"));
             assertThat(browser.findElements(By.cssSelector("path.uav-zone"))).isNotEmpty();
             assertThat(browser.findElement(By.id("errors")).getText()).isEmpty();
-            browser.findElement(By.cssSelector("#zoneList li button")).click();
+            // the list is drawn again as events come: a button gone stale is looked up again
+            wait.until(b -> {
+                try {
+                    b.findElement(By.cssSelector("#zoneList li button")).click();
+                    return true;
+                } catch (org.openqa.selenium.StaleElementReferenceException e) {
+                    return false;
+                }
+            });
             org.openqa.selenium.Alert ask = wait.until(org.openqa.selenium.support.ui.ExpectedConditions.alertIsPresent());
             assertThat(ask.getText()).startsWith("Remove no-fly zone Z1?");
             ask.accept();
