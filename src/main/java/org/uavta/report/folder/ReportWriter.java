@@ -169,10 +169,11 @@ public final class ReportWriter {
         }
         List<Path> ours = new ArrayList<>();
         collect(dir, REPORT_FILE, "", ours);
+        int files = (int) ours.stream().filter(p -> !Files.isDirectory(p, java.nio.file.LinkOption.NOFOLLOW_LINKS)).count();
         for (Path p : ours) {
             Files.delete(p);
         }
-        return ours.size();
+        return files;
     }
 
     /** Adds the files of {@code dir} to {@code ours} (the missions' folder's, then the folder); refused if one is not a report's. */
