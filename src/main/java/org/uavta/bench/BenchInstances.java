@@ -55,6 +55,9 @@ public final class BenchInstances {
                 case "grid-64" -> first(scenarios, "measurement-64", n, Double.NaN);
                 case "grid-81" -> first(scenarios, "measurement-81", n, 787.85);
                 case "mapping", "patrol", "tracking", "search" -> first(scenarios, n, n, Double.NaN);
+                // the same under the command line's default travel model: fixed-wings fly Dubins paths between headings
+                case "mapping-turns", "patrol-turns", "tracking-turns", "search-turns" -> first(scenarios, n.replace("-turns", ""), n,
+                        Double.NaN, TravelModel.TURN_AWARE);
                 case "replan" -> replan(scenarios);
                 case "gen-200-10" -> new BenchInstance(n, InstanceGenerator.generate(n, 200, 10, 200), OptionalDouble.empty());
                 case "gen-500-20" -> new BenchInstance(n, InstanceGenerator.generate(n, 500, 20, 500), OptionalDouble.empty());
@@ -74,7 +77,11 @@ public final class BenchInstances {
     }
 
     private static BenchInstance first(Path dir, String scenario, String name, double best) throws InvalidInputException {
-        PlanningProblem p = ScenarioModels.firstPlanning(scenario(dir, scenario), T_REP, Objective.THESIS, name).interrupting();
+        return first(dir, scenario, name, best, TravelModel.STRAIGHT_LINE);
+    }
+
+    private static BenchInstance first(Path dir, String scenario, String name, double best, TravelModel travel) throws InvalidInputException {
+        PlanningProblem p = ScenarioModels.firstPlanning(scenario(dir, scenario), T_REP, Objective.THESIS, travel, name).interrupting();
         return new BenchInstance(name, p, Double.isNaN(best) ? OptionalDouble.empty() : OptionalDouble.of(best));
     }
 

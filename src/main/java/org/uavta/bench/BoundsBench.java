@@ -23,9 +23,9 @@ import org.uavta.planning.lns.NativeBackend;
  */
 public final class BoundsBench {
 
-    /** The instances the table is about: the thesis' scenarios, the grids and a generated instance. */
-    public static final List<String> INSTANCES = List.of("mapping", "tracking", "search", "patrol", "replan", "grid-25", "grid-36",
-            "grid-49", "grid-64", "grid-81", "gen-200-10");
+    /** The instances the table is about: the thesis' scenarios (also under turn-aware travel), the grids and a generated instance. */
+    public static final List<String> INSTANCES = List.of("mapping", "tracking", "search", "patrol", "replan", "mapping-turns",
+            "tracking-turns", "search-turns", "patrol-turns", "grid-25", "grid-36", "grid-49", "grid-64", "grid-81", "gen-200-10");
 
     private BoundsBench() {
     }
@@ -38,10 +38,10 @@ public final class BoundsBench {
      */
     public static boolean table(List<BenchInstance> instances, SolveLimits limits, Optional<ExactSolver> exact, Duration exactBudget,
                                 PrintWriter out) {
-        String head = "| %-11s | %5s | %4s | %10s | %10s | %10s | %-33s | %8s | %7s | %-7s |%n";
+        String head = "| %-14s | %5s | %4s | %10s | %10s | %10s | %-33s | %8s | %7s | %-7s |%n";
         out.printf(Locale.ROOT, head, "instance", "tasks", "uavs", "best known", "this run", "LP bound",
                 exact.map(e -> e.name() + " optimum / bound").orElse("exact (not built in)"), "exact s", "gap", "optimal");
-        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(13), "-".repeat(7), "-".repeat(6), "-".repeat(12),
+        out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(16), "-".repeat(7), "-".repeat(6), "-".repeat(12),
                 "-".repeat(12), "-".repeat(12), "-".repeat(35), "-".repeat(10), "-".repeat(9), "-".repeat(9));
         boolean ok = true;
         for (BenchInstance in : instances) {
@@ -93,7 +93,7 @@ public final class BoundsBench {
                 ok = false;
             }
             double gap = Double.isNaN(run) ? Double.NaN : run <= 0 ? 0 : Math.max(0, (run - bound) / run);
-            out.printf(Locale.ROOT, "| %-11s | %5d | %4d | %10s | %10s | %10.2f | %-33s | %8s | %7s | %-7s |%n", in.name(),
+            out.printf(Locale.ROOT, "| %-14s | %5d | %4d | %10s | %10s | %10.2f | %-33s | %8s | %7s | %-7s |%n", in.name(),
                     in.problem().tasks().size(), in.problem().vehicles().size(),
                     have ? String.format(Locale.ROOT, "%.2f", best) : "-",
                     Double.isNaN(run) ? "-" : String.format(Locale.ROOT, "%.2f", run), lb.value(), exactCell, exactSecs,
