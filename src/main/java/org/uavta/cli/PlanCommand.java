@@ -1,6 +1,7 @@
 package org.uavta.cli;
 
 import java.io.PrintWriter;
+import java.util.List;
 import java.util.Optional;
 
 import org.uavta.planning.PlanJson;
@@ -87,7 +88,7 @@ final class PlanCommand extends ScenarioCommand {
             out.flush();
             if (mavlink != null && r.plan().isPresent()) {
                 try {
-                    int n = writeMissions(s.get(), pair, r);
+                    int n = writeMissions(s.get(), r);
                     err.println("missions: " + n + " files in " + mavlink);
                 } catch (java.io.IOException | RuntimeException e) {
                     err.println("--mavlink: " + mavlink + ": " + e.getMessage());
@@ -102,25 +103,18 @@ final class PlanCommand extends ScenarioCommand {
         }
     }
 
-    /** Each vehicle's way-points of the plan as a mission in {@link #mavlink}; returns the files written. */
-    private int writeMissions(Scenario s, ProblemPair pair, Planner.Result r) throws java.io.IOException {
-        java.nio.file.Files.createDirectories(mavlink);
+    /** Each vehicle's way-points of the plan as a mission in {@link #mavlink}; returns how many files were written. */
+    private int writeMissions(Scenario s, Planner.Result r) throws java.io.IOException {
         var plan = r.plan().orElseThrow();
         var problem = r.chosenProblem().orElseThrow();
         var model = ScenarioModels.at(s, ScenarioModels.firstEvent(s));
-        var at = problem.timeline().offset();
-        int n = 0;
+        List<org.uavta.control.RunRecord.FlightPlan> plans = new java.util.ArrayList<>();
         for (String v : plan.routes().keySet()) {
-            if (plan.route(v).isEmpty()) {
-                continue;
-            }
-            var wps = org.uavta.control.WayPoints.forPlan(model, plan, problem, v, options.options.travel.turnAware());
-            var f = new org.uavta.control.RunRecord.FlightPlan(1, v, at, problem.vehicle(v).orElseThrow().start(), wps);
-            var m = org.uavta.report.AutopilotMission.of(s, f);
-            if (m.isPresent()) {
-                n += m.get().write(mavlink, "plan-1-" + v);
+            if (!plan.route(v).isEmpty()) {
+                plans.add(new org.uavta.control.RunRecord.FlightPlan(1, v, problem.timeline().offset(), problem.vehicle(v).orElseThrow().start(),
+                        org.uavta.control.WayPoints.forPlan(model, plan, problem, v, options.options.travel.turnAware())));
             }
         }
-        return n;
+        return org.uavta.report.AutopilotMission.writeAll(mavlink, s, plans).size();
     }
 }

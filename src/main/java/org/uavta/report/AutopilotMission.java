@@ -199,31 +199,38 @@ public record AutopilotMission(String vehicleId, boolean fixedWing, double[] hom
         return java.util.Optional.of(of(vehicle.get(), f.wayPoints(), f.at(), f.from(), home, s.frame(), zonesAt(s, f.at())));
     }
 
-    /** The scenario's no-fly zones in force at {@code t}: added by then, not ended, within their own times. */
+    /** The scenario's no-fly zones in force at {@code t}. */
     public static List<NoFlyZone> zonesAt(Scenario s, AbsoluteTime t) {
-        java.util.Map<String, NoFlyZone> zones = new java.util.LinkedHashMap<>();
-        for (ScenarioEvent e : s.events()) {
-            if (e.at().isAfter(t)) {
-                break;
-            }
-            if (e instanceof ScenarioEvent.AddZone a) {
-                zones.put(a.zone().id(), a.zone());
-            } else if (e instanceof ScenarioEvent.EndZone z) {
-                zones.remove(z.zoneId());
-            }
-        }
-        return zones.values().stream().filter(z -> !z.from().isAfter(t) && z.until().map(u -> u.isAfter(t)).orElse(true)).toList();
+        return s.zones().stream().filter(z -> z.activeAt(t)).toList();
+    }
+
+    /** {@code name} made safe for a file: characters other than letters, digits, '_', '.' and '-' become '_'. */
+    public static String fileName(String name) {
+        return name.replaceAll("[^A-Za-z0-9_.-]", "_");
     }
 
     /**
-     * Writes {@code NAME.plan} and {@code NAME.waypoints} into {@code dir} (the name made safe for a
-     * file: characters other than letters, digits, '_', '.' and '-' become '_'); returns 2.
+     * Writes each of {@code plans} as {@code plan-K-VEHICLE.plan} and {@code plan-K-VEHICLE.waypoints}
+     * into {@code dir} (created if missing), K the plan's generation; a vehicle the scenario does not
+     * know is left out. Returns the files written.
      */
-    public int write(java.nio.file.Path dir, String name) throws java.io.IOException {
-        String safe = name.replaceAll("[^A-Za-z0-9_.-]", "_");
-        java.nio.file.Files.writeString(dir.resolve(safe + ".plan"), qgcPlan(), java.nio.charset.StandardCharsets.UTF_8);
-        java.nio.file.Files.writeString(dir.resolve(safe + ".waypoints"), wpl(), java.nio.charset.StandardCharsets.UTF_8);
-        return 2;
+    public static List<java.nio.file.Path> writeAll(java.nio.file.Path dir, Scenario s, List<RunRecord.FlightPlan> plans)
+            throws java.io.IOException {
+        List<java.nio.file.Path> out = new ArrayList<>();
+        if (plans.isEmpty()) {
+            return out;
+        }
+        java.nio.file.Files.createDirectories(dir);
+        for (RunRecord.FlightPlan f : plans) {
+            java.util.Optional<AutopilotMission> m = of(s, f);
+            if (m.isEmpty()) {
+                continue;
+            }
+            String name = fileName("plan-" + f.generation() + "-" + f.vehicleId());
+            out.add(java.nio.file.Files.writeString(dir.resolve(name + ".plan"), m.get().qgcPlan(), java.nio.charset.StandardCharsets.UTF_8));
+            out.add(java.nio.file.Files.writeString(dir.resolve(name + ".waypoints"), m.get().wpl(), java.nio.charset.StandardCharsets.UTF_8));
+        }
+        return out;
     }
 
     /** The items that stand for way-points, in order. */

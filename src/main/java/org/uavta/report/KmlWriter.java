@@ -53,7 +53,7 @@ public final class KmlWriter {
             }
             style(w, "mission", new Color(0x555555));
             style(w, "zone", new Color(200, 30, 30));
-            List<org.uavta.model.NoFlyZone> zones = MapRenderer.zones(s);
+            List<org.uavta.model.NoFlyZone> zones = s.zones();
             if (!zones.isEmpty()) {
                 w.writeStartElement("Folder");
                 text(w, "name", "no-fly zones");

@@ -69,25 +69,12 @@ public final class MapRenderer {
     /** Trajectory samples further apart than this are not joined (the vehicle was gone between), ms. */
     static final long GAP_MS = 5_000;
 
-    /** The scenario's no-fly zones, in the order they become known, each ending where an event ends it. */
-    public static List<org.uavta.model.NoFlyZone> zones(Scenario s) {
-        Map<String, org.uavta.model.NoFlyZone> zs = new LinkedHashMap<>();
-        for (ScenarioEvent e : s.events()) {
-            if (e instanceof ScenarioEvent.AddZone a) {
-                zs.put(a.zone().id(), a.zone());
-            } else if (e instanceof ScenarioEvent.EndZone end && zs.containsKey(end.zoneId())) {
-                zs.put(end.zoneId(), zs.get(end.zoneId()).endingAt(end.at()));
-            }
-        }
-        return List.copyOf(zs.values());
-    }
-
     /**
      * No-fly zones hatched in red with their id and active interval, the clearance paths keep
      * from them as a dashed outline.
      */
     private void drawZones(Graphics2D g, int width) {
-        List<org.uavta.model.NoFlyZone> zs = zones(scenario);
+        List<org.uavta.model.NoFlyZone> zs = scenario.zones();
         if (zs.isEmpty()) {
             return;
         }

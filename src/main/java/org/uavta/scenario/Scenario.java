@@ -39,6 +39,19 @@ public record Scenario(String name, String description, WorldBounds world, Const
         this(name, description, world, constants, spawnAt, fleet, events, endAt, Optional.empty());
     }
 
+    /** Every no-fly zone its events add, in order, each ending where an event removes it. */
+    public List<org.uavta.model.NoFlyZone> zones() {
+        java.util.Map<String, org.uavta.model.NoFlyZone> zs = new java.util.LinkedHashMap<>();
+        for (ScenarioEvent e : events) {
+            if (e instanceof ScenarioEvent.AddZone a) {
+                zs.put(a.zone().id(), a.zone());
+            } else if (e instanceof ScenarioEvent.EndZone end && zs.containsKey(end.zoneId())) {
+                zs.put(end.zoneId(), zs.get(end.zoneId()).endingAt(end.at()));
+            }
+        }
+        return List.copyOf(zs.values());
+    }
+
     /** The frame that places it on the Earth: its origin, or {@link GeoFrame#DEFAULT}. */
     public GeoFrame frame() {
         return origin.orElse(GeoFrame.DEFAULT);

@@ -180,7 +180,7 @@ public final class ConsoleServer implements AutoCloseable {
                     .orElseThrow(() -> new BadRequest("$", "no plan has sent \"" + id + "\" way-points yet"));
             return format.equals("plan") ? m.qgcPlan() : m.wpl();
         });
-        ctx.header("Content-Disposition", "attachment; filename=\"" + id.replaceAll("[^A-Za-z0-9_.-]", "_") + "." + format + "\"");
+        ctx.header("Content-Disposition", "attachment; filename=\"" + org.uavta.report.AutopilotMission.fileName(id) + "." + format + "\"");
         ctx.contentType(format.equals("plan") ? "application/json" : "text/plain; charset=utf-8").result(text);
     }
 

@@ -141,7 +141,7 @@ final class ConsoleViews {
             n.put("state", t.state().name());
             var rec = w.recorder().task(t.id());
             String status = switch (t.state()) {
-                case COMPLETED -> rec.flatMap(RunRecordView::outcome).orElse("done");
+                case COMPLETED -> rec.flatMap(ConsoleViews::outcome).orElse("done");
                 case EXECUTING -> "flying";
                 default -> planned.containsKey(t.id()) ? "planned" : "pending";
             };
@@ -158,16 +158,14 @@ final class ConsoleViews {
     }
 
     /** How a task's record says it ended, as the page names it. */
-    private static final class RunRecordView {
-        static java.util.Optional<String> outcome(org.uavta.control.RunRecord.TaskRecord r) {
-            return r.outcome().map(o -> switch (o) {
-                case DONE -> "done";
-                case DONE_LATE -> "late";
-                case MISSED -> "missed";
-                case DROPPED -> "dropped";
-                case LEFT_OUT -> "left out";
-            });
-        }
+    private static java.util.Optional<String> outcome(org.uavta.control.RunRecord.TaskRecord r) {
+        return r.outcome().map(o -> switch (o) {
+            case DONE -> "done";
+            case DONE_LATE -> "late";
+            case MISSED -> "missed";
+            case DROPPED -> "dropped";
+            case LEFT_OUT -> "left out";
+        });
     }
 
     /** By vehicle: the path the last plan sent it, as its way-points (the planned turns as flown), from where it was. */

@@ -50,6 +50,24 @@ class CommandLineTest {
      * Every vehicle lost: the operation goes on without one, a mission added then waits for one
      * and says so, the run ends with exit 1 and its reports, and its journal resumes.
      */
+    /** {@code plan --mavlink DIR} writes each planned vehicle's mission in both formats; a folder it cannot write is named. */
+    @Test
+    void planWritesEachVehiclesMissionForAnAutopilot() throws Exception {
+        Path out = dir.resolve("missions");
+        Run r = run("plan", TestScenarios.path("mapping").toString(), "--iterations", "200", "--threads", "1", "--mavlink", out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.err()).contains("missions: 6 files in " + out);
+        for (String v : new String[]{"UAV_1", "UAV_2", "UAV_3"}) {
+            assertThat(Files.readString(out.resolve("plan-1-" + v + ".waypoints"))).startsWith("QGC WPL 110\n");
+            assertThat(new com.fasterxml.jackson.databind.ObjectMapper().readTree(out.resolve("plan-1-" + v + ".plan").toFile())
+                    .path("mission").path("items").size()).isGreaterThan(2);
+        }
+        Path file = Files.writeString(dir.resolve("a-file"), "x");
+        Run bad = run("plan", TestScenarios.path("mapping").toString(), "--iterations", "50", "--threads", "1", "--mavlink", file.toString());
+        assertThat(bad.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(bad.err()).contains("--mavlink: " + file);
+    }
+
     /** The version is the build's, not one written in the code. */
     @Test
     void theVersionIsTheBuildsOwn() throws Exception {

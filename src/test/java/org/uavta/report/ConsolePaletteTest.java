@@ -30,5 +30,7 @@ class ConsolePaletteTest {
         }
         List<String> report = Palette.COLORS.stream().map(c -> String.format(Locale.ROOT, "%06x", c.getRGB() & 0xFFFFFF)).toList();
         assertThat(pageColours).isEqualTo(report);
+        // a fleet of 16 (operation-16) has no colour twice
+        assertThat(new java.util.HashSet<>(report)).hasSizeGreaterThanOrEqualTo(16);
     }
 }

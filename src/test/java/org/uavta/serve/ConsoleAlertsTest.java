@@ -22,6 +22,8 @@ class ConsoleAlertsTest {
         assertThat(ConsoleViews.alert(new RunEvent.TasksLeftOut(T, Map.of("M1.s1", "ENDURANCE")))).hasValue(
                 "1 task(s) left out of the plan: M1.s1 (ENDURANCE)");
         assertThat(ConsoleViews.alert(new RunEvent.Incursion(T, "UAV_2", "Z1", Point.of(0, 0)))).hasValue("UAV_2 entered no-fly zone Z1");
+        assertThat(ConsoleViews.alert(new RunEvent.VehicleHeld(T, "UAV_4", "Z2", Point.of(0, 0)))).hasValue(
+                "UAV_4 holds out of zone Z2 until the next plan");
         assertThat(ConsoleViews.alert(new RunEvent.VehicleLost(T, "UAV_3", "link lost", List.of("a", "b")))).hasValue(
                 "UAV_3 lost (link lost): 2 task(s) replanned");
         assertThat(ConsoleViews.alert(new RunEvent.TaskCompleted(T, "V1", "UAV_1", true))).hasValue("V1 done late by UAV_1");

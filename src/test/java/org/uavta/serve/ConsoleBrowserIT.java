@@ -251,6 +251,12 @@ class ConsoleBrowserIT {
             // planned: the paths the plan sent are drawn, and the first strips are flown
             wait.until(b -> !b.findElements(By.cssSelector("path.uav-planned")).isEmpty());
             wait.until(b -> !b.findElements(By.cssSelector("path.uav-task[data-status='done']")).isEmpty());
+            // a reload keeps the flown tracks: they come from the server, not from the positions since the page opened
+            browser.navigate().refresh();
+            long opened = System.nanoTime();
+            wait.until(b -> ((Number) js.executeScript("return Math.max(0, ...Object.values(trackLines).map(l => l.getLatLngs().length));"))
+                    .intValue() > 30);
+            assertThat((System.nanoTime() - opened) / 1e9).as("tracks drawn before 30 positions (6 s at 5 Hz) could come").isLessThan(6);
             for (int[] size : new int[][]{{1280, 800}, {1600, 600}}) {
                 browser.manage().window().setSize(new org.openqa.selenium.Dimension(size[0], size[1]));
                 js.executeScript("map.invalidateSize(); fitWorld();");

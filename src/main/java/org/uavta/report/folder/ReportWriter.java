@@ -130,22 +130,7 @@ public final class ReportWriter {
      * {@code plan-K-VEHICLE.plan} (QGroundControl) and {@code plan-K-VEHICLE.waypoints} (QGC WPL 110).
      */
     public static List<Path> writeMissions(Path dir, Scenario s, RunRecord r) throws IOException {
-        List<Path> out = new ArrayList<>();
-        if (r.flightPlans().isEmpty()) {
-            return out;
-        }
-        Files.createDirectories(dir);
-        for (RunRecord.FlightPlan f : r.flightPlans()) {
-            java.util.Optional<AutopilotMission> m = AutopilotMission.of(s, f);
-            if (m.isEmpty()) {
-                continue;
-            }
-            String name = "plan-" + f.generation() + "-" + f.vehicleId().replaceAll("[^A-Za-z0-9_.-]", "_");
-            m.get().write(dir, name);
-            out.add(dir.resolve(name + ".plan"));
-            out.add(dir.resolve(name + ".waypoints"));
-        }
-        return out;
+        return AutopilotMission.writeAll(dir, s, r.flightPlans());
     }
 
     /** Names of the files {@link #write} writes. */
@@ -282,7 +267,7 @@ public final class ReportWriter {
                 }
             }
         }
-        for (org.uavta.model.NoFlyZone z : MapRenderer.zones(s)) {
+        for (org.uavta.model.NoFlyZone z : s.zones()) {
             List<Point> ring = new ArrayList<>(z.ring());
             ring.add(ring.get(0));
             Map<String, Object> props = new LinkedHashMap<>();

@@ -1,4 +1,4 @@
-package org.uavta.build;
+package org.uavta.packaging;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
