@@ -371,7 +371,7 @@ public final class ReportWriter {
         }
         b.append("</table>\n<h2>Map</h2>\n<img src=\"map.svg\" alt=\"map of the run\">\n<h2>Timeline</h2>\n"
                 + "<img src=\"timeline.svg\" alt=\"timeline of the run\">\n<p>Files: <a href=\"summary.json\">summary.json</a>, "
-                + "<a href=\"events.jsonl\">events.jsonl</a>, <a href=\"plan.geojson\">plan.geojson</a>, <a href=\"plan.kml\">plan.kml</a>, plan-K.json per replanning.</p>\n"
+                + "<a href=\"events.jsonl\">events.jsonl</a>, <a href=\"plan.geojson\">plan.geojson</a>, <a href=\"plan.kml\">plan.kml</a>, plan-K.json per replanning, <a href=\"missions/\">missions/</a> (each plan per UAV for an autopilot: docs/autopilot.md).</p>\n"
                 + "</body></html>\n");
         return b.toString();
     }
