@@ -398,7 +398,7 @@ public final class Controller implements SimulationListener {
      * gone. Call it when the run ends.
      */
     public void stop() {
-        pipeline.stop();
+        pipeline.stop(sim == null ? AbsoluteTime.ZERO : sim.now());
     }
 
     /**

@@ -326,9 +326,13 @@ public final class Journal implements AutoCloseable {
      */
     public record Read(Path file, List<JsonNode> entries, int cutLine) {
 
-        /** The time of the last entry, ms (0 for an empty journal). */
+        /**
+         * The latest time an entry records, ms (0 for an empty journal): not always the last
+         * line's, since a {@code Replanning} entry is written when its plan comes but carries the
+         * time it was asked for.
+         */
         public long lastMillis() {
-            return entries.isEmpty() ? 0 : entries.get(entries.size() - 1).path("at").asLong();
+            return entries.stream().mapToLong(e -> e.path("at").asLong()).max().orElse(0);
         }
 
         /** The scenario of the {@code Operation} entry, if the journal has one. */

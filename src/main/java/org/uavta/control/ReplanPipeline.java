@@ -114,9 +114,9 @@ final class ReplanPipeline {
             old.cancellation().cancel();
             if (config.waitForPlans()) {
                 old.result().join();
-                superseded(old);
+                superseded(old, now);
             } else {
-                old.result().whenComplete((r, e) -> superseded(old));
+                old.result().whenComplete((r, e) -> superseded(old, now));
             }
             pending = null;
         }
@@ -170,7 +170,7 @@ final class ReplanPipeline {
      * Ends the planning: a replanning under way is cancelled and recorded as superseded, once
      * its search has stopped and its planner processes are gone.
      */
-    void stop() {
+    void stop(AbsoluteTime now) {
         if (pending != null) {
             Pending p = pending;
             pending = null;
@@ -180,7 +180,7 @@ final class ReplanPipeline {
             } catch (java.util.concurrent.CompletionException e) {
                 LOG.warn("replanning {} failed while it was cancelled", p.generation(), e.getCause());
             }
-            superseded(p);
+            superseded(p, now);
         }
     }
 
@@ -202,11 +202,11 @@ final class ReplanPipeline {
         promised.keySet().removeIf(id -> model.task(id).map(t -> !t.isOpen()).orElse(true));
     }
 
-    /** Records a replanning that a newer one cancelled: nothing of its (cut short) search is kept. */
-    private void superseded(Pending p) {
+    /** Records a replanning that a newer one (or the run's end) cancelled at {@code at}: nothing of its (cut short) search is kept. */
+    private void superseded(Pending p, AbsoluteTime at) {
         recorder.replanning(RunRecord.Replanning.superseded(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
                 p.pair().interrupting()));
-        recorder.event(new RunEvent.PlanDiscarded(p.offset(), p.generation(), RunEvent.PlanDiscarded.SUPERSEDED));
+        recorder.event(new RunEvent.PlanDiscarded(at, p.generation(), RunEvent.PlanDiscarded.SUPERSEDED));
     }
 
     /** Records a replanning; {@code discarded} says why its plan was not applied (null: it was). */

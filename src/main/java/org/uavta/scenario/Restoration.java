@@ -269,7 +269,8 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                     if (!(left >= 0) || !Double.isFinite(left)) {
                         throw new IllegalArgumentException(where + ": endurance left " + v.get(2) + " s must be finite and >= 0");
                     }
-                    endurance.put(f.getKey(), left);
+                    // still flying from the entry's time to the restart's: spent meanwhile
+                    endurance.put(f.getKey(), Math.max(0, left - t.secondsSince(AbsoluteTime.ofMillis(p.path("at").asLong()))));
                 }
                 if (v.size() > 3) {
                     double h = v.get(3).asDouble();

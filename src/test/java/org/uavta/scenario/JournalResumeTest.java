@@ -85,6 +85,36 @@ class JournalResumeTest {
         return Journal.read(j);
     }
 
+    /** No entry is stamped after the moment it was written: a replanning cut short by the run's end says so at the end, not at its offset. */
+    @Test
+    void noEntryIsStampedLaterThanTheRunWent() throws Exception {
+        Journal.Read read = stoppedAt(dir.resolve("j.jsonl"), 70_000);
+        assertThat(read.entries()).allSatisfy(e -> assertThat(e.path("at").asLong()).as("%s", e).isLessThanOrEqualTo(70_000));
+        assertThat(read.ofType("PlanDiscarded")).isNotEmpty();
+    }
+
+    /**
+     * A replanning's entry is written when its plan comes, stamped with the time it was asked
+     * for: a journal whose last line is one resumes from the latest time the journal records,
+     * and the endurance journaled before that time is spent up to it.
+     */
+    @Test
+    void aJournalEndingInAReplanningResumesFromItsLatestTime() throws Exception {
+        Path j = dir.resolve("j.jsonl");
+        Journal.Read read = stoppedAt(j, 70_000);
+        JsonNode early = read.ofType("Replanning").get(0);
+        long latest = read.entries().stream().mapToLong(e -> e.path("at").asLong()).max().orElseThrow();
+        assertThat(early.path("at").asLong()).isLessThan(latest - 10_000);
+        Files.writeString(j, early + "\n", java.nio.file.StandardOpenOption.APPEND);
+        Journal.Read cut = Journal.read(j);
+        assertThat(cut.lastMillis()).isEqualTo(latest);
+        Restoration r = Restoration.of(cut);
+        assertThat(r.at().millis()).isEqualTo(latest);
+        long lastSeen = cut.ofType("Position").get(cut.ofType("Position").size() - 1).path("at").asLong();
+        double journaled = cut.ofType("Position").get(cut.ofType("Position").size() - 1).path("vehicles").path("UAV_3").get(2).asDouble();
+        assertThat(r.endurance().get("UAV_3")).isCloseTo(journaled - (latest - lastSeen) / 1000.0, org.assertj.core.data.Offset.offset(1e-9));
+    }
+
     /** A run stopped at any point goes on from its journal: its books are straight, nothing is done twice, every goal is met. */
     @ParameterizedTest
     @ValueSource(longs = {30_000, 70_000, 125_000, 160_000})
