@@ -30,10 +30,13 @@ import picocli.CommandLine.Spec;
 
 /** {@code uavta bench}: the benchmark table. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
+        subcommands = {BenchStudies.Drift.class, BenchStudies.Replan.class, BenchStudies.Bounds.class, BenchStudies.Turns.class,
+                BenchStudies.Airspace.class, BenchStudies.Console.class},
         description = {"Solve named instances with every backend that can run here, side by side, and print a table:",
                 "time to the first and to the final plan, the metric (makespan + move time), and its ratio to the best known",
                 "(* marks a ratio to the best of this run where none is known). Every plan is checked by the validator;",
-                "the exit code is 1 when it rejects one (marked INVALID in the table)."})
+                "the exit code is 1 when it rejects one (marked INVALID in the table).",
+                "The studies (drift, replan, bounds, turns, airspace, console) are subcommands: uavta bench drift --help."})
 final class BenchCommand implements Callable<Integer> {
 
     @Spec
@@ -87,95 +90,11 @@ final class BenchCommand implements Callable<Integer> {
                     + " rows of turn-aware instances are named NAME+turns; the PDDL planners are given only straight instances")
     List<org.uavta.planning.TravelModel> travel;
 
-    @Option(names = "--drift", description = {"instead of the planners' table: fly every scenario of --scenarios in the bundled",
-            "simulator (virtual time, --drift-iterations per planning, --seed) and print how far the flights drift from their",
-            "plans: completion minus planned end, median, 90th percentile and maximum, over all completions and per UAV type"})
-    boolean drift;
-
-    @Option(names = "--replan", description = {"instead of the planners' table: fly scenarios/operation-16.json replanning",
-            "from scratch, with warm start, and warm with stability weights, a price and a shift charge; print churn and its",
-            "price in the thesis' metric"})
-    boolean replan;
-
-    @Option(names = "--replan-50", description = {"like --replan, on operation-50 (operation-16 three times side by side and two",
-            "more UAVs: 50), from scratch, with warm start and warm with the two stability weights that came nearest the target"})
-    boolean replanLarge;
-
-    @Option(names = "--replan-random", paramLabel = "N", defaultValue = "0", description = {"like --replan, on N random operations",
-            "(the property tests' generator, testkit.RandomOperations, seeds --seed .. --seed + N - 1: 2-20 UAVs, 1-10 missions of",
-            "every kind), pooled in one table"})
-    int replanRandom;
-
-    @Option(names = "--replan-seeds", paramLabel = "N", defaultValue = "1",
-            description = {"with --replan or --replan-50: fly each variant with seeds --seed .. --seed + N - 1 and pool the runs",
-                "in its row (default: ${DEFAULT-VALUE}; each run's plans make its next problems, so runs differ)"})
-    int replanSeeds;
-
-    @Option(names = "--console", description = {"instead of the planners' table: the operator console under load (20 UAVs,",
-            "5 pages, 60 s at 10x on 127.0.0.1); print how far its loops fell behind"})
-    boolean console;
-
-    @Option(names = "--bounds", description = {"instead of the planners' table: the proven lower bound of the thesis' metric on the",
-            "grids and the thesis' scenarios (or --instances), the best known plan and the embedded planner's of this run",
-            "(--budget, --seed), the gap and whether the best is proven optimal (docs/bounds.md)"})
-    boolean bounds;
-
-    @Option(names = "--exact-budget", paramLabel = "DURATION", defaultValue = "10s", converter = DurationConverter.class,
-            description = {"with --bounds: the exact solver's budget per instance (CP-SAT, when built with the profile peers;",
-                    "default: ${DEFAULT-VALUE})"})
-    java.time.Duration exactBudget;
-
-    @Option(names = "--airspace", description = {"instead of the planners' table: build travel matrices around random no-fly",
-            "zones (100-2000 points, 10-30 zones, --seed) and print their build times against the target (1000 points, 30 zones <= 1 s)"})
-    boolean airspace;
-
-    @Option(names = "--turns", description = {"instead of the planners' table: the embedded planner under straight and turn-aware",
-            "travel on the grids and the generated instances (or --instances), same iterations, side by side; exit 1 when the",
-            "turn-aware time to the final plan is above 1.3 x the straight one's"})
-    boolean turns;
-
-    @Option(names = "--drift-iterations", paramLabel = "N", defaultValue = "3000",
-            description = "with --drift or --replan: iteration budget of each planning (default: ${DEFAULT-VALUE})")
-    long driftIterations;
 
     @Override
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (drift) {
-            return driftTable(out, err);
-        }
-        if (airspace) {
-            return org.uavta.bench.AirspaceBench.table(out, seed) ? 0 : Main.EXIT_FAILED;
-        }
-        if (console) {
-            return org.uavta.bench.ConsoleLoadBench.table(out) ? 0 : Main.EXIT_FAILED;
-        }
-        if (replan || replanLarge || replanRandom != 0) {
-            return replanTables(out, err);
-        }
-        if (turns) {
-            List<BenchInstance> which = instances(org.uavta.bench.TurnsBench.INSTANCES, err);
-            if (which == null) {
-                return Main.EXIT_BAD_INPUT;
-            }
-            out.printf(Locale.ROOT, "machine: %d cores, Java %s%n", Runtime.getRuntime().availableProcessors(),
-                    System.getProperty("java.version"));
-            return org.uavta.bench.TurnsBench.table(which, seed, out) ? 0 : Main.EXIT_FAILED;
-        }
-        if (bounds) {
-            List<BenchInstance> which = instances(org.uavta.bench.BoundsBench.INSTANCES, err);
-            if (which == null) {
-                return Main.EXIT_BAD_INPUT;
-            }
-            out.printf(Locale.ROOT, "machine: %d cores, Java %s; embedded planner %d ms per instance, seed %d%n",
-                    Runtime.getRuntime().availableProcessors(), System.getProperty("java.version"), budget.toMillis(), seed);
-            var exact = org.uavta.bench.ExactSolver.find();
-            out.println(exact.map(e -> "exact solver: " + e.name() + ", " + exactBudget.toSeconds() + " s per instance, seeded with the"
-                    + " embedded planner's plan").orElse("exact solver: not built in (mvn -Ppeers package)"));
-            return org.uavta.bench.BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads), exact,
-                    exactBudget, out) ? 0 : Main.EXIT_FAILED;
-        }
         if (!atLeastOne("--convergence-seeds", convergenceSeeds, err) || !atLeastOne("--seeds", seeds, err)
                 || !atLeastOne("--threads", threads, err)) {
             return Main.EXIT_BAD_INPUT;
@@ -220,42 +139,6 @@ final class BenchCommand implements Callable<Integer> {
             return Main.EXIT_FAILED;
         }
         return 0;
-    }
-
-    /** {@code --replan} and {@code --replan-large}: churn and price of the stability settings on operation-16 (and its 50-UAV form). */
-    private Integer replanTables(PrintWriter out, PrintWriter err) {
-        if (!atLeastOne("--replan-seeds", replanSeeds, err)) {
-            return Main.EXIT_BAD_INPUT;
-        }
-        var l = org.uavta.scenario.ScenarioLoader.load(scenarios.resolve("operation-16.json"));
-        if (l instanceof org.uavta.scenario.LoadResult.Rejected<org.uavta.scenario.Scenario> rej) {
-            rej.problems().forEach(err::println);
-            return Main.EXIT_BAD_INPUT;
-        }
-        org.uavta.scenario.Scenario op16 = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) l).value();
-        boolean met = true;
-        if (replanRandom < 0) {
-            err.println("--replan-random: a number of operations >= 0, got " + replanRandom);
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (replanRandom > 0) {
-            List<org.uavta.scenario.Scenario> ops = new ArrayList<>();
-            for (long k = seed; k < seed + replanRandom; k++) {
-                ops.add(org.uavta.testkit.RandomOperations.operation(new java.util.SplittableRandom(k), "random-" + k));
-            }
-            String sizes = ops.stream().map(o -> o.fleet().size() + "/" + o.events().stream()
-                    .filter(e -> e instanceof org.uavta.scenario.ScenarioEvent.AddMission).count()).collect(java.util.stream.Collectors.joining(" "));
-            met = org.uavta.bench.ReplanBench.table(replanRandom + " random operations (UAVs/missions: " + sizes + ")", ops,
-                    org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, 1, out);
-        }
-        if (replan) {
-            met &= org.uavta.bench.ReplanBench.table(op16, org.uavta.bench.ReplanBench.VARIANTS, driftIterations, seed, replanSeeds, out);
-        }
-        if (replanLarge) {
-            met &= org.uavta.bench.ReplanBench.table(org.uavta.bench.ReplanBench.operation50(op16), org.uavta.bench.ReplanBench.LARGE,
-                    driftIterations, seed, replanSeeds, out);
-        }
-        return met ? 0 : Main.EXIT_FAILED;
     }
 
     /** The backends {@code --backends} names that can run here (peers only when built in), or null after saying why one cannot be had. */
@@ -333,8 +216,13 @@ final class BenchCommand implements Callable<Integer> {
 
     /** The instances --instances names (else {@code defaults}), or null after printing why they cannot be had. */
     private List<BenchInstance> instances(List<String> defaults, PrintWriter err) {
+        return instances(scenarios, instances, defaults, err);
+    }
+
+    /** The instances {@code names} names (null: {@code defaults}) of the folder {@code scenarios}, or null after printing why they cannot be had. */
+    static List<BenchInstance> instances(Path scenarios, List<String> names, List<String> defaults, PrintWriter err) {
         try {
-            return BenchInstances.load(scenarios, instances == null ? defaults : instances);
+            return BenchInstances.load(scenarios, names == null ? defaults : names);
         } catch (InvalidInputException e) {
             e.problems().forEach(err::println);
             return null;
@@ -345,7 +233,7 @@ final class BenchCommand implements Callable<Integer> {
     }
 
     /** Whether a count option is at least 1; prints the problem otherwise. */
-    private static boolean atLeastOne(String option, int value, PrintWriter err) {
+    static boolean atLeastOne(String option, int value, PrintWriter err) {
         if (value < 1) {
             err.println(option + ": must be at least 1, got " + value);
             return false;
@@ -364,63 +252,6 @@ final class BenchCommand implements Callable<Integer> {
             }
         }
         return out;
-    }
-
-    /** The drift target of turn-aware travel, seconds (over all completions of a run, as printed to 0.1 s). */
-    static final double DRIFT_P90_S = 1;
-    static final double DRIFT_MAX_S = 3;
-
-    /** The drift table of every scenario file in {@link #scenarios}; exit 1 when a plan of a run is invalid. */
-    private int driftTable(PrintWriter out, PrintWriter err) throws java.io.IOException {
-        if (driftIterations < 1) {
-            err.println("--drift-iterations: value " + driftIterations + " must be >= 1");
-            return Main.EXIT_BAD_INPUT;
-        }
-        List<Path> files;
-        try (var s = java.nio.file.Files.list(scenarios)) {
-            files = s.filter(f -> f.toString().endsWith(".json")).sorted().toList();
-        } catch (java.io.IOException e) {
-            err.println(scenarios + ": cannot list the scenarios: " + e.getMessage());
-            return Main.EXIT_BAD_INPUT;
-        }
-        out.printf(Locale.ROOT, "drift: completion minus planned end, %d iterations per planning, seed %d, virtual time%n",
-                driftIterations, seed);
-        out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "travel", "UAV type", "completions",
-                "median", "p90", "max");
-        out.println("|------------------|------------|------------|-------------|----------|----------|----------|");
-        int code = 0;
-        // the target of turn-aware travel, over all UAV types of a run: p90 <= 1 s and max <= 3 s
-        List<String> met = new java.util.ArrayList<>();
-        List<String> missed = new java.util.ArrayList<>();
-        for (Path f : files) {
-            var loaded = org.uavta.scenario.ScenarioLoader.load(f);
-            if (!(loaded instanceof org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario> l)) {
-                continue; // a UAV type file or another file that is not a scenario
-            }
-            for (org.uavta.planning.TravelModel travel : List.of(org.uavta.planning.TravelModel.STRAIGHT_LINE,
-                    org.uavta.planning.TravelModel.TURN_AWARE)) {
-                org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(seed).iterations(driftIterations)
-                        .travel(travel).run();
-                try {
-                    org.uavta.testkit.RunAssert.assertThat(r).everyPlanIsValid();
-                } catch (AssertionError e) {
-                    err.println(f + " (" + travel + "): " + e.getMessage());
-                    code = Main.EXIT_FAILED;
-                }
-                for (org.uavta.report.Drift d : r.summary().drift()) {
-                    out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11d | %6.1f s | %6.1f s | %6.1f s |%n", l.value().name(), travel,
-                            d.type(), d.completions(), d.medianS(), d.p90S(), d.maxS());
-                    if (travel.turnAware() && d.type().equals(org.uavta.report.Drift.ALL)) {
-                        (d.p90S() <= DRIFT_P90_S + 0.05 && d.maxS() <= DRIFT_MAX_S + 0.05 ? met : missed)
-                                .add(String.format(Locale.ROOT, "%s (%.1f / %.1f s)", l.value().name(), d.p90S(), d.maxS()));
-                    }
-                }
-                out.flush();
-            }
-        }
-        out.printf(Locale.ROOT, "turn-aware target p90 <= %.0f s and max <= %.0f s: met on %d of %d scenarios%s%n", DRIFT_P90_S,
-                DRIFT_MAX_S, met.size(), met.size() + missed.size(), missed.isEmpty() ? "" : "; missed: " + String.join(", ", missed));
-        return code;
     }
 
     /** Metric of the embedded planner's plan for the instance under these limits, checked by the validator. */

@@ -25,7 +25,7 @@ import org.uavta.scenario.WorldBounds;
 /**
  * Random operations, drawn from a seed: 2 to 20 UAVs of the bundled types and 1 to 10 missions of
  * every kind added at random times (a quarter of them ended later), in the thesis' world, for 4
- * to 7 minutes. The property tests fly them; {@code uavta bench --replan-random} measures the
+ * to 7 minutes. The property tests fly them; {@code uavta bench replan --random} measures the
  * replanning's churn on them. The same seed gives the same operation.
  */
 public final class RandomOperations {

@@ -357,9 +357,18 @@ class CommandLineTest {
         assertThat(c.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(c.err()).contains("--convergence-on: 'gen-9' is not one of gen-1000-50, gen-3000-100");
         assertThat(c.out()).doesNotContain("| instance ");
-        Run rs = run("bench", "--replan", "--replan-seeds", "0");
+        Run rs = run("bench", "replan", "--seeds", "0");
         assertThat(rs.code()).isEqualTo(Main.EXIT_BAD_INPUT);
-        assertThat(rs.err()).contains("--replan-seeds: must be at least 1, got 0");
+        assertThat(rs.err()).contains("--seeds: must be at least 1, got 0");
+        Run ro = run("bench", "replan", "--operations", "operation-17");
+        assertThat(ro.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(ro.err()).contains("--operations: 'operation-17' is not one of operation-16, operation-50");
+        Run rd = run("bench", "drift", "--iterations", "0");
+        assertThat(rd.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(rd.err()).contains("--iterations: value 0 must be >= 1");
+        Run old = run("bench", "--drift");
+        assertThat(old.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(old.err()).contains("Unknown option: '--drift'");
         assertThat(rs.out()).doesNotContain("| variant ");
     }
 
@@ -374,7 +383,14 @@ class CommandLineTest {
             Run r = run(cmd, "--help");
             assertThat(r.code()).as(cmd).isZero();
             assertThat(r.out()).as(cmd).contains("Usage: uavta " + cmd);
+            for (String sub : cl.getSubcommands().get(cmd).getSubcommands().keySet()) {
+                Run h = run(cmd, sub, "--help");
+                assertThat(h.code()).as(cmd + " " + sub).isZero();
+                assertThat(h.out()).as(cmd + " " + sub).contains("Usage: uavta " + cmd + " " + sub);
+            }
         }
+        assertThat(cl.getSubcommands().get("bench").getSubcommands().keySet()).containsExactlyInAnyOrder("drift", "replan", "bounds",
+                "turns", "airspace", "console");
         assertThat(run("--help").out()).contains("Usage: uavta");
     }
 

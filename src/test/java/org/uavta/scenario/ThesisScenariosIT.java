@@ -142,7 +142,7 @@ class ThesisScenariosIT {
     @org.junit.jupiter.params.ParameterizedTest
     @ValueSource(strings = {"measurement", "measurement-49", "measurement-81", "mapping", "search", "tracking"})
     void withTurnAwareTravelTheFlightsKeepToTheirPlans(String name) {
-        // the straight-line plans of the measurement grids run up to 28 s late on the fixed-wings (bench --drift)
+        // the straight-line plans of the measurement grids run up to 28 s late on the fixed-wings (bench drift)
         RunResult r = ScenarioRuns.of(TestScenarios.path(name)).seed(1).iterations(1500).travel(org.uavta.planning.TravelModel.TURN_AWARE)
                 .run();
         RunAssert.assertThat(r).everyPlanIsValid().everyMissionMetItsGoal().booksAreStraight().driftAtMost(1.0, 3.0);

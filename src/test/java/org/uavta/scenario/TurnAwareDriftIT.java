@@ -16,7 +16,7 @@ import org.uavta.testkit.ScenarioRuns;
 /**
  * Every scenario of {@code scenarios/} flown under turn-aware travel keeps to its plans: over
  * all completions, completion minus planned end at most 1 s at the 90th percentile and 3 s at
- * the worst (what {@code uavta bench --drift} prints, there with 3000 iterations).
+ * the worst (what {@code uavta bench drift} prints, there with 3000 iterations).
  */
 class TurnAwareDriftIT {
 
