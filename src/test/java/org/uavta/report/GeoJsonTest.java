@@ -100,4 +100,33 @@ class GeoJsonTest {
         assertThat(((org.uavta.scenario.LoadResult.Rejected<?>) r).problems()).singleElement().asString()
                 .isEqualTo(f + ": $.origin.lat: value 91 out of range: must be in [-80, 84] degrees");
     }
+
+    /** The typed model writes RFC 7946: type first, rings closed and counter-clockwise, properties in the order given. */
+    @Test
+    void theModelWritesClosedCounterClockwiseRingsAndOrderedProperties() throws Exception {
+        GeoFrame frame = new GeoFrame(49.2, 16.6);
+        java.util.List<Point> clockwise = java.util.List.of(Point.of(0, 0), Point.of(0, 100), Point.of(100, 100), Point.of(100, 0));
+        java.util.Map<String, Object> props = new java.util.LinkedHashMap<>();
+        props.put("zone", "Z1");
+        props.put("role", "no-fly zone");
+        props.put("from", 0.0);
+        GeoJson.FeatureCollection c = new GeoJson.FeatureCollection(java.util.List.of(
+                new GeoJson.Feature(GeoJson.polygon(frame, clockwise), props),
+                new GeoJson.Feature(GeoJson.line(frame, java.util.List.of(Point.of(0, 0), Point.of(50, 20))), java.util.Map.of("role", "path")),
+                new GeoJson.Feature(GeoJson.point(frame, Point.of(10, 10)), java.util.Map.of("role", "target"))));
+        String text = new com.fasterxml.jackson.databind.ObjectMapper().writeValueAsString(c);
+        assertThat(text).startsWith("{\"type\":\"FeatureCollection\",\"features\":[{\"type\":\"Feature\",\"geometry\":{\"type\":\"Polygon\"")
+                .contains("\"properties\":{\"zone\":\"Z1\",\"role\":\"no-fly zone\",\"from\":0.0}");
+        Geometry all = new GeoJsonReader().read(text);
+        org.locationtech.jts.geom.Polygon p = (org.locationtech.jts.geom.Polygon) all.getGeometryN(0);
+        assertThat(org.locationtech.jts.algorithm.Orientation.isCCW(p.getExteriorRing().getCoordinates())).isTrue();
+        Coordinate[] ring = p.getExteriorRing().getCoordinates();
+        assertThat(ring).hasSize(5);
+        assertThat(frame.toLocal(ring[0].x, ring[0].y).distanceTo(Point.of(0, 0))).as("it starts where it was given").isLessThan(0.01);
+        assertThat(frame.toLocal(ring[1].x, ring[1].y).distanceTo(Point.of(100, 0))).as("and runs the other way").isLessThan(0.01);
+        assertThat(all.getGeometryN(1).getGeometryType()).isEqualTo("LineString");
+        assertThat(all.getGeometryN(2).getGeometryType()).isEqualTo("Point");
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> GeoJson.polygon(frame, java.util.List.of(Point.of(0, 0), Point.of(1, 1))))
+                .hasMessageContaining("three corners");
+    }
 }

@@ -41,6 +41,7 @@ import org.uavta.planning.TaskKind;
 import org.uavta.report.AutopilotMission;
 import org.uavta.report.Drift;
 import org.uavta.report.ExecutedPlan;
+import org.uavta.report.GeoJson;
 import org.uavta.report.KmlWriter;
 import org.uavta.report.MapRenderer;
 import org.uavta.report.Palette;
@@ -52,7 +53,7 @@ import org.uavta.scenario.ScenarioEvent;
  * Writes the reports of a run into a folder: {@code map.svg}, {@code map.png},
  * {@code timeline.svg}, {@code timeline.png}, {@code plan-K.json} for each replanning,
  * {@code events.jsonl}, {@code summary.json}, {@code plan.geojson}, {@code plan.kml} and {@code report.html}.
- * GeoJSON coordinates are the scenario's local metres (x east, y north), not WGS84.
+ * plan.geojson is RFC 7946: WGS84 longitude/latitude ({@link GeoJson}).
  */
 public final class ReportWriter {
 
@@ -248,80 +249,63 @@ public final class ReportWriter {
         return Math.rint(v * 1000) / 1000;
     }
 
-    private static ObjectNode geoJson(Scenario s, RunRecord r) {
-        ObjectNode root = JSON.createObjectNode();
-        root.put("type", "FeatureCollection");
-        ArrayNode fs = root.putArray("features");
+    /** plan.geojson: the missions' areas, routes and targets, the zones, every task planned, the planned paths and the tracks flown. */
+    private static GeoJson.FeatureCollection geoJson(Scenario s, RunRecord r) {
+        org.uavta.scenario.GeoFrame frame = s.frame();
+        List<GeoJson.Feature> fs = new ArrayList<>();
         for (ScenarioEvent e : s.events()) {
             if (e instanceof ScenarioEvent.AddMission a) {
                 Mission m = a.mission();
                 Area area = m.coveredArea().orElse(null);
                 if (area != null) {
-                    List<Point> ring = new ArrayList<>(area.vertices());
-                    ring.add(ring.get(0));
-                    feature(fs, s.frame(), "Polygon", List.of(ring), Map.of("mission", m.id(), "kind", m.kind(), "role", "area"));
+                    fs.add(new GeoJson.Feature(GeoJson.polygon(frame, area.vertices()),
+                            props("mission", m.id(), "kind", m.kind(), "role", "area")));
                 } else if (m instanceof PatrolMission p) {
-                    feature(fs, s.frame(), "LineString", p.route(), Map.of("mission", m.id(), "kind", m.kind(), "role", "route"));
+                    fs.add(new GeoJson.Feature(GeoJson.line(frame, p.route()),
+                            props("mission", m.id(), "kind", m.kind(), "role", "route")));
                 } else if (m instanceof TrackingMission t) {
-                    feature(fs, s.frame(), "Point", t.target(), Map.of("mission", m.id(), "kind", m.kind(), "role", "target"));
+                    fs.add(new GeoJson.Feature(GeoJson.point(frame, t.target()),
+                            props("mission", m.id(), "kind", m.kind(), "role", "target")));
                 }
             }
         }
         for (org.uavta.model.NoFlyZone z : s.zones()) {
-            List<Point> ring = new ArrayList<>(z.ring());
-            ring.add(ring.get(0));
             Map<String, Object> props = new LinkedHashMap<>();
             props.put("zone", z.id());
             props.put("role", "no-fly zone");
             props.put("from", z.from().millis() / 1000.0);
             z.until().ifPresent(u -> props.put("until", u.millis() / 1000.0));
-            feature(fs, s.frame(), "Polygon", List.of(ring), props);
+            fs.add(new GeoJson.Feature(GeoJson.polygon(frame, z.ring()), props));
         }
         Map<String, ProblemTask> tasks = new LinkedHashMap<>();
         r.replannings().forEach(rp -> rp.problem().tasks().forEach(t -> tasks.putIfAbsent(t.id(), t)));
         for (ProblemTask t : tasks.values()) {
-            Map<String, Object> props = Map.of("task", t.id(), "mission", t.missionId(), "kind", t.kind().name().toLowerCase(Locale.ROOT),
+            Map<String, Object> props = props("task", t.id(), "mission", t.missionId(), "kind", t.kind().name().toLowerCase(Locale.ROOT),
                     "role", "task");
-            if (t.kind() == TaskKind.FLIGHT) {
-                feature(fs, s.frame(), "LineString", List.of(t.a(), t.b()), props);
-            } else {
-                feature(fs, s.frame(), "Point", t.a(), props);
-            }
+            fs.add(new GeoJson.Feature(t.kind() == TaskKind.FLIGHT ? GeoJson.line(frame, List.of(t.a(), t.b())) : GeoJson.point(frame, t.a()),
+                    props));
         }
         ExecutedPlan.paths(r).forEach((v, line) -> {
             if (line.size() >= 2) {
-                feature(fs, s.frame(), "LineString", line, Map.of("vehicle", v, "role", "planned path"));
+                fs.add(new GeoJson.Feature(GeoJson.line(frame, line), props("vehicle", v, "role", "planned path")));
             }
         });
         r.trajectories().forEach((v, tr) -> {
             if (tr.size() >= 2) {
-                feature(fs, s.frame(), "LineString", tr.stream().map(RunRecord.Sample::point).toList(),
-                        Map.of("vehicle", v, "role", "flown trajectory"));
+                fs.add(new GeoJson.Feature(GeoJson.line(frame, tr.stream().map(RunRecord.Sample::point).toList()),
+                        props("vehicle", v, "role", "flown trajectory")));
             }
         });
-        return root;
+        return new GeoJson.FeatureCollection(fs);
     }
 
-    /** A GeoJSON feature; its local points as WGS84 longitude/latitude (RFC 7946), to 1e-8 degree (about 1 mm). */
-    private static void feature(ArrayNode fs, org.uavta.scenario.GeoFrame frame, String type, Object coords, Map<String, Object> props) {
-        ObjectNode f = fs.addObject();
-        f.put("type", "Feature");
-        ObjectNode g = f.putObject("geometry");
-        g.put("type", type);
-        g.set("coordinates", JSON.valueToTree(coordinates(coords, frame)));
-        f.set("properties", JSON.valueToTree(props));
-    }
-
-    private static Object coordinates(Object c, org.uavta.scenario.GeoFrame frame) {
-        if (c instanceof Point p) {
-            double[] ll = frame.toLonLat(p);
-            return List.of(Math.rint(ll[0] * 1e8) / 1e8, Math.rint(ll[1] * 1e8) / 1e8);
+    /** Properties in the order given: name, value, name, value, ... */
+    private static Map<String, Object> props(Object... nameValue) {
+        Map<String, Object> m = new LinkedHashMap<>();
+        for (int i = 0; i < nameValue.length; i += 2) {
+            m.put((String) nameValue[i], nameValue[i + 1]);
         }
-        List<Object> out = new ArrayList<>();
-        for (Object o : (List<?>) c) {
-            out.add(coordinates(o, frame));
-        }
-        return out;
+        return m;
     }
 
     /** Text made safe for HTML element content and quoted attribute values. */
