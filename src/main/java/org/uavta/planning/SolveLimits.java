@@ -59,6 +59,11 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
         return new SolveLimits(Duration.ofMinutes(10), iterations, Long.MAX_VALUE, seed, 1);
     }
 
+    /** The same limits with another wall-clock budget. */
+    public SolveLimits withWallClock(Duration d) {
+        return new SolveLimits(d, maxIterations, stallIterations, seed, threads, cancellation, target);
+    }
+
     /** The same limits with another seed. */
     public SolveLimits withSeed(long s) {
         return new SolveLimits(wallClock, maxIterations, stallIterations, s, threads, cancellation, target);

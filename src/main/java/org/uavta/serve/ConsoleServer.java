@@ -62,7 +62,7 @@ public final class ConsoleServer implements AutoCloseable {
     private final ConsoleGuard guard;
     private final boolean local;
     private final ConcurrentLinkedQueue<SseClient> clients = new ConcurrentLinkedQueue<>();
-    private final ConcurrentLinkedQueue<ObjectNode> pendingEvents = new ConcurrentLinkedQueue<>();
+    private final ConcurrentLinkedQueue<ConsoleViews.Event> pendingEvents = new ConcurrentLinkedQueue<>();
     private final ScheduledExecutorService streamer = Executors.newSingleThreadScheduledExecutor(r -> {
         Thread t = new Thread(r, "uavta-stream");
         t.setDaemon(true);
@@ -377,8 +377,6 @@ public final class ConsoleServer implements AutoCloseable {
         return n;
     }
 
-
-
     /** {@code {"tRep": s, "budgetMs": ms}}, either or both: t_rep in [0, 600] s, the planning budget in [10, 600000] ms. */
     private void settings(Context ctx) {
         JsonNode n = body(ctx);
@@ -401,8 +399,7 @@ public final class ConsoleServer implements AutoCloseable {
         }
         ctx.json(call(w -> {
             var c = w.controller().config();
-            var limits = b == null ? c.limits() : new org.uavta.planning.SolveLimits(java.time.Duration.ofMillis(b.asLong()),
-                    c.limits().maxIterations(), c.limits().stallIterations(), c.limits().seed(), c.limits().threads());
+            var limits = b == null ? c.limits() : c.limits().withWallClock(java.time.Duration.ofMillis(b.asLong()));
             w.controller().reconfigure(c.with(t == null ? c.tRepSeconds() : t.asDouble(), limits));
             return ConsoleViews.settings(w.controller().config());
         }));
@@ -428,11 +425,6 @@ public final class ConsoleServer implements AutoCloseable {
         }));
     }
 
-
-
-
-
-
     /** Sends what happened since the last time and where the vehicles are to every open page. */
     private void stream() {
         try {
@@ -440,8 +432,8 @@ public final class ConsoleServer implements AutoCloseable {
                 pendingEvents.clear();
                 return;
             }
-            List<ObjectNode> evs = new java.util.ArrayList<>();
-            for (ObjectNode e; (e = pendingEvents.poll()) != null; ) {
+            List<ConsoleViews.Event> evs = new java.util.ArrayList<>();
+            for (ConsoleViews.Event e; (e = pendingEvents.poll()) != null; ) {
                 evs.add(e);
             }
             ObjectNode pos = JSON.createObjectNode();
@@ -449,7 +441,7 @@ public final class ConsoleServer implements AutoCloseable {
             ObjectNode now = op.call(w -> {
                 ObjectNode n = JSON.createObjectNode();
                 n.put("now", w.sim().now().millis());
-                n.set("fleet", ConsoleViews.fleet(w));
+                n.set("fleet", JSON.valueToTree(ConsoleViews.fleet(w)));
                 return n;
             }).get(CALL_TIMEOUT_MS, TimeUnit.MILLISECONDS);
             pos.setAll(now);
@@ -459,7 +451,7 @@ public final class ConsoleServer implements AutoCloseable {
                     clients.remove(c);
                     continue;
                 }
-                for (ObjectNode e : evs) {
+                for (ConsoleViews.Event e : evs) {
                     c.sendEvent("run", JSON.writeValueAsString(e));
                 }
                 c.sendEvent("positions", positions);

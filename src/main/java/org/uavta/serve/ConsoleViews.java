@@ -1,158 +1,162 @@
 package org.uavta.serve;
 
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.ArrayNode;
-import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.annotation.JsonInclude;
 import org.uavta.control.RunEvent;
 import org.uavta.model.NoFlyZone;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
 
-/** What the console's read routes answer, as JSON: the world, the fleet, the missions, tasks and zones, the replannings, the settings, an event. */
+/**
+ * What the console's read routes answer: records that Jackson writes as the JSON the page reads
+ * (the world, the fleet, the missions, tasks and zones, the replannings, the settings, an event).
+ * A component that may be missing is left out of the JSON ({@code NON_NULL}) where the page tests
+ * for its presence, and written as {@code null} where the page reads it as "not known".
+ */
 final class ConsoleViews {
-
-    private static final ObjectMapper JSON = new ObjectMapper();
 
     private ConsoleViews() {
     }
 
+    /** A point of the local frame, {@code [x, y]} metres. */
+    private static double[] xy(Point p) {
+        return new double[]{p.x(), p.y()};
+    }
+
+    private static List<double[]> xy(List<Point> ps) {
+        return ps.stream().map(ConsoleViews::xy).toList();
+    }
+
+    private static Double tenth(double v) {
+        return Double.isFinite(v) ? Math.round(v * 10) / 10.0 : null;
+    }
+
+    /** Where the local frame lies on the Earth; {@code given}: the scenario's own origin, not the default one. */
+    record Frame(double lat, double lon, boolean given) {
+    }
+
+    record LatLon(double lat, double lon) {
+    }
+
+    record Attribution(String attribution) {
+    }
+
+    /** {@code GET /api/world}. */
+    record World(String scenario, long now, double xMin, double xMax, double yMin, double yMax, Frame frame,
+                 @JsonInclude(JsonInclude.Include.NON_NULL) LatLon origin, @JsonInclude(JsonInclude.Include.NON_NULL) Attribution tiles) {
+    }
+
     /** The operation's frame, its time, its origin on the earth and the tiles' attribution (if any). */
-    static ObjectNode world(LiveOperation.World w, String tiles) {
-        ObjectNode n = JSON.createObjectNode();
-        n.put("scenario", w.scenario().name());
-        n.put("now", w.sim().now().millis());
-        n.put("xMin", w.scenario().world().xMin()).put("xMax", w.scenario().world().xMax());
-        n.put("yMin", w.scenario().world().yMin()).put("yMax", w.scenario().world().yMax());
-        // where the local frame lies on the Earth (the scenario's origin, or the default one), for the cursor's lon/lat
-        n.putObject("frame").put("lat", w.scenario().frame().latitude()).put("lon", w.scenario().frame().longitude())
-                .put("given", w.scenario().origin().isPresent());
-        w.scenario().origin().ifPresent(o -> {
-            n.putObject("origin").put("lat", o.latitude()).put("lon", o.longitude());
-            if (tiles != null) {
-                n.putObject("tiles").put("attribution", tiles.equals(Tiles.OSM) ? Tiles.OSM_ATTRIBUTION : "map tiles: "
-                        + tiles.replaceAll("^(https?://[^/]+).*$", "$1"));
-            }
-        });
-        return n;
+    static World world(LiveOperation.World w, String tiles) {
+        var world = w.scenario().world();
+        var frame = w.scenario().frame();
+        var origin = w.scenario().origin();
+        Attribution a = origin.isPresent() && tiles != null ? new Attribution(tiles.equals(Tiles.OSM) ? Tiles.OSM_ATTRIBUTION
+                : "map tiles: " + tiles.replaceAll("^(https?://[^/]+).*$", "$1")) : null;
+        return new World(w.scenario().name(), w.sim().now().millis(), world.xMin(), world.xMax(), world.yMin(), world.yMax(),
+                new Frame(frame.latitude(), frame.longitude(), origin.isPresent()),
+                origin.map(o -> new LatLon(o.latitude(), o.longitude())).orElse(null), a);
+    }
+
+    /** A map tile and where it lies in the local frame. */
+    record Tile(String url, int z, int x, int y, double west, double north, double east, double south) {
     }
 
     /** The map tiles that cover the world, with their places in the local frame (none without tiles or an origin). */
-    static ArrayNode tiles(LiveOperation.World w, String tiles) {
-        ArrayNode out = JSON.createArrayNode();
-        if (tiles != null && w.scenario().origin().isPresent()) {
-            for (Tiles.Tile t : Tiles.covering(w.scenario().world(), w.scenario().origin().get(), tiles)) {
-                out.addObject().put("url", t.url()).put("z", t.z()).put("x", t.x()).put("y", t.y())
-                        .put("west", t.nw().x()).put("north", t.nw().y()).put("east", t.se().x()).put("south", t.se().y());
-            }
+    static List<Tile> tiles(LiveOperation.World w, String tiles) {
+        if (tiles == null || w.scenario().origin().isEmpty()) {
+            return List.of();
         }
-        return out;
+        return Tiles.covering(w.scenario().world(), w.scenario().origin().get(), tiles).stream()
+                .map(t -> new Tile(t.url(), t.z(), t.x(), t.y(), t.nw().x(), t.nw().y(), t.se().x(), t.se().y())).toList();
     }
 
-    static ArrayNode replannings(LiveOperation.World w) {
-        ArrayNode out = JSON.createArrayNode();
-        for (var r : w.recorder().replannings()) {
-            ObjectNode n = out.addObject();
-            n.put("generation", r.generation());
-            n.put("at", r.requestedAt().millis());
-            n.put("reason", r.reason());
-            n.put("backend", r.backend());
-            n.put("variant", r.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT)).orElse("none"));
-            n.put("metric", r.plan().map(org.uavta.planning.Plan::thesisMetric).orElse(Double.NaN));
-            n.put("planningMs", r.planningTime().toMillis());
-            n.put("applied", r.applied());
-            n.put("superseded", r.superseded());
-            n.put("leftOut", r.unassigned().size());
-        }
-        return out;
+    /** A replanning; {@code metric} null when it kept no plan. */
+    record Replanning(long generation, long at, String reason, String backend, String variant, Double metric, long planningMs,
+                      boolean applied, boolean superseded, int leftOut) {
     }
 
-    static ObjectNode settings(org.uavta.control.ControllerConfig c) {
-        ObjectNode n = JSON.createObjectNode();
-        n.put("tRep", c.tRepSeconds());
-        n.put("budgetMs", c.limits().wallClock().toMillis());
-        n.put("iterations", c.limits().maxIterations());
-        return n;
+    static List<Replanning> replannings(LiveOperation.World w) {
+        return w.recorder().replannings().stream().map(r -> new Replanning(r.generation(), r.requestedAt().millis(), r.reason(),
+                r.backend(), r.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT)).orElse("none"),
+                r.plan().map(org.uavta.planning.Plan::thesisMetric).orElse(null), r.planningTime().toMillis(), r.applied(),
+                r.superseded(), r.unassigned().size())).toList();
     }
 
-    static ArrayNode fleet(LiveOperation.World w) {
-        ArrayNode out = JSON.createArrayNode();
+    /** {@code GET} and {@code PUT /api/settings}. */
+    record Settings(double tRep, long budgetMs, long iterations) {
+    }
+
+    static Settings settings(org.uavta.control.ControllerConfig c) {
+        return new Settings(c.tRepSeconds(), c.limits().wallClock().toMillis(), c.limits().maxIterations());
+    }
+
+    /**
+     * A vehicle: where it is, what it does and what it has left; {@code tracking}, {@code out},
+     * {@code task}, {@code enduranceLeft} and {@code heardAgo} are null when they do not apply or are
+     * not known.
+     */
+    record Vehicle(String id, String type, double x, double y, String tracking, String out, double vOpt, String state, String task,
+                   double speed, Double enduranceLeft, Double reserve, Double heardAgo) {
+    }
+
+    static List<Vehicle> fleet(LiveOperation.World w) {
+        List<Vehicle> out = new ArrayList<>();
         Map<String, String> gone = w.controller().outOfOperation();
         for (var f : w.scenario().fleet()) {
-            ObjectNode v = out.addObject();
-            v.put("id", f.id());
-            v.put("type", f.type());
             Point p = w.sim().position(f.id());
-            v.put("x", p.x());
-            v.put("y", p.y());
-            v.put("tracking", w.controller().tracking().getOrDefault(f.id(), null));
-            v.put("out", gone.getOrDefault(f.id(), null));
-            v.put("vOpt", f.vehicle().vOpt());
             var st = w.controller().status(f.id(), w.sim().now());
-            v.put("state", st.state());
-            v.put("task", st.task().orElse(null));
-            v.put("speed", w.sim().speed(f.id()));
-            v.put("enduranceLeft", Double.isNaN(st.enduranceLeft()) ? null : Math.round(st.enduranceLeft() * 10) / 10.0);
-            v.put("reserve", Math.round(st.reserve() * 10) / 10.0);
-            if (st.heardAgo().isPresent()) {
-                v.put("heardAgo", Math.round(st.heardAgo().getAsDouble() * 10) / 10.0);
-            } else {
-                v.putNull("heardAgo");
-            }
+            out.add(new Vehicle(f.id(), f.type(), p.x(), p.y(), w.controller().tracking().get(f.id()), gone.get(f.id()), f.vehicle().vOpt(),
+                    st.state(), st.task().orElse(null), w.sim().speed(f.id()), tenth(st.enduranceLeft()), tenth(st.reserve()),
+                    st.heardAgo().isPresent() ? tenth(st.heardAgo().getAsDouble()) : null));
         }
         return out;
     }
 
-    static ArrayNode missions(OperationModel m) {
-        ArrayNode out = JSON.createArrayNode();
+    /** A mission and how far it is. */
+    record MissionView(String id, String kind, long addedAt, double priority, @JsonInclude(JsonInclude.Include.NON_NULL) Double stability,
+                       @JsonInclude(JsonInclude.Include.NON_NULL) Long deadline, int tasks, long done, List<double[]> geometry) {
+    }
+
+    static List<MissionView> missions(OperationModel m) {
+        List<MissionView> out = new ArrayList<>();
         for (var e : m.missions()) {
-            ObjectNode n = out.addObject();
-            n.put("id", e.mission().id());
-            n.put("kind", e.mission().kind());
-            n.put("addedAt", e.addedAt().millis());
-            n.put("priority", e.priority());
-            e.stability().ifPresent(x -> n.put("stability", x));
-            if (e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()) {
-                n.put("deadline", t.deadline().get().millis());
-            }
+            Long deadline = e.mission() instanceof org.uavta.model.TrackingMission t && t.deadline().isPresent()
+                    ? t.deadline().get().millis() : null;
             List<Task> ts = m.tasksOf(e.mission().id());
-            n.put("tasks", ts.size());
-            n.put("done", ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count());
-            ArrayNode g = n.putArray("geometry");
-            e.mission().geometry().forEach(p -> g.addArray().add(p.x()).add(p.y()));
+            out.add(new MissionView(e.mission().id(), e.mission().kind(), e.addedAt().millis(), e.priority(),
+                    e.stability().isPresent() ? e.stability().getAsDouble() : null, deadline, ts.size(),
+                    ts.stream().filter(t -> t.state() == org.uavta.model.TaskState.COMPLETED).count(), xy(e.mission().geometry())));
         }
         return out;
     }
 
-    static ArrayNode tasks(LiveOperation.World w) {
-        ArrayNode out = JSON.createArrayNode();
+    /** A task: its state in the model, its status as the page colours it, its vehicle (null: none yet), where it is. */
+    record TaskView(String id, String mission, String state, String status, String vehicle, double x, double y,
+                    @JsonInclude(JsonInclude.Include.NON_NULL) double[] to) {
+    }
+
+    static List<TaskView> tasks(LiveOperation.World w) {
+        List<TaskView> out = new ArrayList<>();
         OperationModel m = w.model();
-        java.util.Map<String, String> planned = new java.util.HashMap<>();
+        Map<String, String> planned = new java.util.HashMap<>();
         w.controller().currentPlan().ifPresent(p -> p.routes().keySet().forEach(v -> p.taskSteps(v).forEach(s -> planned.put(s.taskId(), v))));
-        java.util.Set<String> open = new java.util.HashSet<>();
         for (Task t : m.tasks()) {
-            open.add(t.id());
-            ObjectNode n = out.addObject();
-            n.put("id", t.id());
-            n.put("mission", t.missionId());
-            n.put("state", t.state().name());
             var rec = w.recorder().task(t.id());
             String status = switch (t.state()) {
                 case COMPLETED -> rec.flatMap(ConsoleViews::outcome).orElse("done");
                 case EXECUTING -> "flying";
                 default -> planned.containsKey(t.id()) ? "planned" : "pending";
             };
-            n.put("status", status);
-            n.put("vehicle", t.state() == org.uavta.model.TaskState.PENDING ? planned.get(t.id())
-                    : rec.flatMap(r -> r.doneBy().or(r::plannedFor)).orElse(planned.get(t.id())));
-            n.put("x", t.start().x());
-            n.put("y", t.start().y());
-            if (t instanceof org.uavta.model.FlightTask f) {
-                n.putArray("to").add(f.b().x()).add(f.b().y());
-            }
+            String vehicle = t.state() == org.uavta.model.TaskState.PENDING ? planned.get(t.id())
+                    : rec.flatMap(r -> r.doneBy().or(r::plannedFor)).orElse(planned.get(t.id()));
+            out.add(new TaskView(t.id(), t.missionId(), t.state().name(), status, vehicle, t.start().x(), t.start().y(),
+                    t instanceof org.uavta.model.FlightTask f ? xy(f.b()) : null));
         }
         return out;
     }
@@ -169,47 +173,39 @@ final class ConsoleViews {
     }
 
     /** By vehicle: the path the last plan sent it, as its way-points (the planned turns as flown), from where it was. */
-    static ObjectNode paths(LiveOperation.World w) {
-        ObjectNode out = JSON.createObjectNode();
+    static Map<String, List<double[]>> paths(LiveOperation.World w) {
+        Map<String, List<double[]>> out = new LinkedHashMap<>();
         for (var f : w.scenario().fleet()) {
             w.recorder().lastFlightPlan(f.id()).ifPresent(fp -> {
-                ArrayNode line = out.putArray(f.id());
-                line.addArray().add(fp.from().x()).add(fp.from().y());
-                fp.wayPoints().forEach(p -> line.addArray().add(p.point().x()).add(p.point().y()));
+                List<double[]> line = new ArrayList<>(List.of(xy(fp.from())));
+                fp.wayPoints().forEach(p -> line.add(xy(p.point())));
+                out.put(f.id(), line);
             });
         }
         return out;
     }
 
     /** By vehicle: the flown track, at most {@code most} points each. */
-    static ObjectNode tracks(LiveOperation.World w, int most) {
-        ObjectNode out = JSON.createObjectNode();
-        w.recorder().tracks(most).forEach((v, pts) -> {
-            ArrayNode line = out.putArray(v);
-            pts.forEach(p -> line.addArray().add(p.x()).add(p.y()));
-        });
+    static Map<String, List<double[]>> tracks(LiveOperation.World w, int most) {
+        Map<String, List<double[]>> out = new LinkedHashMap<>();
+        w.recorder().tracks(most).forEach((v, pts) -> out.put(v, xy(pts)));
         return out;
     }
 
-    static ArrayNode zones(OperationModel m) {
-        ArrayNode out = JSON.createArrayNode();
-        for (NoFlyZone z : m.zones()) {
-            ObjectNode n = out.addObject();
-            n.put("id", z.id());
-            n.put("active", z.activeAt(m.now()));
-            ArrayNode r = n.putArray("ring");
-            z.ring().forEach(p -> r.addArray().add(p.x()).add(p.y()));
-        }
-        return out;
+    /** A no-fly zone, active now or later. */
+    record Zone(String id, boolean active, List<double[]> ring) {
     }
 
-    static ObjectNode event(RunEvent e) {
-        ObjectNode n = JSON.createObjectNode();
-        n.put("type", org.uavta.control.RunEventJson.type(e));
-        n.put("at", e.at().millis());
-        n.put("text", e.toString());
-        alert(e).ifPresent(a -> n.put("alert", a));
-        return n;
+    static List<Zone> zones(OperationModel m) {
+        return m.zones().stream().map(z -> new Zone(z.id(), z.activeAt(m.now()), xy(z.ring()))).toList();
+    }
+
+    /** An event as the page's log shows it; {@code alert} only for those that need attention. */
+    record Event(String type, long at, String text, @JsonInclude(JsonInclude.Include.NON_NULL) String alert) {
+    }
+
+    static Event event(RunEvent e) {
+        return new Event(org.uavta.control.RunEventJson.type(e), e.at().millis(), e.toString(), alert(e).orElse(null));
     }
 
     /** What an operator must see of an event, in words, for the alert bar; empty for the events that need no attention. */
