@@ -10,7 +10,7 @@ import java.util.Optional;
 
 import org.uavta.control.Journal;
 import org.uavta.scenario.InvalidInputException;
-import org.uavta.scenario.Restoration;
+import org.uavta.operation.Restoration;
 import org.uavta.scenario.Scenario;
 import picocli.CommandLine.Option;
 

@@ -43,7 +43,7 @@ public final class ScenarioModels {
     }
 
     /** An operator action on the model, without flying: a mission or zone added or ended (vehicle faults do nothing here). */
-    static void apply(OperationModel model, ScenarioEvent e) {
+    public static void apply(OperationModel model, ScenarioEvent e) {
         if (e instanceof ScenarioEvent.AddMission a) {
             model.addMission(a.mission(), a.priority(), a.stability());
         } else if (e instanceof ScenarioEvent.EndMission end) {

@@ -17,11 +17,11 @@ import org.uavta.control.RunEvent;
 import org.uavta.control.RunRecorder;
 import org.uavta.model.OperationModel;
 import org.uavta.planning.PlanningBackend;
-import org.uavta.scenario.Operation;
-import org.uavta.scenario.Restoration;
+import org.uavta.operation.Operation;
+import org.uavta.operation.Restoration;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
-import org.uavta.scenario.ScenarioPlayer;
+import org.uavta.operation.ScenarioPlayer;
 import org.uavta.sim.FlightSimulator;
 
 /**

@@ -16,7 +16,7 @@ import org.uavta.planning.lns.NativeBackend;
 import org.uavta.scenario.InvalidInputException;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
-import org.uavta.scenario.ScenarioPlayer;
+import org.uavta.operation.ScenarioPlayer;
 import org.uavta.sim.FlightSimulator;
 
 /**

@@ -11,6 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.model.Point;
+import org.uavta.operation.ScenarioPlayer;
 
 /** Vehicle faults and homes in scenario files. */
 class FaultInputTest {

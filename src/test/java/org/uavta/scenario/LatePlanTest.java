@@ -32,6 +32,7 @@ import org.uavta.sim.FlightSimulator;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
+import org.uavta.operation.ScenarioPlayer;
 
 /**
  * A plan that comes after its offset (real time, a planner slower than t_rep): made while one

@@ -25,6 +25,7 @@ import org.uavta.testkit.RandomOperations;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
+import org.uavta.operation.ScenarioPlayer;
 
 /**
  * Random operations flown in virtual time: fleets of 2-20 UAVs of the bundled types, 1-10

@@ -20,7 +20,7 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.lns.NativeBackend;
-import org.uavta.scenario.Restoration;
+import org.uavta.operation.Restoration;
 
 /**
  * The console's operation survives its restart: what the operator does in the browser is

@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.operation;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -25,6 +25,9 @@ import org.uavta.planning.lns.NativeBackend;
 import org.uavta.sim.FlightSimulator;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
+import org.uavta.scenario.InvalidInputException;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioLoader;
 
 /** The operation journal: what it holds, how a cut one reads, and a run resumed from it at any point. */
 class JournalResumeTest {

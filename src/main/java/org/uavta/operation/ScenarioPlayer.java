@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.operation;
 
 import java.util.ArrayDeque;
 import java.util.Deque;
@@ -21,6 +21,10 @@ import org.uavta.model.Point;
 import org.uavta.model.Vehicle;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.sim.FlightSimulator;
+import org.uavta.scenario.FleetEntry;
+import org.uavta.scenario.InvalidInputException;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
 
 /**
  * Plays a scenario in the bundled simulator (the thesis' ScenarioPlayer): registers the

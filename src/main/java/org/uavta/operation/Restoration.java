@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.operation;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -29,6 +29,14 @@ import org.uavta.model.TrackTask;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanJson;
 import org.uavta.planning.Planner;
+import org.uavta.scenario.FleetEntry;
+import org.uavta.scenario.InputProblem;
+import org.uavta.scenario.InvalidInputException;
+import org.uavta.scenario.LoadResult;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
+import org.uavta.scenario.ScenarioLoader;
+import org.uavta.scenario.ScenarioModels;
 
 /**
  * An operation as its journal says it was when it stopped (a crash, a kill): the restart of the

@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.operation;
 
 import java.io.IOException;
 import java.nio.file.Files;

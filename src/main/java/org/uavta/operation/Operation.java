@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.operation;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -13,6 +13,8 @@ import org.uavta.model.OperationModel;
 import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.sim.FlightSimulator;
+import org.uavta.scenario.Scenario;
+import org.uavta.scenario.ScenarioEvent;
 
 /**
  * The one place an operation is put together: the bundled simulator, the run recorder (and the
