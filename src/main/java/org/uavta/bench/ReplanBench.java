@@ -5,7 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.planning.PlanningOutcome;

@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Optional;
 
-import org.uavta.control.Journal;
+import org.uavta.record.Journal;
 import org.uavta.scenario.InvalidInputException;
 import org.uavta.operation.Restoration;
 import org.uavta.scenario.Scenario;

@@ -108,10 +108,10 @@ final class PlanCommand extends ScenarioCommand {
         var plan = r.plan().orElseThrow();
         var problem = r.chosenProblem().orElseThrow();
         var model = ScenarioModels.at(s, ScenarioModels.firstEvent(s));
-        List<org.uavta.control.RunRecord.FlightPlan> plans = new java.util.ArrayList<>();
+        List<org.uavta.record.RunRecord.FlightPlan> plans = new java.util.ArrayList<>();
         for (String v : plan.routes().keySet()) {
             if (!plan.route(v).isEmpty()) {
-                plans.add(new org.uavta.control.RunRecord.FlightPlan(1, v, problem.timeline().offset(), problem.vehicle(v).orElseThrow().start(),
+                plans.add(new org.uavta.record.RunRecord.FlightPlan(1, v, problem.timeline().offset(), problem.vehicle(v).orElseThrow().start(),
                         org.uavta.control.WayPoints.forPlan(model, plan, problem, v, options.options.travel.turnAware())));
             }
         }

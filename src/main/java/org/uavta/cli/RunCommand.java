@@ -10,7 +10,7 @@ import java.util.Locale;
 import java.util.Optional;
 
 import org.uavta.control.ControllerConfig;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.backends.Backends;
 import org.uavta.report.folder.ReportWriter;
@@ -121,12 +121,12 @@ final class RunCommand extends ScenarioCommand {
         ScenarioPlayer.Options opts = new ScenarioPlayer.Options(sel.backend(), cc, FlightSimulator.Config.DEFAULT,
                 Optional.ofNullable(until).map(d -> AbsoluteTime.ofMillis(d.toMillis())), realtime, 1000, progress, speed);
         RunRecord record;
-        org.uavta.control.Journal journal = null;
+        org.uavta.record.Journal journal = null;
         try {
             journal = journaling.open();
             record = restoration == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(restoration, opts, start.get().read(), journal);
         } catch (IOException e) {
-            err.println(e instanceof org.uavta.control.Journal.InUseException ? e.getMessage()
+            err.println(e instanceof org.uavta.record.Journal.InUseException ? e.getMessage()
                     : journaling.path() + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         } finally {

@@ -100,11 +100,11 @@ final class ServeCommand extends ScenarioCommand {
         ControllerConfig cc = ControllerConfig.builder().tRep(tRep.paced(po.limits().wallClock(), speed, o)).limits(po.limits())
                 .objective(po.objective()).travel(po.travel).waitForPlans(false).seed(po.seed).commit(commitSeconds)
                 .stability(stability.stability()).build();
-        org.uavta.control.Journal journal;
+        org.uavta.record.Journal journal;
         try {
             journal = journaling.open();
         } catch (java.io.IOException e) {
-            err.println(e instanceof org.uavta.control.Journal.InUseException ? e.getMessage()
+            err.println(e instanceof org.uavta.record.Journal.InUseException ? e.getMessage()
                     : journaling.path() + ": cannot write the journal: " + e.getMessage());
             return Main.EXIT_BAD_INPUT;
         }
@@ -112,7 +112,7 @@ final class ServeCommand extends ScenarioCommand {
             o.println("journal: " + journal.file());
         }
         JournalArgs.Start st = start.get();
-        try (org.uavta.control.Journal closing = journal;
+        try (org.uavta.record.Journal closing = journal;
              LiveOperation op = st.restoration() == null ? new LiveOperation(scenario, sel.backend(), cc, speed, journal)
                      : new LiveOperation(st.restoration(), st.read(), sel.backend(), cc, speed, journal)) {
             ConsoleServer server;

@@ -13,6 +13,9 @@ import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Vehicle;
 import org.uavta.planning.travel.Airspace;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecorder;
 
 /**
  * The controller's airspace guard: the restricted airspace plans avoid now (made again only when

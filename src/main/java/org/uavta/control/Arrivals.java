@@ -11,6 +11,9 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Task;
 import org.uavta.model.TrackTask;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecorder;
 
 /**
  * What the controller does when a vehicle reaches a way-point: the tasks it starts and completes

@@ -22,6 +22,10 @@ import org.uavta.planning.Plan;
 import org.uavta.planning.Planner;
 import org.uavta.planning.ProblemFactory;
 import org.uavta.planning.Unassigned;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecorder;
+import org.uavta.record.TaskOutcome;
 
 /**
  * The controller (thesis 6.3): holds the model, the planner and the current plan; registers

@@ -11,6 +11,7 @@ import java.util.Optional;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Vehicle;
+import org.uavta.model.WayPoint;
 
 /**
  * What the controller knows of each vehicle, in one place: how it registered and when, the

@@ -12,6 +12,9 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.model.TrackTask;
 import org.uavta.model.Vehicle;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecorder;
 
 /**
  * The controller's watch over the fleet: vehicles lost, unheard for the link timeout and heard

@@ -15,6 +15,7 @@ import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.travel.Airspace;
 import org.uavta.planning.travel.Approach;
 import org.uavta.planning.travel.Dubins;
+import org.uavta.model.WayPoint;
 
 /**
  * The way-points the controller sends: a vehicle's part of a plan (around the no-fly zones at

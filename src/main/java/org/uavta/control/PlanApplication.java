@@ -21,6 +21,10 @@ import org.uavta.planning.Planner;
 import org.uavta.planning.ProblemPair;
 import org.uavta.planning.Unassigned;
 import org.uavta.planning.Variant;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.RunRecorder;
 
 /**
  * Applying a plan: what it keeps of the plan being flown (the tasks their vehicles finish, the

@@ -24,6 +24,9 @@ import org.uavta.planning.ProblemPair;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.Unassigned;
 import org.uavta.planning.Variant;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.RunRecorder;
 
 /**
  * The controller's replanning pipeline: it starts a replanning (the problem pair with the plan

@@ -4,6 +4,7 @@ import java.util.List;
 
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
+import org.uavta.model.WayPoint;
 
 /**
  * What the controller needs from a simulator (or a real fleet), as the thesis needed it

@@ -16,6 +16,11 @@ import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.planning.Plan;
 import org.uavta.planning.Unassigned;
+import org.uavta.model.WayPoint;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.RunRecorder;
+import org.uavta.record.TaskOutcome;
 
 /**
  * How the tasks go, as the controller sees it: which vehicle executes each task being executed,

@@ -3,6 +3,7 @@ package org.uavta.control;
 import java.util.Objects;
 
 import org.uavta.model.AbsoluteTime;
+import org.uavta.model.WayPoint;
 
 /**
  * A vehicle reached a way-point ({@link Phase#ARRIVED}, only for a way-point it holds at)

@@ -11,6 +11,7 @@ import org.uavta.model.Timeline;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.travel.Approach;
 import org.uavta.planning.travel.FlyBy;
+import org.uavta.model.WayPoint;
 
 /**
  * A vehicle's plan elements as way-points (thesis 7.4): no two consecutive way-points at the

@@ -6,8 +6,8 @@ import java.util.Objects;
 
 import org.uavta.control.Controller;
 import org.uavta.control.ControllerConfig;
-import org.uavta.control.Journal;
-import org.uavta.control.RunRecorder;
+import org.uavta.record.Journal;
+import org.uavta.record.RunRecorder;
 import org.uavta.decompose.StandardDecomposer;
 import org.uavta.model.OperationModel;
 import org.uavta.planning.Planner;

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.PlanElement;
 import org.uavta.scenario.FleetEntry;

@@ -5,7 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.model.PlanTime;
 import org.uavta.model.Point;
 import org.uavta.planning.Plan;

@@ -12,7 +12,7 @@ import javax.xml.stream.XMLOutputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.model.Area;
 import org.uavta.model.Mission;
 import org.uavta.model.PatrolMission;

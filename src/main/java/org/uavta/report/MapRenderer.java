@@ -13,7 +13,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.model.Area;
 import org.uavta.model.MappingMission;
 import org.uavta.model.MeasurementMission;
@@ -126,22 +126,22 @@ public final class MapRenderer {
     /** Losses (a cross), returns home (a square at home) and rejoins (a ring), in the vehicle's colour, labelled. */
     private void drawFleetEvents(Graphics2D g, int width) {
         List<FleetEntry> fleet = scenario.fleet();
-        for (org.uavta.control.RunEvent e : record.events()) {
+        for (org.uavta.record.RunEvent e : record.events()) {
             String v;
             Point p;
             String label;
             int shape;
-            if (e instanceof org.uavta.control.RunEvent.VehicleLost l) {
+            if (e instanceof org.uavta.record.RunEvent.VehicleLost l) {
                 v = l.vehicleId();
                 p = where(v, l.at()).orElse(null);
                 label = l.why().startsWith("link") ? "link lost" : "lost";
                 shape = 0;
-            } else if (e instanceof org.uavta.control.RunEvent.VehicleLanded l) {
+            } else if (e instanceof org.uavta.record.RunEvent.VehicleLanded l) {
                 v = l.vehicleId();
                 p = l.where();
                 label = "landed";
                 shape = 1;
-            } else if (e instanceof org.uavta.control.RunEvent.VehicleRejoined j) {
+            } else if (e instanceof org.uavta.record.RunEvent.VehicleRejoined j) {
                 v = j.vehicleId();
                 p = j.where();
                 label = "rejoined";

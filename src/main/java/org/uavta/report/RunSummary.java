@@ -6,9 +6,9 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
-import org.uavta.control.TaskOutcome;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.TaskOutcome;
 import org.uavta.model.Mission;
 import org.uavta.planning.PlanElement;
 import org.uavta.scenario.FleetEntry;
@@ -223,8 +223,8 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
         List<String> parts = new ArrayList<>();
         if (!ok && counted.isEmpty()) {
             // a mission that waited for a vehicle to be decomposed says so
-            parts.add(r.events().stream().filter(e -> e instanceof org.uavta.control.RunEvent.MissionClipped c && c.missionId().equals(m.id()))
-                    .flatMap(e -> ((org.uavta.control.RunEvent.MissionClipped) e).notes().stream()).filter(n -> n.contains("waits for a vehicle"))
+            parts.add(r.events().stream().filter(e -> e instanceof org.uavta.record.RunEvent.MissionClipped c && c.missionId().equals(m.id()))
+                    .flatMap(e -> ((org.uavta.record.RunEvent.MissionClipped) e).notes().stream()).filter(n -> n.contains("waits for a vehicle"))
                     .findFirst().orElse("no task was due"));
         }
         if (!ok && done < counted.size()) {

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Map;
 
 import com.fasterxml.jackson.annotation.JsonInclude;
-import org.uavta.control.RunEvent;
+import org.uavta.record.RunEvent;
 import org.uavta.model.NoFlyZone;
 import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
@@ -162,7 +162,7 @@ final class ConsoleViews {
     }
 
     /** How a task's record says it ended, as the page names it. */
-    private static java.util.Optional<String> outcome(org.uavta.control.RunRecord.TaskRecord r) {
+    private static java.util.Optional<String> outcome(org.uavta.record.RunRecord.TaskRecord r) {
         return r.outcome().map(o -> switch (o) {
             case DONE -> "done";
             case DONE_LATE -> "late";
@@ -205,7 +205,7 @@ final class ConsoleViews {
     }
 
     static Event event(RunEvent e) {
-        return new Event(org.uavta.control.RunEventJson.type(e), e.at().millis(), e.toString(), alert(e).orElse(null));
+        return new Event(org.uavta.record.RunEventJson.type(e), e.at().millis(), e.toString(), alert(e).orElse(null));
     }
 
     /** What an operator must see of an event, in words, for the alert bar; empty for the events that need no attention. */

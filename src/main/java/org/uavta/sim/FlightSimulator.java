@@ -10,7 +10,7 @@ import java.util.Objects;
 
 import org.uavta.control.SimulationListener;
 import org.uavta.control.Simulator;
-import org.uavta.control.WayPoint;
+import org.uavta.model.WayPoint;
 import org.uavta.control.WayPointEvent;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;

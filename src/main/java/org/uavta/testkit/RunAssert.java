@@ -6,9 +6,9 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
-import org.uavta.control.TaskOutcome;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.TaskOutcome;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.TaskState;
 import org.uavta.planning.PlanValidator;

@@ -2,7 +2,7 @@ package org.uavta.testkit;
 
 import java.util.Objects;
 
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.report.RunSummary;
 import org.uavta.scenario.Scenario;
 

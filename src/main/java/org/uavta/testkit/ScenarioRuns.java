@@ -6,7 +6,7 @@ import java.util.Objects;
 import java.util.Optional;
 
 import org.uavta.control.ControllerConfig;
-import org.uavta.control.Journal;
+import org.uavta.record.Journal;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.Objective;
 import org.uavta.planning.PlanningBackend;

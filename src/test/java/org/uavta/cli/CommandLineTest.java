@@ -114,7 +114,7 @@ class CommandLineTest {
         Path j = dir.resolve("j.jsonl");
         assertThat(run("run", TestScenarios.path("mapping").toString(), "--iterations", "100", "--threads", "1", "--until", "30s",
                 "--journal", j.toString(), "--no-reports").code()).as("cut at 30 s, the mapping is not done").isEqualTo(Main.EXIT_FAILED);
-        try (org.uavta.control.Journal held = org.uavta.control.Journal.open(j, 0, System::nanoTime)) {
+        try (org.uavta.record.Journal held = org.uavta.record.Journal.open(j, 0, System::nanoTime)) {
             Run second = run("run", "--resume", j.toString(), "--iterations", "100", "--no-reports");
             assertThat(second.code()).isEqualTo(Main.EXIT_BAD_INPUT);
             assertThat(second.err()).contains(j + ": another run is writing this journal (it is locked)");

@@ -18,7 +18,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.uavta.TestScenarios;
-import org.uavta.control.Journal;
+import org.uavta.record.Journal;
 
 /**
  * The operation survives its process: {@code uavta run} of the attrition scenario in real time

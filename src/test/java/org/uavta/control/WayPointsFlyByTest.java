@@ -10,6 +10,7 @@ import org.junit.jupiter.api.Test;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.PlanElement;
+import org.uavta.model.WayPoint;
 
 /** The way-points of two flights that meet at a corner: a fly-by arc timed to the plan, or the corner itself. */
 class WayPointsFlyByTest {

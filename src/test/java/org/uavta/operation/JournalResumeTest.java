@@ -16,9 +16,9 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.uavta.TestScenarios;
 import org.uavta.control.ControllerConfig;
-import org.uavta.control.Journal;
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
+import org.uavta.record.Journal;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.lns.NativeBackend;
@@ -210,7 +210,7 @@ class JournalResumeTest {
         RunRecord resumed = ScenarioPlayer.resume(s, options(Optional.empty()), before, null);
         java.util.function.Function<RunRecord, java.util.List<String>> beforeStop = r -> r.events().stream()
                 .filter(e -> e.at().millis() < before.lastMillis() && !(e instanceof RunEvent.TasksLeftOut))
-                .map(org.uavta.control.RunEventJson::toTree).map(Object::toString).sorted().toList();
+                .map(org.uavta.record.RunEventJson::toTree).map(Object::toString).sorted().toList();
         assertThat(beforeStop.apply(resumed)).as("the events before the restart").isEqualTo(beforeStop.apply(first));
         assertThat(resumed.events()).anyMatch(e -> e instanceof RunEvent.MissionAdded).anyMatch(e -> e instanceof RunEvent.VehicleLost);
         assertThat(resumed.earlier()).extracting(RunRecord.ReplanningDigest::generation)

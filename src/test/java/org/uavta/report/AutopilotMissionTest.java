@@ -9,7 +9,7 @@ import java.util.Optional;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.Test;
-import org.uavta.control.WayPoint;
+import org.uavta.model.WayPoint;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.NoFlyZone;
 import org.uavta.model.Point;

@@ -13,7 +13,7 @@ import org.locationtech.jts.geom.Coordinate;
 import org.locationtech.jts.geom.Geometry;
 import org.locationtech.jts.io.geojson.GeoJsonReader;
 import org.uavta.TestScenarios;
-import org.uavta.control.RunEvent;
+import org.uavta.record.RunEvent;
 import org.uavta.model.Point;
 import org.uavta.report.folder.ReportWriter;
 import org.uavta.testkit.RunAssert;

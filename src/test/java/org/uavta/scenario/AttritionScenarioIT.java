@@ -8,7 +8,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.uavta.report.folder.ReportWriter;
 import org.uavta.TestScenarios;
-import org.uavta.control.RunEvent;
+import org.uavta.record.RunEvent;
 import org.uavta.report.RunSummary;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;

@@ -16,8 +16,8 @@ import java.util.stream.Stream;
 
 import org.junit.jupiter.api.Test;
 import org.uavta.TestScenarios;
-import org.uavta.control.RunEventJson;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunEventJson;
+import org.uavta.record.RunRecord;
 import org.uavta.planning.PlanJson;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;

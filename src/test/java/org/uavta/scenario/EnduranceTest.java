@@ -8,8 +8,8 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
 import org.uavta.testkit.ScenarioRuns;
 
 /** Endurance as it is flown: counted from the vehicle's appearance, the reserve kept on the way home, and none left is down. */

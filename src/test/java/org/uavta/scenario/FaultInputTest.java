@@ -83,7 +83,7 @@ class FaultInputTest {
         org.uavta.model.OperationModel model = ScenarioModels.at(s, org.uavta.model.AbsoluteTime.ofMillis(2000));
         org.uavta.control.Controller c = new org.uavta.control.Controller(model, new org.uavta.planning.Planner(
                 new org.uavta.planning.lns.NativeBackend()), org.uavta.control.ControllerConfig.builder()
-                .limits(org.uavta.planning.SolveLimits.iterations(10, 1)).build(), new org.uavta.control.RunRecorder());
+                .limits(org.uavta.planning.SolveLimits.iterations(10, 1)).build(), new org.uavta.record.RunRecorder());
         ScenarioPlayer.play(s.events().get(0), c, null);
         assertThat(model.home("U2")).hasValue(Point.of(-40, 30));
         assertThat(problems("[{\"at\": 1000, \"setHome\": {\"vehicle\": \"U9\", \"position\": [0, 0]}},"

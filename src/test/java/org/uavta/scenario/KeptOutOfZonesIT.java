@@ -9,7 +9,7 @@ import java.util.Optional;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.uavta.control.RunEvent;
+import org.uavta.record.RunEvent;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Area;
 import org.uavta.model.Constants;

@@ -6,9 +6,9 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.uavta.TestScenarios;
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
-import org.uavta.control.TaskOutcome;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
+import org.uavta.record.TaskOutcome;
 import org.uavta.report.RunSummary;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;

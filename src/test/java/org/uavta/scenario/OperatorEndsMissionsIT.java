@@ -8,8 +8,8 @@ import java.util.List;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.planning.PlanElement;
 import org.uavta.planning.ProblemTask;

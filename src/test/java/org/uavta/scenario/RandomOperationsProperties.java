@@ -9,8 +9,8 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.LongRange;
 import net.jqwik.api.statistics.Statistics;
-import org.uavta.control.RunEvent;
-import org.uavta.control.TaskOutcome;
+import org.uavta.record.RunEvent;
+import org.uavta.record.TaskOutcome;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Area;
 import org.uavta.model.Constants;
@@ -90,16 +90,16 @@ class RandomOperationsProperties {
                     org.uavta.control.ControllerConfig.thesis(org.uavta.planning.SolveLimits.iterations(150, seed)),
                     org.uavta.sim.FlightSimulator.Config.DEFAULT, Optional.of(AbsoluteTime.ofMillis(stop)), false, 1000,
                     ScenarioPlayer.Progress.NONE);
-            try (org.uavta.control.Journal w = org.uavta.control.Journal.open(j, 1000, System::nanoTime)) {
+            try (org.uavta.record.Journal w = org.uavta.record.Journal.open(j, 1000, System::nanoTime)) {
                 ScenarioPlayer.play(s, o, w);
             }
-            org.uavta.control.Journal.Read before = org.uavta.control.Journal.read(j);
+            org.uavta.record.Journal.Read before = org.uavta.record.Journal.read(j);
             java.util.Set<String> done = new java.util.HashSet<>();
             before.ofType("TaskEnded").stream().filter(e -> e.path("outcome").asText().startsWith("DONE"))
                     .forEach(e -> done.add(e.path("taskId").asText()));
             ScenarioPlayer.Options rest = new ScenarioPlayer.Options(o.backend(), o.controller(), o.simulator(), Optional.empty(), false,
                     1000, ScenarioPlayer.Progress.NONE);
-            org.uavta.control.RunRecord resumed = ScenarioPlayer.resume(s, rest, before, null);
+            org.uavta.record.RunRecord resumed = ScenarioPlayer.resume(s, rest, before, null);
             RunAssert.assertThat(new RunResult(s, resumed)).booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut();
             if (!resumed.replannings().isEmpty()) {
                 RunAssert.assertThat(new RunResult(s, resumed)).everyPlanIsValid();

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.control.RunEvent;
+import org.uavta.record.RunEvent;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 

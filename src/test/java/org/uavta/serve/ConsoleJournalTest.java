@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.control.ControllerConfig;
-import org.uavta.control.Journal;
+import org.uavta.record.Journal;
 import org.uavta.model.Task;
 import org.uavta.model.TaskState;
 import org.uavta.planning.SolveLimits;

@@ -8,7 +8,7 @@ import java.util.function.UnaryOperator;
 import org.junit.jupiter.api.Test;
 import org.uavta.control.SimulationListener;
 import org.uavta.control.Simulator;
-import org.uavta.control.WayPoint;
+import org.uavta.model.WayPoint;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Vehicle;

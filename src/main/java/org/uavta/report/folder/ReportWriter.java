@@ -26,8 +26,8 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
 import org.jfree.svg.SVGGraphics2D;
-import org.uavta.control.RunEvent;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunEvent;
+import org.uavta.record.RunRecord;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Area;
 import org.uavta.model.Mission;
@@ -107,7 +107,7 @@ public final class ReportWriter {
         try (Writer w = Files.newBufferedWriter(events, StandardCharsets.UTF_8)) {
             ObjectMapper compact = JSON.copy().disable(SerializationFeature.INDENT_OUTPUT);
             for (RunEvent e : r.events()) {
-                w.write(compact.writeValueAsString(org.uavta.control.RunEventJson.toTree(e)));
+                w.write(compact.writeValueAsString(org.uavta.record.RunEventJson.toTree(e)));
                 w.write('\n');
             }
         }

@@ -20,7 +20,7 @@ import org.jfree.chart.ui.RectangleAnchor;
 import org.jfree.chart.ui.TextAnchor;
 import org.jfree.data.xy.XYIntervalSeries;
 import org.jfree.data.xy.XYIntervalSeriesCollection;
-import org.uavta.control.RunRecord;
+import org.uavta.record.RunRecord;
 import org.uavta.planning.PlanElement;
 import org.uavta.report.ExecutedPlan;
 import org.uavta.report.Palette;
@@ -130,20 +130,20 @@ public final class TimelineChart {
     /** What happened to the vehicles, as marks on their rows, in time order. */
     static List<Mark> marks(RunRecord r, Map<String, Integer> row) {
         List<Mark> out = new java.util.ArrayList<>();
-        for (org.uavta.control.RunEvent e : r.events()) {
+        for (org.uavta.record.RunEvent e : r.events()) {
             double t = e.at().millis() / 1000.0;
-            if (e instanceof org.uavta.control.RunEvent.VehicleLost l && row.containsKey(l.vehicleId())) {
+            if (e instanceof org.uavta.record.RunEvent.VehicleLost l && row.containsKey(l.vehicleId())) {
                 boolean link = l.why().startsWith("link");
                 out.add(new Mark(t, row.get(l.vehicleId()), link ? "link lost" : "lost", link ? new Color(0xF28E2B) : new Color(0xE15759)));
-            } else if (e instanceof org.uavta.control.RunEvent.LinkRestored l && row.containsKey(l.vehicleId())) {
+            } else if (e instanceof org.uavta.record.RunEvent.LinkRestored l && row.containsKey(l.vehicleId())) {
                 out.add(new Mark(t, row.get(l.vehicleId()), "link back", new Color(0x59A14F)));
-            } else if (e instanceof org.uavta.control.RunEvent.VehicleSentHome h && row.containsKey(h.vehicleId())) {
+            } else if (e instanceof org.uavta.record.RunEvent.VehicleSentHome h && row.containsKey(h.vehicleId())) {
                 out.add(new Mark(t, row.get(h.vehicleId()), "sent home", new Color(0x4E79A7)));
-            } else if (e instanceof org.uavta.control.RunEvent.VehicleLanded l && row.containsKey(l.vehicleId())) {
+            } else if (e instanceof org.uavta.record.RunEvent.VehicleLanded l && row.containsKey(l.vehicleId())) {
                 out.add(new Mark(t, row.get(l.vehicleId()), "landed", new Color(0x4E79A7)));
-            } else if (e instanceof org.uavta.control.RunEvent.VehicleRejoined j && row.containsKey(j.vehicleId())) {
+            } else if (e instanceof org.uavta.record.RunEvent.VehicleRejoined j && row.containsKey(j.vehicleId())) {
                 out.add(new Mark(t, row.get(j.vehicleId()), "rejoined", new Color(0x59A14F)));
-            } else if (e instanceof org.uavta.control.RunEvent.TrackingHandedOver h && row.containsKey(h.fromVehicle())) {
+            } else if (e instanceof org.uavta.record.RunEvent.TrackingHandedOver h && row.containsKey(h.fromVehicle())) {
                 out.add(new Mark(t, row.get(h.fromVehicle()), h.missionId() + " handed over (" + h.newTaskId() + ")", new Color(0xB07AA1)));
             }
         }

@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.record;
 
 import org.uavta.model.AbsoluteTime;
 
@@ -146,7 +146,7 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
 
     /**
      * No plan of replanning {@code generation} kept the promised ends of these tasks (see
-     * {@link ControllerConfig#commitSeconds()}): the plan applied was made without promises, and
+     * the controller's {@code commitSeconds}): the plan applied was made without promises, and
      * promises these tasks anew.
      */
     record PromisesBroken(AbsoluteTime at, long generation, java.util.List<String> taskIds) implements RunEvent {

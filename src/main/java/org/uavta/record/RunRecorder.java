@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.record;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;

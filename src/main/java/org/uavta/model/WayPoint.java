@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.model;
 
 import java.util.Objects;
 import java.util.Optional;
@@ -77,11 +77,16 @@ public record WayPoint(Point point, double height, Optional<AbsoluteTime> expect
         return notBefore.isPresent() || holdSeconds > 0;
     }
 
-    WayPoint withStart(String taskId, Optional<AbsoluteTime> notBeforeTime) {
+    /** The same way-point where task {@code taskId} starts, not left before {@code notBeforeTime} (the later of both, if it had one). */
+    public WayPoint withStart(String taskId, Optional<AbsoluteTime> notBeforeTime) {
         return new WayPoint(point, height, expectedAt, laterOf(notBefore, notBeforeTime), holdSeconds, Optional.of(taskId), endsTask, tracking);
     }
 
-    WayPoint withHold(Optional<AbsoluteTime> notBeforeTime, double seconds, String startTask, String endTask) {
+    /**
+     * The same way-point held {@code seconds} longer and not left before {@code notBeforeTime};
+     * it starts {@code startTask} and ends {@code endTask} too (null: as before).
+     */
+    public WayPoint withHold(Optional<AbsoluteTime> notBeforeTime, double seconds, String startTask, String endTask) {
         return new WayPoint(point, height, expectedAt, laterOf(notBefore, notBeforeTime), holdSeconds + seconds,
                 startTask != null ? Optional.of(startTask) : startsTask, endTask != null ? Optional.of(endTask) : endsTask, tracking);
     }

@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.record;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;

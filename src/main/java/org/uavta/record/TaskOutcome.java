@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.record;
 
 /** How an elementary task ended in a run; each task ends exactly once. */
 public enum TaskOutcome {

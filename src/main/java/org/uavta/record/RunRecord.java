@@ -1,4 +1,4 @@
-package org.uavta.control;
+package org.uavta.record;
 
 import java.time.Duration;
 import java.util.List;
@@ -11,6 +11,7 @@ import org.uavta.planning.Plan;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.Unassigned;
 import org.uavta.planning.Variant;
+import org.uavta.model.WayPoint;
 
 /**
  * What happened in a run: every replanning, every task, every vehicle's trajectory, and the
