@@ -226,6 +226,27 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
      * then and, in time order between them, the journal's task endings and hand-overs.
      */
     private static Restoration rebuild(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
+        Map<String, JsonNode> ended = replay(s, read, model, t);
+        Map<String, Point> positions = new LinkedHashMap<>();
+        Map<String, Double> endurance = new LinkedHashMap<>();
+        Map<String, Double> headings = new LinkedHashMap<>();
+        lastSeen(read, t, positions, endurance, headings);
+        List<RunEvent> events = events(read);
+        Faults at = faults(events, model, positions);
+        for (String v : concat(at.out().keySet(), at.homeward().keySet())) {
+            if (s.fleet().stream().noneMatch(f -> f.id().equals(v))) {
+                throw new IllegalArgumentException("the journal names vehicle " + v + ", which is not in the fleet of " + s.name());
+            }
+        }
+        return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), at.trackers(), at.out(), at.homeward(),
+                read.ofType("MissionEnded"), at.unheard(), events, replannings(read), headings);
+    }
+
+    /**
+     * Plays the scenario's events up to {@code t} on {@code model} and, in time order between them,
+     * the journal's task endings and hand-overs; the entries of the tasks ended, by task.
+     */
+    private static Map<String, JsonNode> replay(Scenario s, Journal.Read read, OperationModel model, AbsoluteTime t) {
         model.advanceTo(s.spawnAt().isAfter(t) ? t : s.spawnAt());
         // the fleet joins the model as it did in the run (registrations, losses, rejoins): the missions are
         // decomposed for the vehicles there were, as they were when the run decomposed them
@@ -254,9 +275,15 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
             }
         }
         advance(model, t, s);
-        Map<String, Point> positions = new LinkedHashMap<>();
-        Map<String, Double> endurance = new LinkedHashMap<>();
-        Map<String, Double> headings = new LinkedHashMap<>();
+        return ended;
+    }
+
+    /**
+     * Where each vehicle was last journaled, with the endurance it had left (spent on up to
+     * {@code t}) and its heading, into the maps given.
+     */
+    private static void lastSeen(Journal.Read read, AbsoluteTime t, Map<String, Point> positions, Map<String, Double> endurance,
+                                 Map<String, Double> headings) {
         for (JsonNode p : read.ofType("Position")) {
             p.path("vehicles").properties().forEach(f -> {
                 JsonNode v = f.getValue();
@@ -289,11 +316,21 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                 }
             });
         }
+    }
+
+    /**
+     * The fault state at the restart, from the events before it: who tracked what, who was out
+     * (and why), on the way home (and why), unheard since when.
+     */
+    private record Faults(Map<String, Map.Entry<String, Point>> trackers, Map<String, String> out, Map<String, String> homeward,
+                          Map<String, AbsoluteTime> unheard) {
+    }
+
+    private static Faults faults(List<RunEvent> events, OperationModel model, Map<String, Point> positions) {
         Map<String, Map.Entry<String, Point>> trackers = new LinkedHashMap<>();
         Map<String, String> out = new LinkedHashMap<>();
         Map<String, String> homeward = new LinkedHashMap<>();
         Map<String, AbsoluteTime> unheard = new LinkedHashMap<>();
-        List<RunEvent> events = events(read);
         for (RunEvent e : events) {
             if (e instanceof RunEvent.TrackingStarted ts) {
                 Point where = model.tasksOf(ts.missionId()).stream().filter(x -> x instanceof TrackTask).map(Task::start)
@@ -327,13 +364,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                 unheard.remove(v);
             }
         }
-        for (String v : concat(out.keySet(), homeward.keySet())) {
-            if (s.fleet().stream().noneMatch(f -> f.id().equals(v))) {
-                throw new IllegalArgumentException("the journal names vehicle " + v + ", which is not in the fleet of " + s.name());
-            }
-        }
-        return new Restoration(s, t, model, positions, endurance, List.copyOf(ended.values()), trackers, out, homeward,
-                read.ofType("MissionEnded"), unheard, events, replannings(read), headings);
+        return new Faults(trackers, out, homeward, unheard);
     }
 
     /**

@@ -43,6 +43,7 @@ final class EventReader {
             JsonNode at = items.get(i).get("at");
             return at != null && at.isIntegralNumber() ? at.longValue() : Long.MAX_VALUE;
         }));
+        Context c = new Context(in, spawnAt, missionPaths, words, crsOf, zonePaths, addedAt, autoIds, out);
         for (int i : order) {
             String p = path + "[" + i + "]";
             in.object(items.get(i), p).ifPresent(o -> {
@@ -68,69 +69,93 @@ final class EventReader {
                     return;
                 }
                 if (hasAddZone) {
-                    Optional<JsonNode> zn = o.field("addZone", true);
-                    o.done();
-                    zn.flatMap(z -> zone(in, z, o.path("addZone"), crsOf, zonePaths)).ifPresent(z -> at.ifPresent(t -> {
-                        NoFlyZone known = z.from().millis() < t ? new NoFlyZone(z.id(), z.ring(), AbsoluteTime.ofMillis(t), z.until()) : z;
-                        if (known.until().isPresent() && !known.until().get().isAfter(known.from())) {
-                            in.report(o.path("addZone") + ".until", "value " + known.until().get().millis()
-                                    + " ms does not lie after the event's time " + t + " ms");
-                        } else {
-                            out.add(new ScenarioEvent.AddZone(AbsoluteTime.ofMillis(t), known));
-                        }
-                    }));
-                    return;
-                }
-                if (hasRemoveZone) {
-                    Optional<String> id = o.text("removeZone", true);
-                    o.done();
-                    if (id.isPresent() && at.isPresent()) {
-                        if (!zonePaths.containsKey(id.get())) {
-                            in.report(o.path("removeZone"), "no no-fly zone \"" + id.get() + "\" is added before " + at.get() + " ms");
-                        } else {
-                            out.add(new ScenarioEvent.EndZone(AbsoluteTime.ofMillis(at.get()), id.get()));
-                        }
-                    }
-                    return;
-                }
-                if (hasAdd) {
-                    Optional<JsonNode> m = o.field("add", true);
-                    Optional<Double> priority = o.number("priority", false, v -> v > 0, "> 0");
-                    Optional<Double> stability = o.number("stability", false, v -> v >= 0, ">= 0");
-                    o.done();
-                    at.ifPresent(t -> {
-                        if (t < spawnAt) {
-                            in.report(o.path("at"), "value " + t + " lies before spawnAt (" + spawnAt
-                                    + "): a mission needs the fleet in the air");
-                        }
-                    });
-                    m.flatMap(mn -> MissionReader.mission(in, mn, o.path("add"), autoIds, words, crsOf)).ifPresent(mission -> {
-                        if (addedAt.containsKey(mission.id())) {
-                            in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
-                        } else if (at.isPresent()) {
-                            addedAt.put(mission.id(), at.get());
-                            missionPaths.put(mission.id(), o.path("add"));
-                            out.add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
-                                    priority.orElse(mission.defaultPriority()),
-                                    stability.map(java.util.OptionalDouble::of).orElse(java.util.OptionalDouble.empty())));
-                        }
-                    });
+                    addZone(c, o, at);
+                } else if (hasRemoveZone) {
+                    removeZone(c, o, at);
+                } else if (hasAdd) {
+                    addMission(c, o, at);
                 } else {
-                    Optional<String> id = o.text("end", true);
-                    o.done();
-                    if (id.isPresent() && at.isPresent()) {
-                        Long added = addedAt.get(id.get());
-                        if (added == null) {
-                            in.report(o.path("end"), "no mission \"" + id.get() + "\" is added before " + at.get() + " ms");
-                        } else {
-                            out.add(new ScenarioEvent.EndMission(AbsoluteTime.ofMillis(at.get()), id.get()));
-                        }
-                    }
+                    endMission(c, o, at);
                 }
             });
         }
         return out;
     }
+
+    /** What the readers of the events share: the input, the ids seen so far (by path), and the events read. */
+    private record Context(JsonInput in, long spawnAt, Map<String, String> missionPaths, MissionReader.Vocabulary words,
+                           MissionReader.MissionCrs crsOf, Map<String, String> zonePaths, Map<String, Long> addedAt,
+                           Map<String, Integer> autoIds, List<ScenarioEvent> out) {
+    }
+
+    /** {@code addZone}: a zone known from the event's time, active from its {@code from}. */
+    private static void addZone(Context c, JsonInput.Obj o, Optional<Long> at) {
+        Optional<JsonNode> zn = o.field("addZone", true);
+        o.done();
+        zn.flatMap(z -> zone(c.in(), z, o.path("addZone"), c.crsOf(), c.zonePaths())).ifPresent(z -> at.ifPresent(t -> {
+            NoFlyZone known = z.from().millis() < t ? new NoFlyZone(z.id(), z.ring(), AbsoluteTime.ofMillis(t), z.until()) : z;
+            if (known.until().isPresent() && !known.until().get().isAfter(known.from())) {
+                c.in().report(o.path("addZone") + ".until", "value " + known.until().get().millis()
+                        + " ms does not lie after the event's time " + t + " ms");
+            } else {
+                c.out().add(new ScenarioEvent.AddZone(AbsoluteTime.ofMillis(t), known));
+            }
+        }));
+    }
+
+    /** {@code removeZone}: the end of a zone added before. */
+    private static void removeZone(Context c, JsonInput.Obj o, Optional<Long> at) {
+        Optional<String> id = o.text("removeZone", true);
+        o.done();
+        if (id.isPresent() && at.isPresent()) {
+            if (!c.zonePaths().containsKey(id.get())) {
+                c.in().report(o.path("removeZone"), "no no-fly zone \"" + id.get() + "\" is added before " + at.get() + " ms");
+            } else {
+                c.out().add(new ScenarioEvent.EndZone(AbsoluteTime.ofMillis(at.get()), id.get()));
+            }
+        }
+    }
+
+    /** {@code add}: a mission, with its priority and stability weight, once the fleet is in the air. */
+    private static void addMission(Context c, JsonInput.Obj o, Optional<Long> at) {
+        JsonInput in = c.in();
+        Optional<JsonNode> m = o.field("add", true);
+        Optional<Double> priority = o.number("priority", false, v -> v > 0, "> 0");
+        Optional<Double> stability = o.number("stability", false, v -> v >= 0, ">= 0");
+        o.done();
+        at.ifPresent(t -> {
+            if (t < c.spawnAt()) {
+                in.report(o.path("at"), "value " + t + " lies before spawnAt (" + c.spawnAt()
+                        + "): a mission needs the fleet in the air");
+            }
+        });
+        m.flatMap(mn -> MissionReader.mission(in, mn, o.path("add"), c.autoIds(), c.words(), c.crsOf())).ifPresent(mission -> {
+            if (c.addedAt().containsKey(mission.id())) {
+                in.report(o.path("add") + ".id", "duplicate mission id \"" + mission.id() + "\"");
+            } else if (at.isPresent()) {
+                c.addedAt().put(mission.id(), at.get());
+                c.missionPaths().put(mission.id(), o.path("add"));
+                c.out().add(new ScenarioEvent.AddMission(AbsoluteTime.ofMillis(at.get()), mission,
+                        priority.orElse(mission.defaultPriority()),
+                        stability.map(java.util.OptionalDouble::of).orElse(java.util.OptionalDouble.empty())));
+            }
+        });
+    }
+
+    /** {@code end}: the end of a mission added before. */
+    private static void endMission(Context c, JsonInput.Obj o, Optional<Long> at) {
+        Optional<String> id = o.text("end", true);
+        o.done();
+        if (id.isPresent() && at.isPresent()) {
+            Long added = c.addedAt().get(id.get());
+            if (added == null) {
+                c.in().report(o.path("end"), "no mission \"" + id.get() + "\" is added before " + at.get() + " ms");
+            } else {
+                c.out().add(new ScenarioEvent.EndMission(AbsoluteTime.ofMillis(at.get()), id.get()));
+            }
+        }
+    }
+
     /** What a vehicle fault event is read against. */
     record FaultContext(Map<String, FleetEntry> fleet, Map<String, Long> gone, MissionReader.Crs crs) {
     }

@@ -39,6 +39,41 @@ final class LnsSearch {
     private final SearchListener listener;
     /** The smoothed makespan the search weighs candidates by, or null for the objective itself (see {@link NativeOptions#smoothMakespan()}). */
     private SoftMakespan sm;
+    /**
+     * The first solution: a warm start keeps what it can of the plan it is given, in its order,
+     * and the rest is inserted; polished when the instance is small. Sets the soft makespan and
+     * the tail exchange of the search that follows.
+     *
+     * @param tasks     how many tasks the search plans (those not excluded)
+     * @param warm      whether the warm start kept something
+     * @param polishing whether the search polishes as it goes (a small instance)
+     */
+    private record First(Solution solution, int tasks, boolean warm, boolean polishing) {
+    }
+
+    private First construct() {
+        Solution cur = new Solution(in);
+        int[] all = new int[in.nT];
+        int c = 0;
+        for (int t = 0; t < in.nT; t++) {
+            if (!excluded[t]) {
+                all[c++] = t;
+            }
+        }
+        int[] rest = warmStart(cur, Arrays.copyOf(all, c));
+        boolean warm = rest.length < c;
+        recreate(cur, rest, in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
+        boolean polishing = c <= opt.polishUpTo();
+        if (polishing) {
+            local.polish(cur);
+        }
+        double firstMakespan = cur.makespan();
+        sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
+                ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
+        tails = !polishing && opt.tailNeighbours() > 0 && !in.wc ? new TailExchange(in, clock, opt.tailNeighbours()) : null;
+        return new First(cur, c, warm, polishing);
+    }
+
     /** Tail exchange for new best candidates of large instances, or null (see {@link NativeOptions#tailNeighbours()}). */
     private TailExchange tails;
 
@@ -68,27 +103,12 @@ final class LnsSearch {
      */
     Result run(long maxIterations, long stallIterations, long deadlineNanos, Cancellation cancel, double target) {
         long t0 = clock.getAsLong();
-        Solution cur = new Solution(in);
-        int[] all = new int[in.nT];
-        int c = 0;
-        for (int t = 0; t < in.nT; t++) {
-            if (!excluded[t]) {
-                all[c++] = t;
-            }
-        }
-        // a warm start keeps what it can of the plan it is given, in its order; the rest is inserted
-        int[] rest = warmStart(cur, Arrays.copyOf(all, c));
-        boolean warm = rest.length < c;
-        recreate(cur, rest, in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
-        boolean polishing = c <= opt.polishUpTo();
+        First first = construct();
+        Solution cur = first.solution();
+        int c = first.tasks();
+        boolean warm = first.warm();
+        boolean polishing = first.polishing();
         RuinMix ruins = polishing ? RuinMix.ALL : RuinMix.LARGE;
-        if (polishing) {
-            local.polish(cur);
-        }
-        double firstMakespan = cur.makespan();
-        sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
-                ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
-        tails = !polishing && opt.tailNeighbours() > 0 && !in.wc ? new TailExchange(in, clock, opt.tailNeighbours()) : null;
         long firstNanos = clock.getAsLong() - t0;
         Solution best = cur.copy();
         double curCost = searchCost(cur);
@@ -103,7 +123,7 @@ final class LnsSearch {
         // the routes in which cand may differ from cur (copied at the start of each iteration)
         boolean[] differ = new boolean[in.nV];
         Annealing annealing = annealing(cur, c, warm);
-        double noise = opt.noise() * scale(c);
+        Walk walk = new Walk(polishing, ruins, opt.noise() * scale(c), deadlineNanos);
         long iter = 0;
         long sinceBest = 0;
         boolean stalled = false;
@@ -124,24 +144,7 @@ final class LnsSearch {
                     (double) (now - t0) / budgetNanos);
             double temperature = annealing.temperature(progress);
             cand.copyFrom(cur, differ);
-            // large instances, late in the budget: small ruins and greedy recreation, cheap
-            // enough for about four times the iterations when the search is close to a descent
-            boolean intensify = !polishing && progress >= opt.intensifyFrom();
-            int[] removed = ruin.apply(cand, intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved(), ruins);
-            RecreateStrategy how = intensify ? RecreateStrategy.GREEDY : RecreateStrategy.draw(rng);
-            listener.iteration(iter, removed.length, how, intensify);
-            recreate(cand, withUnassigned(cand, removed), how.k(), noise * rng.nextDouble());
-            double candCost = searchCost(cand);
-            if (polishing && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && local.polish(cand)) {
-                candCost = searchCost(cand);
-            }
-            if (tails != null && cand.cost(in) < bestCost - 1e-9) {
-                // a new best: make it a local optimum of the tail exchange, from the routes this
-                // iteration changed, before the search goes on from it
-                tails.descend(cand, deadlineNanos);
-                listener.descended(cand);
-                candCost = searchCost(cand);
-            }
+            double candCost = neighbour(cand, iter, progress, curCost, bestCost, walk);
             iter++;
             sinceBest++;
             // cur and cand differ in the routes this iteration changed, whichever of them is kept
@@ -177,6 +180,37 @@ final class LnsSearch {
             }
         }
         return new Result(best, bestCost, firstNanos, bestNanos, bestIteration, iter, improvements, stalled);
+    }
+
+    /** What stays the same over the iterations of one search. */
+    private record Walk(boolean polishing, RuinMix ruins, double noise, long deadlineNanos) {
+    }
+
+    /**
+     * Makes {@code cand} (a copy of the current solution) a neighbour: ruined and recreated;
+     * polished when the instance is small and it comes near; a new best made a local optimum of
+     * the tail exchange. Its search cost.
+     */
+    private double neighbour(Solution cand, long iter, double progress, double curCost, double bestCost, Walk walk) {
+        // large instances, late in the budget: small ruins and greedy recreation, cheap
+        // enough for about four times the iterations when the search is close to a descent
+        boolean intensify = !walk.polishing() && progress >= opt.intensifyFrom();
+        int[] removed = ruin.apply(cand, intensify ? opt.intensifyMaxRemoved() : opt.maxRemoved(), walk.ruins());
+        RecreateStrategy how = intensify ? RecreateStrategy.GREEDY : RecreateStrategy.draw(rng);
+        listener.iteration(iter, removed.length, how, intensify);
+        recreate(cand, withUnassigned(cand, removed), how.k(), walk.noise() * rng.nextDouble());
+        double candCost = searchCost(cand);
+        if (walk.polishing() && candCost < Math.min(curCost, bestCost) * (1.0 + opt.polishWithin()) && local.polish(cand)) {
+            candCost = searchCost(cand);
+        }
+        if (tails != null && cand.cost(in) < bestCost - 1e-9) {
+            // a new best: make it a local optimum of the tail exchange, from the routes this
+            // iteration changed, before the search goes on from it
+            tails.descend(cand, walk.deadlineNanos());
+            listener.descended(cand);
+            candCost = searchCost(cand);
+        }
+        return candCost;
     }
 
     /** Whether {@code s}, of cost {@code cost}, meets a target: nothing left out, the cost at most {@code target}. */

@@ -223,17 +223,7 @@ final class Recreate {
         int[][] candList = new int[q][];
         int[] buffer = new int[nV];
         for (int i = 0; i < q; i++) {
-            int near = nearestPlanned(s, pending[i]);
-            candidates(s, pending[i], near, cand[i]);
-            int nc = 0;
-            for (int r = 0; r < nV; r++) {
-                cache[i][r] = new Insertion();
-                if (cand[i][r]) {
-                    buffer[nc++] = r;
-                    bestInsertion(s, pending[i], near, r, ends.without(r), moveAll, wAll, cache[i][r]);
-                }
-            }
-            candList[i] = Arrays.copyOf(buffer, nc);
+            candList[i] = firstInsertions(s, pending[i], ends, moveAll, wAll, cand[i], cache[i], buffer);
         }
         double[] scores = new double[nV];
         double[] ownTerm = sm == null ? null : new double[nV];
@@ -263,15 +253,7 @@ final class Recreate {
                     if (!c.feasible()) {
                         continue;
                     }
-                    double sc;
-                    if (sm == null) {
-                        sc = in.objective.cost(Math.max(ends.without(r), c.newEnd), moveAll + c.dMove, wAll + c.dWeighted);
-                    } else {
-                        sc = in.objective.cost(sm.with(ownTerm[r], c.endTerm), moveAll + c.dMove, wAll + c.dWeighted);
-                    }
-                    if (noise > 0) {
-                        sc *= 1.0 + noise * rng.nextDouble();
-                    }
+                    double sc = score(c, r, ends, ownTerm, moveAll, wAll, noise);
                     scores[feasible++] = sc;
                     if (sc < bs) {
                         bs = sc;
@@ -284,22 +266,7 @@ final class Recreate {
                     s.unassignedCount++;
                     continue;
                 }
-                int kk = Math.min(k, feasible);
-                for (int a = 0; a < kk; a++) {
-                    int m = a;
-                    for (int b = a + 1; b < feasible; b++) {
-                        if (scores[b] < scores[m]) {
-                            m = b;
-                        }
-                    }
-                    double tmp = scores[a];
-                    scores[a] = scores[m];
-                    scores[m] = tmp;
-                }
-                double regret = 0;
-                for (int j = 1; j < k; j++) {
-                    regret += j < feasible ? scores[j] - scores[0] : 1e7;
-                }
+                double regret = regretOf(scores, feasible, k);
                 if (regret > pickRegret + 1e-9 || (Math.abs(regret - pickRegret) <= 1e-9 && scores[0] < pickBest)) {
                     pick = i;
                     pickRoute = bestR;
@@ -313,14 +280,76 @@ final class Recreate {
             apply(s, pickRoute, pending[pick], cache[pick][pickRoute]);
             done[pick] = true;
             left--;
-            RouteEnds after = RouteEnds.of(s);
-            double mv = s.moveTime();
-            double wa = in.wc ? s.weighted() : 0.0;
-            for (int i = 0; i < q; i++) {
-                if (!done[i] && cand[i][pickRoute]) {
-                    bestInsertion(s, pending[i], nearestPlanned(s, pending[i]), pickRoute, after.without(pickRoute), mv, wa,
-                            cache[i][pickRoute]);
+            renew(s, pending, done, cand, cache, pickRoute);
+        }
+    }
+
+    /**
+     * The candidate routes of {@code task} (marked in {@code cand}, listed in the result) with
+     * the best insertion into each ({@code cache}); {@code buffer} is scratch space of one slot per route.
+     */
+    private int[] firstInsertions(Solution s, int task, RouteEnds ends, double moveAll, double wAll, boolean[] cand, Insertion[] cache,
+                                  int[] buffer) {
+        int near = nearestPlanned(s, task);
+        candidates(s, task, near, cand);
+        int nc = 0;
+        for (int r = 0; r < in.nV; r++) {
+            cache[r] = new Insertion();
+            if (cand[r]) {
+                buffer[nc++] = r;
+                bestInsertion(s, task, near, r, ends.without(r), moveAll, wAll, cache[r]);
+            }
+        }
+        return Arrays.copyOf(buffer, nc);
+    }
+
+    /** The cost of the solution with insertion {@code c} into route {@code r}, with noise. */
+    private double score(Insertion c, int r, RouteEnds ends, double[] ownTerm, double moveAll, double wAll, double noise) {
+        double sc;
+        if (sm == null) {
+            sc = in.objective.cost(Math.max(ends.without(r), c.newEnd), moveAll + c.dMove, wAll + c.dWeighted);
+        } else {
+            sc = in.objective.cost(sm.with(ownTerm[r], c.endTerm), moveAll + c.dMove, wAll + c.dWeighted);
+        }
+        if (noise > 0) {
+            sc *= 1.0 + noise * rng.nextDouble();
+        }
+        return sc;
+    }
+
+    /**
+     * The regret of a task: what its 2nd to k-th best insertions cost more than its best (a large
+     * number for each it lacks). Puts the {@code k} smallest of {@code scores[0 .. feasible - 1]}
+     * first, in order.
+     */
+    static double regretOf(double[] scores, int feasible, int k) {
+        int kk = Math.min(k, feasible);
+        for (int a = 0; a < kk; a++) {
+            int m = a;
+            for (int b = a + 1; b < feasible; b++) {
+                if (scores[b] < scores[m]) {
+                    m = b;
                 }
+            }
+            double tmp = scores[a];
+            scores[a] = scores[m];
+            scores[m] = tmp;
+        }
+        double regret = 0;
+        for (int j = 1; j < k; j++) {
+            regret += j < feasible ? scores[j] - scores[0] : 1e7;
+        }
+        return regret;
+    }
+
+    /** The best insertions into route {@code r}, which just changed, of the tasks still pending that may go there. */
+    private void renew(Solution s, int[] pending, boolean[] done, boolean[][] cand, Insertion[][] cache, int r) {
+        RouteEnds after = RouteEnds.of(s);
+        double mv = s.moveTime();
+        double wa = in.wc ? s.weighted() : 0.0;
+        for (int i = 0; i < pending.length; i++) {
+            if (!done[i] && cand[i][r]) {
+                bestInsertion(s, pending[i], nearestPlanned(s, pending[i]), r, after.without(r), mv, wa, cache[i][r]);
             }
         }
     }
