@@ -66,12 +66,7 @@ final class RunCommand extends ScenarioCommand {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         // every option first: a refused command writes nothing (no report folder, no journal)
-        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
-            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (speed != 1 && !realtime) {
-            err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
+        if (!speedValid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         double commitSeconds = commit.seconds(err);
@@ -88,17 +83,8 @@ final class RunCommand extends ScenarioCommand {
         Restoration restoration = start.get().restoration();
         Path dir = out != null ? out : Path.of("runs", s.name() + "-"
                 + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
-        if (!noReports) {
-            // before flying: a folder that cannot take the reports is bad input, found at once
-            try {
-                int removed = ReportWriter.prepare(dir);
-                if (removed > 0) {
-                    o.println("reports: removed the " + removed + " files of an earlier run from " + dir);
-                }
-            } catch (IOException e) {
-                err.println(dir + ": cannot write the reports there: " + e.getMessage());
-                return Main.EXIT_BAD_INPUT;
-            }
+        if (!noReports && !reportsCanGo(dir, o, err)) {
+            return Main.EXIT_BAD_INPUT;
         }
         o.println("planner: " + sel.how());
         double tRepSeconds = realtime ? tRep.paced(po.limits().wallClock(), speed, o) : tRep.seconds;
@@ -106,18 +92,7 @@ final class RunCommand extends ScenarioCommand {
                 .waitForPlans(!realtime).seed(po.seed).commit(commitSeconds).stability(stability.stability()).build();
         // a live progress line only on a terminal this process writes to; plain lines otherwise
         boolean terminal = System.console() != null && System.getenv("CI") == null && Main.usesSystemOut(spec.commandLine());
-        long[] lastLine = {-30_000};
-        ScenarioPlayer.Progress progress = (now, done, total, replannings) -> {
-            String line = String.format(Locale.ROOT, "t = %7.1f s   tasks %d / %d   replannings %d", now.millis() / 1000.0, done, total, replannings);
-            if (terminal) {
-                o.print("\r" + line);
-                o.flush();
-            } else if (now.millis() - lastLine[0] >= 30_000) {
-                lastLine[0] = now.millis();
-                o.println(line);
-                o.flush();
-            }
-        };
+        ScenarioPlayer.Progress progress = progress(o, terminal);
         ScenarioPlayer.Options opts = new ScenarioPlayer.Options(sel.backend(), cc, FlightSimulator.Config.DEFAULT,
                 Optional.ofNullable(until).map(d -> AbsoluteTime.ofMillis(d.toMillis())), realtime, 1000, progress, speed);
         RunRecord record;
@@ -150,6 +125,49 @@ final class RunCommand extends ScenarioCommand {
         }
         o.flush();
         return summary.allOk() ? 0 : Main.EXIT_FAILED;
+    }
+
+    /** Whether {@code --speed} is in range and has {@code --realtime}; says why not. */
+    private boolean speedValid(PrintWriter err) {
+        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
+            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
+            return false;
+        }
+        if (speed != 1 && !realtime) {
+            err.println("--speed: value " + speed + " needs --realtime (a virtual-time run goes as fast as it can)");
+            return false;
+        }
+        return true;
+    }
+
+    /** Before flying: whether the folder can take the reports (an earlier run's are removed); a folder that cannot is bad input. */
+    private static boolean reportsCanGo(Path dir, PrintWriter o, PrintWriter err) {
+        try {
+            int removed = ReportWriter.prepare(dir);
+            if (removed > 0) {
+                o.println("reports: removed the " + removed + " files of an earlier run from " + dir);
+            }
+            return true;
+        } catch (IOException e) {
+            err.println(dir + ": cannot write the reports there: " + e.getMessage());
+            return false;
+        }
+    }
+
+    /** The progress line: live on a terminal, else a plain line every 30 s of the operation. */
+    private static ScenarioPlayer.Progress progress(PrintWriter o, boolean terminal) {
+        long[] lastLine = {-30_000};
+        return (now, done, total, replannings) -> {
+            String line = String.format(Locale.ROOT, "t = %7.1f s   tasks %d / %d   replannings %d", now.millis() / 1000.0, done, total, replannings);
+            if (terminal) {
+                o.print("\r" + line);
+                o.flush();
+            } else if (now.millis() - lastLine[0] >= 30_000) {
+                lastLine[0] = now.millis();
+                o.println(line);
+                o.flush();
+            }
+        };
     }
 
 }

@@ -58,27 +58,10 @@ final class ServeCommand extends ScenarioCommand {
     public Integer call() throws Exception {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
-            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (port < 0 || port > 65535) {
-            err.println("--port: value " + port + " out of range: must be in [0, 65535]");
-            return Main.EXIT_BAD_INPUT;
-        }
-        if (token != null && token.length() < 16) {
-            err.println("--token: a token of at least 16 characters, got " + token.length());
+        if (!serverOptionsValid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         String tileUrl = tiles.equals("none") ? null : tiles;
-        if (tileUrl != null) {
-            try {
-                org.uavta.serve.Tiles.checkTemplate(tileUrl);
-            } catch (IllegalArgumentException e) {
-                err.println("--tiles: " + e.getMessage());
-                return Main.EXIT_BAD_INPUT;
-            }
-        }
         double commitSeconds = commit.seconds(err);
         if (Double.isNaN(commitSeconds) || !stability.valid(err)) {
             return Main.EXIT_BAD_INPUT;
@@ -135,5 +118,30 @@ final class ServeCommand extends ScenarioCommand {
             }
         }
         return 0;
+    }
+
+    /** Whether --speed, --port, --token and --tiles are valid; says why not. */
+    private boolean serverOptionsValid(PrintWriter err) {
+        if (!(speed > 0) || !Double.isFinite(speed) || speed > 1000) {
+            err.println("--speed: value " + speed + " out of range: must be in (0, 1000]");
+            return false;
+        }
+        if (port < 0 || port > 65535) {
+            err.println("--port: value " + port + " out of range: must be in [0, 65535]");
+            return false;
+        }
+        if (token != null && token.length() < 16) {
+            err.println("--token: a token of at least 16 characters, got " + token.length());
+            return false;
+        }
+        if (!tiles.equals("none")) {
+            try {
+                org.uavta.serve.Tiles.checkTemplate(tiles);
+            } catch (IllegalArgumentException e) {
+                err.println("--tiles: " + e.getMessage());
+                return false;
+            }
+        }
+        return true;
     }
 }

@@ -101,21 +101,8 @@ final class ValidateCommand extends ScenarioCommand {
             return Main.EXIT_BAD_INPUT;
         }
         c = c.read(plan.actions(), epsilon);
-        if (c.unreadable().isPresent() || c.movesMismeasured()) {
-            // a plan of the problem written under the other travel model reads, or fits, only under that one
-            org.uavta.planning.TravelModel other = travel.travel.turnAware() ? org.uavta.planning.TravelModel.STRAIGHT_LINE
-                    : org.uavta.planning.TravelModel.TURN_AWARE;
-            Optional<Checked> alt = Optional.empty();
-            try {
-                alt = Optional.of(check(s.get(), other).read(plan.actions(), epsilon));
-            } catch (org.uavta.planning.pddl.PddlTooLargeException ignored) {
-                // no other reading to offer
-            }
-            if (alt.isPresent() && alt.get().unreadable().isEmpty() && !alt.get().movesMismeasured()) {
-                err.println(planFile + ": the moves' durations fit " + other + " travel, not " + travel.travel
-                        + ": pass --travel " + other + " (the plan is of the problem `uavta pddl --travel " + other + "` writes)");
-                return Main.EXIT_BAD_INPUT;
-            }
+        if ((c.unreadable().isPresent() || c.movesMismeasured()) && fitsTheOtherTravel(s.get(), plan, err)) {
+            return Main.EXIT_BAD_INPUT;
         }
         if (c.unreadable().isPresent()) {
             PddlPlanReader.Unreadable u = c.unreadable().get();
@@ -124,14 +111,8 @@ final class ValidateCommand extends ScenarioCommand {
                     + " (is it a plan of the problem `uavta pddl " + scenarioFile + "` writes?)");
             return Main.EXIT_BAD_INPUT;
         }
-        PlanningProblem p = c.pddl().source();
-        Plan read = c.plan().orElseThrow();
         List<Violation> violations = c.violations();
-        out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles, %s travel)%n", planFile, plan.what(),
-                problem, s.get().name(), p.tasks().size(), p.vehicles().size(), travel.travel);
-        long planned = p.tasks().stream().filter(t -> read.vehicleOf(t.id()).isPresent()).count();
-        out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
-                p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
+        describe(out, s.get(), c, plan);
         // VAL's reading of the same texts: the domain, the problem as written, the action lines
         PddlValidator.Verdict val = PddlValidator.validate(PddlBackend.domain(), c.pddl().text(), plan.actions(), epsilon);
         out.println("PDDL semantics (VAL's rules, epsilon " + epsilon + " s): " + (val.valid()
@@ -147,6 +128,38 @@ final class ValidateCommand extends ScenarioCommand {
         out.printf(Locale.ROOT, "invalid: %d violation(s)%s%n", violations.size(), val.valid() ? "" : ", and the PDDL semantics reject it");
         out.flush();
         return Main.EXIT_FAILED;
+    }
+
+    /**
+     * A plan that does not read, or whose moves do not fit, under {@code --travel}: whether it is
+     * of the problem written under the other travel model (said, with the flag to pass).
+     */
+    private boolean fitsTheOtherTravel(Scenario s, Extracted plan, PrintWriter err) {
+        org.uavta.planning.TravelModel other = travel.travel.turnAware() ? org.uavta.planning.TravelModel.STRAIGHT_LINE
+                : org.uavta.planning.TravelModel.TURN_AWARE;
+        Optional<Checked> alt = Optional.empty();
+        try {
+            alt = Optional.of(check(s, other).read(plan.actions(), epsilon));
+        } catch (org.uavta.planning.pddl.PddlTooLargeException ignored) {
+            // no other reading to offer
+        }
+        if (alt.isPresent() && alt.get().unreadable().isEmpty() && !alt.get().movesMismeasured()) {
+            err.println(planFile + ": the moves' durations fit " + other + " travel, not " + travel.travel
+                    + ": pass --travel " + other + " (the plan is of the problem `uavta pddl --travel " + other + "` writes)");
+            return true;
+        }
+        return false;
+    }
+
+    /** What was checked against what, and the plan's metric. */
+    private void describe(PrintWriter out, Scenario s, Checked c, Extracted plan) {
+        PlanningProblem p = c.pddl().source();
+        Plan read = c.plan().orElseThrow();
+        out.printf(Locale.ROOT, "%s: %s against the %s problem of %s (%d tasks, %d vehicles, %s travel)%n", planFile, plan.what(),
+                problem, s.name(), p.tasks().size(), p.vehicles().size(), travel.travel);
+        long planned = p.tasks().stream().filter(t -> read.vehicleOf(t.id()).isPresent()).count();
+        out.printf(Locale.ROOT, "metric (makespan + move time): %.2f, %d of %d tasks planned%s%n", read.thesisMetric(), planned,
+                p.tasks().size(), plan.claimed().isPresent() ? String.format(Locale.ROOT, "; the planner said %.2f", plan.claimed().getAsDouble()) : "");
     }
 
     /**

@@ -122,23 +122,7 @@ public final class WayPoints {
                 continue;   // a move of no length and an epsilon of time (a fly-by turn read from PDDL): the flights' way-points join them
             }
             if (e instanceof PlanElement.Move m) {
-                List<Point> mid = curve.between(m.from(), heading, m.to(), PlanElement.nextTaskHeading(route, k + 1));
-                double total = 0;
-                Point prev = m.from();
-                for (Point p : mid) {
-                    total += prev.distanceTo(p);
-                    prev = p;
-                }
-                total += prev.distanceTo(m.to());
-                double walked = 0;
-                prev = m.from();
-                for (Point p : mid) {
-                    walked += prev.distanceTo(p);
-                    prev = p;
-                    AbsoluteTime due = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(e.start() + e.duration() * walked / total));
-                    out.add(WayPoint.through(p, height, Optional.of(due)));
-                }
-                out.add(WayPoint.through(m.to(), height, Optional.of(end)));
+                moveWayPoints(out, m, curve.between(m.from(), heading, m.to(), PlanElement.nextTaskHeading(route, k + 1)), height, timeline);
                 at = m.to();
                 heading = Double.NaN;
             } else if (e instanceof PlanElement.Wait w) {
@@ -157,13 +141,7 @@ public final class WayPoints {
                 if (Boolean.TRUE.equals(isVisit.apply(s.taskId()))) {
                     holdAt(out, at, s.from(), height, Optional.of(start), s.duration(), s.taskId(), s.taskId());
                 } else if (s.from().distanceTo(s.to()) <= SAME) {
-                    // a track: one way-point at the target; the task ends on arrival
-                    WayPoint last = out.isEmpty() ? null : out.get(out.size() - 1);
-                    if (last != null && last.point().distanceTo(s.from()) <= SAME) {
-                        out.set(out.size() - 1, last.withHeight(height).withEnd(Optional.of(s.taskId())));
-                    } else {
-                        out.add(WayPoint.through(s.from(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
-                    }
+                    trackWayPoint(out, s, height, end);
                 } else {
                     // a fixed-wing that follows its planned turns reaches a flight's start with the flight's heading;
                     // told to hold there it would loiter and lose that heading: it holds only where the plan waits
@@ -190,6 +168,36 @@ public final class WayPoints {
             }
         }
         return out;
+    }
+
+    /** The way-points of a move: the points its curve passes (each due in proportion to the distance along it), then its end. */
+    private static void moveWayPoints(List<WayPoint> out, PlanElement.Move m, List<Point> mid, double height, Timeline timeline) {
+        double total = 0;
+        Point prev = m.from();
+        for (Point p : mid) {
+            total += prev.distanceTo(p);
+            prev = p;
+        }
+        total += prev.distanceTo(m.to());
+        double walked = 0;
+        prev = m.from();
+        for (Point p : mid) {
+            walked += prev.distanceTo(p);
+            prev = p;
+            AbsoluteTime due = timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(m.start() + m.duration() * walked / total));
+            out.add(WayPoint.through(p, height, Optional.of(due)));
+        }
+        out.add(WayPoint.through(m.to(), height, Optional.of(timeline.toAbsolute(org.uavta.model.PlanTime.ofSeconds(m.end())))));
+    }
+
+    /** A track: one way-point at the target (the last one, if it is there already); the task ends on arrival. */
+    private static void trackWayPoint(List<WayPoint> out, PlanElement.TaskStep s, double height, AbsoluteTime end) {
+        WayPoint last = out.isEmpty() ? null : out.get(out.size() - 1);
+        if (last != null && last.point().distanceTo(s.from()) <= SAME) {
+            out.set(out.size() - 1, last.withHeight(height).withEnd(Optional.of(s.taskId())));
+        } else {
+            out.add(WayPoint.through(s.from(), height, Optional.of(end)).withEnd(Optional.of(s.taskId())));
+        }
     }
 
     /** The index of the element before {@code k}, waits and moves of no length of (almost) no time skipped; -1 for none. */

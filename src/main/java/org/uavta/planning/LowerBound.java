@@ -77,29 +77,7 @@ public record LowerBound(double makespan, double moveTime) {
         if (n == 0) {
             return new LowerBound(0, 0);
         }
-        int m = vehicles.size();
-        // columns: the vehicles' starts, then the tasks' ends; rows: the tasks to enter
-        double[][] cost = new double[n][m + n];
-        for (int t = 0; t < n; t++) {
-            ProblemTask to = tasks.get(t);
-            for (int v = 0; v < m; v++) {
-                ProblemVehicle pv = vehicles.get(v);
-                cost[t][v] = to.capable(pv) ? straight(pv.start(), entries(to)) / pv.vOpt() : Double.POSITIVE_INFINITY;
-            }
-            for (int u = 0; u < n; u++) {
-                ProblemTask from = tasks.get(u);
-                double best = Double.POSITIVE_INFINITY;
-                if (u != t && from.kind() != TaskKind.TRACK) {
-                    double d = straight(exits(from), entries(to));
-                    for (ProblemVehicle pv : vehicles) {
-                        if (from.capable(pv) && to.capable(pv)) {
-                            best = Math.min(best, d / pv.vOpt());
-                        }
-                    }
-                }
-                cost[t][m + u] = best;
-            }
-        }
+        double[][] cost = moveSeconds(tasks, vehicles);
         double move = Hungarian.minCost(cost);
         double earliestEnd = 0;
         double work = move;
@@ -129,6 +107,51 @@ public record LowerBound(double makespan, double moveTime) {
         if (!Double.isFinite(simple.value())) {
             return simple;
         }
+        double moveMetres = moveMetres(cost, tasks, vehicles);
+        LowerBound shared = Sharing.bound(vehicles, moveMetres, flown, fixedTime, earliestEnd);
+        return shared.value() > simple.value() ? shared : simple;
+    }
+
+    /**
+     * The least time to enter each task (rows) from each vehicle's start and each other task's end
+     * (columns: the vehicles, then the tasks), straight and at the fastest capable vehicle's v_opt.
+     */
+    private static double[][] moveSeconds(List<ProblemTask> tasks, List<ProblemVehicle> vehicles) {
+        int n = tasks.size();
+        int m = vehicles.size();
+        // columns: the vehicles' starts, then the tasks' ends; rows: the tasks to enter
+        double[][] cost = new double[n][m + n];
+        for (int t = 0; t < n; t++) {
+            ProblemTask to = tasks.get(t);
+            for (int v = 0; v < m; v++) {
+                ProblemVehicle pv = vehicles.get(v);
+                cost[t][v] = to.capable(pv) ? straight(pv.start(), entries(to)) / pv.vOpt() : Double.POSITIVE_INFINITY;
+            }
+            for (int u = 0; u < n; u++) {
+                ProblemTask from = tasks.get(u);
+                double best = Double.POSITIVE_INFINITY;
+                if (u != t && from.kind() != TaskKind.TRACK) {
+                    double d = straight(exits(from), entries(to));
+                    for (ProblemVehicle pv : vehicles) {
+                        if (from.capable(pv) && to.capable(pv)) {
+                            best = Math.min(best, d / pv.vOpt());
+                        }
+                    }
+                }
+                cost[t][m + u] = best;
+            }
+        }
+        return cost;
+    }
+
+    /**
+     * The metres to move, whoever flies them: the least of the assignment of {@code cost}'s arcs
+     * in metres, and of the same arcs as a tree (every task has one parent, a start or a task
+     * before it, and no cycle can form); the larger of both bounds.
+     */
+    private static double moveMetres(double[][] cost, List<ProblemTask> tasks, List<ProblemVehicle> vehicles) {
+        int n = tasks.size();
+        int m = vehicles.size();
         // the metres to move, whoever flies them: the same assignment in metres
         double[][] metres = new double[n][m + n];
         for (int t = 0; t < n; t++) {
@@ -150,9 +173,7 @@ public record LowerBound(double makespan, double moveTime) {
                 between[u][t] = metres[t][m + u];
             }
         }
-        double moveMetres = Math.max(Hungarian.minCost(metres), Arborescence.minCost(fromStart, between));
-        LowerBound shared = Sharing.bound(vehicles, moveMetres, flown, fixedTime, earliestEnd);
-        return shared.value() > simple.value() ? shared : simple;
+        return Math.max(Hungarian.minCost(metres), Arborescence.minCost(fromStart, between));
     }
 
     /** The least M with {@code sum_v max(0, M - available_v) >= work} ({@code available} sorted). */
@@ -282,118 +303,6 @@ public record LowerBound(double makespan, double moveTime) {
                 return new LowerBound(mk - slack, p.getValue() - mk);
             } catch (org.apache.commons.math3.optim.linear.NoFeasibleSolutionException e) {
                 return new LowerBound(Double.POSITIVE_INFINITY, 0);
-            }
-        }
-    }
-
-    /**
-     * The minimum spanning arborescence (Chu-Liu/Edmonds): the least total cost of giving every
-     * node one parent, a root or another node, with no cycle. O(n^3) on a dense matrix.
-     */
-    static final class Arborescence {
-
-        private Arborescence() {
-        }
-
-        /**
-         * @param fromRoot cost of the root as node i's parent ({@code +inf}: not allowed)
-         * @param cost     {@code cost[u][v]}: of u as v's parent ({@code +inf}: not allowed; the diagonal is ignored)
-         * @return the least cost, {@code +inf} if some node can have no parent
-         */
-        static double minCost(double[] fromRoot, double[][] cost) {
-            int n = fromRoot.length;
-            // node 0 is the root, nodes 1..n the given ones
-            int size = n + 1;
-            double[][] w = new double[size][size];
-            for (double[] row : w) {
-                Arrays.fill(row, Double.POSITIVE_INFINITY);
-            }
-            for (int i = 0; i < n; i++) {
-                w[0][i + 1] = fromRoot[i];
-                for (int j = 0; j < n; j++) {
-                    if (i != j) {
-                        w[i + 1][j + 1] = cost[i][j];
-                    }
-                }
-            }
-            double total = 0;
-            int[] alive = new int[size];
-            for (int i = 0; i < size; i++) {
-                alive[i] = i;
-            }
-            int count = size;
-            while (true) {
-                // each live node but the root takes its cheapest parent
-                double[] in = new double[size];
-                int[] pre = new int[size];
-                for (int k = 1; k < count; k++) {
-                    int v = alive[k];
-                    in[v] = Double.POSITIVE_INFINITY;
-                    for (int q = 0; q < count; q++) {
-                        int u = alive[q];
-                        if (u != v && w[u][v] < in[v]) {
-                            in[v] = w[u][v];
-                            pre[v] = u;
-                        }
-                    }
-                    if (!Double.isFinite(in[v])) {
-                        return Double.POSITIVE_INFINITY;
-                    }
-                }
-                // look for a cycle among the chosen parents
-                int[] mark = new int[size];
-                Arrays.fill(mark, -1);
-                int cycleAt = -1;
-                for (int k = 1; k < count && cycleAt < 0; k++) {
-                    int v = alive[k];
-                    int x = v;
-                    while (x != 0 && mark[x] == -1) {
-                        mark[x] = v;
-                        x = pre[x];
-                    }
-                    if (x != 0 && mark[x] == v) {
-                        cycleAt = x;
-                    }
-                }
-                if (cycleAt < 0) {
-                    for (int k = 1; k < count; k++) {
-                        total += in[alive[k]];
-                    }
-                    return total;
-                }
-                // contract the cycle into its node cycleAt
-                boolean[] onCycle = new boolean[size];
-                int x = cycleAt;
-                do {
-                    onCycle[x] = true;
-                    total += in[x];
-                    x = pre[x];
-                } while (x != cycleAt);
-                for (int q = 0; q < count; q++) {
-                    int u = alive[q];
-                    if (onCycle[u]) {
-                        continue;
-                    }
-                    double toCycle = Double.POSITIVE_INFINITY;
-                    double fromCycle = Double.POSITIVE_INFINITY;
-                    for (int r = 0; r < count; r++) {
-                        int c = alive[r];
-                        if (onCycle[c]) {
-                            toCycle = Math.min(toCycle, w[u][c] - in[c]);
-                            fromCycle = Math.min(fromCycle, w[c][u]);
-                        }
-                    }
-                    w[u][cycleAt] = toCycle;
-                    w[cycleAt][u] = fromCycle;
-                }
-                int kept = 0;
-                for (int q = 0; q < count; q++) {
-                    int u = alive[q];
-                    if (!onCycle[u] || u == cycleAt) {
-                        alive[kept++] = u;
-                    }
-                }
-                count = kept;
             }
         }
     }

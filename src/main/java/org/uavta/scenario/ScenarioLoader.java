@@ -116,13 +116,7 @@ public final class ScenarioLoader {
         MissionReader.MissionCrs crsOf = new MissionReader.MissionCrs(crs, origin, originGiven);
         Map<String, String> zonePaths = new HashMap<>();
         List<ScenarioEvent> zones = new ArrayList<>();
-        root.field("noFlyZones", false).ifPresent(n -> {
-            List<JsonNode> items = in.array(n, root.path("noFlyZones")).orElse(List.of());
-            for (int i = 0; i < items.size(); i++) {
-                String p = root.path("noFlyZones") + "[" + i + "]";
-                EventReader.zone(in, items.get(i), p, crsOf, zonePaths).ifPresent(z -> zones.add(new ScenarioEvent.AddZone(AbsoluteTime.ZERO, z)));
-            }
-        });
+        root.field("noFlyZones", false).ifPresent(n -> zones.addAll(staticZones(in, n, root.path("noFlyZones"), crsOf, zonePaths)));
         List<ScenarioEvent> events = new ArrayList<>(zones);
         events.addAll(root.field("events", true)
                 .map(n -> EventReader.events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, MissionReader.Vocabulary.of(catalog, fleet), crsOf,
@@ -136,18 +130,7 @@ public final class ScenarioLoader {
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
         }
-        for (ScenarioEvent e : events) {
-            if (e instanceof ScenarioEvent.AddMission a) {
-                for (Point q : a.mission().geometry()) {
-                    if (Math.abs(q.x()) > WorldBounds.LOCAL_FRAME_LIMIT || Math.abs(q.y()) > WorldBounds.LOCAL_FRAME_LIMIT) {
-                        in.report(missionPaths.get(a.mission().id()), "mission " + a.mission().id() + " has the point " + q
-                                + String.format(java.util.Locale.ROOT, ", more than %.0f km from the origin of the local frame",
-                                WorldBounds.LOCAL_FRAME_LIMIT / 1000));
-                        break;
-                    }
-                }
-            }
-        }
+        inTheLocalFrame(in, events, missionPaths);
         if (in.hasProblems()) {
             return new LoadResult.Rejected<>(in.problems());
         }
@@ -167,6 +150,34 @@ public final class ScenarioLoader {
             return new LoadResult.Rejected<>(in.problems());
         }
         return new LoadResult.Loaded<>(scenario);
+    }
+
+    /** The zones of {@code noFlyZones}, known from the start. */
+    private static List<ScenarioEvent> staticZones(JsonInput in, JsonNode n, String path, MissionReader.MissionCrs crsOf,
+                                                   Map<String, String> zonePaths) {
+        List<ScenarioEvent> zones = new ArrayList<>();
+        List<JsonNode> items = in.array(n, path).orElse(List.of());
+        for (int i = 0; i < items.size(); i++) {
+            EventReader.zone(in, items.get(i), path + "[" + i + "]", crsOf, zonePaths)
+                    .ifPresent(z -> zones.add(new ScenarioEvent.AddZone(AbsoluteTime.ZERO, z)));
+        }
+        return zones;
+    }
+
+    /** Every mission's points lie within {@link WorldBounds#LOCAL_FRAME_LIMIT} of the local frame's origin (else said at the mission). */
+    private static void inTheLocalFrame(JsonInput in, List<ScenarioEvent> events, Map<String, String> missionPaths) {
+        for (ScenarioEvent e : events) {
+            if (e instanceof ScenarioEvent.AddMission a) {
+                for (Point q : a.mission().geometry()) {
+                    if (Math.abs(q.x()) > WorldBounds.LOCAL_FRAME_LIMIT || Math.abs(q.y()) > WorldBounds.LOCAL_FRAME_LIMIT) {
+                        in.report(missionPaths.get(a.mission().id()), "mission " + a.mission().id() + " has the point " + q
+                                + String.format(java.util.Locale.ROOT, ", more than %.0f km from the origin of the local frame",
+                                WorldBounds.LOCAL_FRAME_LIMIT / 1000));
+                        break;
+                    }
+                }
+            }
+        }
     }
 
     /**

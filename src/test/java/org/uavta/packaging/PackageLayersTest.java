@@ -59,7 +59,22 @@ class PackageLayersTest {
         assertThat(wrong).as("packages used against the layers").isEmpty();
     }
 
-    /** The check sees a use: a mutation of its own table fails it. */
+    /** No source file of the library or the applications is over 500 lines (docs/architecture.md). */
+    @Test
+    void noSourceFileIsOver500Lines() throws IOException {
+        Map<String, Integer> over = new TreeMap<>();
+        try (Stream<Path> files = Files.walk(Path.of("src/main/java"))) {
+            for (Path f : files.filter(p -> p.toString().endsWith(".java")).toList()) {
+                int n = Files.readAllLines(f).size();
+                if (n > 500) {
+                    over.put(f.toString(), n);
+                }
+            }
+        }
+        assertThat(over).as("files over 500 lines").isEmpty();
+    }
+
+    /** The check sees a use, and not one in a comment. */
     @Test
     void aUseAgainstTheLayersIsSeen() {
         String code = COMMENTS.matcher("import org.uavta.control.Controller; // org.uavta.cli\n/* org.uavta.serve */").replaceAll("");

@@ -100,7 +100,7 @@ class LowerBoundTest {
                     c[i][j] = r.nextInt(6) == 0 ? Double.POSITIVE_INFINITY : r.nextInt(60);
                 }
             }
-            assertThat(LowerBound.Arborescence.minCost(root, c)).as("case %d", k).isEqualTo(bruteTree(root, c));
+            assertThat(Arborescence.minCost(root, c)).as("case %d", k).isEqualTo(bruteTree(root, c));
         }
     }
 

@@ -277,6 +277,24 @@ public final class Dubins {
 
     /** Writes the three segment lengths of word {@code w} into {@code out}; false when the word has no path here. */
     private static boolean segments(Word w, double[] frame, double[] out) {
+        boolean exists = switch (w) {
+            case LSL, RSR, LSR, RSL -> turnStraightTurn(w, frame, out);
+            case RLR, LRL -> threeTurns(w, frame, out);
+        };
+        if (!exists) {
+            return false;
+        }
+        // a turn of almost a full circle from rounding (a goal dead ahead) is no turn
+        for (int i = 0; i < 3; i += 2) {
+            if (out[i] > TWO_PI - 1e-9) {
+                out[i] = 0;
+            }
+        }
+        return true;
+    }
+
+    /** The words of a turn, a straight and a turn (LSL, RSR, LSR, RSL), in the normalised frame. */
+    private static boolean turnStraightTurn(Word w, double[] frame, double[] out) {
         double d = frame[0];
         double alpha = frame[1];
         double beta = frame[2];
@@ -333,6 +351,23 @@ public final class Dubins {
                 out[1] = p;
                 out[2] = mod2pi(beta - a);
             }
+            default -> throw new IllegalStateException("word " + w);
+        }
+        return true;
+    }
+
+    /** The words of three turns (RLR, LRL), in the normalised frame. */
+    private static boolean threeTurns(Word w, double[] frame, double[] out) {
+        double d = frame[0];
+        double alpha = frame[1];
+        double beta = frame[2];
+        double sa = frame[3];
+        double sb = frame[4];
+        double ca = frame[5];
+        double cb = frame[6];
+        double cab = frame[7];
+        double dd = d * d;
+        switch (w) {
             case RLR -> {
                 double c = (6 - dd + 2 * cab + 2 * d * (sa - sb)) / 8;
                 if (Math.abs(c) > 1 + ANGLE_EPS) {
@@ -356,12 +391,6 @@ public final class Dubins {
                 out[2] = mod2pi(beta - alpha - out[0] + p);
             }
             default -> throw new IllegalStateException("word " + w);
-        }
-        // a turn of almost a full circle from rounding (a goal dead ahead) is no turn
-        for (int i = 0; i < 3; i += 2) {
-            if (out[i] > TWO_PI - 1e-9) {
-                out[i] = 0;
-            }
         }
         return true;
     }

@@ -78,33 +78,8 @@ public final class TimelineChart {
         NumberAxis time = new NumberAxis("time [s]");
         time.setAutoRangeIncludesZero(false);
         plot.setDomainAxis(time);
-        XYBarRenderer renderer = new XYBarRenderer();
-        renderer.setUseYInterval(true);
-        renderer.setBarPainter(new StandardXYBarPainter());
-        renderer.setShadowVisible(false);
-        renderer.setDrawBarOutline(true);
-        renderer.setDefaultOutlinePaint(Color.WHITE);
-        renderer.setDefaultOutlineStroke(new BasicStroke(1f));
-        int i = 0;
-        for (String key : series.keySet()) {
-            Color c = key.equals("move") ? new Color(170, 170, 170) : key.equals("wait") ? new Color(215, 215, 215) : Palette.color(i++);
-            renderer.setSeriesPaint(data.indexOf(key), c);
-        }
-        plot.setRenderer(renderer);
-        for (RunRecord.Replanning rp : r.replannings()) {
-            if (!rp.applied()) {
-                continue;
-            }
-            ValueMarker m = new ValueMarker(rp.offset().millis() / 1000.0);
-            m.setPaint(new Color(0xE15759));
-            m.setStroke(new BasicStroke(1.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 1f, new float[]{4f, 4f}, 0f));
-            m.setLabel("plan " + rp.generation());
-            m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
-            m.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
-            m.setLabelTextAnchor(TextAnchor.TOP_LEFT);
-            m.setLabelOffset(new org.jfree.chart.ui.RectangleInsets(2, 2, 2, 2));
-            plot.addDomainMarker(m);
-        }
+        plot.setRenderer(bars(series.keySet(), data));
+        r.replannings().stream().filter(RunRecord.Replanning::applied).forEach(rp -> plot.addDomainMarker(planMarker(rp)));
         // the time axis shows the marks too (a fault after the last task)
         List<Mark> marks = marks(r, row);
         org.jfree.data.Range bars = org.jfree.data.general.DatasetUtils.findDomainBounds(data);
@@ -121,6 +96,36 @@ public final class TimelineChart {
         fleetMarks(marks, Double.isNaN(lo) ? 1 : Math.max(1, hi - lo)).forEach(plot::addAnnotation);
         chart.setBackgroundPaint(Color.WHITE);
         return chart;
+    }
+
+    /** The bars: moves grey, waits light grey, each mission's tasks in a colour of its own. */
+    private static XYBarRenderer bars(java.util.Set<String> keys, XYIntervalSeriesCollection data) {
+        XYBarRenderer renderer = new XYBarRenderer();
+        renderer.setUseYInterval(true);
+        renderer.setBarPainter(new StandardXYBarPainter());
+        renderer.setShadowVisible(false);
+        renderer.setDrawBarOutline(true);
+        renderer.setDefaultOutlinePaint(Color.WHITE);
+        renderer.setDefaultOutlineStroke(new BasicStroke(1f));
+        int i = 0;
+        for (String key : keys) {
+            Color c = key.equals("move") ? new Color(170, 170, 170) : key.equals("wait") ? new Color(215, 215, 215) : Palette.color(i++);
+            renderer.setSeriesPaint(data.indexOf(key), c);
+        }
+        return renderer;
+    }
+
+    /** A dashed line where an applied plan starts, labelled with its generation. */
+    private static ValueMarker planMarker(RunRecord.Replanning rp) {
+        ValueMarker m = new ValueMarker(rp.offset().millis() / 1000.0);
+        m.setPaint(new Color(0xE15759));
+        m.setStroke(new BasicStroke(1.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 1f, new float[]{4f, 4f}, 0f));
+        m.setLabel("plan " + rp.generation());
+        m.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
+        m.setLabelAnchor(RectangleAnchor.TOP_RIGHT);
+        m.setLabelTextAnchor(TextAnchor.TOP_LEFT);
+        m.setLabelOffset(new org.jfree.chart.ui.RectangleInsets(2, 2, 2, 2));
+        return m;
     }
 
     /** A mark on a UAV's row: when, and what. */
