@@ -3,7 +3,7 @@ package org.uavta;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.LoadResult;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
 

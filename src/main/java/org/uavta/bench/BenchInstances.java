@@ -16,7 +16,7 @@ import org.uavta.planning.ProblemFactory;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TravelModel;
 import org.uavta.planning.lns.NativeBackend;
-import org.uavta.scenario.InvalidInputException;
+import org.uavta.json.InvalidInputException;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
 import org.uavta.scenario.ScenarioLoader;

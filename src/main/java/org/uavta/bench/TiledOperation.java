@@ -3,7 +3,7 @@ package org.uavta.bench;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.LoadResult;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
 

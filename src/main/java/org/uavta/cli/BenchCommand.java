@@ -23,7 +23,7 @@ import org.uavta.planning.SolveLimits;
 import org.uavta.planning.backends.BackendChoice;
 import org.uavta.planning.backends.Backends;
 import org.uavta.planning.lns.NativeBackend;
-import org.uavta.scenario.InvalidInputException;
+import org.uavta.json.InvalidInputException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;

@@ -16,7 +16,7 @@ import org.uavta.bench.ExactSolver;
 import org.uavta.bench.ReplanBench;
 import org.uavta.bench.TurnsBench;
 import org.uavta.planning.SolveLimits;
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.LoadResult;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
 import org.uavta.scenario.ScenarioLoader;

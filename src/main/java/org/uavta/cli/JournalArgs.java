@@ -9,7 +9,7 @@ import java.util.Locale;
 import java.util.Optional;
 
 import org.uavta.record.Journal;
-import org.uavta.scenario.InvalidInputException;
+import org.uavta.json.InvalidInputException;
 import org.uavta.operation.Restoration;
 import org.uavta.scenario.Scenario;
 import picocli.CommandLine.Option;

@@ -11,8 +11,8 @@ import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TravelModel;
 import org.uavta.planning.backends.BackendChoice;
 import org.uavta.planning.backends.Backends;
-import org.uavta.scenario.Json;
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.Json;
+import org.uavta.json.LoadResult;
 import picocli.CommandLine;
 import picocli.CommandLine.Option;
 

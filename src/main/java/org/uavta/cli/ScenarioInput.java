@@ -4,8 +4,8 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
 
-import org.uavta.scenario.InputProblem;
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.InputProblem;
+import org.uavta.json.LoadResult;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
 

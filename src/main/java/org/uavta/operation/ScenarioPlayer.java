@@ -22,7 +22,7 @@ import org.uavta.model.Vehicle;
 import org.uavta.planning.PlanningBackend;
 import org.uavta.sim.FlightSimulator;
 import org.uavta.scenario.FleetEntry;
-import org.uavta.scenario.InvalidInputException;
+import org.uavta.json.InvalidInputException;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
 

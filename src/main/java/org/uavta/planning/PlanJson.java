@@ -15,6 +15,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
+import org.uavta.json.StrictJson;
 
 /**
  * Plans as JSON, and back; reading a plan back gives an equal plan.

@@ -26,7 +26,7 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanJson;
-import org.uavta.planning.StrictJson;
+import org.uavta.json.StrictJson;
 
 /**
  * The operation journal: an append-only file of JSON lines, one per thing that happened, in

@@ -1,8 +1,13 @@
 package org.uavta.record;
 
+import com.fasterxml.jackson.annotation.JsonTypeInfo;
 import org.uavta.model.AbsoluteTime;
 
-/** Something that happened during a run, with its absolute time. */
+/**
+ * Something that happened during a run, with its absolute time. Its JSON ({@link RunEventJson})
+ * names its record in {@code type}.
+ */
+@JsonTypeInfo(use = JsonTypeInfo.Id.SIMPLE_NAME, include = JsonTypeInfo.As.PROPERTY, property = "type")
 public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.MissionAdded, RunEvent.MissionEnded,
         RunEvent.ReplanningStarted, RunEvent.PlanApplied, RunEvent.PlanDiscarded, RunEvent.TaskStarted,
         RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut,

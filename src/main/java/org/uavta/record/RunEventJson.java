@@ -21,9 +21,9 @@ import org.uavta.model.AbsoluteTime;
 /**
  * The one JSON form of a {@link RunEvent}, shared by the journal, the report's
  * {@code events.jsonl} and the console: an object whose {@code type} is the event's record name
- * (as {@link RunEvent}'s permitted records spell it), then its components under their names,
- * times in milliseconds. {@link #fromTree} reads it back, so a resumed run's report holds what
- * happened before its restart.
+ * (Jackson's {@code @JsonTypeInfo} on the sealed {@link RunEvent}, whose permitted records are its
+ * subtypes), then its components under their names, times in milliseconds. {@link #fromTree}
+ * reads it back, so a resumed run's report holds what happened before its restart.
  */
 public final class RunEventJson {
 
@@ -44,6 +44,7 @@ public final class RunEventJson {
                             return AbsoluteTime.ofMillis(p.getLongValue());
                         }
                     }))
+            .registerSubtypes(RunEvent.class.getPermittedSubclasses())
             .build();
 
     private RunEventJson() {
@@ -70,10 +71,7 @@ public final class RunEventJson {
 
     /** The event as JSON: {@code type} first, then its components. */
     public static ObjectNode toTree(RunEvent e) {
-        ObjectNode out = JSON.createObjectNode();
-        out.put("type", type(e));
-        out.setAll((ObjectNode) JSON.valueToTree(e));
-        return out;
+        return JSON.valueToTree(e);
     }
 
     /**
@@ -87,7 +85,7 @@ public final class RunEventJson {
             return Optional.empty();
         }
         try {
-            return Optional.of(JSON.treeToValue(n, c));
+            return Optional.of(JSON.treeToValue(n, RunEvent.class));
         } catch (IOException | RuntimeException e) {
             String why = e instanceof com.fasterxml.jackson.core.JsonProcessingException j ? j.getOriginalMessage() : e.getMessage();
             throw new IllegalArgumentException("the " + c.getSimpleName() + " entry at " + n.path("at").asText() + " ms is not one: " + why);

@@ -9,6 +9,7 @@ import java.util.Set;
 import java.util.function.DoublePredicate;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import org.uavta.json.InputProblem;
 
 /**
  * Reading a JSON tree while collecting problems instead of throwing: every accessor reports

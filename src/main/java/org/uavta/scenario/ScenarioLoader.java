@@ -21,6 +21,9 @@ import org.uavta.model.MissionTooLargeException;
 import org.uavta.model.Payload;
 import org.uavta.model.Point;
 import org.uavta.model.Vehicle;
+import org.uavta.json.InputProblem;
+import org.uavta.json.Json;
+import org.uavta.json.LoadResult;
 
 /**
  * Reads scenario files (the format is documented in {@code docs/scenario-format.md}). Every

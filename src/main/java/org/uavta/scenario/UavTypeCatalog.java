@@ -16,6 +16,10 @@ import org.uavta.model.Payload;
 import org.uavta.model.PayloadSensor;
 import org.uavta.model.Sensor;
 import org.uavta.model.Vehicle;
+import org.uavta.json.InputProblem;
+import org.uavta.json.InvalidInputException;
+import org.uavta.json.Json;
+import org.uavta.json.LoadResult;
 
 /**
  * The UAV types a fleet may use, read from a file such as {@code config/uav-types.json}:
@@ -61,7 +65,7 @@ public final class UavTypeCatalog {
             if (in == null) {
                 throw new IllegalStateException("the bundled UAV catalogue " + BUNDLED + " is missing from the class path");
             }
-            LoadResult<UavTypeCatalog> r = read("classpath:" + BUNDLED, org.uavta.planning.StrictJson.READER.readTree(in));
+            LoadResult<UavTypeCatalog> r = read("classpath:" + BUNDLED, org.uavta.json.StrictJson.READER.readTree(in));
             if (r instanceof LoadResult.Loaded<UavTypeCatalog> l) {
                 return l.value();
             }

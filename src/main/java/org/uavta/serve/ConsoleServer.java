@@ -25,8 +25,8 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.uavta.model.NoFlyZone;
 import org.uavta.planning.PlanJson;
-import org.uavta.scenario.Json;
-import org.uavta.scenario.LoadResult;
+import org.uavta.json.Json;
+import org.uavta.json.LoadResult;
 import org.uavta.scenario.ScenarioLoader;
 
 /**
@@ -242,7 +242,7 @@ public final class ConsoleServer implements AutoCloseable {
         }
 
         /** The problems of a rejected input, each as "path: message" (the source is the request). */
-        static BadRequest of(List<org.uavta.scenario.InputProblem> problems) {
+        static BadRequest of(List<org.uavta.json.InputProblem> problems) {
             return new BadRequest(problems.stream().map(x -> x.path() + ": " + x.message()).toList());
         }
     }

@@ -25,7 +25,7 @@ import org.uavta.planning.lns.NativeBackend;
 import org.uavta.sim.FlightSimulator;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
-import org.uavta.scenario.InvalidInputException;
+import org.uavta.json.InvalidInputException;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
 

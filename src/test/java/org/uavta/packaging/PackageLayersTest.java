@@ -24,15 +24,16 @@ class PackageLayersTest {
 
     /** Each library package and the project's packages it may use. */
     private static final Map<String, Set<String>> MAY_USE = Map.of(
+            "json", Set.of(),
             "model", Set.of(),
             "decompose", Set.of("model"),
-            "planning", Set.of("model"),
-            "record", Set.of("model", "planning"),
-            "control", Set.of("model", "planning", "record"),
+            "planning", Set.of("json", "model"),
+            "record", Set.of("json", "model", "planning"),
+            "control", Set.of("json", "model", "planning", "record"),
             "sim", Set.of("model", "control"),
-            "scenario", Set.of("model", "decompose", "planning"),
-            "operation", Set.of("model", "decompose", "planning", "record", "control", "sim", "scenario"),
-            "report", Set.of("model", "planning", "record", "scenario"));
+            "scenario", Set.of("json", "model", "decompose", "planning"),
+            "operation", Set.of("json", "model", "decompose", "planning", "record", "control", "sim", "scenario"),
+            "report", Set.of("json", "model", "planning", "record", "scenario"));
 
     private static final Pattern USE = Pattern.compile("\\borg\\.uavta\\.([a-z]+)\\b");
     private static final Pattern COMMENTS = Pattern.compile("/\\*.*?\\*/|//[^\\n]*", Pattern.DOTALL);

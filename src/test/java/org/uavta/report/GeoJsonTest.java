@@ -96,8 +96,8 @@ class GeoJsonTest {
                  "fleet": [{"id": "U1", "type": "fast", "position": [0, 0]}], "events": []}
                 """);
         var r = ScenarioLoader.load(f);
-        assertThat(r).isInstanceOf(org.uavta.scenario.LoadResult.Rejected.class);
-        assertThat(((org.uavta.scenario.LoadResult.Rejected<?>) r).problems()).singleElement().asString()
+        assertThat(r).isInstanceOf(org.uavta.json.LoadResult.Rejected.class);
+        assertThat(((org.uavta.json.LoadResult.Rejected<?>) r).problems()).singleElement().asString()
                 .isEqualTo(f + ": $.origin.lat: value 91 out of range: must be in [-80, 84] degrees");
     }
 

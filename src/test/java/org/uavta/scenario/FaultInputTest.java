@@ -12,6 +12,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.model.Point;
 import org.uavta.operation.ScenarioPlayer;
+import org.uavta.json.LoadResult;
 
 /** Vehicle faults and homes in scenario files. */
 class FaultInputTest {

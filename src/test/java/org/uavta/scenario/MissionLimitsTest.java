@@ -23,6 +23,8 @@ import org.uavta.model.OperationModel;
 import org.uavta.model.Point;
 import org.uavta.model.Sensor;
 import org.uavta.model.Vehicle;
+import org.uavta.json.InputProblem;
+import org.uavta.json.LoadResult;
 
 /**
  * Missions that would decompose into absurd numbers of tasks, or that lie outside the world,

@@ -23,6 +23,7 @@ import org.uavta.model.Task;
 import org.uavta.model.Vehicle;
 import org.uavta.model.FlightTask;
 import org.uavta.model.VisitTask;
+import org.uavta.json.LoadResult;
 
 /** No-fly zones in scenario files (the one-line errors) and in decomposition (clipping). */
 class NoFlyZoneInputTest {

@@ -13,6 +13,7 @@ import org.uavta.record.RunEvent;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
+import org.uavta.json.LoadResult;
 
 /**
  * A task without a deadline in a periodic operation: each patrol period replans, and the

@@ -26,6 +26,7 @@ import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
 import org.uavta.operation.ScenarioPlayer;
+import org.uavta.json.LoadResult;
 
 /**
  * Random operations flown in virtual time: fleets of 2-20 UAVs of the bundled types, 1-10

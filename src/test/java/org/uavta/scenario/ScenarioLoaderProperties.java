@@ -13,6 +13,7 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
 import org.uavta.TestScenarios;
+import org.uavta.json.LoadResult;
 
 /** Random corruptions of real scenarios: the loader reports problems and never throws. */
 class ScenarioLoaderProperties {
@@ -30,7 +31,7 @@ class ScenarioLoaderProperties {
                                                      @ForAll @IntRange(min = 0, max = 8) int junk,
                                                      @ForAll boolean delete) throws Exception {
         String[] names = {"mapping", "tracking", "search", "patrol", "measurement", "replan"};
-        JsonNode tree = org.uavta.planning.StrictJson.READER.readTree(java.nio.file.Files.readAllBytes(TestScenarios.path(names[scenario])));
+        JsonNode tree = org.uavta.json.StrictJson.READER.readTree(java.nio.file.Files.readAllBytes(TestScenarios.path(names[scenario])));
         int[] counter = {where % count(tree)};
         corrupt(tree, counter, JUNK[junk], delete);
         LoadResult<Scenario> r = ScenarioLoader.read("f.json", tree, TestScenarios.path("mapping").getParent());

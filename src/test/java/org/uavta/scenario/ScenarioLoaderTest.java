@@ -11,6 +11,8 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.TestScenarios;
 import org.uavta.model.MappingMission;
+import org.uavta.json.InputProblem;
+import org.uavta.json.LoadResult;
 
 class ScenarioLoaderTest {
 

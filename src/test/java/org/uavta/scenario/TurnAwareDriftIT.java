@@ -12,6 +12,7 @@ import org.uavta.planning.TravelModel;
 import org.uavta.testkit.RunAssert;
 import org.uavta.testkit.RunResult;
 import org.uavta.testkit.ScenarioRuns;
+import org.uavta.json.LoadResult;
 
 /**
  * Every scenario of {@code scenarios/} flown under turn-aware travel keeps to its plans: over

@@ -17,6 +17,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.uavta.json.InputProblem;
+import org.uavta.json.LoadResult;
 
 /** Scenario points given in WGS84 longitude/latitude ({@code "crs": "WGS84"}) instead of local metres. */
 class WgsCoordinatesTest {

@@ -57,7 +57,7 @@ class ConsoleJournalTest {
     /** An empty operation of a fleet file (what serve --fleet flies): missions come only from the operator, and are planned. */
     @Test
     void anEmptyOperationOfAFleetTakesTheOperatorsMissions() throws Exception {
-        var fleet = ((org.uavta.scenario.LoadResult.Loaded<org.uavta.scenario.Scenario>) org.uavta.scenario.ScenarioLoader
+        var fleet = ((org.uavta.json.LoadResult.Loaded<org.uavta.scenario.Scenario>) org.uavta.scenario.ScenarioLoader
                 .loadFleet(TestScenarios.root().resolve("config/fleet.json"))).value();
         try (LiveOperation op = new LiveOperation(fleet, new NativeBackend(), config(), 20);
              ConsoleServer server = new ConsoleServer(op, "127.0.0.1", 0, null, null)) {

@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.json;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -9,7 +9,6 @@ import java.util.function.Function;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
-import org.uavta.planning.StrictJson;
 
 /**
  * Reading the JSON of an input file or request into a tree or a problem, strictly
@@ -21,9 +20,11 @@ public final class Json {
     private Json() {
     }
 
-    /** A parsed tree, or the problem that stopped parsing. */
-    record Tree(JsonNode node, List<InputProblem> problems) {
-        <R> R map(Function<JsonNode, R> ok, Function<List<InputProblem>, R> failed) {
+    /** A parsed tree (null if it could not be parsed), or the problem that stopped parsing. */
+    public record Tree(JsonNode node, List<InputProblem> problems) {
+
+        /** {@code ok} of the tree, or {@code failed} of the problems. */
+        public <R> R map(Function<JsonNode, R> ok, Function<List<InputProblem>, R> failed) {
             return node != null ? ok.apply(node) : failed.apply(problems);
         }
     }
@@ -52,7 +53,8 @@ public final class Json {
     /** The largest input file read, bytes (64 MiB: the largest bundled scenario is a few kB, a fleet file less). */
     public static final long MAX_BYTES = 64L << 20;
 
-    static Tree readTree(Path file) {
+    /** The tree of a JSON file (a regular file of at most {@link #MAX_BYTES}), strictly, or why it cannot be read. */
+    public static Tree readTree(Path file) {
         String name = file.toString();
         try {
             if (Files.exists(file) && !Files.isRegularFile(file)) {

@@ -1,4 +1,4 @@
-package org.uavta.planning;
+package org.uavta.json;
 
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;

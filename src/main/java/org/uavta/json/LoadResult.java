@@ -1,4 +1,4 @@
-package org.uavta.scenario;
+package org.uavta.json;
 
 import java.util.List;
 import java.util.Objects;
