@@ -61,12 +61,15 @@ final class RunCommand extends ScenarioCommand {
     @Mixin
     JournalArgs journaling;
 
+    @Mixin
+    SimulatorOptions simulator;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         // every option first: a refused command writes nothing (no report folder, no journal)
-        if (!speedValid(err)) {
+        if (!speedValid(err) || !simulator.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         double commitSeconds = commit.seconds(err);
@@ -83,8 +86,22 @@ final class RunCommand extends ScenarioCommand {
         Restoration restoration = start.get().restoration();
         Path dir = out != null ? out : Path.of("runs", s.name() + "-"
                 + LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss")));
-        if (!noReports && !reportsCanGo(dir, o, err)) {
+        // JSBSim before the report folder is touched: a refusal removes no earlier run's reports
+        org.uavta.sim.FixedWingDynamics dynamics;
+        try {
+            dynamics = simulator.dynamics(s);
+        } catch (SimulatorOptions.Refused e) {
+            err.println(e.getMessage());
             return Main.EXIT_BAD_INPUT;
+        }
+        if (!noReports && !reportsCanGo(dir, o, err)) {
+            if (dynamics != null) {
+                dynamics.close();
+            }
+            return Main.EXIT_BAD_INPUT;
+        }
+        if (dynamics != null) {
+            o.println("simulator: the bundled one; " + dynamics + ", the other vehicles its kinematics");
         }
         o.println("planner: " + sel.how());
         double tRepSeconds = realtime ? tRep.paced(po.limits().wallClock(), speed, o) : tRep.seconds;
@@ -99,6 +116,7 @@ final class RunCommand extends ScenarioCommand {
         org.uavta.record.Journal journal = null;
         try {
             journal = journaling.open();
+            opts = opts.withDynamics(dynamics);
             record = restoration == null ? ScenarioPlayer.play(s, opts, journal) : ScenarioPlayer.resume(restoration, opts, start.get().read(), journal);
         } catch (IOException e) {
             err.println(e instanceof org.uavta.record.Journal.InUseException ? e.getMessage()
@@ -107,6 +125,9 @@ final class RunCommand extends ScenarioCommand {
         } finally {
             if (journal != null) {
                 journal.close();
+            }
+            if (dynamics != null) {
+                dynamics.close();
             }
         }
         if (terminal) {

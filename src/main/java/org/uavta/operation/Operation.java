@@ -47,7 +47,7 @@ public final class Operation implements AutoCloseable {
         this.scenario = r == null ? b.scenario : r.scenario();
         this.journal = b.journal;
         FlightSimulator.Config simConfig = ScenarioPlayer.simulatorConfig(scenario, b.simulator);
-        this.sim = r == null ? new FlightSimulator(simConfig) : new FlightSimulator(simConfig, r.at());
+        this.sim = new FlightSimulator(simConfig, r == null ? org.uavta.model.AbsoluteTime.ZERO : r.at(), b.dynamics);
         this.recorder = new RunRecorder();
         this.planner = new Planner(b.backend);
         if (r == null) {
@@ -91,8 +91,15 @@ public final class Operation implements AutoCloseable {
         private ControllerConfig config;
         private FlightSimulator.Config simulator = FlightSimulator.Config.DEFAULT;
         private Journal journal;
+        private org.uavta.sim.FixedWingDynamics dynamics;
 
         private Builder() {
+        }
+
+        /** What flies the fixed-wings it flies (default null: the simulator's kinematics); the caller closes it. */
+        public Builder dynamics(org.uavta.sim.FixedWingDynamics d) {
+            this.dynamics = d;
+            return this;
         }
 
         /** The planning backend. */

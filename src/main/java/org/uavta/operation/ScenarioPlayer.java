@@ -51,7 +51,19 @@ public final class ScenarioPlayer {
      * @param progress     told of the simulated time and counts as the run goes (may be a no-op)
      */
     public record Options(PlanningBackend backend, ControllerConfig controller, FlightSimulator.Config simulator,
-                          Optional<AbsoluteTime> until, boolean realtime, long sampleMillis, Progress progress, double speed) {
+                          Optional<AbsoluteTime> until, boolean realtime, long sampleMillis, Progress progress, double speed,
+                          org.uavta.sim.FixedWingDynamics dynamics) {
+
+        /** Options whose fixed-wings the bundled simulator's kinematics fly. */
+        public Options(PlanningBackend backend, ControllerConfig controller, FlightSimulator.Config simulator,
+                       Optional<AbsoluteTime> until, boolean realtime, long sampleMillis, Progress progress, double speed) {
+            this(backend, controller, simulator, until, realtime, sampleMillis, progress, speed, null);
+        }
+
+        /** The same options, with the fixed-wings {@code d} flies (null: the kinematics); the caller closes it. */
+        public Options withDynamics(org.uavta.sim.FixedWingDynamics d) {
+            return new Options(backend, controller, simulator, until, realtime, sampleMillis, progress, speed, d);
+        }
 
         /** Options at the wall clock's own pace when real time. */
         public Options(PlanningBackend backend, ControllerConfig controller, FlightSimulator.Config simulator,
@@ -105,7 +117,7 @@ public final class ScenarioPlayer {
 
     /** Plays the operation {@code b} puts together (fresh or restored) with the player's options, up to their end. */
     private static RunRecord play(Operation.Builder b, Options o) {
-        try (Operation op = b.backend(o.backend()).controller(o.controller()).simulator(o.simulator()).build()) {
+        try (Operation op = b.backend(o.backend()).controller(o.controller()).simulator(o.simulator()).dynamics(o.dynamics()).build()) {
             Scenario s = op.scenario();
             AbsoluteTime end = o.until().or(s::endAt).orElse(AbsoluteTime.ofMillis(DEFAULT_LIMIT_MS));
             try {
@@ -283,8 +295,9 @@ public final class ScenarioPlayer {
                 int done = total - model.openTasks().size();
                 o.progress().update(now, done, total, recorder.replanningCount());
             }
+            // a patrol goes on until it is ended: its next period may lie beyond the plan-ahead limit
             if (events.isEmpty() && !controller.busy() && !controller.homeward() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
-                    && !model.missions().isEmpty()) {
+                    && !model.missions().isEmpty() && model.missions().stream().noneMatch(m -> m.mission() instanceof org.uavta.model.PatrolMission)) {
                 LOG.info("everything done at {}", now);
                 break;
             }

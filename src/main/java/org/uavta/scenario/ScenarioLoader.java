@@ -349,7 +349,7 @@ public final class ScenarioLoader {
                     if (overrides && payload.isEmpty()) {
                         return;
                     }
-                    out.add(new FleetEntry(t.name(), payload.map(v::withPayload).orElse(v), home.orElse(pos.get())));
+                    out.add(new FleetEntry(t.name(), payload.map(v::withPayload).orElse(v), home.orElse(pos.get()), t.jsbsim()));
                 }
             });
         }

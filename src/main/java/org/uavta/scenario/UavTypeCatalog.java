@@ -109,6 +109,14 @@ public final class UavTypeCatalog {
             var vMax = o.number("vMax", true, v -> v > 0, "> 0 m/s");
             var endurance = o.number("endurance", true, v -> v > 0, "> 0 s");
             double turnRate = o.number("turnRateDegPerS", false, v -> v > 0 && v <= 720, "in (0, 720] deg/s").orElse(Vehicle.DEFAULT_TURN_RATE);
+            Optional<String> jsbsim = o.text("jsbsim", false);
+            if (jsbsim.isPresent() && !jsbsim.get().matches("[A-Za-z0-9][A-Za-z0-9_.-]{0,63}")) {
+                in.report(o.path("jsbsim"), "value \"" + jsbsim.get() + "\" is not the name of a JSBSim aircraft (letters, digits, _ . -)");
+                jsbsim = Optional.empty();
+            }
+            if (jsbsim.isPresent() && vMin.isPresent() && vMin.get() == 0) {
+                in.report(o.path("jsbsim"), "a type that hovers (vMin 0) is not flown by JSBSim: only fixed-wings are");
+            }
             boolean hasSensor = o.has("sensor");
             boolean hasPayload = o.has("payload");
             Optional<Payload> payload;
@@ -127,7 +135,7 @@ public final class UavTypeCatalog {
                 return Optional.empty();
             }
             try {
-                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), payload.get(), turnRate));
+                return Optional.of(new UavType(name, vMin.get(), vOpt.get(), vMax.get(), endurance.get(), payload.get(), turnRate, jsbsim));
             } catch (IllegalArgumentException e) {
                 in.report(path, e.getMessage());
                 return Optional.empty();

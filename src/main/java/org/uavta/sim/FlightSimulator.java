@@ -61,6 +61,12 @@ public final class FlightSimulator implements Simulator {
 
     private final class Body {
         final Vehicle spec;
+        /** Flown by {@link #dynamics} rather than the simulator's kinematics. */
+        final boolean external;
+        /** The height it was last told to fly at, metres. */
+        double height = DEFAULT_HEIGHT;
+        /** Where the leg to its next way-point began (the way-point before, or where a new plan found it); null: none yet. */
+        Point legFrom;
         double x;
         double y;
         double heading;
@@ -83,6 +89,7 @@ public final class FlightSimulator implements Simulator {
 
         Body(Vehicle v) {
             spec = v;
+            external = dynamics != null && dynamics.flies(v);
             x = v.position().x();
             y = v.position().y();
             speed = v.canHover() ? 0 : v.vMin();
@@ -93,21 +100,48 @@ public final class FlightSimulator implements Simulator {
         }
 
         double turnRadius() {
+            if (external) {
+                return spec.turnRadius();
+            }
             return spec.canHover() ? 0 : Math.max(speed, spec.vMin()) / turnRate();
+        }
+
+        /**
+         * How close it comes to a way-point to have reached it: the simulator's radius; for an
+         * aircraft of its dynamics, a third of its turn radius at the least (as an autopilot's
+         * way-point radius: a point inside its turn circle is never passed).
+         */
+        double acceptRadius() {
+            return external ? Math.max(config.acceptRadius(), turnRadius() / 3) : config.acceptRadius();
+        }
+
+        /** The circle it loiters on: the simulator's; for an aircraft of its dynamics, its own turn at v_min and a tenth. */
+        double loiterRadius() {
+            return external ? Math.max(config.loiterRadius(), 1.1 * spec.vMin() / Math.toRadians(spec.turnRateDegPerS()))
+                    : config.loiterRadius();
+        }
+
+        FixedWingDynamics.State state() {
+            return new FixedWingDynamics.State(x, y, heading, speed);
+        }
+
+        void set(FixedWingDynamics.State st) {
+            x = st.x();
+            y = st.y();
+            heading = st.heading();
+            speed = st.speed();
         }
     }
 
+    /** Where a fixed-wing flies before a way-point gives it a height, metres. */
+    static final double DEFAULT_HEIGHT = 100;
+
     private final Config config;
+    private final FixedWingDynamics dynamics;
     private final Map<String, Body> bodies = new LinkedHashMap<>();
     private AbsoluteTime now;
     private SimulationListener listener;
-    private List<Fence> fences = List.of();
-
-    /** A no-fly zone as the simulator checks it: its interval and its prepared polygon. */
-    private record Fence(org.uavta.model.NoFlyZone zone, org.locationtech.jts.geom.prep.PreparedGeometry area) {
-    }
-
-    private static final org.locationtech.jts.geom.GeometryFactory GEOMETRY = new org.locationtech.jts.geom.GeometryFactory();
+    private Fences fences = new Fences(List.of());
 
     /** A simulator starting at time 0. */
     public FlightSimulator(Config config) {
@@ -116,8 +150,17 @@ public final class FlightSimulator implements Simulator {
 
     /** A simulator whose clock starts at {@code start} (a run resumed from its journal). */
     public FlightSimulator(Config config, AbsoluteTime start) {
+        this(config, start, null);
+    }
+
+    /**
+     * A simulator whose fixed-wings {@code dynamics} flies (those it {@link FixedWingDynamics#flies}; null:
+     * all kinematic). The caller closes the dynamics.
+     */
+    public FlightSimulator(Config config, AbsoluteTime start, FixedWingDynamics dynamics) {
         this.config = Objects.requireNonNull(config, "config");
         this.now = Objects.requireNonNull(start, "start");
+        this.dynamics = dynamics;
     }
 
     /** The listener told of registrations and way-points (the controller). */
@@ -157,6 +200,7 @@ public final class FlightSimulator implements Simulator {
         Body b = body(id);
         if (!b.gone) {
             b.gone = true;
+            stopExternal(b);
             listener.vehicleLost(id, now);
         }
     }
@@ -194,17 +238,49 @@ public final class FlightSimulator implements Simulator {
         Body b = new Body(v);
         b.spawned = true;
         bodies.put(v.id(), b);
+        startExternal(b);
         listener.vehicleRegistered(v);
     }
 
     @Override
     public void land(String vehicleId) {
-        body(vehicleId).gone = true;
+        Body b = body(vehicleId);
+        if (!b.gone) {
+            b.gone = true;
+            stopExternal(b);
+        }
     }
 
     /** Spawns a registered vehicle: it starts to fly (holding where it is until it gets way-points). */
     public void spawn(String id) {
-        body(id).spawned = true;
+        Body b = body(id);
+        if (!b.spawned) {
+            b.spawned = true;
+            startExternal(b);
+        }
+    }
+
+    private void startExternal(Body b) {
+        if (b.external) {
+            dynamics.start(b.spec, b.state(), b.height);
+        }
+    }
+
+    private void stopExternal(Body b) {
+        if (b.external && b.spawned) {
+            dynamics.stop(b.spec.id());
+        }
+    }
+
+    /** A fixed-wing flies a step toward the course {@code desired} at its speed: kinematically, or by its dynamics. */
+    private void fly(Body b, double desired, double dt) {
+        if (b.external) {
+            b.set(dynamics.step(b.spec.id(), b.state(), desired, b.speed, b.height, dt));
+            return;
+        }
+        b.heading = Guidance.turned(b.heading, desired, b.turnRate() * dt);
+        b.x += b.speed * dt * Math.cos(b.heading);
+        b.y += b.speed * dt * Math.sin(b.heading);
     }
 
     /** The ids of the registered vehicles, in registration order. */
@@ -268,35 +344,13 @@ public final class FlightSimulator implements Simulator {
     /** Every step the simulator tells its listener of each vehicle that has entered an active zone. */
     @Override
     public void setNoFlyZones(List<org.uavta.model.NoFlyZone> zones) {
-        List<Fence> fs = new ArrayList<>();
-        for (org.uavta.model.NoFlyZone z : zones) {
-            fs.add(new Fence(z, org.locationtech.jts.geom.prep.PreparedGeometryFactory.prepare(z.polygon())));
-        }
-        this.fences = List.copyOf(fs);
-    }
-
-    private record Entry(String vehicleId, String zoneId, Point where) {
-    }
-
-    /** The zones a vehicle has entered this step (inside their interior while they are active). */
-    private void fence(String id, Body b, AbsoluteTime t, List<Entry> entries) {
-        if (fences.isEmpty()) {
-            return;
-        }
-        org.locationtech.jts.geom.Point at = GEOMETRY.createPoint(new org.locationtech.jts.geom.Coordinate(b.x, b.y));
-        for (Fence f : fences) {
-            boolean in = f.zone().activeAt(t) && f.area().containsProperly(at);
-            if (in && b.inZones.add(f.zone().id())) {
-                entries.add(new Entry(id, f.zone().id(), Point.of(b.x, b.y)));
-            } else if (!in) {
-                b.inZones.remove(f.zone().id());
-            }
-        }
+        this.fences = new Fences(zones);
     }
 
     private void replace(Body b, List<WayPoint> wps) {
         b.plan.clear();
         b.plan.addAll(wps);
+        b.legFrom = Point.of(b.x, b.y);
         b.replaceFrom = null;
         b.replacement = null;
         b.arrivedAt = null;
@@ -327,12 +381,12 @@ public final class FlightSimulator implements Simulator {
             }
             move(e.getKey(), b, dt, next, events);
         }
-        List<Entry> entries = new ArrayList<>();
+        List<Fences.Entry> entries = new ArrayList<>();
         List<String> heard = new ArrayList<>();
         for (Map.Entry<String, Body> e : bodies.entrySet()) {
             Body b = e.getValue();
             if (b.spawned && !b.gone) {
-                fence(e.getKey(), b, next, entries);
+                fences.check(e.getKey(), Point.of(b.x, b.y), b.inZones, next, entries);
                 if (b.linkDownUntil == null || !next.isBefore(b.linkDownUntil)) {
                     b.linkDownUntil = null;
                     heard.add(e.getKey());
@@ -349,7 +403,7 @@ public final class FlightSimulator implements Simulator {
         for (String id : heard) {
             listener.heard(id, next);
         }
-        for (Entry en : entries) {
+        for (Fences.Entry en : entries) {
             listener.incursion(en.vehicleId(), en.zoneId(), next, en.where());
         }
     }
@@ -373,11 +427,12 @@ public final class FlightSimulator implements Simulator {
             // a fixed-wing flying through the start or end of a task reaches it when it passes it, not a few metres
             // short: a flight begins no earlier than its window and a formation starts together
             boolean exact = !b.spec.canHover() && !wp.holds() && (wp.startsTask().isPresent() || wp.endsTask().isPresent()) && !wp.tracking();
-            if (exact ? passed || d <= b.speed * dt / 2 : d <= config.acceptRadius() || passed) {
+            if (exact ? passed || d <= b.speed * dt / 2 : d <= b.acceptRadius() || passed) {
                 b.arrivedAt = next;
                 if (!wp.holds()) {
                     events.add(new WayPointEvent(WayPointEvent.Phase.DONE, id, wp, next, next, next));
                     b.plan.pollFirst();
+                    b.legFrom = wp.point();
                     b.arrivedAt = null;
                     return;
                 }
@@ -392,6 +447,7 @@ public final class FlightSimulator implements Simulator {
         if (!next.isBefore(b.holdEnd)) {
             events.add(new WayPointEvent(WayPointEvent.Phase.DONE, id, wp, b.arrivedAt, b.holdStart, next));
             b.plan.pollFirst();
+            b.legFrom = wp.point();
             b.arrivedAt = null;
             b.holdStart = null;
             b.holdEnd = null;
@@ -415,9 +471,9 @@ public final class FlightSimulator implements Simulator {
             b.x += stepLen * Math.cos(bearing);
             b.y += stepLen * Math.sin(bearing);
         } else {
-            turnToward(b, bearing, dt);
-            b.x += b.speed * dt * Math.cos(b.heading);
-            b.y += b.speed * dt * Math.sin(b.heading);
+            b.height = wp.height();
+            fly(b, b.external && b.legFrom != null ? Guidance.carrot(b.legFrom, b.plan, b.x, b.y, Math.max(100, b.turnRadius()))
+                    : bearing, dt);
         }
     }
 
@@ -435,28 +491,7 @@ public final class FlightSimulator implements Simulator {
             }
             return;
         }
-        // loiter: fly the tangent of a circle around c, pulled back to its radius
         b.speed = b.spec.vMin();
-        double rx = b.x - c.x();
-        double ry = b.y - c.y();
-        double r = Math.hypot(rx, ry);
-        double R = config.loiterRadius();
-        double desired;
-        if (r < 1e-6) {
-            desired = b.heading;
-        } else {
-            double radial = Math.atan2(ry, rx);
-            double correction = Math.max(-1, Math.min(1, (r - R) / R)) * (Math.PI / 2);
-            desired = radial + Math.PI / 2 + correction;
-        }
-        turnToward(b, desired, dt);
-        b.x += b.speed * dt * Math.cos(b.heading);
-        b.y += b.speed * dt * Math.sin(b.heading);
-    }
-
-    private void turnToward(Body b, double desired, double dt) {
-        double diff = Math.atan2(Math.sin(desired - b.heading), Math.cos(desired - b.heading));
-        double max = b.turnRate() * dt;
-        b.heading += Math.max(-max, Math.min(max, diff));
+        fly(b, Guidance.loiter(c, b.x, b.y, b.heading, b.loiterRadius()), dt);
     }
 }

@@ -489,4 +489,30 @@ class CommandLineTest {
         }
         assertThat(run("bench", "--travel", "curvy").err()).contains("unknown travel model \"curvy\" (known: straight, turn-aware)");
     }
+
+    /** --sim jsbsim refuses, with exit 2 and what to do, before the report folder is touched: no aircraft, no Python, no jsbsim. */
+    @Test
+    void jsbsimIsRefusedClearlyWhereItCannotRun() throws Exception {
+        Path out = dir.resolve("reports");
+        java.nio.file.Files.createDirectories(out);
+        java.nio.file.Files.writeString(out.resolve("summary.json"), "{}");
+        String mapping = TestScenarios.root().resolve("scenarios/mapping.json").toString();
+        String patrol = TestScenarios.root().resolve("scenarios/jsbsim/patrol.json").toString();
+        Run none = run("run", mapping, "--sim", "jsbsim", "--out", out.toString());
+        assertThat(none.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(none.err()).contains("--sim jsbsim: no fixed-wing of the fleet of mapping names a JSBSim aircraft");
+        Run noPython = run("run", patrol, "--sim", "jsbsim", "--python", dir.resolve("no-python").toString(), "--out", out.toString());
+        assertThat(noPython.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(noPython.err()).contains("cannot run the Python interpreter");
+        // a Python without site-packages has no jsbsim
+        Path bare = dir.resolve("bare-python");
+        java.nio.file.Files.writeString(bare, "#!/bin/sh\nexec python3 -S \"$@\"\n");
+        assertThat(bare.toFile().setExecutable(true)).isTrue();
+        Run noJsbsim = run("run", patrol, "--sim", "jsbsim", "--python", bare.toString(), "--out", out.toString());
+        assertThat(noJsbsim.code()).as(noJsbsim.err()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(noJsbsim.err()).contains("the Python package jsbsim is not installed").contains("pip install jsbsim==1.3.3");
+        assertThat(out.resolve("summary.json")).as("an earlier run's reports stay").exists();
+        assertThat(run("run", patrol, "--sim", "flying").err()).contains("--sim: 'flying' is not one of kinematic, jsbsim");
+        assertThat(run("run", patrol, "--python", "python3").err()).contains("--python: needs --sim jsbsim");
+    }
 }

@@ -64,6 +64,27 @@ class ScenarioLoaderTest {
         assertThat(problems(ScenarioLoader.loadFleet(wrong))).anyMatch(m -> m.startsWith(wrong + ": $.fleet[0].type: "));
     }
 
+    /** A UAV type names the JSBSim aircraft that flies it: its fleet entries carry it; a hovering type or a bad name is refused. */
+    @Test
+    void aTypeNamesItsJsbsimAircraft() throws IOException {
+        Scenario s = ((LoadResult.Loaded<Scenario>) ScenarioLoader.load(TestScenarios.root().resolve("scenarios/jsbsim/patrol.json")))
+                .value();
+        assertThat(s.fleet()).allSatisfy(f -> assertThat(f.jsbsim()).contains("c172x"));
+        assertThat(TestScenarios.load("mapping").fleet()).allSatisfy(f -> assertThat(f.jsbsim()).isEmpty());
+        Path bad = write("jsbsim-types.json", """
+                {"name": "x", "spawnAt": 5000, "uavTypes": {"types": {
+                   "quad": {"vMin": 0, "vOpt": 10, "vMax": 12, "endurance": 100, "jsbsim": "c172x",
+                            "sensor": {"fovV": 70, "fovH": 70, "rV": 480, "rH": 640, "fps": 30}},
+                   "odd": {"vMin": 20, "vOpt": 30, "vMax": 35, "endurance": 100, "jsbsim": "../etc/passwd",
+                           "sensor": {"fovV": 70, "fovH": 70, "rV": 480, "rH": 640, "fps": 30}}}},
+                 "fleet": [{"id": "UAV_1", "type": "quad", "position": [0, 0]}], "events": []}
+                """);
+        assertThat(problems(ScenarioLoader.load(bad)))
+                .anyMatch(m -> m.equals(bad + ": $.uavTypes.types.quad.jsbsim: a type that hovers (vMin 0) is not flown by JSBSim:"
+                        + " only fixed-wings are"))
+                .anyMatch(m -> m.startsWith(bad + ": $.uavTypes.types.odd.jsbsim: value \"../etc/passwd\" is not the name of a JSBSim"));
+    }
+
     /** A scenario's source holds its type file in place, and reads back to the same scenario with no file beside it. */
     @Test
     void uavTypesWrittenInPlaceReadLikeTheirFile() throws IOException {

@@ -1,0 +1,134 @@
+package org.uavta.sim;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.TimeUnit;
+
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.uavta.cli.Main;
+import org.uavta.control.SimulationListener;
+import org.uavta.control.Simulator;
+import org.uavta.model.AbsoluteTime;
+import org.uavta.model.Point;
+import org.uavta.model.Sensor;
+import org.uavta.model.Vehicle;
+import org.uavta.testkit.SimulatorContract;
+
+/**
+ * JSBSim behind the bundled simulator: its c172x against the simulator contract, and
+ * {@code uavta run --sim jsbsim} of scenarios/jsbsim/patrol.json end to end. Needs a Python with
+ * the {@code jsbsim} package ({@code .tools/venv}, which .ci/run makes, or {@code UAVTA_PYTHON});
+ * skipped without it.
+ */
+class JsbsimIT {
+
+    /** The c172x of scenarios/jsbsim/uav-types.json: speeds and turn rate measured under the bridge's autopilot. */
+    static final Vehicle C172X = new Vehicle("c172x", Point.of(0, 0), 7200, 30, 40, 45, org.uavta.model.Payload.camera(
+            new Sensor(70, 70, 480, 640, 30)), 7.4);
+
+    static String python;
+
+    @TempDir
+    Path dir;
+
+    @BeforeAll
+    static void needsJsbsim() throws Exception {
+        String given = System.getenv("UAVTA_PYTHON");
+        Path p = given != null ? Path.of(given) : Path.of(".tools", "venv", "bin", "python");
+        Assumptions.assumeTrue(Files.isExecutable(p), "no Python at " + p + ": .ci/run installs one with jsbsim; skipped");
+        Process check = new ProcessBuilder(p.toString(), "-c", "import jsbsim").redirectErrorStream(true).start();
+        check.getInputStream().readAllBytes();
+        Assumptions.assumeTrue(check.waitFor(60, TimeUnit.SECONDS) && check.exitValue() == 0,
+                "jsbsim is not installed for " + p + " (.ci/run installs it); skipped");
+        python = p.toString();
+    }
+
+    private static SimulatorContract.Harness harness(List<JsbsimDynamics> opened) {
+        return new SimulatorContract.Harness() {
+            private FlightSimulator sim;
+            private JsbsimDynamics jsbsim;
+
+            @Override
+            public Simulator start(SimulationListener listener) {
+                try {
+                    jsbsim = new JsbsimDynamics(python, Map.of(C172X.id(), "c172x"), 49.2, 16.6, Duration.ofSeconds(30));
+                } catch (JsbsimDynamics.Unavailable e) {
+                    throw new AssertionError(e.getMessage());
+                }
+                opened.add(jsbsim);
+                sim = new FlightSimulator(FlightSimulator.Config.DEFAULT, AbsoluteTime.ZERO, jsbsim);
+                sim.setListener(listener);
+                return sim;
+            }
+
+            @Override
+            public void add(Vehicle vehicle) {
+                sim.register(vehicle);
+                sim.spawn(vehicle.id());
+            }
+
+            @Override
+            public void advance(double seconds) {
+                AbsoluteTime end = sim.now().plusSeconds(seconds);
+                while (sim.now().isBefore(end)) {
+                    sim.step();
+                }
+            }
+        };
+    }
+
+    /**
+     * The contract's checks with a c172x: its turns (170-350 m of radius) and its loiter (255 m
+     * around the point, its turn at v_min) take the tolerance to 300 m and 2 s. Two checks do not
+     * apply at the contract's scale, which is a small UAV's (points 150-300 m apart): "waits until
+     * notBefore" and "stays after the last way-point" look for the vehicle within the tolerance of
+     * the point it holds at, and a c172x arriving at 45 m/s overshoots it by up to two turn radii
+     * before its orbit settles. Every other check holds; the test fails when that changes either way.
+     */
+    @Test
+    void theC172xKeepsTheContractWithinItsTurns() {
+        List<JsbsimDynamics> opened = new java.util.ArrayList<>();
+        try {
+            List<SimulatorContract.Failure> failures = SimulatorContract.check(() -> harness(opened), List.of(C172X),
+                    new SimulatorContract.Tolerance(300, 2));
+            assertThat(failures).as("the contract's checks with a c172x").extracting(SimulatorContract.Failure::check)
+                    .containsExactlyInAnyOrder("waits until notBefore", "stays after the last way-point");
+        } finally {
+            opened.forEach(JsbsimDynamics::close);
+        }
+    }
+
+    /**
+     * {@code uavta run --sim jsbsim} of the JSBSim scenarios (patrol, mapping, airspace) end to
+     * end: every task done, no zone entered, the report written, and the flights within a few
+     * seconds of their plans (measured 2026-12-23: p90 0.8, 3.0 and 1.6 s; the bound is 5 s).
+     */
+    @org.junit.jupiter.params.ParameterizedTest
+    @org.junit.jupiter.params.provider.CsvSource({"patrol, P1     patrol       12 / 12", "mapping, M1     mapping      80 / 80",
+            "airspace, M1     mapping      80 / 80"})
+    void theJsbsimScenariosAreFlownEndToEnd(String name, String done) throws Exception {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        Path run = dir.resolve(name);
+        int code = Main.commandLine(new PrintWriter(out, true), new PrintWriter(err, true)).execute("run",
+                "scenarios/jsbsim/" + name + ".json", "--sim", "jsbsim", "--python", python, "--out", run.toString(), "--iterations", "300");
+        assertThat(code).as(out + "\n" + err).isZero();
+        assertThat(out.toString()).contains("JSBSim 1.3.3 flies UAV_1 (c172x), UAV_2 (c172x)").contains(done);
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("all +\\d+ completions +median +(-?[\\d.]+) s +p90 +(-?[\\d.]+) s +max +"
+                + "(-?[\\d.]+) s").matcher(out.toString());
+        assertThat(m.find()).as(out.toString()).isTrue();
+        assertThat(Double.parseDouble(m.group(2))).as("drift p90").isLessThanOrEqualTo(5.0);
+        assertThat(run.resolve("report.html")).exists();
+        assertThat(Files.readString(run.resolve("events.jsonl"))).doesNotContain("\"Incursion\"");
+    }
+}
