@@ -22,6 +22,7 @@ import org.uavta.scenario.ScenarioEvent;
 import org.uavta.scenario.ScenarioLoader;
 import org.uavta.testkit.RandomOperations;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -40,6 +41,32 @@ final class BenchStudies {
     private BenchStudies() {
     }
 
+    /** {@code --scenarios} and {@code --seed}, which every study reads. */
+    static final class Inputs {
+        @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
+                description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
+        Path scenarios;
+
+        @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
+        long seed;
+    }
+
+    /** {@code --iterations}: the studies that fly operations plan each replanning with an iteration budget. */
+    static final class Iterations {
+        @Option(names = "--iterations", paramLabel = "N", defaultValue = "3000",
+                description = "iteration budget of each planning (default: ${DEFAULT-VALUE})")
+        long iterations;
+
+        /** Whether it is at least 1; says why not. */
+        boolean valid(PrintWriter err) {
+            if (iterations < 1) {
+                err.println("--iterations: value " + iterations + " must be >= 1");
+                return false;
+            }
+            return true;
+        }
+    }
+
     private static void machine(PrintWriter out, String more) {
         out.printf(Locale.ROOT, "machine: %d cores, Java %s%s%n", Runtime.getRuntime().availableProcessors(),
                 System.getProperty("java.version"), more);
@@ -55,34 +82,28 @@ final class BenchStudies {
         @Spec
         CommandSpec spec;
 
-        @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
-                description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
-        Path scenarios;
+        @Mixin
+        Inputs inputs;
 
-        @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
-        long seed;
-
-        @Option(names = "--iterations", paramLabel = "N", defaultValue = "3000",
-                description = "iteration budget of each planning (default: ${DEFAULT-VALUE})")
-        long iterations;
+        @Mixin
+        Iterations budget;
 
         @Override
         public Integer call() throws java.io.IOException {
             PrintWriter out = spec.commandLine().getOut();
             PrintWriter err = spec.commandLine().getErr();
-            if (iterations < 1) {
-                err.println("--iterations: value " + iterations + " must be >= 1");
+            if (!budget.valid(err)) {
                 return Main.EXIT_BAD_INPUT;
             }
             List<Path> files;
-            try (var s = java.nio.file.Files.list(scenarios)) {
+            try (var s = java.nio.file.Files.list(inputs.scenarios)) {
                 files = s.filter(f -> f.toString().endsWith(".json")).sorted().toList();
             } catch (java.io.IOException e) {
-                err.println(scenarios + ": cannot list the scenarios: " + e.getMessage());
+                err.println(inputs.scenarios + ": cannot list the scenarios: " + e.getMessage());
                 return Main.EXIT_BAD_INPUT;
             }
             out.printf(Locale.ROOT, "drift: completion minus planned end, %d iterations per planning, seed %d, virtual time%n",
-                    iterations, seed);
+                    budget.iterations, inputs.seed);
             out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "travel", "UAV type", "completions",
                     "median", "p90", "max");
             out.println("|------------------|------------|------------|-------------|----------|----------|----------|");
@@ -97,7 +118,7 @@ final class BenchStudies {
                 }
                 for (org.uavta.planning.TravelModel travel : List.of(org.uavta.planning.TravelModel.STRAIGHT_LINE,
                         org.uavta.planning.TravelModel.TURN_AWARE)) {
-                    org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(seed).iterations(iterations)
+                    org.uavta.testkit.RunResult r = org.uavta.testkit.ScenarioRuns.of(l.value()).seed(inputs.seed).iterations(budget.iterations)
                             .travel(travel).run();
                     try {
                         org.uavta.testkit.RunAssert.assertThat(r).everyPlanIsValid();
@@ -131,16 +152,11 @@ final class BenchStudies {
         @Spec
         CommandSpec spec;
 
-        @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
-                description = "folder of operation-16.json (default: ${DEFAULT-VALUE})")
-        Path scenarios;
+        @Mixin
+        Inputs inputs;
 
-        @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
-        long seed;
-
-        @Option(names = "--iterations", paramLabel = "N", defaultValue = "3000",
-                description = "iteration budget of each planning (default: ${DEFAULT-VALUE})")
-        long iterations;
+        @Mixin
+        Iterations budget;
 
         @Option(names = "--operations", split = ",", paramLabel = "NAME", description = {"operation-16 (16 UAVs) and/or operation-50",
                 "(operation-16 three times side by side and two more UAVs, from scratch, warm and warm with the two stability weights",
@@ -164,8 +180,7 @@ final class BenchStudies {
             if (!BenchCommand.atLeastOne("--seeds", seeds, err)) {
                 return Main.EXIT_BAD_INPUT;
             }
-            if (iterations < 1) {
-                err.println("--iterations: value " + iterations + " must be >= 1");
+            if (!budget.valid(err)) {
                 return Main.EXIT_BAD_INPUT;
             }
             if (random < 0) {
@@ -181,7 +196,7 @@ final class BenchStudies {
             }
             Scenario op16 = null;
             if (!which.isEmpty()) {
-                Path f = scenarios.resolve("operation-16.json");
+                Path f = inputs.scenarios.resolve("operation-16.json");
                 var l = ScenarioLoader.load(f);
                 if (l instanceof LoadResult.Rejected<Scenario> rej) {
                     rej.problems().forEach(err::println);
@@ -192,19 +207,19 @@ final class BenchStudies {
             boolean met = true;
             if (random > 0) {
                 List<Scenario> ops = new ArrayList<>();
-                for (long k = seed; k < seed + random; k++) {
+                for (long k = inputs.seed; k < inputs.seed + random; k++) {
                     ops.add(RandomOperations.operation(new java.util.SplittableRandom(k), "random-" + k));
                 }
                 String sizes = ops.stream().map(o -> o.fleet().size() + "/" + o.events().stream()
                         .filter(e -> e instanceof ScenarioEvent.AddMission).count()).collect(java.util.stream.Collectors.joining(" "));
                 met = ReplanBench.table(random + " random operations (UAVs/missions: " + sizes + ")", ops, ReplanBench.VARIANTS,
-                        iterations, seed, 1, out);
+                        budget.iterations, inputs.seed, 1, out);
             }
             if (which.contains("operation-16")) {
-                met &= ReplanBench.table(op16, ReplanBench.VARIANTS, iterations, seed, seeds, out);
+                met &= ReplanBench.table(op16, ReplanBench.VARIANTS, budget.iterations, inputs.seed, seeds, out);
             }
             if (which.contains("operation-50")) {
-                met &= ReplanBench.table(ReplanBench.operation50(op16), ReplanBench.LARGE, iterations, seed, seeds, out);
+                met &= ReplanBench.table(ReplanBench.operation50(op16), ReplanBench.LARGE, budget.iterations, inputs.seed, seeds, out);
             }
             return met ? 0 : Main.EXIT_FAILED;
         }
@@ -222,9 +237,8 @@ final class BenchStudies {
         @Option(names = "--instances", split = ",", paramLabel = "NAME", description = "instances (default: the thesis' and the grids)")
         List<String> instances;
 
-        @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
-                description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
-        Path scenarios;
+        @Mixin
+        Inputs inputs;
 
         @Option(names = "--budget", paramLabel = "TIME", defaultValue = "1s", converter = DurationConverter.class,
                 description = "the embedded planner's wall-clock budget per instance (default: ${DEFAULT-VALUE})")
@@ -234,9 +248,6 @@ final class BenchStudies {
                 description = {"the exact solver's budget per instance (CP-SAT, when built with the profile peers;",
                         "default: ${DEFAULT-VALUE})"})
         Duration exactBudget;
-
-        @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
-        long seed;
 
         @Option(names = "--threads", paramLabel = "N", defaultValue = "2",
                 description = "parallel searches of the embedded planner (default: ${DEFAULT-VALUE})")
@@ -249,15 +260,15 @@ final class BenchStudies {
             if (!BenchCommand.atLeastOne("--threads", threads, err)) {
                 return Main.EXIT_BAD_INPUT;
             }
-            List<BenchInstance> which = BenchCommand.instances(scenarios, instances, BoundsBench.INSTANCES, err);
+            List<BenchInstance> which = BenchCommand.instances(inputs.scenarios, instances, BoundsBench.INSTANCES, err);
             if (which == null) {
                 return Main.EXIT_BAD_INPUT;
             }
-            machine(out, String.format(Locale.ROOT, "; embedded planner %d ms per instance, seed %d", budget.toMillis(), seed));
+            machine(out, String.format(Locale.ROOT, "; embedded planner %d ms per instance, seed %d", budget.toMillis(), inputs.seed));
             var exact = ExactSolver.find();
             out.println(exact.map(e -> "exact solver: " + e.name() + ", " + exactBudget.toSeconds() + " s per instance, seeded with the"
                     + " embedded planner's plan").orElse("exact solver: not built in (mvn -Ppeers package)"));
-            return BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(seed).withThreads(threads), exact, exactBudget, out)
+            return BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(inputs.seed).withThreads(threads), exact, exactBudget, out)
                     ? 0 : Main.EXIT_FAILED;
         }
     }
@@ -274,22 +285,18 @@ final class BenchStudies {
         @Option(names = "--instances", split = ",", paramLabel = "NAME", description = "instances (default: the grids and generated ones)")
         List<String> instances;
 
-        @Option(names = "--scenarios", paramLabel = "DIR", defaultValue = "scenarios",
-                description = "folder of the scenario files (default: ${DEFAULT-VALUE})")
-        Path scenarios;
-
-        @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
-        long seed;
+        @Mixin
+        Inputs inputs;
 
         @Override
         public Integer call() {
             PrintWriter out = spec.commandLine().getOut();
-            List<BenchInstance> which = BenchCommand.instances(scenarios, instances, TurnsBench.INSTANCES, spec.commandLine().getErr());
+            List<BenchInstance> which = BenchCommand.instances(inputs.scenarios, instances, TurnsBench.INSTANCES, spec.commandLine().getErr());
             if (which == null) {
                 return Main.EXIT_BAD_INPUT;
             }
             machine(out, "");
-            return TurnsBench.table(which, seed, out) ? 0 : Main.EXIT_FAILED;
+            return TurnsBench.table(which, inputs.seed, out) ? 0 : Main.EXIT_FAILED;
         }
     }
 

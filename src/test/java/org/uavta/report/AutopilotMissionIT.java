@@ -12,7 +12,6 @@ import java.util.concurrent.TimeUnit;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
@@ -109,14 +108,7 @@ class AutopilotMissionIT {
 
     /** The virtual environment's Python with pymavlink ({@code .tools/venv}, or {@code UAVTA_PYTHON}); the test skips without it. */
     private static Path python() throws Exception {
-        String given = System.getenv("UAVTA_PYTHON");
-        Path p = given != null ? Path.of(given) : Path.of(".tools", "venv", "bin", "python");
-        Assumptions.assumeTrue(Files.isExecutable(p), "no Python at " + p + ": .ci/run installs it with pymavlink; skipped");
-        Process check = new ProcessBuilder(p.toString(), "-c", "import pymavlink.mavwp").redirectErrorStream(true).start();
-        check.getInputStream().readAllBytes();
-        Assumptions.assumeTrue(check.waitFor(60, TimeUnit.SECONDS) && check.exitValue() == 0,
-                "pymavlink is not installed for " + p + " (.ci/run installs it); skipped");
-        return p;
+        return org.uavta.TestPython.with("pymavlink.mavwp");
     }
 
     private JsonNode readWithPymavlink(Path python, List<String> files) throws Exception {

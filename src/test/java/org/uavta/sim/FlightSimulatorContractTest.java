@@ -18,12 +18,17 @@ import org.uavta.testkit.SimulatorContract;
 class FlightSimulatorContractTest {
 
     private static SimulatorContract.Harness harness(FlightSimulator.Config config, UnaryOperator<Simulator> wrap) {
+        return harness(() -> new FlightSimulator(config), wrap);
+    }
+
+    /** The harness of a bundled simulator {@code make} creates, seen through {@code wrap}. */
+    static SimulatorContract.Harness harness(java.util.function.Supplier<FlightSimulator> make, UnaryOperator<Simulator> wrap) {
         return new SimulatorContract.Harness() {
             private FlightSimulator sim;
 
             @Override
             public Simulator start(SimulationListener listener) {
-                sim = new FlightSimulator(config);
+                sim = make.get();
                 sim.setListener(listener);
                 return wrap.apply(sim);
             }

@@ -9,15 +9,11 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.TimeUnit;
 
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.uavta.cli.Main;
-import org.uavta.control.SimulationListener;
-import org.uavta.control.Simulator;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.model.Sensor;
@@ -43,48 +39,20 @@ class JsbsimIT {
 
     @BeforeAll
     static void needsJsbsim() throws Exception {
-        String given = System.getenv("UAVTA_PYTHON");
-        Path p = given != null ? Path.of(given) : Path.of(".tools", "venv", "bin", "python");
-        Assumptions.assumeTrue(Files.isExecutable(p), "no Python at " + p + ": .ci/run installs one with jsbsim; skipped");
-        Process check = new ProcessBuilder(p.toString(), "-c", "import jsbsim").redirectErrorStream(true).start();
-        check.getInputStream().readAllBytes();
-        Assumptions.assumeTrue(check.waitFor(60, TimeUnit.SECONDS) && check.exitValue() == 0,
-                "jsbsim is not installed for " + p + " (.ci/run installs it); skipped");
-        python = p.toString();
+        python = org.uavta.TestPython.with("jsbsim").toString();
     }
 
+    /** The bundled simulator's harness of the contract, its fixed-wings flown by a JSBSim process of their own (closed by the caller). */
     private static SimulatorContract.Harness harness(List<JsbsimDynamics> opened) {
-        return new SimulatorContract.Harness() {
-            private FlightSimulator sim;
-            private JsbsimDynamics jsbsim;
-
-            @Override
-            public Simulator start(SimulationListener listener) {
-                try {
-                    jsbsim = new JsbsimDynamics(python, Map.of(C172X.id(), "c172x"), 49.2, 16.6, Duration.ofSeconds(30));
-                } catch (JsbsimDynamics.Unavailable e) {
-                    throw new AssertionError(e.getMessage());
-                }
+        return FlightSimulatorContractTest.harness(() -> {
+            try {
+                JsbsimDynamics jsbsim = new JsbsimDynamics(python, Map.of(C172X.id(), "c172x"), 49.2, 16.6, Duration.ofSeconds(30));
                 opened.add(jsbsim);
-                sim = new FlightSimulator(FlightSimulator.Config.DEFAULT, AbsoluteTime.ZERO, jsbsim);
-                sim.setListener(listener);
-                return sim;
+                return new FlightSimulator(FlightSimulator.Config.DEFAULT, AbsoluteTime.ZERO, jsbsim);
+            } catch (JsbsimDynamics.Unavailable e) {
+                throw new AssertionError(e.getMessage());
             }
-
-            @Override
-            public void add(Vehicle vehicle) {
-                sim.register(vehicle);
-                sim.spawn(vehicle.id());
-            }
-
-            @Override
-            public void advance(double seconds) {
-                AbsoluteTime end = sim.now().plusSeconds(seconds);
-                while (sim.now().isBefore(end)) {
-                    sim.step();
-                }
-            }
-        };
+        }, java.util.function.UnaryOperator.identity());
     }
 
     /**

@@ -130,7 +130,7 @@ public final class Dubins {
         if (!(rho > 0) || !Double.isFinite(rho)) {
             throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
         }
-        double[] f = frame(from, to, rho);
+        Frame f = frame(from, to, rho);
         Path best = null;
         double[] tpq = new double[3];
         for (Word w : WORDS) {
@@ -247,7 +247,7 @@ public final class Dubins {
             throw new IllegalArgumentException("turn radius (" + rho + ") must be > 0");
         }
         // as shortest(...).length(), without building the paths
-        double[] f = frame(from, to, rho);
+        Frame f = frame(from, to, rho);
         double[] tpq = new double[3];
         double best = Double.POSITIVE_INFINITY;
         for (Word w : WORDS) {
@@ -265,18 +265,22 @@ public final class Dubins {
      * in turn radii, the two headings relative to the line between the points, and their sines
      * and cosines ({d, alpha, beta, sin alpha, sin beta, cos alpha, cos beta, cos(alpha - beta)}).
      */
-    private static double[] frame(Pose from, Pose to, double rho) {
+    /** Two poses in the normalised frame: their distance in turn radii, both headings from the line between them, and their sines and cosines. */
+    private record Frame(double d, double alpha, double beta, double sa, double sb, double ca, double cb, double cab) {
+    }
+
+    private static Frame frame(Pose from, Pose to, double rho) {
         double dx = to.x() - from.x();
         double dy = to.y() - from.y();
         double d = Math.hypot(dx, dy) / rho;
         double theta = d > 0 ? mod2pi(Math.atan2(dy, dx)) : 0.0;
         double alpha = mod2pi(from.heading() - theta);
         double beta = mod2pi(to.heading() - theta);
-        return new double[]{d, alpha, beta, Math.sin(alpha), Math.sin(beta), Math.cos(alpha), Math.cos(beta), Math.cos(alpha - beta)};
+        return new Frame(d, alpha, beta, Math.sin(alpha), Math.sin(beta), Math.cos(alpha), Math.cos(beta), Math.cos(alpha - beta));
     }
 
     /** Writes the three segment lengths of word {@code w} into {@code out}; false when the word has no path here. */
-    private static boolean segments(Word w, double[] frame, double[] out) {
+    private static boolean segments(Word w, Frame frame, double[] out) {
         boolean exists = switch (w) {
             case LSL, RSR, LSR, RSL -> turnStraightTurn(w, frame, out);
             case RLR, LRL -> threeTurns(w, frame, out);
@@ -294,62 +298,53 @@ public final class Dubins {
     }
 
     /** The words of a turn, a straight and a turn (LSL, RSR, LSR, RSL), in the normalised frame. */
-    private static boolean turnStraightTurn(Word w, double[] frame, double[] out) {
-        double d = frame[0];
-        double alpha = frame[1];
-        double beta = frame[2];
-        double sa = frame[3];
-        double sb = frame[4];
-        double ca = frame[5];
-        double cb = frame[6];
-        double cab = frame[7];
-        double dd = d * d;
+    private static boolean turnStraightTurn(Word w, Frame f, double[] out) {
         switch (w) {
             case LSL -> {
-                double pSq = 2 + dd - 2 * cab + 2 * d * (sa - sb);
+                double pSq = 2 + f.d() * f.d() - 2 * f.cab() + 2 * f.d() * (f.sa() - f.sb());
                 if (pSq < -ANGLE_EPS) {
                     return false;
                 }
                 pSq = Math.max(0, pSq);
-                double a = Math.atan2(cb - ca, d + sa - sb);
-                out[0] = mod2pi(a - alpha);
+                double a = Math.atan2(f.cb() - f.ca(), f.d() + f.sa() - f.sb());
+                out[0] = mod2pi(a - f.alpha());
                 out[1] = Math.sqrt(pSq);
-                out[2] = mod2pi(beta - a);
+                out[2] = mod2pi(f.beta() - a);
             }
             case RSR -> {
-                double pSq = 2 + dd - 2 * cab + 2 * d * (sb - sa);
+                double pSq = 2 + f.d() * f.d() - 2 * f.cab() + 2 * f.d() * (f.sb() - f.sa());
                 if (pSq < -ANGLE_EPS) {
                     return false;
                 }
                 pSq = Math.max(0, pSq);
-                double a = Math.atan2(ca - cb, d - sa + sb);
-                out[0] = mod2pi(alpha - a);
+                double a = Math.atan2(f.ca() - f.cb(), f.d() - f.sa() + f.sb());
+                out[0] = mod2pi(f.alpha() - a);
                 out[1] = Math.sqrt(pSq);
-                out[2] = mod2pi(a - beta);
+                out[2] = mod2pi(a - f.beta());
             }
             case LSR -> {
-                double pSq = -2 + dd + 2 * cab + 2 * d * (sa + sb);
+                double pSq = -2 + f.d() * f.d() + 2 * f.cab() + 2 * f.d() * (f.sa() + f.sb());
                 if (pSq < -ANGLE_EPS) {
                     return false;
                 }
                 pSq = Math.max(0, pSq);
                 double p = Math.sqrt(pSq);
-                double a = Math.atan2(-ca - cb, d + sa + sb) - Math.atan2(-2.0, p);
-                out[0] = mod2pi(a - alpha);
+                double a = Math.atan2(-f.ca() - f.cb(), f.d() + f.sa() + f.sb()) - Math.atan2(-2.0, p);
+                out[0] = mod2pi(a - f.alpha());
                 out[1] = p;
-                out[2] = mod2pi(a - beta);
+                out[2] = mod2pi(a - f.beta());
             }
             case RSL -> {
-                double pSq = -2 + dd + 2 * cab - 2 * d * (sa + sb);
+                double pSq = -2 + f.d() * f.d() + 2 * f.cab() - 2 * f.d() * (f.sa() + f.sb());
                 if (pSq < -ANGLE_EPS) {
                     return false;
                 }
                 pSq = Math.max(0, pSq);
                 double p = Math.sqrt(pSq);
-                double a = Math.atan2(ca + cb, d - sa - sb) - Math.atan2(2.0, p);
-                out[0] = mod2pi(alpha - a);
+                double a = Math.atan2(f.ca() + f.cb(), f.d() - f.sa() - f.sb()) - Math.atan2(2.0, p);
+                out[0] = mod2pi(f.alpha() - a);
                 out[1] = p;
-                out[2] = mod2pi(beta - a);
+                out[2] = mod2pi(f.beta() - a);
             }
             default -> throw new IllegalStateException("word " + w);
         }
@@ -357,38 +352,29 @@ public final class Dubins {
     }
 
     /** The words of three turns (RLR, LRL), in the normalised frame. */
-    private static boolean threeTurns(Word w, double[] frame, double[] out) {
-        double d = frame[0];
-        double alpha = frame[1];
-        double beta = frame[2];
-        double sa = frame[3];
-        double sb = frame[4];
-        double ca = frame[5];
-        double cb = frame[6];
-        double cab = frame[7];
-        double dd = d * d;
+    private static boolean threeTurns(Word w, Frame f, double[] out) {
         switch (w) {
             case RLR -> {
-                double c = (6 - dd + 2 * cab + 2 * d * (sa - sb)) / 8;
+                double c = (6 - f.d() * f.d() + 2 * f.cab() + 2 * f.d() * (f.sa() - f.sb())) / 8;
                 if (Math.abs(c) > 1 + ANGLE_EPS) {
                     return false;
                 }
                 c = Math.max(-1, Math.min(1, c));
                 double p = mod2pi(TWO_PI - Math.acos(c));
-                out[0] = mod2pi(alpha - Math.atan2(ca - cb, d - sa + sb) + p / 2);
+                out[0] = mod2pi(f.alpha() - Math.atan2(f.ca() - f.cb(), f.d() - f.sa() + f.sb()) + p / 2);
                 out[1] = p;
-                out[2] = mod2pi(alpha - beta - out[0] + p);
+                out[2] = mod2pi(f.alpha() - f.beta() - out[0] + p);
             }
             case LRL -> {
-                double c = (6 - dd + 2 * cab + 2 * d * (sb - sa)) / 8;
+                double c = (6 - f.d() * f.d() + 2 * f.cab() + 2 * f.d() * (f.sb() - f.sa())) / 8;
                 if (Math.abs(c) > 1 + ANGLE_EPS) {
                     return false;
                 }
                 c = Math.max(-1, Math.min(1, c));
                 double p = mod2pi(TWO_PI - Math.acos(c));
-                out[0] = mod2pi(-alpha - Math.atan2(ca - cb, d + sa - sb) + p / 2);
+                out[0] = mod2pi(-f.alpha() - Math.atan2(f.ca() - f.cb(), f.d() + f.sa() - f.sb()) + p / 2);
                 out[1] = p;
-                out[2] = mod2pi(beta - alpha - out[0] + p);
+                out[2] = mod2pi(f.beta() - f.alpha() - out[0] + p);
             }
             default -> throw new IllegalStateException("word " + w);
         }
