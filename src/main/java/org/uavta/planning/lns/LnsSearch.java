@@ -67,6 +67,10 @@ final class LnsSearch {
         if (polishing) {
             local.polish(cur);
         }
+        split = new IdleSplit(in);
+        if (polishing && split.descend(cur)) {
+            local.polish(cur);
+        }
         double firstMakespan = cur.makespan();
         sm = !polishing && opt.smoothMakespan() > 0 && firstMakespan > 0 && !in.wc
                 ? new SoftMakespan(opt.smoothMakespan() * firstMakespan) : null;
@@ -76,6 +80,8 @@ final class LnsSearch {
 
     /** Tail exchange for new best candidates of large instances, or null (see {@link NativeOptions#tailNeighbours()}). */
     private TailExchange tails;
+    /** Gives idle vehicles route tails: the first solution of a small instance (see {@link IdleSplit}). */
+    private IdleSplit split;
 
     LnsSearch(Instance in, NativeOptions opt, long seed, LongSupplier clock, boolean[] excluded) {
         this(in, opt, seed, clock, excluded, SearchListener.NONE);
