@@ -89,19 +89,14 @@ final class RunCommand extends ScenarioCommand {
         // JSBSim before the report folder is touched: a refusal removes no earlier run's reports
         org.uavta.sim.FixedWingDynamics dynamics;
         try {
-            dynamics = simulator.dynamics(s);
+            dynamics = simulator.dynamics(s, o);
         } catch (SimulatorOptions.Refused e) {
             err.println(e.getMessage());
             return Main.EXIT_BAD_INPUT;
         }
         if (!noReports && !reportsCanGo(dir, o, err)) {
-            if (dynamics != null) {
-                dynamics.close();
-            }
+            SimulatorOptions.close(dynamics);
             return Main.EXIT_BAD_INPUT;
-        }
-        if (dynamics != null) {
-            o.println("simulator: the bundled one; " + dynamics + ", the other vehicles its kinematics");
         }
         o.println("planner: " + sel.how());
         double tRepSeconds = realtime ? tRep.paced(po.limits().wallClock(), speed, o) : tRep.seconds;
@@ -126,9 +121,7 @@ final class RunCommand extends ScenarioCommand {
             if (journal != null) {
                 journal.close();
             }
-            if (dynamics != null) {
-                dynamics.close();
-            }
+            SimulatorOptions.close(dynamics);
         }
         if (terminal) {
             o.println();

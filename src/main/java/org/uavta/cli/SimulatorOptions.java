@@ -48,12 +48,20 @@ final class SimulatorOptions {
         return true;
     }
 
+    /** Ends {@code d} (null: nothing to end). */
+    static void close(FixedWingDynamics d) {
+        if (d != null) {
+            d.close();
+        }
+    }
+
     /**
-     * The dynamics of {@code s}'s fixed-wings, or null for the kinematics; the caller closes them.
+     * The dynamics of {@code s}'s fixed-wings, or null for the kinematics (said on {@code out}
+     * when JSBSim flies some); the caller closes them.
      *
      * @throws Refused when JSBSim cannot run here, or no fixed-wing of the fleet names an aircraft
      */
-    FixedWingDynamics dynamics(Scenario s) throws Refused {
+    FixedWingDynamics dynamics(Scenario s, java.io.PrintWriter out) throws Refused {
         if (!sim.equals("jsbsim")) {
             return null;
         }
@@ -70,7 +78,9 @@ final class SimulatorOptions {
         String py = python != null ? python : System.getenv("UAVTA_PYTHON") != null ? System.getenv("UAVTA_PYTHON")
                 : Files.isExecutable(TOOLS_PYTHON) ? TOOLS_PYTHON.toString() : "python3";
         try {
-            return new JsbsimDynamics(py, aircraft, s.frame().latitude(), s.frame().longitude(), Duration.ofSeconds(30));
+            JsbsimDynamics d = new JsbsimDynamics(py, aircraft, s.frame().latitude(), s.frame().longitude(), Duration.ofSeconds(30));
+            out.println("simulator: the bundled one; " + d + ", the other vehicles its kinematics");
+            return d;
         } catch (JsbsimDynamics.Unavailable e) {
             throw new Refused(e.getMessage());
         }

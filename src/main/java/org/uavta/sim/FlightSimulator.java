@@ -64,7 +64,7 @@ public final class FlightSimulator implements Simulator {
         /** Flown by {@link #dynamics} rather than the simulator's kinematics. */
         final boolean external;
         /** The height it was last told to fly at, metres. */
-        double height = DEFAULT_HEIGHT;
+        double height = Guidance.DEFAULT_HEIGHT;
         /** Where the leg to its next way-point began (the way-point before, or where a new plan found it); null: none yet. */
         Point legFrom;
         double x;
@@ -132,9 +132,6 @@ public final class FlightSimulator implements Simulator {
             speed = st.speed();
         }
     }
-
-    /** Where a fixed-wing flies before a way-point gives it a height, metres. */
-    static final double DEFAULT_HEIGHT = 100;
 
     private final Config config;
     private final FixedWingDynamics dynamics;
@@ -472,7 +469,8 @@ public final class FlightSimulator implements Simulator {
             b.y += stepLen * Math.sin(bearing);
         } else {
             b.height = wp.height();
-            fly(b, b.external && b.legFrom != null ? Guidance.carrot(b.legFrom, b.plan, b.x, b.y, Math.max(100, b.turnRadius()))
+            fly(b, b.external && b.legFrom != null
+                    ? Guidance.carrot(b.legFrom, b.plan, b.x, b.y, Math.max(100, Guidance.LOOKAHEAD * b.turnRadius()))
                     : bearing, dt);
         }
     }

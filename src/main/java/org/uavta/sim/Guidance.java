@@ -8,6 +8,19 @@ import org.uavta.model.WayPoint;
 /** The bundled simulator's guidance of a fixed-wing: which course to fly, to a way-point or on a loiter. */
 final class Guidance {
 
+    /**
+     * How far ahead along its legs an aircraft of the dynamics steers, in its turn radii (at least
+     * 100 m): measured on the JSBSim scenarios, 0.5 weaves and 2.0 cuts the planned turns (docs/jsbsim.md).
+     */
+    static final double LOOKAHEAD = 1.3;
+
+    /**
+     * The height a fixed-wing appears at and flies until a way-point gives it one, metres. Plans
+     * are two-dimensional (a climb is not planned), so that an aircraft of the dynamics starts at
+     * about the height the JSBSim scenarios fly at.
+     */
+    static final double DEFAULT_HEIGHT = 300;
+
     private Guidance() {
     }
 

@@ -120,16 +120,10 @@ public final class JsbsimDynamics implements FixedWingDynamics {
         return !v.canHover() && aircraft.containsKey(v.id());
     }
 
-    /**
-     * The height an aircraft appears at, in the air, metres: the plans are two-dimensional (a climb
-     * to a task's height is not planned), so that it starts where the bundled scenarios fly.
-     */
-    public static final double START_HEIGHT = 300;
-
     @Override
     public void start(Vehicle v, State s, double height) {
         ask(JSON.createObjectNode().put("op", "add").put("id", v.id()).put("aircraft", aircraft.get(v.id())).put("x", s.x())
-                .put("y", s.y()).put("height", START_HEIGHT).put("heading", s.heading()).put("speed", Math.max(s.speed(), v.vOpt())));
+                .put("y", s.y()).put("height", height).put("heading", s.heading()).put("speed", Math.max(s.speed(), v.vOpt())));
     }
 
     @Override
