@@ -54,11 +54,14 @@ final class ServeCommand extends ScenarioCommand {
     @Mixin
     JournalArgs journaling;
 
+    @Mixin
+    SimulatorOptions simulator;
+
     @Override
     public Integer call() throws Exception {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
-        if (!serverOptionsValid(err)) {
+        if (!serverOptionsValid(err) || !simulator.valid(err)) {
             return Main.EXIT_BAD_INPUT;
         }
         String tileUrl = tiles.equals("none") ? null : tiles;
@@ -83,21 +86,32 @@ final class ServeCommand extends ScenarioCommand {
         ControllerConfig cc = ControllerConfig.builder().tRep(tRep.paced(po.limits().wallClock(), speed, o)).limits(po.limits())
                 .objective(po.objective()).travel(po.travel).waitForPlans(false).seed(po.seed).commit(commitSeconds)
                 .stability(stability.stability()).build();
+        // JSBSim before the journal is opened: a refusal writes nothing
+        org.uavta.sim.FixedWingDynamics dynamics;
+        try {
+            dynamics = simulator.dynamics(scenario, o);
+        } catch (SimulatorOptions.Refused e) {
+            err.println(e.getMessage());
+            return Main.EXIT_BAD_INPUT;
+        }
         org.uavta.record.Journal journal;
         try {
             journal = journaling.open();
         } catch (java.io.IOException e) {
             err.println(e instanceof org.uavta.record.Journal.InUseException ? e.getMessage()
                     : journaling.path() + ": cannot write the journal: " + e.getMessage());
+            SimulatorOptions.close(dynamics);
             return Main.EXIT_BAD_INPUT;
         }
         if (journal != null) {
             o.println("journal: " + journal.file());
         }
         JournalArgs.Start st = start.get();
-        try (org.uavta.record.Journal closing = journal;
-             LiveOperation op = st.restoration() == null ? new LiveOperation(scenario, sel.backend(), cc, speed, journal)
-                     : new LiveOperation(st.restoration(), st.read(), sel.backend(), cc, speed, journal)) {
+        org.uavta.operation.Operation.Builder built = st.restoration() == null ? org.uavta.operation.Operation.of(scenario)
+                : org.uavta.operation.Operation.restored(st.restoration(), st.read());
+        try (org.uavta.sim.FixedWingDynamics flying = dynamics;
+             org.uavta.record.Journal closing = journal;
+             LiveOperation op = new LiveOperation(built.backend(sel.backend()).controller(cc).journal(journal).dynamics(dynamics), speed)) {
             ConsoleServer server;
             try {
                 server = new ConsoleServer(op, host, port, token, tileUrl);

@@ -93,7 +93,13 @@ public final class LiveOperation implements AutoCloseable {
         this(Operation.restored(r, read).backend(backend).controller(config).journal(journal), speed);
     }
 
-    private LiveOperation(Operation.Builder b, double speed) {
+    /**
+     * Starts the operation {@code b} puts together (its backend, controller settings, journal and,
+     * if any, the dynamics that fly its fixed-wings, which the caller closes).
+     *
+     * @param speed simulated seconds per wall-clock second, &gt; 0
+     */
+    public LiveOperation(Operation.Builder b, double speed) {
         this.speed = checked(speed);
         this.operation = b.build();
         Operation op = operation;

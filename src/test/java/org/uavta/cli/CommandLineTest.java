@@ -514,5 +514,8 @@ class CommandLineTest {
         assertThat(out.resolve("summary.json")).as("an earlier run's reports stay").exists();
         assertThat(run("run", patrol, "--sim", "flying").err()).contains("--sim: 'flying' is not one of kinematic, jsbsim");
         assertThat(run("run", patrol, "--python", "python3").err()).contains("--python: needs --sim jsbsim");
+        Run serve = run("serve", mapping, "--sim", "jsbsim", "--port", "0");
+        assertThat(serve.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(serve.err()).contains("--sim jsbsim: no fixed-wing of the fleet of mapping names a JSBSim aircraft");
     }
 }

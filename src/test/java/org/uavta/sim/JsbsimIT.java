@@ -99,4 +99,29 @@ class JsbsimIT {
         assertThat(run.resolve("report.html")).exists();
         assertThat(Files.readString(run.resolve("events.jsonl"))).doesNotContain("\"Incursion\"");
     }
+
+    /** The console's live operation with JSBSim: in real time (50x) the aircraft fly at their airspeed and the patrol starts. */
+    @Test
+    void aLiveOperationFliesByJsbsim() throws Exception {
+        org.uavta.scenario.Scenario s = ((org.uavta.json.LoadResult.Loaded<org.uavta.scenario.Scenario>) org.uavta.scenario.ScenarioLoader
+                .load(Path.of("scenarios/jsbsim/patrol.json"))).value();
+        try (JsbsimDynamics jsbsim = new JsbsimDynamics(python, Map.of("UAV_1", "c172x", "UAV_2", "c172x"), s.frame().latitude(),
+                s.frame().longitude(), Duration.ofSeconds(30));
+             org.uavta.serve.LiveOperation op = new org.uavta.serve.LiveOperation(org.uavta.operation.Operation.of(s)
+                     .backend(new org.uavta.planning.lns.NativeBackend()).controller(org.uavta.control.ControllerConfig.builder()
+                             .limits(org.uavta.planning.SolveLimits.iterations(300, 1)).build()).dynamics(jsbsim), 50)) {
+            long until = System.nanoTime() + 30_000_000_000L;
+            double[] seen = {0, 0};
+            while (System.nanoTime() < until && !(seen[0] > 60 && seen[1] > 0)) {
+                Thread.sleep(200);
+                double[] now = op.call(w -> new double[]{w.sim().now().millis() / 1000.0, w.recorder().replanningCount()}).get();
+                seen[0] = now[0];
+                seen[1] = now[1];
+            }
+            assertThat(seen[0]).as("simulated seconds").isGreaterThan(60);
+            assertThat(seen[1]).as("replannings").isPositive();
+            double speed = op.call(w -> w.sim().speed("UAV_1")).get();
+            assertThat(speed).as("UAV_1's speed over the ground").isBetween(25.0, 55.0);
+        }
+    }
 }
