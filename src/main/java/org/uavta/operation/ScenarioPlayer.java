@@ -295,9 +295,9 @@ public final class ScenarioPlayer {
                 int done = total - model.openTasks().size();
                 o.progress().update(now, done, total, recorder.replanningCount());
             }
-            // a patrol goes on until it is ended: its next period may lie beyond the plan-ahead limit
+            // a mission that grows with time (a patrol) goes on until it is ended: its next period may lie beyond the plan-ahead limit
             if (events.isEmpty() && !controller.busy() && !controller.homeward() && model.openTasks().isEmpty() && controller.tracking().isEmpty()
-                    && !model.missions().isEmpty() && model.missions().stream().noneMatch(m -> m.mission() instanceof org.uavta.model.PatrolMission)) {
+                    && !model.missions().isEmpty() && model.missions().stream().noneMatch(m -> m.mission().growsWithTime())) {
                 LOG.info("everything done at {}", now);
                 break;
             }
