@@ -207,19 +207,19 @@ final class ReplanPipeline {
 
     /** Records a replanning that a newer one (or the run's end) cancelled at {@code at}: nothing of its (cut short) search is kept. */
     private void superseded(Pending p, AbsoluteTime at) {
-        recorder.replanning(RunRecord.Replanning.superseded(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
-                p.pair().interrupting()));
+        recorder.replanning(RunRecord.Replanning.superseded(start(p), p.pair().interrupting()));
         recorder.event(new RunEvent.PlanDiscarded(at, p.generation(), RunEvent.PlanDiscarded.SUPERSEDED));
     }
 
     /** Records a replanning; {@code discarded} says why its plan was not applied (null: it was). */
     void record(Pending p, Planner.Result r, String discarded, AbsoluteTime at) {
-        recorder.replanning(new RunRecord.Replanning(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name(),
-                r.chosen(), r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
-                r.chosenProblem().orElse(p.pair().interrupting()), r.plan(), discarded == null, false,
-                r.plan().map(Plan::unassigned).orElse(List.of())));
+        recorder.replanning(RunRecord.Replanning.finished(start(p), r, p.pair().interrupting(), discarded == null));
         if (discarded != null) {
             recorder.event(new RunEvent.PlanDiscarded(at, p.generation(), discarded));
         }
+    }
+
+    private RunRecord.Replanning.Start start(Pending p) {
+        return new RunRecord.Replanning.Start(p.generation(), p.requestedAt(), p.offset(), p.reason(), planner.backend().name());
     }
 }

@@ -8,6 +8,7 @@ import java.util.Optional;
 import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Point;
 import org.uavta.planning.Plan;
+import org.uavta.planning.Planner;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.Unassigned;
 import org.uavta.planning.Variant;
@@ -73,11 +74,35 @@ public record RunRecord(List<Replanning> replannings, Map<String, TaskRecord> ta
                              Duration planningTime, PlanningProblem problem, Optional<Plan> plan, boolean applied,
                              boolean superseded, List<Unassigned> unassigned) {
 
+        /**
+         * What every replanning has from its start, finished or not.
+         *
+         * @param generation  its number
+         * @param requestedAt when it started
+         * @param offset      when its plan starts
+         * @param reason      why it was started
+         * @param backend     the backend's name
+         */
+        public record Start(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend) {
+        }
+
         /** A replanning that a newer one cancelled before it found a plan: nothing of its search is kept. */
-        public static Replanning superseded(long generation, AbsoluteTime requestedAt, AbsoluteTime offset, String reason, String backend,
-                                            PlanningProblem problem) {
-            return new Replanning(generation, requestedAt, offset, reason, backend, Optional.empty(), Double.NaN, Double.NaN,
-                    Duration.ZERO, problem, Optional.empty(), false, true, List.of());
+        public static Replanning superseded(Start s, PlanningProblem problem) {
+            return new Replanning(s.generation(), s.requestedAt(), s.offset(), s.reason(), s.backend(), Optional.empty(),
+                    Double.NaN, Double.NaN, Duration.ZERO, problem, Optional.empty(), false, true, List.of());
+        }
+
+        /**
+         * A replanning whose planner answered.
+         *
+         * @param fallback the problem recorded when no variant was kept
+         * @param applied  whether its plan was applied
+         */
+        public static Replanning finished(Start s, Planner.Result r, PlanningProblem fallback, boolean applied) {
+            return new Replanning(s.generation(), s.requestedAt(), s.offset(), s.reason(), s.backend(), r.chosen(),
+                    r.cost(Variant.INTERRUPTING), r.cost(Variant.NON_INTERRUPTING), r.planningTime(),
+                    r.chosenProblem().orElse(fallback), r.plan(), applied, false,
+                    r.plan().map(Plan::unassigned).orElse(List.of()));
         }
 
         /** What the journal keeps of it. */

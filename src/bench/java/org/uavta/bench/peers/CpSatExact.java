@@ -67,197 +67,244 @@ public final class CpSatExact implements org.uavta.bench.ExactSolver {
             throw new IllegalArgumentException("the exact model is of the thesis' metric, not " + p.objective());
         }
         Loader.loadNativeLibraries();
-        List<ProblemTask> tasks = p.tasks();
-        List<ProblemVehicle> vehicles = p.vehicles();
-        List<Node> nodes = new ArrayList<>();
-        List<List<Integer>> nodesOf = new ArrayList<>();
-        for (int t = 0; t < tasks.size(); t++) {
-            ProblemTask k = tasks.get(t);
-            List<Integer> mine = new ArrayList<>();
-            for (boolean rev : k.reversible() && k.kind() == TaskKind.FLIGHT ? new boolean[]{false, true} : new boolean[]{false}) {
-                Point from = rev ? k.b() : k.a();
-                Point to = rev ? k.a() : k.b();
-                double h = k.kind() == TaskKind.FLIGHT && from.distanceTo(to) > 0 ? from.headingTo(to) : Double.NaN;
-                mine.add(nodes.size());
-                nodes.add(new Node(t, rev, from, to, h, h));
-            }
-            nodesOf.add(mine);
-        }
-        int n = nodes.size();
-        long horizon = 0;
-        CpModel m = new CpModel();
-        // per vehicle: which nodes it may do, its durations and travel times (ms)
-        boolean[][] can = new boolean[vehicles.size()][n];
-        long[][] dur = new long[vehicles.size()][n];
-        long[][] fromStart = new long[vehicles.size()][n];
-        long[][][] travel = new long[vehicles.size()][n][n];
-        long[][] home = new long[vehicles.size()][n];
-        for (int v = 0; v < vehicles.size(); v++) {
-            ProblemVehicle pv = vehicles.get(v);
-            boolean turns = p.travel().turnAware() && pv.turnRadius() > 0;
-            for (int i = 0; i < n; i++) {
-                Node a = nodes.get(i);
-                ProblemTask k = tasks.get(a.task());
-                can[v][i] = k.capable(pv) && p.airspaceAllows(pv, k);
-                dur[v][i] = ms(k.duration(pv));
-                fromStart[v][i] = ms(move(p, pv, turns, pv.start(), turns ? pv.startHeading() : Double.NaN, a.from(), a.entry()));
-                home[v][i] = pv.home().isPresent() ? ms(p.travel().distance(pv, a.to(), turns ? a.exit() : Double.NaN, pv.home().get(),
-                        Double.NaN) / pv.vOpt()) : 0;
-                for (int j = 0; j < n; j++) {
-                    Node b = nodes.get(j);
-                    travel[v][i][j] = i == j ? 0 : ms(move(p, pv, turns, a.to(), turns ? a.exit() : Double.NaN, b.from(), b.entry()));
-                }
-            }
-        }
-        for (ProblemTask k : tasks) {
-            horizon = Math.max(horizon, Double.isFinite(k.latest()) ? ms(k.latest()) : 0);
-        }
-        long sum = 0;
-        for (int v = 0; v < vehicles.size(); v++) {
-            long most = 0;
-            for (int i = 0; i < n; i++) {
-                long out = fromStart[v][i] < NO_WAY ? fromStart[v][i] : 0;
-                for (int j = 0; j < n; j++) {
-                    out = travel[v][i][j] < NO_WAY ? Math.max(out, travel[v][i][j]) : out;
-                }
-                most = Math.max(most, out + dur[v][i]);
-            }
-            sum += most * n;
-            horizon = Math.max(horizon, ms(Math.max(0, vehicles.get(v).availableFrom())));
-        }
-        horizon += sum;
-        IntVar[] start = new IntVar[n];
-        for (int i = 0; i < n; i++) {
-            start[i] = m.newIntVar(0, horizon, "start" + i);
-        }
-        BoolVar[][] visit = new BoolVar[vehicles.size()][n];
-        BoolVar[] unusedOf = new BoolVar[vehicles.size()];
-        LinearExprBuilder moves = LinearExpr.newBuilder();
-        // per vehicle: its durations and moves, which its last end (so the makespan) is at least, from when it is free
-        LinearExprBuilder[] load = new LinearExprBuilder[vehicles.size()];
-        Map<String, BoolVar> arcs = new LinkedHashMap<>();
-        for (int v = 0; v < vehicles.size(); v++) {
-            ProblemVehicle pv = vehicles.get(v);
-            CircuitConstraint c = m.addCircuit();
-            // node 0 of the circuit is the depot; node i + 1 is task node i
-            BoolVar unused = m.newBoolVar("unused" + v);
-            unusedOf[v] = unused;
-            c.addArc(0, 0, unused);
-            load[v] = LinearExpr.newBuilder();
-            for (int i = 0; i < n; i++) {
-                visit[v][i] = m.newBoolVar("visit" + v + "_" + i);
-                if (!can[v][i]) {
-                    m.addEquality(visit[v][i], 0);
-                }
-                c.addArc(i + 1, i + 1, visit[v][i].not());
-                // a vehicle that does a task leaves its depot (else its tasks could form a circuit of their own)
-                m.addImplication(visit[v][i], unused.not());
-                BoolVar first = m.newBoolVar("first" + v + "_" + i);
-                if (fromStart[v][i] >= NO_WAY) {
-                    m.addEquality(first, 0);
-                }
-                c.addArc(0, i + 1, first);
-                arcs.put(v + ":s:" + i, first);
-                m.addGreaterOrEqual(start[i], ms(Math.max(0, pv.availableFrom())) + Math.min(fromStart[v][i], horizon)).onlyEnforceIf(first);
-                moves.addTerm(first, Math.min(fromStart[v][i], horizon));
-                load[v].addTerm(first, Math.min(fromStart[v][i], horizon));
-                load[v].addTerm(visit[v][i], dur[v][i]);
-                BoolVar last = m.newBoolVar("last" + v + "_" + i);
-                c.addArc(i + 1, 0, last);
-                arcs.put(v + ":" + i + ":e", last);
-                // its last task and the flight home end before its endurance does
-                if (home[v][i] >= NO_WAY) {
-                    m.addEquality(last, 0);
-                } else if (Double.isFinite(pv.enduranceEnd())) {
-                    long end = ms(pv.enduranceEnd()) + 1;
-                    m.addLessOrEqual(LinearExpr.newBuilder().add(start[i]).add(dur[v][i] + home[v][i]).build(), end).onlyEnforceIf(last);
-                }
-                for (int j = 0; j < n; j++) {
-                    if (i == j || nodes.get(i).task() == nodes.get(j).task() || tasks.get(nodes.get(i).task()).kind() == TaskKind.TRACK
-                            || travel[v][i][j] >= NO_WAY) {
-                        continue;   // one node of a task; nothing after a track; no way between them
-                    }
-                    BoolVar arc = m.newBoolVar("arc" + v + "_" + i + "_" + j);
-                    c.addArc(i + 1, j + 1, arc);
-                    arcs.put(v + ":" + i + ":" + j, arc);
-                    m.addGreaterOrEqual(LinearExpr.newBuilder().add(start[j]).addTerm(start[i], -1).build(), dur[v][i] + travel[v][i][j])
-                            .onlyEnforceIf(arc);
-                    moves.addTerm(arc, travel[v][i][j]);
-                    load[v].addTerm(arc, travel[v][i][j]);
-                }
-            }
-        }
-        // each task by one vehicle in one direction; its window; the makespan after its end
-        IntVar makespan = m.newIntVar(0, horizon, "makespan");
-        for (int t = 0; t < tasks.size(); t++) {
-            LinearExprBuilder once = LinearExpr.newBuilder();
-            for (int i : nodesOf.get(t)) {
-                for (int v = 0; v < vehicles.size(); v++) {
-                    once.add(visit[v][i]);
-                }
-            }
-            m.addEquality(once.build(), 1);
-            ProblemTask k = tasks.get(t);
-            for (int i : nodesOf.get(t)) {
-                BoolVar used = m.newBoolVar("used" + i);
-                LinearExprBuilder byAny = LinearExpr.newBuilder();
-                LinearExprBuilder end = LinearExpr.newBuilder().add(start[i]);
-                for (int v = 0; v < vehicles.size(); v++) {
-                    byAny.add(visit[v][i]);
-                    end.addTerm(visit[v][i], dur[v][i]);
-                }
-                m.addEquality(byAny.build(), used);
-                m.addGreaterOrEqual(start[i], ms(Math.max(0, k.earliest()))).onlyEnforceIf(used);
-                if (Double.isFinite(k.latest())) {
-                    m.addLessOrEqual(end.build(), ms(k.latest()) + 1).onlyEnforceIf(used);
-                }
-                for (int v = 0; v < vehicles.size(); v++) {
-                    m.addGreaterOrEqual(LinearExpr.newBuilder().add(makespan).addTerm(start[i], -1).build(), dur[v][i]).onlyEnforceIf(visit[v][i]);
-                }
-            }
-        }
-        for (int v = 0; v < vehicles.size(); v++) {
-            // a vehicle's last end is at least when it is free plus everything it flies and does (waits only add):
-            // a cut the solver's linear relaxation needs for the makespan's bound
-            m.addGreaterOrEqual(LinearExpr.newBuilder().add(makespan).addTerm(load[v].build(), -1).build(),
-                    ms(Math.max(0, vehicles.get(v).availableFrom()))).onlyEnforceIf(unusedOf[v].not());
-        }
-        m.minimize(LinearExpr.newBuilder().add(makespan).add(moves.build()).build());
-        hint.ifPresent(h -> hintFrom(m, h, p, nodes, arcs, visit, unusedOf, start));
+        Model x = new Model(p);
+        x.times();
+        x.circuits();
+        x.tasksOnce();
+        hint.ifPresent(h -> hintFrom(x.m, h, p, x.nodes, x.arcs, x.visit, x.unusedOf, x.start));
         CpSolver solver = new CpSolver();
         solver.getParameters().setMaxTimeInSeconds(Math.max(0.01, budget.toMillis() / 1000.0)).setNumWorkers(Math.max(1, workers))
                 .setRandomSeed(1);
         long t0 = System.nanoTime();
-        CpSolverStatus status = solver.solve(m);
+        CpSolverStatus status = solver.solve(x.m);
         double secs = (System.nanoTime() - t0) / 1e9;
         if (status != CpSolverStatus.OPTIMAL && status != CpSolverStatus.FEASIBLE) {
             double bound = status == CpSolverStatus.INFEASIBLE ? Double.POSITIVE_INFINITY : solver.bestObjectiveBound() / 1000.0;
             return new Result(status.name(), Optional.empty(), bound, secs);
         }
-        Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
-        for (int v = 0; v < vehicles.size(); v++) {
-            List<Sequences.Step> steps = new ArrayList<>();
-            int at = -1;
-            for (int k = 0; k <= n; k++) {
-                int next = -1;
-                for (int j = 0; j < n && next < 0; j++) {
-                    BoolVar a = arcs.get(v + ":" + (at < 0 ? "s" : Integer.toString(at)) + ":" + j);
-                    if (a != null && solver.booleanValue(a)) {
-                        next = j;
+        Plan plan = Sequences.toPlan(p, x.sequences(solver), List.of());
+        return new Result(status.name(), Optional.of(plan), solver.bestObjectiveBound() / 1000.0, secs);
+    }
+
+    /** The CP-SAT model of one problem, built step by step. */
+    private static final class Model {
+        final CpModel m = new CpModel();
+        final PlanningProblem p;
+        final List<ProblemTask> tasks;
+        final List<ProblemVehicle> vehicles;
+        final List<Node> nodes = new ArrayList<>();
+        final List<List<Integer>> nodesOf = new ArrayList<>();
+        final int n;
+        final Map<String, BoolVar> arcs = new LinkedHashMap<>();
+        // per vehicle: which nodes it may do, its durations and travel times (ms)
+        boolean[][] can;
+        long[][] dur;
+        long[][] fromStart;
+        long[][][] travel;
+        long[][] home;
+        long horizon;
+        IntVar[] start;
+        BoolVar[][] visit;
+        BoolVar[] unusedOf;
+        final LinearExprBuilder moves = LinearExpr.newBuilder();
+        // per vehicle: its durations and moves, which its last end (so the makespan) is at least, from when it is free
+        LinearExprBuilder[] load;
+
+        Model(PlanningProblem p) {
+            this.p = p;
+            this.tasks = p.tasks();
+            this.vehicles = p.vehicles();
+            for (int t = 0; t < tasks.size(); t++) {
+                ProblemTask k = tasks.get(t);
+                List<Integer> mine = new ArrayList<>();
+                for (boolean rev : k.reversible() && k.kind() == TaskKind.FLIGHT ? new boolean[]{false, true} : new boolean[]{false}) {
+                    Point from = rev ? k.b() : k.a();
+                    Point to = rev ? k.a() : k.b();
+                    double h = k.kind() == TaskKind.FLIGHT && from.distanceTo(to) > 0 ? from.headingTo(to) : Double.NaN;
+                    mine.add(nodes.size());
+                    nodes.add(new Node(t, rev, from, to, h, h));
+                }
+                nodesOf.add(mine);
+            }
+            this.n = nodes.size();
+        }
+
+        /** Capabilities, durations, moves and flights home per vehicle, and a horizon no plan reaches. */
+        void times() {
+            int nv = vehicles.size();
+            can = new boolean[nv][n];
+            dur = new long[nv][n];
+            fromStart = new long[nv][n];
+            travel = new long[nv][n][n];
+            home = new long[nv][n];
+            for (int v = 0; v < nv; v++) {
+                ProblemVehicle pv = vehicles.get(v);
+                boolean turns = p.travel().turnAware() && pv.turnRadius() > 0;
+                for (int i = 0; i < n; i++) {
+                    Node a = nodes.get(i);
+                    ProblemTask k = tasks.get(a.task());
+                    can[v][i] = k.capable(pv) && p.airspaceAllows(pv, k);
+                    dur[v][i] = ms(k.duration(pv));
+                    fromStart[v][i] = ms(move(p, pv, turns, pv.start(), turns ? pv.startHeading() : Double.NaN, a.from(), a.entry()));
+                    home[v][i] = pv.home().isPresent() ? ms(p.travel().distance(pv, a.to(), turns ? a.exit() : Double.NaN,
+                            pv.home().get(), Double.NaN) / pv.vOpt()) : 0;
+                    for (int j = 0; j < n; j++) {
+                        Node b = nodes.get(j);
+                        travel[v][i][j] = i == j ? 0 : ms(move(p, pv, turns, a.to(), turns ? a.exit() : Double.NaN, b.from(), b.entry()));
                     }
                 }
-                if (next < 0) {
-                    break;
-                }
-                steps.add(new Sequences.Step(tasks.get(nodes.get(next).task()).id(), nodes.get(next).reversed()));
-                at = next;
             }
-            if (!steps.isEmpty()) {
-                seq.put(vehicles.get(v).id(), steps);
+            for (ProblemTask k : tasks) {
+                horizon = Math.max(horizon, Double.isFinite(k.latest()) ? ms(k.latest()) : 0);
+            }
+            long sum = 0;
+            for (int v = 0; v < nv; v++) {
+                long most = 0;
+                for (int i = 0; i < n; i++) {
+                    long out = fromStart[v][i] < NO_WAY ? fromStart[v][i] : 0;
+                    for (int j = 0; j < n; j++) {
+                        out = travel[v][i][j] < NO_WAY ? Math.max(out, travel[v][i][j]) : out;
+                    }
+                    most = Math.max(most, out + dur[v][i]);
+                }
+                sum += most * n;
+                horizon = Math.max(horizon, ms(Math.max(0, vehicles.get(v).availableFrom())));
+            }
+            horizon += sum;
+        }
+
+        /** One circuit per vehicle through its depot, with the start, arc and endurance constraints. */
+        void circuits() {
+            start = new IntVar[n];
+            for (int i = 0; i < n; i++) {
+                start[i] = m.newIntVar(0, horizon, "start" + i);
+            }
+            visit = new BoolVar[vehicles.size()][n];
+            unusedOf = new BoolVar[vehicles.size()];
+            load = new LinearExprBuilder[vehicles.size()];
+            for (int v = 0; v < vehicles.size(); v++) {
+                CircuitConstraint c = m.addCircuit();
+                // node 0 of the circuit is the depot; node i + 1 is task node i
+                BoolVar unused = m.newBoolVar("unused" + v);
+                unusedOf[v] = unused;
+                c.addArc(0, 0, unused);
+                load[v] = LinearExpr.newBuilder();
+                for (int i = 0; i < n; i++) {
+                    node(c, v, i);
+                }
             }
         }
-        Plan plan = Sequences.toPlan(p, seq, List.of());
-        return new Result(status.name(), Optional.of(plan), solver.bestObjectiveBound() / 1000.0, secs);
+
+        private void node(CircuitConstraint c, int v, int i) {
+            ProblemVehicle pv = vehicles.get(v);
+            visit[v][i] = m.newBoolVar("visit" + v + "_" + i);
+            if (!can[v][i]) {
+                m.addEquality(visit[v][i], 0);
+            }
+            c.addArc(i + 1, i + 1, visit[v][i].not());
+            // a vehicle that does a task leaves its depot (else its tasks could form a circuit of their own)
+            m.addImplication(visit[v][i], unusedOf[v].not());
+            BoolVar first = m.newBoolVar("first" + v + "_" + i);
+            if (fromStart[v][i] >= NO_WAY) {
+                m.addEquality(first, 0);
+            }
+            c.addArc(0, i + 1, first);
+            arcs.put(v + ":s:" + i, first);
+            m.addGreaterOrEqual(start[i], ms(Math.max(0, pv.availableFrom())) + Math.min(fromStart[v][i], horizon)).onlyEnforceIf(first);
+            moves.addTerm(first, Math.min(fromStart[v][i], horizon));
+            load[v].addTerm(first, Math.min(fromStart[v][i], horizon));
+            load[v].addTerm(visit[v][i], dur[v][i]);
+            BoolVar last = m.newBoolVar("last" + v + "_" + i);
+            c.addArc(i + 1, 0, last);
+            arcs.put(v + ":" + i + ":e", last);
+            // its last task and the flight home end before its endurance does
+            if (home[v][i] >= NO_WAY) {
+                m.addEquality(last, 0);
+            } else if (Double.isFinite(pv.enduranceEnd())) {
+                long end = ms(pv.enduranceEnd()) + 1;
+                m.addLessOrEqual(LinearExpr.newBuilder().add(start[i]).add(dur[v][i] + home[v][i]).build(), end).onlyEnforceIf(last);
+            }
+            for (int j = 0; j < n; j++) {
+                if (i == j || nodes.get(i).task() == nodes.get(j).task() || tasks.get(nodes.get(i).task()).kind() == TaskKind.TRACK
+                        || travel[v][i][j] >= NO_WAY) {
+                    continue;   // one node of a task; nothing after a track; no way between them
+                }
+                BoolVar arc = m.newBoolVar("arc" + v + "_" + i + "_" + j);
+                c.addArc(i + 1, j + 1, arc);
+                arcs.put(v + ":" + i + ":" + j, arc);
+                m.addGreaterOrEqual(LinearExpr.newBuilder().add(start[j]).addTerm(start[i], -1).build(), dur[v][i] + travel[v][i][j])
+                        .onlyEnforceIf(arc);
+                moves.addTerm(arc, travel[v][i][j]);
+                load[v].addTerm(arc, travel[v][i][j]);
+            }
+        }
+
+        /** Each task by one vehicle in one direction; its window; the makespan after its end; the objective. */
+        void tasksOnce() {
+            IntVar makespan = m.newIntVar(0, horizon, "makespan");
+            for (int t = 0; t < tasks.size(); t++) {
+                LinearExprBuilder once = LinearExpr.newBuilder();
+                for (int i : nodesOf.get(t)) {
+                    for (int v = 0; v < vehicles.size(); v++) {
+                        once.add(visit[v][i]);
+                    }
+                }
+                m.addEquality(once.build(), 1);
+                ProblemTask k = tasks.get(t);
+                for (int i : nodesOf.get(t)) {
+                    BoolVar used = m.newBoolVar("used" + i);
+                    LinearExprBuilder byAny = LinearExpr.newBuilder();
+                    LinearExprBuilder end = LinearExpr.newBuilder().add(start[i]);
+                    for (int v = 0; v < vehicles.size(); v++) {
+                        byAny.add(visit[v][i]);
+                        end.addTerm(visit[v][i], dur[v][i]);
+                    }
+                    m.addEquality(byAny.build(), used);
+                    m.addGreaterOrEqual(start[i], ms(Math.max(0, k.earliest()))).onlyEnforceIf(used);
+                    if (Double.isFinite(k.latest())) {
+                        m.addLessOrEqual(end.build(), ms(k.latest()) + 1).onlyEnforceIf(used);
+                    }
+                    for (int v = 0; v < vehicles.size(); v++) {
+                        m.addGreaterOrEqual(LinearExpr.newBuilder().add(makespan).addTerm(start[i], -1).build(), dur[v][i])
+                                .onlyEnforceIf(visit[v][i]);
+                    }
+                }
+            }
+            for (int v = 0; v < vehicles.size(); v++) {
+                // a vehicle's last end is at least when it is free plus everything it flies and does (waits only add):
+                // a cut the solver's linear relaxation needs for the makespan's bound
+                m.addGreaterOrEqual(LinearExpr.newBuilder().add(makespan).addTerm(load[v].build(), -1).build(),
+                        ms(Math.max(0, vehicles.get(v).availableFrom()))).onlyEnforceIf(unusedOf[v].not());
+            }
+            m.minimize(LinearExpr.newBuilder().add(makespan).add(moves.build()).build());
+        }
+
+        /** The task order of each vehicle in a solution. */
+        Map<String, List<Sequences.Step>> sequences(CpSolver solver) {
+            Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
+            for (int v = 0; v < vehicles.size(); v++) {
+                List<Sequences.Step> steps = new ArrayList<>();
+                int at = -1;
+                for (int k = 0; k <= n; k++) {
+                    int next = -1;
+                    for (int j = 0; j < n && next < 0; j++) {
+                        BoolVar a = arcs.get(v + ":" + (at < 0 ? "s" : Integer.toString(at)) + ":" + j);
+                        if (a != null && solver.booleanValue(a)) {
+                            next = j;
+                        }
+                    }
+                    if (next < 0) {
+                        break;
+                    }
+                    steps.add(new Sequences.Step(tasks.get(nodes.get(next).task()).id(), nodes.get(next).reversed()));
+                    at = next;
+                }
+                if (!steps.isEmpty()) {
+                    seq.put(vehicles.get(v).id(), steps);
+                }
+            }
+            return seq;
+        }
     }
 
     /**

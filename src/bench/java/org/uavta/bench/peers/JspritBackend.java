@@ -66,6 +66,13 @@ public final class JspritBackend implements PeerBackend {
     public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
         long t0 = System.nanoTime();
         Map<String, Double> speed = new HashMap<>();
+        double fastest = p.vehicles().stream().mapToDouble(ProblemVehicle::vOpt).max().orElse(1);
+        VehicleRoutingProblem vrp = routingProblem(p, speed, fastest);
+        return search(p, limits, t0, speed, fastest, vrp);
+    }
+
+    /** The vehicles (speeds, availability, endurance, payload as skills) and the tasks as services, at straight-line travel. */
+    private static VehicleRoutingProblem routingProblem(PlanningProblem p, Map<String, Double> speed, double fastest) {
         VehicleRoutingProblem.Builder b = VehicleRoutingProblem.Builder.newInstance().setFleetSize(VehicleRoutingProblem.FleetSize.FINITE);
         // payload requirements as jsprit skills: one skill per distinct requirement, held by the vehicles that meet it
         Map<String, org.uavta.model.Requirement> skills = new java.util.LinkedHashMap<>();
@@ -98,7 +105,6 @@ public final class JspritBackend implements PeerBackend {
             }
             b.addJob(s.build());
         }
-        double fastest = p.vehicles().stream().mapToDouble(ProblemVehicle::vOpt).max().orElse(1);
         b.setRoutingCost(new AbstractForwardVehicleRoutingTransportCosts() {
             @Override
             public double getDistance(Location from, Location to, double t, Vehicle v) {
@@ -115,7 +121,11 @@ public final class JspritBackend implements PeerBackend {
                 return getTransportTime(from, to, t, d, v);
             }
         });
-        VehicleRoutingProblem vrp = b.build();
+        return b.build();
+    }
+
+    private PlanningOutcome search(PlanningProblem p, SolveLimits limits, long t0, Map<String, Double> speed, double fastest,
+                                   VehicleRoutingProblem vrp) {
         // jsprit's insertion costs see transport costs only; an insertion that pushes the latest route end
         // (the makespan) further is charged that much more, as the thesis' metric would charge it
         StateManager states = new StateManager(vrp);
@@ -147,6 +157,13 @@ public final class JspritBackend implements PeerBackend {
         algo.setPrematureAlgorithmTermination(time);
         algo.addListener(time);
         VehicleRoutingProblemSolution best = Solutions.bestOf(algo.searchSolutions());
+        Plan plan = plan(p, best);
+        Duration el = Duration.ofNanos(System.nanoTime() - t0);
+        return new PlanningOutcome.Solved(name(), el, plan, plan.thesisMetric(), false, el, el, 1);
+    }
+
+    /** The plan of jsprit's solution: its routes' job orders, timed again by {@link Sequences}. */
+    private static Plan plan(PlanningProblem p, VehicleRoutingProblemSolution best) {
         Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
         for (VehicleRoute r : best.getRoutes()) {
             List<Sequences.Step> steps = new ArrayList<>();
@@ -159,9 +176,7 @@ public final class JspritBackend implements PeerBackend {
         }
         List<Unassigned> left = best.getUnassignedJobs().stream()
                 .map(j -> new Unassigned(j.getId(), Unassigned.Reason.CONFLICT, "jsprit left it out")).toList();
-        Plan plan = Sequences.toPlan(p, seq, left);
-        Duration el = Duration.ofNanos(System.nanoTime() - t0);
-        return new PlanningOutcome.Solved(name(), el, plan, plan.thesisMetric(), false, el, el, 1);
+        return Sequences.toPlan(p, seq, left);
     }
 
     /** The latest route end of the solution being built, kept up to date as jobs are inserted. */

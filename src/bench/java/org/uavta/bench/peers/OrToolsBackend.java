@@ -87,217 +87,16 @@ public final class OrToolsBackend implements PeerBackend {
     public PlanningOutcome solve(PlanningProblem p, SolveLimits limits) {
         load();
         long t0 = System.nanoTime();
-        List<ProblemTask> tasks = p.tasks();
-        List<ProblemVehicle> vs = p.vehicles();
-        int nv = vs.size();
-        // vehicle groups: travel times and flight durations depend on vOpt, and under turn-aware
-        // travel the lengths on the turn radius (0 for a vehicle that can hover)
-        boolean turns = p.travel().turnAware();
-        List<List<Double>> groupKeys = new ArrayList<>();
-        List<Double> speeds = new ArrayList<>();
-        List<ProblemVehicle> firstOfGroup = new ArrayList<>();
-        int[] groupOf = new int[nv];
-        for (int k = 0; k < nv; k++) {
-            double s = vs.get(k).vOpt();
-            List<Double> key = List.of(s, turns ? vs.get(k).turnRadius() : 0.0);
-            int g = groupKeys.indexOf(key);
-            if (g < 0) {
-                g = groupKeys.size();
-                groupKeys.add(key);
-                speeds.add(s);
-                firstOfGroup.add(vs.get(k));
-            }
-            groupOf[k] = g;
-        }
-        int ng = speeds.size();
-        List<Node> nodes = new ArrayList<>();
-        List<long[]> alternatives = new ArrayList<>();
-        for (int t = 0; t < tasks.size(); t++) {
-            ProblemTask task = tasks.get(t);
-            boolean perGroup = task.kind() == TaskKind.FLIGHT && task.hasDeadline() && ng > 1;
-            int first = nodes.size();
-            for (int dir = 0; dir < (task.kind() == TaskKind.FLIGHT && task.reversible() ? 2 : 1); dir++) {
-                boolean rev = dir == 1;
-                Point en = rev ? task.b() : task.a();
-                Point ex = rev ? task.a() : task.b();
-                for (int g = perGroup ? 0 : -1; g < (perGroup ? ng : 0); g++) {
-                    nodes.add(new Node(t, rev, en, ex, g));
-                }
-            }
-            long[] d = new long[nodes.size() - first];
-            for (int i = 0; i < d.length; i++) {
-                d[i] = first + i;
-            }
-            alternatives.add(d);
-        }
-        int n = nodes.size();
-        int end = n + nv;
-        int size = n + nv + 1;
-        Point[] exitPt = new Point[size];
-        Point[] entryPt = new Point[size];
-        // the heading a node is entered and left with: a flight's direction; NaN (any) for a visit or a track
-        double[] heading = new double[size];
-        java.util.Arrays.fill(heading, Double.NaN);
-        for (int i = 0; i < n; i++) {
-            Node node = nodes.get(i);
-            exitPt[i] = node.exit();
-            entryPt[i] = node.entry();
-            if (tasks.get(node.task()).kind() == TaskKind.FLIGHT && node.entry().distanceTo(node.exit()) > 0) {
-                heading[i] = node.entry().headingTo(node.exit());
-            }
-        }
-        for (int k = 0; k < nv; k++) {
-            exitPt[n + k] = vs.get(k).start();
-            entryPt[n + k] = vs.get(k).start();
-            heading[n + k] = vs.get(k).startHeading();
-        }
-        // one travel matrix over the distinct places (around no-fly zones, one pass over the airspace per place)
-        java.util.Map<Point, Integer> placeIndex = new java.util.LinkedHashMap<>();
-        int[] exitAt = new int[end];
-        int[] entryAt = new int[end];
-        for (int i = 0; i < end; i++) {
-            exitAt[i] = placeIndex.computeIfAbsent(exitPt[i], q -> placeIndex.size());
-            entryAt[i] = placeIndex.computeIfAbsent(entryPt[i], q -> placeIndex.size());
-        }
-        double[][] between = p.travel().distances(new ArrayList<>(placeIndex.keySet()));
-        // arc lengths per group, from a node's (or a start's) exit to a task node's entry: the
-        // straight matrix, or for a fixed-wing under turn-aware travel the path between headings
-        double[][][] arc = new double[ng][][];
-        double[][] straight = new double[end][n];
-        for (int i = 0; i < end; i++) {
-            for (int j = 0; j < n; j++) {
-                straight[i][j] = between[exitAt[i]][entryAt[j]];
-            }
-        }
-        double maxDist = 0;
-        for (int g = 0; g < ng; g++) {
-            ProblemVehicle rep = firstOfGroup.get(g);
-            if (!turns || rep.turnRadius() <= 0) {
-                arc[g] = straight;
-            } else {
-                arc[g] = new double[end][n];
-                for (int i = 0; i < end; i++) {
-                    // a start is the group's first vehicle's own: each vehicle's start row is its own
-                    ProblemVehicle from = i < n ? rep : vs.get(i - n);
-                    for (int j = 0; j < n; j++) {
-                        arc[g][i][j] = Double.isFinite(straight[i][j])
-                                ? p.travel().distance(from, exitPt[i], heading[i], entryPt[j], heading[j]) : straight[i][j];
-                    }
-                }
-            }
-            for (double[] row : arc[g]) {
-                for (double dij : row) {
-                    if (Double.isFinite(dij)) {
-                        maxDist = Math.max(maxDist, dij);
-                    }
-                }
-            }
-        }
-        double slowest = speeds.stream().mapToDouble(Double::doubleValue).min().orElse(1);
-        long horizon = 3_600_000L + (long) Math.ceil((n + 1) * maxDist / slowest * 1000);
-        for (ProblemTask t : tasks) {
-            horizon += ms(t.kind() == TaskKind.FLIGHT ? t.a().distanceTo(t.b()) / slowest : t.duration(vs.get(0)));
-            if (t.hasDeadline()) {
-                horizon = Math.max(horizon, ms(t.latest()) + 1);
-            }
-        }
-        for (ProblemVehicle v : vs) {
-            horizon = Math.max(horizon, ms(v.availableFrom()) + 1);
-        }
-        int[] startIdx = new int[nv];
-        int[] endIdx = new int[nv];
-        for (int k = 0; k < nv; k++) {
-            startIdx[k] = n + k;
-            endIdx[k] = end;
-        }
-        RoutingIndexManager manager = new RoutingIndexManager(size, nv, startIdx, endIdx);
+        Model m = new Model(p);
+        m.groups();
+        m.nodes();
+        m.arcs();
+        m.horizon();
+        RoutingIndexManager manager = m.manager();
         RoutingModel routing = new RoutingModel(manager);
-        int[] costCb = new int[ng];
-        int[] timeCb = new int[ng];
-        for (int g = 0; g < ng; g++) {
-            double speed = speeds.get(g);
-            ProblemVehicle rep = firstOfGroup.get(g);
-            long[][] cost = new long[size][size];
-            long[][] time = new long[size][size];
-            for (int i = 0; i < size; i++) {
-                long service = i < n ? ms(tasks.get(nodes.get(i).task()).duration(rep)) : 0;
-                for (int j = 0; j < size; j++) {
-                    if (i == end || j == end || j >= n) {
-                        time[i][j] = i == end ? 0 : service;
-                        continue;
-                    }
-                    double dij = arc[g][i][j];
-                    if (!Double.isFinite(dij)) {
-                        // no path around the zones: an arc longer than the horizon, never taken
-                        cost[i][j] = horizon;
-                        time[i][j] = horizon + 1;
-                        continue;
-                    }
-                    double tr = dij / speed;
-                    cost[i][j] = Math.round(tr * 1000);
-                    time[i][j] = service + ms(tr);
-                }
-            }
-            costCb[g] = routing.registerTransitMatrix(cost);
-            timeCb[g] = routing.registerTransitMatrix(time);
-        }
-        int[] vehicleTime = new int[nv];
-        for (int k = 0; k < nv; k++) {
-            routing.setArcCostEvaluatorOfVehicle(costCb[groupOf[k]], k);
-            vehicleTime[k] = timeCb[groupOf[k]];
-        }
-        routing.addDimensionWithVehicleTransits(vehicleTime, horizon, horizon, false, "Time");
-        RoutingDimension time = routing.getMutableDimension("Time");
-        time.setGlobalSpanCostCoefficient(1);
-        for (int i = 0; i < n; i++) {
-            Node node = nodes.get(i);
-            ProblemTask t = tasks.get(node.task());
-            long index = manager.nodeToIndex(i);
-            List<Long> barred = new ArrayList<>();
-            double longest = 0;
-            for (int k = 0; k < nv; k++) {
-                ProblemVehicle v = vs.get(k);
-                if (!t.capable(v) || (node.group() >= 0 && groupOf[k] != node.group())) {
-                    barred.add((long) k);
-                } else {
-                    longest = Math.max(longest, t.duration(v));
-                }
-            }
-            if (!barred.isEmpty()) {
-                routing.vehicleVar(index).removeValues(barred.stream().mapToLong(Long::longValue).toArray());
-            }
-            long lo = Math.min(ms(Math.max(0, t.earliest())), horizon);
-            long hi = t.hasDeadline() ? Math.min((long) Math.floor((t.latest() - longest) * 1000), horizon) : horizon;
-            if (hi < lo) {
-                // the window is shorter than the task: this node can never be done
-                routing.activeVar(index).setMax(0);
-            } else {
-                time.cumulVar(index).setRange(lo, hi);
-            }
-            if (t.kind() == TaskKind.TRACK) {
-                // nothing after a track task: its successor is a route end (or itself, when left out)
-                routing.nextVar(index).removeInterval(0, index - 1);
-                routing.nextVar(index).removeInterval(index + 1, routing.size() - 1);
-            }
-        }
-        for (long[] d : alternatives) {
-            long[] idx = new long[d.length];
-            for (int i = 0; i < d.length; i++) {
-                idx[i] = manager.nodeToIndex((int) d[i]);
-            }
-            // every task optional at a cost far above any plan's: a first solution exists even
-            // when the construction heuristic cannot fit every window, and the search puts
-            // left-out tasks back; those it cannot are reported unassigned
-            routing.addDisjunction(idx, LEFT_OUT_PENALTY);
-        }
-        for (int k = 0; k < nv; k++) {
-            ProblemVehicle v = vs.get(k);
-            long avail = ms(v.availableFrom());
-            time.cumulVar(routing.start(k)).setRange(avail, avail);
-            if (Double.isFinite(v.enduranceEnd())) {
-                time.cumulVar(routing.end(k)).setMax(Math.min(horizon, (long) Math.floor(v.enduranceEnd() * 1000)));
-            }
-        }
+        RoutingDimension time = m.timeDimension(routing);
+        m.constrainNodes(routing, manager, time);
+        m.constrainVehicles(routing, time);
         long budget = limits.wallClock().toMillis();
         RoutingSearchParameters params = main.defaultRoutingSearchParameters().toBuilder()
                 .setFirstSolutionStrategy(FirstSolutionStrategy.Value.PARALLEL_CHEAPEST_INSERTION)
@@ -323,30 +122,310 @@ public final class OrToolsBackend implements PeerBackend {
         if (sol == null) {
             return new PlanningOutcome.TimedOut(name(), el);
         }
-        Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
-        boolean[] planned = new boolean[tasks.size()];
-        for (int k = 0; k < nv; k++) {
-            List<Sequences.Step> steps = new ArrayList<>();
-            long idx = sol.value(routing.nextVar(routing.start(k)));
-            while (!routing.isEnd(idx)) {
-                Node node = nodes.get(manager.indexToNode(idx));
-                steps.add(new Sequences.Step(tasks.get(node.task()).id(), node.reversed()));
-                planned[node.task()] = true;
-                idx = sol.value(routing.nextVar(idx));
-            }
-            seq.put(vs.get(k).id(), steps);
-        }
-        List<Unassigned> left = new ArrayList<>();
-        for (int t = 0; t < tasks.size(); t++) {
-            if (!planned[t]) {
-                left.add(new Unassigned(tasks.get(t).id(), Unassigned.Reason.CONFLICT, "OR-Tools left it out"));
-            }
-        }
-        Plan plan = Sequences.toPlan(p, seq, left);
+        Plan plan = m.plan(sol, routing, manager);
         // without a complete solution, the times are the end of the run
         Duration first = firstAndBest[0] < 0 ? el : Duration.ofNanos(firstAndBest[0]);
         Duration best = firstAndBest[0] < 0 ? el : Duration.ofNanos(firstAndBest[1]);
         return new PlanningOutcome.Solved(name(), el, plan, plan.cost(p), false, first, best, 1);
+    }
+
+    /** The routing model of one problem, built step by step. */
+    private static final class Model {
+        private final PlanningProblem p;
+        private final List<ProblemTask> tasks;
+        private final List<ProblemVehicle> vs;
+        private final int nv;
+        private final boolean turns;
+        private final List<Double> speeds = new ArrayList<>();
+        private final List<ProblemVehicle> firstOfGroup = new ArrayList<>();
+        private final int[] groupOf;
+        private final List<Node> nodes = new ArrayList<>();
+        private final List<long[]> alternatives = new ArrayList<>();
+        private int n;
+        private int end;
+        private int size;
+        private Point[] exitPt;
+        private Point[] entryPt;
+        private double[][][] arc;
+        private double maxDist;
+        private long horizon;
+
+        Model(PlanningProblem p) {
+            this.p = p;
+            this.tasks = p.tasks();
+            this.vs = p.vehicles();
+            this.nv = vs.size();
+            this.turns = p.travel().turnAware();
+            this.groupOf = new int[nv];
+        }
+
+        /**
+         * Vehicle groups: travel times and flight durations depend on vOpt, and under turn-aware
+         * travel the lengths on the turn radius (0 for a vehicle that can hover).
+         */
+        void groups() {
+            List<List<Double>> groupKeys = new ArrayList<>();
+            for (int k = 0; k < nv; k++) {
+                double s = vs.get(k).vOpt();
+                List<Double> key = List.of(s, turns ? vs.get(k).turnRadius() : 0.0);
+                int g = groupKeys.indexOf(key);
+                if (g < 0) {
+                    g = groupKeys.size();
+                    groupKeys.add(key);
+                    speeds.add(s);
+                    firstOfGroup.add(vs.get(k));
+                }
+                groupOf[k] = g;
+            }
+        }
+
+        /** One node per task, direction and (for a flight with a deadline) speed group. */
+        void nodes() {
+            int ng = speeds.size();
+            for (int t = 0; t < tasks.size(); t++) {
+                ProblemTask task = tasks.get(t);
+                boolean perGroup = task.kind() == TaskKind.FLIGHT && task.hasDeadline() && ng > 1;
+                int first = nodes.size();
+                for (int dir = 0; dir < (task.kind() == TaskKind.FLIGHT && task.reversible() ? 2 : 1); dir++) {
+                    boolean rev = dir == 1;
+                    Point en = rev ? task.b() : task.a();
+                    Point ex = rev ? task.a() : task.b();
+                    for (int g = perGroup ? 0 : -1; g < (perGroup ? ng : 0); g++) {
+                        nodes.add(new Node(t, rev, en, ex, g));
+                    }
+                }
+                long[] d = new long[nodes.size() - first];
+                for (int i = 0; i < d.length; i++) {
+                    d[i] = first + i;
+                }
+                alternatives.add(d);
+            }
+            n = nodes.size();
+            end = n + nv;
+            size = n + nv + 1;
+        }
+
+        /**
+         * Arc lengths per group, from a node's (or a start's) exit to a task node's entry: the
+         * straight matrix, or for a fixed-wing under turn-aware travel the path between headings.
+         */
+        void arcs() {
+            exitPt = new Point[size];
+            entryPt = new Point[size];
+            // the heading a node is entered and left with: a flight's direction; NaN (any) for a visit or a track
+            double[] heading = new double[size];
+            java.util.Arrays.fill(heading, Double.NaN);
+            for (int i = 0; i < n; i++) {
+                Node node = nodes.get(i);
+                exitPt[i] = node.exit();
+                entryPt[i] = node.entry();
+                if (tasks.get(node.task()).kind() == TaskKind.FLIGHT && node.entry().distanceTo(node.exit()) > 0) {
+                    heading[i] = node.entry().headingTo(node.exit());
+                }
+            }
+            for (int k = 0; k < nv; k++) {
+                exitPt[n + k] = vs.get(k).start();
+                entryPt[n + k] = vs.get(k).start();
+                heading[n + k] = vs.get(k).startHeading();
+            }
+            double[][] straight = straightArcs();
+            arc = new double[speeds.size()][][];
+            for (int g = 0; g < speeds.size(); g++) {
+                ProblemVehicle rep = firstOfGroup.get(g);
+                if (!turns || rep.turnRadius() <= 0) {
+                    arc[g] = straight;
+                } else {
+                    arc[g] = new double[end][n];
+                    for (int i = 0; i < end; i++) {
+                        // a start is the group's first vehicle's own: each vehicle's start row is its own
+                        ProblemVehicle from = i < n ? rep : vs.get(i - n);
+                        for (int j = 0; j < n; j++) {
+                            arc[g][i][j] = Double.isFinite(straight[i][j])
+                                    ? p.travel().distance(from, exitPt[i], heading[i], entryPt[j], heading[j]) : straight[i][j];
+                        }
+                    }
+                }
+                for (double[] row : arc[g]) {
+                    for (double dij : row) {
+                        if (Double.isFinite(dij)) {
+                            maxDist = Math.max(maxDist, dij);
+                        }
+                    }
+                }
+            }
+        }
+
+        /** One travel matrix over the distinct places (around no-fly zones, one pass over the airspace per place). */
+        private double[][] straightArcs() {
+            java.util.Map<Point, Integer> placeIndex = new java.util.LinkedHashMap<>();
+            int[] exitAt = new int[end];
+            int[] entryAt = new int[end];
+            for (int i = 0; i < end; i++) {
+                exitAt[i] = placeIndex.computeIfAbsent(exitPt[i], q -> placeIndex.size());
+                entryAt[i] = placeIndex.computeIfAbsent(entryPt[i], q -> placeIndex.size());
+            }
+            double[][] between = p.travel().distances(new ArrayList<>(placeIndex.keySet()));
+            double[][] straight = new double[end][n];
+            for (int i = 0; i < end; i++) {
+                for (int j = 0; j < n; j++) {
+                    straight[i][j] = between[exitAt[i]][entryAt[j]];
+                }
+            }
+            return straight;
+        }
+
+        /** A horizon no plan reaches. */
+        void horizon() {
+            double slowest = speeds.stream().mapToDouble(Double::doubleValue).min().orElse(1);
+            horizon = 3_600_000L + (long) Math.ceil((n + 1) * maxDist / slowest * 1000);
+            for (ProblemTask t : tasks) {
+                horizon += ms(t.kind() == TaskKind.FLIGHT ? t.a().distanceTo(t.b()) / slowest : t.duration(vs.get(0)));
+                if (t.hasDeadline()) {
+                    horizon = Math.max(horizon, ms(t.latest()) + 1);
+                }
+            }
+            for (ProblemVehicle v : vs) {
+                horizon = Math.max(horizon, ms(v.availableFrom()) + 1);
+            }
+        }
+
+        RoutingIndexManager manager() {
+            int[] startIdx = new int[nv];
+            int[] endIdx = new int[nv];
+            for (int k = 0; k < nv; k++) {
+                startIdx[k] = n + k;
+                endIdx[k] = end;
+            }
+            return new RoutingIndexManager(size, nv, startIdx, endIdx);
+        }
+
+        /** Arc costs and the time dimension (service plus travel, waiting allowed) per group. */
+        RoutingDimension timeDimension(RoutingModel routing) {
+            int ng = speeds.size();
+            int[] costCb = new int[ng];
+            int[] timeCb = new int[ng];
+            for (int g = 0; g < ng; g++) {
+                long[][] cost = new long[size][size];
+                long[][] time = new long[size][size];
+                fillTransits(g, cost, time);
+                costCb[g] = routing.registerTransitMatrix(cost);
+                timeCb[g] = routing.registerTransitMatrix(time);
+            }
+            int[] vehicleTime = new int[nv];
+            for (int k = 0; k < nv; k++) {
+                routing.setArcCostEvaluatorOfVehicle(costCb[groupOf[k]], k);
+                vehicleTime[k] = timeCb[groupOf[k]];
+            }
+            routing.addDimensionWithVehicleTransits(vehicleTime, horizon, horizon, false, "Time");
+            RoutingDimension time = routing.getMutableDimension("Time");
+            time.setGlobalSpanCostCoefficient(1);
+            return time;
+        }
+
+        private void fillTransits(int g, long[][] cost, long[][] time) {
+            double speed = speeds.get(g);
+            ProblemVehicle rep = firstOfGroup.get(g);
+            for (int i = 0; i < size; i++) {
+                long service = i < n ? ms(tasks.get(nodes.get(i).task()).duration(rep)) : 0;
+                for (int j = 0; j < size; j++) {
+                    if (i == end || j == end || j >= n) {
+                        time[i][j] = i == end ? 0 : service;
+                        continue;
+                    }
+                    double dij = arc[g][i][j];
+                    if (!Double.isFinite(dij)) {
+                        // no path around the zones: an arc longer than the horizon, never taken
+                        cost[i][j] = horizon;
+                        time[i][j] = horizon + 1;
+                        continue;
+                    }
+                    double tr = dij / speed;
+                    cost[i][j] = Math.round(tr * 1000);
+                    time[i][j] = service + ms(tr);
+                }
+            }
+        }
+
+        /** Capabilities, speed groups, windows, tracks last, and every task optional at a prohibitive cost. */
+        void constrainNodes(RoutingModel routing, RoutingIndexManager manager, RoutingDimension time) {
+            for (int i = 0; i < n; i++) {
+                Node node = nodes.get(i);
+                ProblemTask t = tasks.get(node.task());
+                long index = manager.nodeToIndex(i);
+                List<Long> barred = new ArrayList<>();
+                double longest = 0;
+                for (int k = 0; k < nv; k++) {
+                    ProblemVehicle v = vs.get(k);
+                    if (!t.capable(v) || (node.group() >= 0 && groupOf[k] != node.group())) {
+                        barred.add((long) k);
+                    } else {
+                        longest = Math.max(longest, t.duration(v));
+                    }
+                }
+                if (!barred.isEmpty()) {
+                    routing.vehicleVar(index).removeValues(barred.stream().mapToLong(Long::longValue).toArray());
+                }
+                long lo = Math.min(ms(Math.max(0, t.earliest())), horizon);
+                long hi = t.hasDeadline() ? Math.min((long) Math.floor((t.latest() - longest) * 1000), horizon) : horizon;
+                if (hi < lo) {
+                    // the window is shorter than the task: this node can never be done
+                    routing.activeVar(index).setMax(0);
+                } else {
+                    time.cumulVar(index).setRange(lo, hi);
+                }
+                if (t.kind() == TaskKind.TRACK) {
+                    // nothing after a track task: its successor is a route end (or itself, when left out)
+                    routing.nextVar(index).removeInterval(0, index - 1);
+                    routing.nextVar(index).removeInterval(index + 1, routing.size() - 1);
+                }
+            }
+            for (long[] d : alternatives) {
+                long[] idx = new long[d.length];
+                for (int i = 0; i < d.length; i++) {
+                    idx[i] = manager.nodeToIndex((int) d[i]);
+                }
+                // every task optional at a cost far above any plan's: a first solution exists even
+                // when the construction heuristic cannot fit every window, and the search puts
+                // left-out tasks back; those it cannot are reported unassigned
+                routing.addDisjunction(idx, LEFT_OUT_PENALTY);
+            }
+        }
+
+        /** Each vehicle's availability on its route's start, its endurance on its end. */
+        void constrainVehicles(RoutingModel routing, RoutingDimension time) {
+            for (int k = 0; k < nv; k++) {
+                ProblemVehicle v = vs.get(k);
+                long avail = ms(v.availableFrom());
+                time.cumulVar(routing.start(k)).setRange(avail, avail);
+                if (Double.isFinite(v.enduranceEnd())) {
+                    time.cumulVar(routing.end(k)).setMax(Math.min(horizon, (long) Math.floor(v.enduranceEnd() * 1000)));
+                }
+            }
+        }
+
+        /** The plan of a solution: the routes' task orders, rebuilt in continuous time. */
+        Plan plan(Assignment sol, RoutingModel routing, RoutingIndexManager manager) {
+            Map<String, List<Sequences.Step>> seq = new LinkedHashMap<>();
+            boolean[] planned = new boolean[tasks.size()];
+            for (int k = 0; k < nv; k++) {
+                List<Sequences.Step> steps = new ArrayList<>();
+                long idx = sol.value(routing.nextVar(routing.start(k)));
+                while (!routing.isEnd(idx)) {
+                    Node node = nodes.get(manager.indexToNode(idx));
+                    steps.add(new Sequences.Step(tasks.get(node.task()).id(), node.reversed()));
+                    planned[node.task()] = true;
+                    idx = sol.value(routing.nextVar(idx));
+                }
+                seq.put(vs.get(k).id(), steps);
+            }
+            List<Unassigned> left = new ArrayList<>();
+            for (int t = 0; t < tasks.size(); t++) {
+                if (!planned[t]) {
+                    left.add(new Unassigned(tasks.get(t).id(), Unassigned.Reason.CONFLICT, "OR-Tools left it out"));
+                }
+            }
+            return Sequences.toPlan(p, seq, left);
+        }
     }
 
     /** Milliseconds, rounded up: a feasible integer schedule stays feasible in continuous time. */

@@ -86,22 +86,13 @@ final class Instance {
         nV = vs.size();
         nT = ts.size();
         boolean turnAware = p.travel().turnAware();
-        Map<PlaceKey, Integer> index = new HashMap<>();
-        java.util.ArrayList<Point> pts = new java.util.ArrayList<>();
-        java.util.ArrayList<Double> hds = new java.util.ArrayList<>();
+        Places places = new Places();
         vAvail = new double[nV];
         vEndCap = new double[nV];
         vInvSpeed = new double[nV];
         vStart = new int[nV];
         vHome = new int[nV];
-        for (int v = 0; v < nV; v++) {
-            ProblemVehicle pv = vs.get(v);
-            vAvail[v] = pv.availableFrom();
-            vEndCap[v] = pv.enduranceEnd();
-            vInvSpeed[v] = 1.0 / pv.vOpt();
-            vStart[v] = indexOf(pv.start(), turnAware && pv.turnRadius() > 0 ? pv.startHeading() : Double.NaN, index, pts, hds);
-            vHome[v] = pv.home().map(h -> indexOf(h, Double.NaN, index, pts, hds)).orElse(-1);
-        }
+        readVehicles(vs, places, turnAware);
         modeCount = new int[nT];
         entry = new int[nT][];
         exit = new int[nT][];
@@ -112,106 +103,29 @@ final class Instance {
         durations = new double[nV * nT];
         priority = new double[nT];
         capable = new boolean[nV][nT];
-        for (int t = 0; t < nT; t++) {
-            ProblemTask pt = ts.get(t);
-            flight[t] = pt.kind() == TaskKind.FLIGHT;
-            track[t] = pt.kind() == TaskKind.TRACK;
-            double forward = flight[t] && turnAware ? pt.a().headingTo(pt.b()) : Double.NaN;
-            int a = indexOf(pt.a(), forward, index, pts, hds);
-            int b = indexOf(pt.b(), forward, index, pts, hds);
-            if (flight[t] && pt.reversible()) {
-                double back = Double.isNaN(forward) ? Double.NaN : forward + Math.PI;
-                modeCount[t] = 2;
-                entry[t] = new int[]{a, indexOf(pt.b(), back, index, pts, hds)};
-                exit[t] = new int[]{b, indexOf(pt.a(), back, index, pts, hds)};
-            } else {
-                modeCount[t] = 1;
-                entry[t] = new int[]{a};
-                exit[t] = new int[]{b};
-            }
-            earliest[t] = Math.max(0.0, pt.earliest());
-            latest[t] = pt.latest();
-            priority[t] = pt.priority();
-            for (int v = 0; v < nV; v++) {
-                capable[v][t] = pt.capable(vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
-                durations[v * nT + t] = pt.duration(vs.get(v));
-            }
-        }
-        for (int t = 0; t < nT; t++) {
-            taskIndex.put(ts.get(t).id(), t);
-        }
-        for (int v = 0; v < nV; v++) {
-            vehicleIndex.put(vs.get(v).id(), v);
-        }
+        readTasks(p, places, turnAware);
         org.uavta.planning.Stability st = p.stability();
         shiftWeight = st.shiftWeight();
         stabilityPrice = st.price();
         keepWith = new int[nT];
         keepWeight = new double[nT];
         keepStartBy = new double[nT];
-        boolean anyWeight = false;
-        for (int t = 0; t < nT; t++) {
-            String v = p.keepWith().get(ts.get(t).id());
-            Integer vi = v == null ? null : vehicleIndex.get(v);
-            keepWeight[t] = p.moveWeight(ts.get(t).id());
-            keepWith[t] = (keepWeight[t] > 0 || stabilityPrice > 0) && vi != null ? vi : -1;
-            anyWeight |= keepWith[t] >= 0 && keepWeight[t] > 0;
-            Double at = p.keepStart().get(ts.get(t).id());
-            keepStartBy[t] = shiftWeight > 0 && at != null ? at + st.shiftAfterSeconds() : Double.POSITIVE_INFINITY;
-        }
-        anyMoveWeight = anyWeight;
+        anyMoveWeight = readStability(p);
         if (turnAware) {
             // places in a Z-order of the plane: a route's neighbours are near in the pose-to-pose matrices too
-            int[] to = spatialOrder(pts);
-            Point[] p2 = new Point[pts.size()];
-            Double[] h2 = new Double[pts.size()];
-            for (int i = 0; i < to.length; i++) {
-                p2[to[i]] = pts.get(i);
-                h2[to[i]] = hds.get(i);
-            }
-            pts.clear();
-            pts.addAll(java.util.Arrays.asList(p2));
-            hds.clear();
-            hds.addAll(java.util.Arrays.asList(h2));
-            for (int v = 0; v < nV; v++) {
-                vStart[v] = to[vStart[v]];
-                vHome[v] = vHome[v] < 0 ? -1 : to[vHome[v]];
-            }
-            for (int t = 0; t < nT; t++) {
-                for (int m = 0; m < modeCount[t]; m++) {
-                    entry[t][m] = to[entry[t][m]];
-                    exit[t][m] = to[exit[t][m]];
-                }
-            }
+            renumber(places.sortSpatially());
         }
-        nP = pts.size();
-        points = pts.toArray(new Point[0]);
+        nP = places.pts.size();
+        points = places.pts.toArray(new Point[0]);
         heading = new double[nP];
         for (int i = 0; i < nP; i++) {
-            heading[i] = hds.get(i);
+            heading[i] = places.hds.get(i);
         }
         // vehicles of one turn radius share a matrix of pose-to-pose lengths
         turnGroup = new int[nV];
-        java.util.List<ProblemVehicle> groups = new java.util.ArrayList<>();
-        for (int v = 0; v < nV; v++) {
-            ProblemVehicle pv = vs.get(v);
-            turnGroup[v] = -1;
-            // under straight travel too, a fixed-wing whose clearance is wider than the problem's has paths of its own
-            if (pv.turnRadius() > 0 && (turnAware || p.travel().airspace(pv) != p.travel().airspace())) {
-                for (int g = 0; g < groups.size() && turnGroup[v] < 0; g++) {
-                    if (groups.get(g).turnRadius() == pv.turnRadius()) {
-                        turnGroup[v] = g;
-                    }
-                }
-                if (turnGroup[v] < 0) {
-                    turnGroup[v] = groups.size();
-                    groups.add(pv);
-                }
-            }
-        }
-        groupVehicle = groups.toArray(new ProblemVehicle[0]);
-        turnDist = new float[groups.size()][];
-        for (int g = 0; g < groups.size(); g++) {
+        groupVehicle = turnGroups(p, turnAware);
+        turnDist = new float[groupVehicle.length][];
+        for (int g = 0; g < groupVehicle.length; g++) {
             turnDist[g] = new float[nP * nP];
             java.util.Arrays.fill(turnDist[g], Float.NaN);
         }
@@ -233,6 +147,101 @@ final class Instance {
         }
         neighbours = nearestToEachTask(nT, b -> entry[b][0], NEIGHBOURS);
         nearestStarts = nearestToEachTask(nV, v -> vStart[v], NEAREST_STARTS);
+    }
+
+    private void readVehicles(List<ProblemVehicle> vs, Places places, boolean turnAware) {
+        for (int v = 0; v < nV; v++) {
+            ProblemVehicle pv = vs.get(v);
+            vAvail[v] = pv.availableFrom();
+            vEndCap[v] = pv.enduranceEnd();
+            vInvSpeed[v] = 1.0 / pv.vOpt();
+            vStart[v] = places.indexOf(pv.start(), turnAware && pv.turnRadius() > 0 ? pv.startHeading() : Double.NaN);
+            vHome[v] = pv.home().map(h -> places.indexOf(h, Double.NaN)).orElse(-1);
+            vehicleIndex.put(pv.id(), v);
+        }
+    }
+
+    private void readTasks(PlanningProblem p, Places places, boolean turnAware) {
+        List<ProblemVehicle> vs = p.vehicles();
+        for (int t = 0; t < nT; t++) {
+            ProblemTask pt = p.tasks().get(t);
+            flight[t] = pt.kind() == TaskKind.FLIGHT;
+            track[t] = pt.kind() == TaskKind.TRACK;
+            double forward = flight[t] && turnAware ? pt.a().headingTo(pt.b()) : Double.NaN;
+            int a = places.indexOf(pt.a(), forward);
+            int b = places.indexOf(pt.b(), forward);
+            if (flight[t] && pt.reversible()) {
+                double back = Double.isNaN(forward) ? Double.NaN : forward + Math.PI;
+                modeCount[t] = 2;
+                entry[t] = new int[]{a, places.indexOf(pt.b(), back)};
+                exit[t] = new int[]{b, places.indexOf(pt.a(), back)};
+            } else {
+                modeCount[t] = 1;
+                entry[t] = new int[]{a};
+                exit[t] = new int[]{b};
+            }
+            earliest[t] = Math.max(0.0, pt.earliest());
+            latest[t] = pt.latest();
+            priority[t] = pt.priority();
+            for (int v = 0; v < nV; v++) {
+                capable[v][t] = pt.capable(vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
+                durations[v * nT + t] = pt.duration(vs.get(v));
+            }
+            taskIndex.put(pt.id(), t);
+        }
+    }
+
+    /** The stability term's per-task vehicle, weight and latest free start; whether some task is charged for moving. */
+    private boolean readStability(PlanningProblem p) {
+        org.uavta.planning.Stability st = p.stability();
+        boolean anyWeight = false;
+        for (int t = 0; t < nT; t++) {
+            String id = p.tasks().get(t).id();
+            String v = p.keepWith().get(id);
+            Integer vi = v == null ? null : vehicleIndex.get(v);
+            keepWeight[t] = p.moveWeight(id);
+            keepWith[t] = (keepWeight[t] > 0 || stabilityPrice > 0) && vi != null ? vi : -1;
+            anyWeight |= keepWith[t] >= 0 && keepWeight[t] > 0;
+            Double at = p.keepStart().get(id);
+            keepStartBy[t] = shiftWeight > 0 && at != null ? at + st.shiftAfterSeconds() : Double.POSITIVE_INFINITY;
+        }
+        return anyWeight;
+    }
+
+    /** Gives every place index {@code i} the index {@code to[i]}. */
+    private void renumber(int[] to) {
+        for (int v = 0; v < nV; v++) {
+            vStart[v] = to[vStart[v]];
+            vHome[v] = vHome[v] < 0 ? -1 : to[vHome[v]];
+        }
+        for (int t = 0; t < nT; t++) {
+            for (int m = 0; m < modeCount[t]; m++) {
+                entry[t][m] = to[entry[t][m]];
+                exit[t][m] = to[exit[t][m]];
+            }
+        }
+    }
+
+    /** Fills {@link #turnGroup}; the first vehicle of each group. */
+    private ProblemVehicle[] turnGroups(PlanningProblem p, boolean turnAware) {
+        List<ProblemVehicle> groups = new java.util.ArrayList<>();
+        for (int v = 0; v < nV; v++) {
+            ProblemVehicle pv = p.vehicles().get(v);
+            turnGroup[v] = -1;
+            // under straight travel too, a fixed-wing whose clearance is wider than the problem's has paths of its own
+            if (pv.turnRadius() > 0 && (turnAware || p.travel().airspace(pv) != p.travel().airspace())) {
+                for (int g = 0; g < groups.size() && turnGroup[v] < 0; g++) {
+                    if (groups.get(g).turnRadius() == pv.turnRadius()) {
+                        turnGroup[v] = g;
+                    }
+                }
+                if (turnGroup[v] < 0) {
+                    turnGroup[v] = groups.size();
+                    groups.add(pv);
+                }
+            }
+        }
+        return groups.toArray(new ProblemVehicle[0]);
     }
 
     /** What the stability term charges for task {@code t} on vehicle {@code v}: its weight if the plan flown gives t to another. */
@@ -363,18 +372,41 @@ final class Instance {
         }
     }
 
-    private static int indexOf(Point p, double h, Map<PlaceKey, Integer> index, List<Point> pts, List<Double> hds) {
-        PlaceKey key = PlaceKey.of(p, h);
-        Integer i = index.get(key);
-        if (i == null) {
-            i = pts.size();
-            index.put(key, i);
-            pts.add(p);
-            // the heading itself, not its key: the length of a Dubins path jumps where its type changes, and a
-            // vehicle on its planned curve sits on such a boundary (the rest of its path): the validator uses the heading as given
-            hds.add(h);
+    /** The distinct places (poses) of the problem as they are found. */
+    private static final class Places {
+        final Map<PlaceKey, Integer> index = new HashMap<>();
+        final java.util.ArrayList<Point> pts = new java.util.ArrayList<>();
+        final java.util.ArrayList<Double> hds = new java.util.ArrayList<>();
+
+        int indexOf(Point p, double h) {
+            PlaceKey key = PlaceKey.of(p, h);
+            Integer i = index.get(key);
+            if (i == null) {
+                i = pts.size();
+                index.put(key, i);
+                pts.add(p);
+                // the heading itself, not its key: the length of a Dubins path jumps where its type changes, and a
+                // vehicle on its planned curve sits on such a boundary (the rest of its path): the validator uses the heading as given
+                hds.add(h);
+            }
+            return i;
         }
-        return i;
+
+        /** Puts the places in {@link #spatialOrder}; the new index of each old one. */
+        int[] sortSpatially() {
+            int[] to = spatialOrder(pts);
+            Point[] p2 = new Point[pts.size()];
+            Double[] h2 = new Double[pts.size()];
+            for (int i = 0; i < to.length; i++) {
+                p2[to[i]] = pts.get(i);
+                h2[to[i]] = hds.get(i);
+            }
+            pts.clear();
+            pts.addAll(java.util.Arrays.asList(p2));
+            hds.clear();
+            hds.addAll(java.util.Arrays.asList(h2));
+            return to;
+        }
     }
 
     /** Travel time of vehicle {@code v} between two places, seconds. */
