@@ -235,6 +235,24 @@ document.getElementById("applySettings").addEventListener("click", async () => {
   note.textContent = res.ok ? "applied from the next replanning" : (await res.json()).errors.join("; ");
 });
 
+async function loadWind() {
+  const w = await (await api("/api/wind")).json();
+  document.getElementById("windSpeed").value = w.speed; document.getElementById("windFrom").value = w.from;
+  document.getElementById("windGust").value = w.gust;
+}
+document.getElementById("applyWind").addEventListener("click", async () => {
+  const body = {}, bad = [];
+  for (const [k, id] of [["speed", "windSpeed"], ["from", "windFrom"], ["gust", "windGust"]]) {
+    const v = document.getElementById(id).value.trim(), x = Number(v);
+    if (v === "" || !Number.isFinite(x)) bad.push(k + ": not a number (" + JSON.stringify(v) + ")");
+    else body[k] = x;
+  }
+  const note = document.getElementById("windNote");
+  if (bad.length) { note.textContent = bad.join("; "); return; }
+  const res = await api("/api/wind", { method: "PUT", body: JSON.stringify(body) });
+  note.textContent = res.ok ? "set: the plans are made again for it" : (await res.json()).errors.join("; ");
+});
+
 // ---- what the operation holds
 let zoneIds = [];
 async function refresh() {
@@ -415,6 +433,7 @@ function alert(e) {
 showFields();
 refresh();
 loadSettings();
+loadWind();
 const es = new EventSource("/api/events" + (token ? "?token=" + encodeURIComponent(token) : ""));
 es.addEventListener("positions", m => {
   if (!world) return;

@@ -31,12 +31,12 @@ import picocli.CommandLine.Spec;
 /** {@code uavta bench}: the benchmark table. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
         subcommands = {BenchStudies.Drift.class, BenchStudies.Replan.class, BenchStudies.Bounds.class, BenchStudies.Turns.class,
-                BenchStudies.Airspace.class, BenchStudies.Console.class},
+                BenchStudies.Airspace.class, BenchStudies.Console.class, WindStudy.class},
         description = {"Solve named instances with every backend that can run here, side by side, and print a table:",
                 "time to the first and to the final plan, the metric (makespan + move time), and its ratio to the best known",
                 "(* marks a ratio to the best of this run where none is known). Every plan is checked by the validator;",
                 "the exit code is 1 when it rejects one (marked INVALID in the table).",
-                "The studies (drift, replan, bounds, turns, airspace, console) are subcommands: uavta bench drift --help."})
+                "The studies (drift, replan, bounds, turns, airspace, console, wind) are subcommands: uavta bench drift --help."})
 final class BenchCommand implements Callable<Integer> {
 
     @Spec

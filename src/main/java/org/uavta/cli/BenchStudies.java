@@ -49,6 +49,16 @@ final class BenchStudies {
 
         @Option(names = "--seed", defaultValue = "1", description = "seed (default: ${DEFAULT-VALUE})")
         long seed;
+
+        /** The JSON files of {@code --scenarios}, sorted; empty (said on {@code err}) when the folder cannot be listed. */
+        java.util.Optional<List<Path>> files(PrintWriter err) {
+            try (var s = java.nio.file.Files.list(scenarios)) {
+                return java.util.Optional.of(s.filter(f -> f.toString().endsWith(".json")).sorted().toList());
+            } catch (java.io.IOException e) {
+                err.println(scenarios + ": cannot list the scenarios: " + e.getMessage());
+                return java.util.Optional.empty();
+            }
+        }
     }
 
     /** {@code --iterations}: the studies that fly operations plan each replanning with an iteration budget. */
@@ -95,13 +105,11 @@ final class BenchStudies {
             if (!budget.valid(err)) {
                 return Main.EXIT_BAD_INPUT;
             }
-            List<Path> files;
-            try (var s = java.nio.file.Files.list(inputs.scenarios)) {
-                files = s.filter(f -> f.toString().endsWith(".json")).sorted().toList();
-            } catch (java.io.IOException e) {
-                err.println(inputs.scenarios + ": cannot list the scenarios: " + e.getMessage());
+            java.util.Optional<List<Path>> listed = inputs.files(err);
+            if (listed.isEmpty()) {
                 return Main.EXIT_BAD_INPUT;
             }
+            List<Path> files = listed.get();
             out.printf(Locale.ROOT, "drift: completion minus planned end, %d iterations per planning, seed %d, virtual time%n",
                     budget.iterations, inputs.seed);
             out.printf(Locale.ROOT, "| %-16s | %-10s | %-10s | %11s | %8s | %8s | %8s |%n", "scenario", "travel", "UAV type", "completions",

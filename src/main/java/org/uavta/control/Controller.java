@@ -370,6 +370,26 @@ public final class Controller implements SimulationListener {
     }
 
     /**
+     * The wind is now {@code w}: plans are made for it from now on, like after a zone change (a
+     * replanning starts at once, a plan made before is not applied); gusts alone change no plan.
+     */
+    public void setWind(org.uavta.model.Wind w) {
+        AbsoluteTime now = sim.now();
+        model.advanceTo(now);
+        boolean steady = w.speed() != model.wind().speed() || w.fromDeg() != model.wind().fromDeg();
+        if (!w.equals(model.wind())) {
+            model.setWind(w);
+            recorder.event(new RunEvent.WindChanged(now, w.speed(), w.fromDeg(), w.gust()));
+        }
+        if (steady) {
+            worldVersion++;
+            if (!model.openTasks().isEmpty() || pipeline.pending().isPresent()) {
+                reasons.add("wind now " + w);
+            }
+        }
+    }
+
+    /**
      * The operator ends a no-fly zone now; a replanning starts, whose paths may cross it.
      *
      * @throws IllegalArgumentException if there is no such zone
@@ -465,21 +485,11 @@ public final class Controller implements SimulationListener {
     }
 
 
-    /** The open tasks of missions with their own stability weight, and that weight. */
-    private Map<String, Double> ownMoveWeights() {
-        Map<String, Double> out = new HashMap<>();
-        for (Task t : model.openTasks()) {
-            model.mission(t.missionId()).map(OperationModel.MissionEntry::stability).filter(java.util.OptionalDouble::isPresent)
-                    .ifPresent(w -> out.put(t.id(), w.getAsDouble()));
-        }
-        return out;
-    }
-
     private void replan(AbsoluteTime now, String reason) {
         watch.refreshVehicles(now);
         pipeline.start(now, reason, config, current, (gen, offset) -> ProblemFactory.build(model, current, offset, config.objective(),
                 config.travel().avoiding(airspace()), "plan-" + gen, new HashSet<>(fleet.tracking().keySet()), Map.copyOf(fleet.holding())),
-                ownMoveWeights(), worldVersion);
+                model.ownMoveWeights(), worldVersion);
     }
 
     private void apply(ReplanPipeline.Pending p, Planner.Result r, AbsoluteTime now) {

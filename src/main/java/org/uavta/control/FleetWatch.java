@@ -235,7 +235,7 @@ final class FleetWatch {
             }
             Point at = hooks.sim().position(id);
             Point h = model.home(id).orElseThrow();
-            double home = HomeFlight.seconds(v, at, h, guard.of(id));
+            double home = HomeFlight.seconds(v, at, h, guard.of(id), model.wind());
             double reserve = reserve(v);
             if (left <= home + reserve) {
                 sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",

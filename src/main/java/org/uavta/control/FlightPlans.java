@@ -53,10 +53,15 @@ final class FlightPlans {
         }
         double heading = pv.map(ProblemVehicle::startHeading).orElse(Double.NaN);
         return WayPoints.of(plan.route(v), plan.timeline(), from, turns ? heading : Double.NaN, this::heightOf, this::isVisit,
-                curve(air, turns, rho, pv.map(ProblemVehicle::vMax).orElse(0.0)));
+                curve(air, turns, rho, pv.map(ProblemVehicle::vMax).orElse(0.0), problem, pv));
     }
 
-    private static WayPoints.Curve curve(Airspace air, boolean turns, double rho, double vMax) {
+    /**
+     * The planned paths: around the zones, along a fixed-wing's turns; in wind, a fixed-wing's turns as the wind carries them
+     * over the ground ({@link org.uavta.planning.InWind#groundTrack}).
+     */
+    private static WayPoints.Curve curve(Airspace air, boolean turns, double rho, double vMax, PlanningProblem problem,
+                                         Optional<ProblemVehicle> pv) {
         return new WayPoints.Curve() {
             @Override
             public List<Point> between(Point a, double ha, Point b, double hb) {
@@ -68,7 +73,8 @@ final class FlightPlans {
                 if (!turns || Double.isNaN(ha) || a.distanceTo(b) < 1e-6 && Double.isNaN(hb)) {
                     return List.of();   // the heading it leaves with is not known: it turns as it must
                 }
-                List<Point> pts = Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M);
+                List<Point> pts = problem.wind().isCalm() || pv.isEmpty() ? Dubins.between(a, ha, b, hb, rho).sample(CURVE_STEP_M)
+                        : org.uavta.planning.InWind.groundTrack(problem.travel(), problem.wind(), pv.get(), a, ha, b, hb, CURVE_STEP_M);
                 return pts.size() <= 2 ? List.of() : pts.subList(1, pts.size() - 1);
             }
 
@@ -79,7 +85,13 @@ final class FlightPlans {
 
             @Override
             public double flyByRadius() {
-                return turns ? rho : 0;
+                if (!turns) {
+                    return 0;
+                }
+                // in wind the turn is flown at up to v_opt plus the wind over the ground: at the turn rate that takes a wider circle
+                double vMaxOr = Math.max(vMax, 1e-9);
+                return problem.wind().isCalm() || pv.isEmpty() ? rho
+                        : Math.max(rho, rho * (pv.get().vOpt() + problem.wind().speed()) / vMaxOr);
             }
 
             @Override

@@ -46,6 +46,13 @@ public interface Simulator {
     default void setNoFlyZones(List<org.uavta.model.NoFlyZone> zones) {
     }
 
+    /**
+     * The air the vehicles fly in from now on (a simulator's weather, not a command): a
+     * simulator that can flies them in it. The default ignores it.
+     */
+    default void setWind(org.uavta.model.Wind wind) {
+    }
+
     /** The vehicle lands where it is (at its home, when the controller sent it there) and leaves the operation. The default does nothing. */
     default void land(String vehicleId) {
     }

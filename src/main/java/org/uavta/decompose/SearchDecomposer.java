@@ -15,7 +15,9 @@ import org.uavta.model.Vehicle;
 /**
  * Search (thesis 7.1.2): the strips of mapping, each one flight A to B only, all in the same
  * direction, starting together at {@code t_start}; the deadline is the delay plus the time
- * the slowest vehicle that may fly it (the slowest of the fleet when none may) needs for the strip. Task ids are {@code <mission>.s<strip>}.
+ * the slowest vehicle that may fly it (the slowest of the fleet when none may) needs for the strip, over the ground in the
+ * wind known when the mission is decomposed (in still air where that vehicle makes no way on it). Task ids are
+ * {@code <mission>.s<strip>}.
  */
 public final class SearchDecomposer implements Decomposer<SearchMission> {
 
@@ -35,7 +37,8 @@ public final class SearchDecomposer implements Decomposer<SearchMission> {
         int stripNo = 0;
         for (Strip s : Coverage.strips(m.id(), m.area(), m.rez(), cov, ctx)) {
             stripNo++;
-            TimeWindow w = new TimeWindow(delay, delay.plus(s.length() / slowest));
+            double g = ctx.wind().isCalm() ? slowest : ctx.wind().groundSpeed(slowest, s.a().headingTo(s.b()));
+            TimeWindow w = new TimeWindow(delay, delay.plus(s.length() / (Double.isNaN(g) ? slowest : g)));
             out.add(new FlightTask(m.id() + ".s" + stripNo, m.id(), s.a(), s.b(), cov.height(), false,
                     ctx.timeline(), w, TaskState.PENDING, cov.requires()));
         }

@@ -19,9 +19,10 @@ import org.locationtech.jts.geom.GeometryFactory;
  *                   (an empty geometry for none); coverage is clipped to what lies outside
  * @param notes      told, in one line each, what the decomposition left out and why (clipped strips,
  *                   dropped measurement points)
+ * @param wind       the wind known now (a search's windows are as long as its strips take in it)
  */
 public record DecompositionContext(List<Vehicle> fleet, Timeline timeline, AbsoluteTime now, AbsoluteTime addedAt,
-                                   Constants constants, Geometry restricted, Consumer<String> notes) {
+                                   Constants constants, Geometry restricted, Consumer<String> notes, Wind wind) {
 
     /** No restricted airspace. */
     public static final Geometry UNRESTRICTED = new GeometryFactory().createGeometryCollection();
@@ -34,6 +35,13 @@ public record DecompositionContext(List<Vehicle> fleet, Timeline timeline, Absol
         Objects.requireNonNull(constants, "constants");
         Objects.requireNonNull(restricted, "restricted");
         Objects.requireNonNull(notes, "notes");
+        Objects.requireNonNull(wind, "wind");
+    }
+
+    /** A context in still air. */
+    public DecompositionContext(List<Vehicle> fleet, Timeline timeline, AbsoluteTime now, AbsoluteTime addedAt, Constants constants,
+                                Geometry restricted, Consumer<String> notes) {
+        this(fleet, timeline, now, addedAt, constants, restricted, notes, Wind.CALM);
     }
 
     /** A context with no restricted airspace, whose notes go nowhere. */

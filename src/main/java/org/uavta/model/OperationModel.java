@@ -46,6 +46,7 @@ public final class OperationModel {
     private final Map<String, Task> tasks = new LinkedHashMap<>();
     private final java.util.Set<String> ended = new java.util.HashSet<>();
     private final Map<String, NoFlyZone> zones = new LinkedHashMap<>();
+    private Wind wind = Wind.CALM;
     private final Map<String, Point> homes = new LinkedHashMap<>();
     private final Map<String, List<String>> notes = new LinkedHashMap<>();
     /** Counts the changes of the world a decomposition depends on: zones and the fleet. */
@@ -248,7 +249,7 @@ public final class OperationModel {
         List<Task> fresh = new ArrayList<>();
         List<String> said = new ArrayList<>();
         DecompositionContext ctx = new DecompositionContext(List.copyOf(vehicles.values()), timeline, now, e.addedAt(), constants,
-                restricted(), said::add);
+                restricted(), said::add, wind);
         decomposedAt.put(e.mission().id(), world);
         List<Task> made;
         try {
@@ -431,6 +432,26 @@ public final class OperationModel {
         zones.put(id, ended);
         world++;
         return ended;
+    }
+
+    /** The open tasks of missions with their own stability weight, and that weight. */
+    public synchronized Map<String, Double> ownMoveWeights() {
+        Map<String, Double> out = new HashMap<>();
+        for (Task t : openTasks()) {
+            mission(t.missionId()).map(MissionEntry::stability).filter(java.util.OptionalDouble::isPresent)
+                    .ifPresent(w -> out.put(t.id(), w.getAsDouble()));
+        }
+        return out;
+    }
+
+    /** The wind known now (plans are made for it); still air until one is set. */
+    public synchronized Wind wind() {
+        return wind;
+    }
+
+    /** The wind is now {@code w}: plans made from now on are made for it. */
+    public synchronized void setWind(Wind w) {
+        this.wind = Objects.requireNonNull(w, "wind");
     }
 
     /** Every zone, ended ones included, in the order they were added. */

@@ -185,6 +185,7 @@ public record Restoration(Scenario scenario, AbsoluteTime at, OperationModel mod
                 .map(e -> (ScenarioEvent.SetHome) e).forEach(h -> controller.setHome(h.vehicleId(), h.home()));
         connect.accept(controller);
         sim.setNoFlyZones(model.zones());
+        sim.setWind(model.wind());
         controller.adopt(trackers, "resumed from the journal at " + at);
         // the task records as they ended (the events that said so are among those replayed below)
         outcomes.forEach(e -> {

@@ -249,6 +249,9 @@ public final class ScenarioPlayer {
                 controller.addZone(z.zone());
             } else if (e instanceof ScenarioEvent.EndZone z) {
                 controller.endZone(z.zoneId());
+            } else if (e instanceof ScenarioEvent.SetWind w) {
+                sim.setWind(w.wind());
+                controller.setWind(w.wind());
             } else if (e instanceof ScenarioEvent.Lose l) {
                 sim.lose(l.vehicleId());
             } else if (e instanceof ScenarioEvent.Land l) {

@@ -142,7 +142,7 @@ public final class PlanValidator {
         // with a home, the flight home from where the route ends must end before the endurance does
         if (v.home().isPresent() && !route.isEmpty() && Double.isFinite(v.enduranceEnd())) {
             double end = route.stream().filter(x -> !(x instanceof PlanElement.Wait)).mapToDouble(PlanElement::end).max().orElse(lastEnd);
-            double back = problem.travel().distance(v, at, heading, v.home().get(), Double.NaN) / v.vOpt();
+            double back = problem.moveTime(v, at, heading, v.home().get(), Double.NaN);
             if (end + back > v.enduranceEnd() + WINDOW_SLACK) {
                 out.add(new Violation(Violation.Rule.ENDURANCE, v.id(), null, String.format(Locale.ROOT,
                         "the route ends at %.3f s at %s; flying home to %s takes %.3f s more, past the endurance at %.3f s",
@@ -159,8 +159,7 @@ public final class PlanValidator {
      */
     private static double moveSeconds(PlanningProblem problem, ProblemVehicle v, List<PlanElement> route, int i) {
         PlanElement.Move m = (PlanElement.Move) route.get(i);
-        return problem.travel().distance(v, m.from(), headingBefore(problem, v, route, i), m.to(), headingOfNextTask(problem, route, i + 1))
-                / v.vOpt();
+        return problem.moveTime(v, m.from(), headingBefore(problem, v, route, i), m.to(), headingOfNextTask(problem, route, i + 1));
     }
 
     /**
@@ -187,7 +186,7 @@ public final class PlanValidator {
         if (!problem.travel().turnAware() || v.turnRadius() <= 0 || Double.isNaN(heading) || Double.isNaN(entry)) {
             return;
         }
-        double need = problem.travel().distance(v, s.from(), heading, s.from(), entry) / v.vOpt();
+        double need = problem.moveTime(v, s.from(), heading, s.from(), entry);
         if (need > DURATION_TOLERANCE) {
             out.add(new Violation(Violation.Rule.DISCONTINUITY, v.id(), s.taskId(), String.format(Locale.ROOT,
                     "%s turns %.1f deg at %s right after a flight, with no move: a fly-by turns at most %.0f deg, the loop takes %.3f s",
@@ -302,7 +301,7 @@ public final class PlanValidator {
             out.add(new Violation(Violation.Rule.DIRECTION, v.id(), t.id(), what + " goes " + s.from() + " -> " + s.to()
                     + "; the task allows " + t.a() + " -> " + t.b() + (t.reversible() ? " and back" : " only")));
         }
-        checkDuration(out, v, t.id(), what, s.duration(), t.duration(v));
+        checkDuration(out, v, t.id(), what, s.duration(), problem.taskTime(t, v, !forward));
         if (s.start() < t.earliest() - TIME_TOLERANCE) {
             out.add(new Violation(Violation.Rule.WINDOW, v.id(), t.id(),
                     String.format(Locale.ROOT, "%s starts at %.3f s before its delay %.3f s", what, s.start(), t.earliest())));

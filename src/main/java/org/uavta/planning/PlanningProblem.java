@@ -31,6 +31,7 @@ public final class PlanningProblem {
     private final List<ProblemTask> tasks;
     private final Objective objective;
     private final TravelModel travel;
+    private final org.uavta.model.Wind wind;
     private final Map<String, ProblemVehicle> vehicleById;
     private final Map<String, ProblemTask> taskById;
     private final Map<String, List<String>> initialRoutes;
@@ -48,6 +49,7 @@ public final class PlanningProblem {
         this.tasks = List.copyOf(b.tasks);
         this.objective = b.objective;
         this.travel = b.travel;
+        this.wind = b.wind;
         Map<String, ProblemVehicle> vs = new LinkedHashMap<>();
         vehicles.forEach(v -> vs.put(v.id(), v));
         Map<String, ProblemTask> ts = new LinkedHashMap<>();
@@ -103,6 +105,24 @@ public final class PlanningProblem {
      */
     public Map<String, List<String>> initialRoutes() {
         return initialRoutes;
+    }
+
+    /** The steady wind the plan is made for ({@link org.uavta.model.Wind#CALM}: still air). */
+    public org.uavta.model.Wind wind() {
+        return wind;
+    }
+
+    /**
+     * Seconds {@code v} travels from {@code a} (heading {@code ha}, NaN: any) to {@code b}
+     * ({@code hb}) under the travel model in this problem's wind ({@link InWind#moveTime}).
+     */
+    public double moveTime(ProblemVehicle v, org.uavta.model.Point a, double ha, org.uavta.model.Point b, double hb) {
+        return InWind.moveTime(travel, wind, v, a, ha, b, hb);
+    }
+
+    /** Seconds {@code v} takes for task {@code t} flown forward or {@code reversed}, in this problem's wind. */
+    public double taskTime(ProblemTask t, ProblemVehicle v, boolean reversed) {
+        return InWind.taskTime(wind, t, v, reversed);
     }
 
     /** A builder for a problem on {@code timeline}. */
@@ -224,7 +244,7 @@ public final class PlanningProblem {
 
     /** A builder holding everything of this problem but its tasks. */
     private Builder withoutTasks() {
-        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).initialRoutes(initialRoutes)
+        Builder b = new Builder(name, timeline).variant(variant).objective(objective).travel(travel).wind(wind).initialRoutes(initialRoutes)
                 .stability(stability, keepWith, keepStart).moveWeights(moveWeights);
         vehicles.forEach(b::vehicle);
         return b;
@@ -247,6 +267,7 @@ public final class PlanningProblem {
         private final Set<String> taskIds = new HashSet<>();
         private Objective objective = Objective.THESIS;
         private TravelModel travel = TravelModel.STRAIGHT_LINE;
+        private org.uavta.model.Wind wind = org.uavta.model.Wind.CALM;
         private Map<String, List<String>> initialRoutes = Map.of();
         private Stability stability = Stability.NONE;
         private Map<String, String> keepWith = Map.of();
@@ -306,6 +327,12 @@ public final class PlanningProblem {
         /** Sets the travel model (default straight lines). */
         public Builder travel(TravelModel t) {
             this.travel = Objects.requireNonNull(t, "travel");
+            return this;
+        }
+
+        /** Sets the steady wind plans are made for (default still air). */
+        public Builder wind(org.uavta.model.Wind w) {
+            this.wind = Objects.requireNonNull(w, "wind");
             return this;
         }
 

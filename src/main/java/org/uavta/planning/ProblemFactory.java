@@ -78,9 +78,9 @@ public final class ProblemFactory {
         AbsoluteTime now = model.now();
         double ahead = Math.max(0.0, offset.secondsSince(now));
         PlanningProblem.Builder intr = PlanningProblem.builder(name + "-interrupting", tl)
-                .variant(Variant.INTERRUPTING).objective(objective).travel(travel);
+                .variant(Variant.INTERRUPTING).objective(objective).travel(travel).wind(model.wind());
         PlanningProblem.Builder non = PlanningProblem.builder(name + "-non-interrupting", tl)
-                .variant(Variant.NON_INTERRUPTING).objective(objective).travel(travel);
+                .variant(Variant.NON_INTERRUPTING).objective(objective).travel(travel).wind(model.wind());
         Set<String> done = new HashSet<>();
         Map<String, String> executing = new HashMap<>();
         Set<String> trackingTasks = new HashSet<>();

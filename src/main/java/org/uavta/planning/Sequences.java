@@ -52,7 +52,8 @@ public final class Sequences {
                 double length = turns ? p.travel().distance(v, at, heading, from, entry) : p.travel().distance(at, from);
                 // a fixed-wing at the right place with the wrong heading still flies a loop
                 if (!at.equals(from) || length > 1e-9) {
-                    double d = length / v.vOpt();
+                    double d = p.wind().isCalm() ? length / v.vOpt()
+                            : p.moveTime(v, at, turns ? heading : Double.NaN, from, turns ? entry : Double.NaN);
                     els.add(new PlanElement.Move(at, from, t, d));
                     t += d;
                 }
@@ -61,7 +62,7 @@ public final class Sequences {
                 if (start > t + 1e-9) {
                     els.add(new PlanElement.Wait(from, t, start - t));
                 }
-                double d = k.duration(v);
+                double d = p.taskTime(k, v, s.reversed());
                 els.add(new PlanElement.TaskStep(k.id(), from, to, start, d));
                 t = start + d;
                 at = to;

@@ -24,7 +24,9 @@ public record Unassigned(String taskId, Reason reason, String detail) {
         /** Its place lies inside a no-fly zone (or its clearance), or its own flight crosses one. */
         IN_NO_FLY_ZONE,
         /** No path outside the no-fly zones reaches it from any vehicle. */
-        NO_PATH
+        NO_PATH,
+        /** The wind leaves no capable vehicle a way to fly it or to get there (a course it cannot make way on at v_opt). */
+        WIND
     }
 
     public Unassigned {

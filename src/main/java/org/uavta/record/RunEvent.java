@@ -11,7 +11,7 @@ import org.uavta.model.AbsoluteTime;
 public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.MissionAdded, RunEvent.MissionEnded,
         RunEvent.ReplanningStarted, RunEvent.PlanApplied, RunEvent.PlanDiscarded, RunEvent.TaskStarted,
         RunEvent.TaskCompleted, RunEvent.TaskAbandoned, RunEvent.TrackingStarted, RunEvent.TasksMissed, RunEvent.TasksLeftOut,
-        RunEvent.ZoneAdded, RunEvent.ZoneEnded, RunEvent.MissionClipped, RunEvent.VehicleHeld, RunEvent.WayPointMoved,
+        RunEvent.ZoneAdded, RunEvent.ZoneEnded, RunEvent.WindChanged, RunEvent.MissionClipped, RunEvent.VehicleHeld, RunEvent.WayPointMoved,
         RunEvent.Incursion, RunEvent.VehicleLost, RunEvent.VehicleSentHome, RunEvent.VehicleLanded, RunEvent.VehicleRejoined,
         RunEvent.LinkRestored, RunEvent.TrackingHandedOver, RunEvent.PromisesBroken {
 
@@ -83,6 +83,10 @@ public sealed interface RunEvent permits RunEvent.VehicleRegistered, RunEvent.Mi
 
     /** A no-fly zone became known to the operation, active from {@code from} until {@code until} (null: for ever). */
     record ZoneAdded(AbsoluteTime at, String zoneId, AbsoluteTime from, AbsoluteTime until) implements RunEvent {
+    }
+
+    /** The wind plans are made for changed: {@code speed} m/s from {@code fromDeg} degrees, gusts of {@code gust} m/s. */
+    record WindChanged(AbsoluteTime at, double speed, double fromDeg, double gust) implements RunEvent {
     }
 
     /** The operator ended a no-fly zone, or its interval ran out. */

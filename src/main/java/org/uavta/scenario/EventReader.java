@@ -52,13 +52,17 @@ final class EventReader {
                 boolean hasEnd = o.has("end");
                 boolean hasAddZone = o.has("addZone");
                 boolean hasRemoveZone = o.has("removeZone");
+                boolean hasWind = o.has("addWind");
                 List<String> faults = List.of("lose", "land", "linkLoss", "rejoin", "setHome");
                 long nFaults = faults.stream().filter(o::has).count();
-                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0) + (int) nFaults;
+                int kinds = (hasAdd ? 1 : 0) + (hasEnd ? 1 : 0) + (hasAddZone ? 1 : 0) + (hasRemoveZone ? 1 : 0) + (hasWind ? 1 : 0)
+                        + (int) nFaults;
                 if (kinds != 1) {
                     in.report(p, "an event needs exactly one of \"add\" (a mission), \"end\" (a mission id), \"addZone\" (a no-fly zone),"
-                            + " \"removeZone\" (a zone id), \"lose\", \"land\" (a vehicle id), \"linkLoss\", \"rejoin\" or \"setHome\"");
-                    for (String k : List.of("add", "end", "addZone", "removeZone", "priority", "stability", "lose", "land", "linkLoss", "rejoin", "setHome")) {
+                            + " \"removeZone\" (a zone id), \"addWind\" (a wind), \"lose\", \"land\" (a vehicle id), \"linkLoss\","
+                            + " \"rejoin\" or \"setHome\"");
+                    for (String k : List.of("add", "end", "addZone", "removeZone", "addWind", "priority", "stability", "lose", "land",
+                            "linkLoss", "rejoin", "setHome")) {
                         o.field(k, false);
                     }
                     o.done();
@@ -68,7 +72,12 @@ final class EventReader {
                     fault(in, o, at, fctx, out);
                     return;
                 }
-                if (hasAddZone) {
+                if (hasWind) {
+                    Optional<JsonNode> w = o.field("addWind", true);
+                    o.done();
+                    w.flatMap(wn -> wind(in, wn, o.path("addWind")))
+                            .ifPresent(wind -> at.ifPresent(t -> out.add(new ScenarioEvent.SetWind(AbsoluteTime.ofMillis(t), wind))));
+                } else if (hasAddZone) {
                     addZone(c, o, at);
                 } else if (hasRemoveZone) {
                     removeZone(c, o, at);
@@ -86,6 +95,27 @@ final class EventReader {
     private record Context(JsonInput in, long spawnAt, Map<String, String> missionPaths, MissionReader.Vocabulary words,
                            MissionReader.MissionCrs crsOf, Map<String, String> zonePaths, Map<String, Long> addedAt,
                            Map<String, Integer> autoIds, List<ScenarioEvent> out) {
+    }
+
+    /** Fastest wind a scenario may give, m/s (a hurricane's): a larger one is a typo. */
+    static final double MAX_WIND = 70;
+
+    /**
+     * A wind: {@code speed} (m/s, 0 to {@link #MAX_WIND}), {@code from} (degrees clockwise from
+     * north it blows from, 0 to below 360) and optionally {@code gust} (m/s, the standard
+     * deviation of the gusts about it, 0 to the speed's half plus 5).
+     */
+    static Optional<org.uavta.model.Wind> wind(JsonInput in, JsonNode n, String path) {
+        return in.object(n, path).flatMap(o -> {
+            Optional<Double> speed = o.number("speed", true, v -> v >= 0 && v <= MAX_WIND, "in [0, " + (int) MAX_WIND + "] m/s");
+            Optional<Double> from = o.number("from", true, v -> v >= 0 && v < 360, "in [0, 360) degrees");
+            Optional<Double> gust = o.number("gust", false, v -> v >= 0 && v <= 25, "in [0, 25] m/s");
+            o.done();
+            if (speed.isEmpty() || from.isEmpty()) {
+                return Optional.empty();
+            }
+            return Optional.of(new org.uavta.model.Wind(speed.get(), from.get(), gust.orElse(0.0)));
+        });
     }
 
     /** {@code addZone}: a zone known from the event's time, active from its {@code from}. */

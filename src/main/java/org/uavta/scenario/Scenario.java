@@ -52,6 +52,36 @@ public record Scenario(String name, String description, WorldBounds world, Const
         return List.copyOf(zs.values());
     }
 
+    /** The wind of its events: each change, in order ({@link ScenarioEvent.SetWind}); empty for still air throughout. */
+    public List<ScenarioEvent.SetWind> winds() {
+        return events.stream().filter(ScenarioEvent.SetWind.class::isInstance).map(ScenarioEvent.SetWind.class::cast).toList();
+    }
+
+    /**
+     * This scenario with {@code wind} blowing throughout in place of its own (its wind and its
+     * {@code addWind} events): what a study of a scenario in wind flies. Its source says so too.
+     */
+    public Scenario withWind(org.uavta.model.Wind wind) {
+        List<ScenarioEvent> es = new java.util.ArrayList<>();
+        es.add(new ScenarioEvent.SetWind(AbsoluteTime.ZERO, wind));
+        events.stream().filter(e -> !(e instanceof ScenarioEvent.SetWind)).forEach(es::add);
+        Optional<com.fasterxml.jackson.databind.JsonNode> src = source.map(n -> {
+            com.fasterxml.jackson.databind.node.ObjectNode o = (com.fasterxml.jackson.databind.node.ObjectNode) n.deepCopy();
+            o.putObject("wind").put("speed", wind.speed()).put("from", wind.fromDeg()).put("gust", wind.gust());
+            if (o.path("events").isArray()) {
+                com.fasterxml.jackson.databind.node.ArrayNode kept = o.arrayNode();
+                o.path("events").forEach(e -> {
+                    if (!e.has("addWind")) {
+                        kept.add(e);
+                    }
+                });
+                o.set("events", kept);
+            }
+            return o;
+        });
+        return new Scenario(name, description, world, constants, spawnAt, fleet, es, endAt, origin, src);
+    }
+
     /** The frame that places it on the Earth: its origin, or {@link GeoFrame#DEFAULT}. */
     public GeoFrame frame() {
         return origin.orElse(GeoFrame.DEFAULT);

@@ -6,7 +6,7 @@ import org.uavta.model.AbsoluteTime;
 import org.uavta.model.Mission;
 
 /** A timed action of the operator in a scenario (the thesis' ScenarioPlayer). */
-public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.EndMission, ScenarioEvent.AddZone,
+public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, ScenarioEvent.SetWind, ScenarioEvent.EndMission, ScenarioEvent.AddZone,
         ScenarioEvent.EndZone, ScenarioEvent.Lose, ScenarioEvent.Land, ScenarioEvent.LinkLoss, ScenarioEvent.SetHome, ScenarioEvent.Rejoin {
 
     /** When it happens, absolute. */
@@ -111,6 +111,17 @@ public sealed interface ScenarioEvent permits ScenarioEvent.AddMission, Scenario
             Objects.requireNonNull(at, "at");
             Objects.requireNonNull(vehicleId, "vehicleId");
             Objects.requireNonNull(home, "home");
+        }
+    }
+
+    /**
+     * The wind is now {@code wind} (the scenario's {@code wind} at time 0, an {@code addWind}
+     * event later): the simulator flies in it and plans are made for it from then on.
+     */
+    record SetWind(AbsoluteTime at, org.uavta.model.Wind wind) implements ScenarioEvent {
+        public SetWind {
+            Objects.requireNonNull(at, "at");
+            Objects.requireNonNull(wind, "wind");
         }
     }
 }

@@ -120,7 +120,11 @@ public final class ScenarioLoader {
         Map<String, String> zonePaths = new HashMap<>();
         List<ScenarioEvent> zones = new ArrayList<>();
         root.field("noFlyZones", false).ifPresent(n -> zones.addAll(staticZones(in, n, root.path("noFlyZones"), crsOf, zonePaths)));
-        List<ScenarioEvent> events = new ArrayList<>(zones);
+        List<ScenarioEvent> events = new ArrayList<>();
+        // the scenario's wind blows from the start, before anything is planned
+        root.field("wind", false).flatMap(n -> EventReader.wind(in, n, root.path("wind")))
+                .ifPresent(w -> events.add(new ScenarioEvent.SetWind(AbsoluteTime.ZERO, w)));
+        events.addAll(zones);
         events.addAll(root.field("events", true)
                 .map(n -> EventReader.events(in, n, root.path("events"), spawnAt.orElse(0L), missionPaths, MissionReader.Vocabulary.of(catalog, fleet), crsOf,
                         zonePaths, fleet, crs))
@@ -410,8 +414,15 @@ public final class ScenarioLoader {
         return new LoadResult.Loaded<>(zone);
     }
 
-
-
+    /** A wind given on its own, as in a scenario's {@code addWind}. Errors name {@code source} and the JSON path. */
+    public static LoadResult<org.uavta.model.Wind> wind(String source, JsonNode node) {
+        JsonInput in = new JsonInput(source);
+        Optional<org.uavta.model.Wind> w = EventReader.wind(in, node, "$");
+        if (in.hasProblems() || w.isEmpty()) {
+            return new LoadResult.Rejected<>(in.problems().isEmpty() ? List.of(new InputProblem(source, "$", "no wind")) : in.problems());
+        }
+        return new LoadResult.Loaded<>(w.get());
+    }
 
     /**
      * Restricted airspace against the fleet and the missions: no vehicle may start inside a zone

@@ -52,6 +52,8 @@ public final class ScenarioModels {
             model.addZone(z.zone());
         } else if (e instanceof ScenarioEvent.EndZone z) {
             model.endZone(z.zoneId());
+        } else if (e instanceof ScenarioEvent.SetWind w) {
+            model.setWind(w.wind());
         }
     }
 

@@ -40,7 +40,7 @@ import org.uavta.scenario.ScenarioLoader;
  * {@code /api/plan}, {@code /api/zones}, {@code /api/events} (server-sent events: the run's events
  * as they happen and the vehicles' positions at {@link #STREAM_HZ} Hz); {@code POST /api/missions}
  * (a mission as in a scenario's {@code add}; {@code ?priority=}, {@code ?stability=}), {@code DELETE /api/missions/{id}},
- * {@code POST /api/zones}, {@code DELETE /api/zones/{id}}, {@code POST /api/vehicles/{id}/lose},
+ * {@code POST /api/zones}, {@code DELETE /api/zones/{id}}, {@code PUT /api/wind}, {@code POST /api/vehicles/{id}/lose},
  * {@code POST /api/vehicles/{id}/home}, {@code GET /api/replannings}, {@code GET} and {@code PUT /api/settings} (t_rep, planning budget).
  */
 public final class ConsoleServer implements AutoCloseable {
@@ -139,6 +139,8 @@ public final class ConsoleServer implements AutoCloseable {
                     return Map.of("ended", id);
                 }));
             });
+            config.routes.get("/api/wind", ctx -> ctx.json(call(w -> ConsoleViews.wind(w.model().wind()))));
+            config.routes.put("/api/wind", this::setWind);
             config.routes.get("/api/replannings", ctx -> ctx.json(call(ConsoleViews::replannings)));
             config.routes.get("/api/settings", ctx -> ctx.json(call(w -> ConsoleViews.settings(w.controller().config()))));
             config.routes.put("/api/settings", this::settings);
@@ -359,6 +361,22 @@ public final class ConsoleServer implements AutoCloseable {
             w.controller().addZone(z);
             w.journalCommand(command(w).set("addZone", asGiven(n, z.id())));
             return Map.of("added", z.id());
+        }));
+    }
+
+    /** {@code PUT /api/wind}: {@code {"speed": m/s, "from": deg, "gust": m/s}}, as a scenario's {@code addWind}. */
+    private void setWind(Context ctx) {
+        JsonNode n = body(ctx);
+        ctx.json(call(w -> {
+            LoadResult<org.uavta.model.Wind> r = ScenarioLoader.wind("request", n);
+            if (r instanceof LoadResult.Rejected<org.uavta.model.Wind> rej) {
+                throw BadRequest.of(rej.problems());
+            }
+            org.uavta.model.Wind wind = ((LoadResult.Loaded<org.uavta.model.Wind>) r).value();
+            w.sim().setWind(wind);
+            w.controller().setWind(wind);
+            w.journalCommand(command(w).set("addWind", n.deepCopy()));
+            return ConsoleViews.wind(wind);
         }));
     }
 

@@ -238,4 +238,12 @@ final class ConsoleViews {
     private static String ids(java.util.List<String> ids) {
         return ids.stream().limit(5).collect(java.util.stream.Collectors.joining(", ")) + (ids.size() > 5 ? ", ..." : "");
     }
+
+    /** The wind plans are made for: m/s, degrees it blows from (clockwise from north), gusts m/s. */
+    record WindView(double speed, double from, double gust) {
+    }
+
+    static WindView wind(org.uavta.model.Wind w) {
+        return new WindView(w.speed(), w.fromDeg(), w.gust());
+    }
 }

@@ -35,6 +35,10 @@ public interface FixedWingDynamics extends AutoCloseable {
     /** The vehicle no longer flies (lost, landed, or replaced by a rejoin). */
     void stop(String vehicleId);
 
+    /** The wind every aircraft flies in from now on (the default: none, for dynamics that cannot). */
+    default void setWind(org.uavta.model.Wind wind) {
+    }
+
     /** Ends whatever the dynamics run (a process). */
     @Override
     void close();

@@ -59,86 +59,13 @@ public final class FlightSimulator implements Simulator {
         }
     }
 
-    private final class Body {
-        final Vehicle spec;
-        /** Flown by {@link #dynamics} rather than the simulator's kinematics. */
-        final boolean external;
-        /** The height it was last told to fly at, metres. */
-        double height = Guidance.DEFAULT_HEIGHT;
-        /** Where the leg to its next way-point began (the way-point before, or where a new plan found it); null: none yet. */
-        Point legFrom;
-        double x;
-        double y;
-        double heading;
-        double speed;
-        boolean spawned;
-        final Deque<WayPoint> plan = new ArrayDeque<>();
-        AbsoluteTime replaceFrom;
-        List<WayPoint> replacement;
-        AbsoluteTime arrivedAt;
-        AbsoluteTime holdStart;
-        AbsoluteTime holdEnd;
-        /** Where the vehicle holds since its flight plan ran out (null while it has way-points). */
-        Point idleAt;
-        /** The no-fly zones it is inside. */
-        final java.util.Set<String> inZones = new java.util.HashSet<>();
-        /** Lost or landed: it no longer flies, is never heard, and takes no command. */
-        boolean gone;
-        /** Its link is down until then (null: up): nothing is heard from it, and commands to it are lost. */
-        AbsoluteTime linkDownUntil;
-
-        Body(Vehicle v) {
-            spec = v;
-            external = dynamics != null && dynamics.flies(v);
-            x = v.position().x();
-            y = v.position().y();
-            speed = v.canHover() ? 0 : v.vMin();
-        }
-
-        double turnRate() {
-            return Math.toRadians(config.turnRateDegPerS());
-        }
-
-        double turnRadius() {
-            if (external) {
-                return spec.turnRadius();
-            }
-            return spec.canHover() ? 0 : Math.max(speed, spec.vMin()) / turnRate();
-        }
-
-        /**
-         * How close it comes to a way-point to have reached it: the simulator's radius; for an
-         * aircraft of its dynamics, a third of its turn radius at the least (as an autopilot's
-         * way-point radius: a point inside its turn circle is never passed).
-         */
-        double acceptRadius() {
-            return external ? Math.max(config.acceptRadius(), turnRadius() / 3) : config.acceptRadius();
-        }
-
-        /** The circle it loiters on: the simulator's; for an aircraft of its dynamics, its own turn at v_min and a tenth. */
-        double loiterRadius() {
-            return external ? Math.max(config.loiterRadius(), 1.1 * spec.vMin() / Math.toRadians(spec.turnRateDegPerS()))
-                    : config.loiterRadius();
-        }
-
-        FixedWingDynamics.State state() {
-            return new FixedWingDynamics.State(x, y, heading, speed);
-        }
-
-        void set(FixedWingDynamics.State st) {
-            x = st.x();
-            y = st.y();
-            heading = st.heading();
-            speed = st.speed();
-        }
-    }
-
     private final Config config;
     private final FixedWingDynamics dynamics;
     private final Map<String, Body> bodies = new LinkedHashMap<>();
     private AbsoluteTime now;
     private SimulationListener listener;
     private Fences fences = new Fences(List.of());
+    private final Air air = new Air();
 
     /** A simulator starting at time 0. */
     public FlightSimulator(Config config) {
@@ -170,7 +97,7 @@ public final class FlightSimulator implements Simulator {
         if (bodies.containsKey(v.id())) {
             throw new IllegalArgumentException("vehicle " + v.id() + " is registered already");
         }
-        bodies.put(v.id(), new Body(v));
+        bodies.put(v.id(), new Body(v, config, dynamics != null && dynamics.flies(v)));
         listener.vehicleRegistered(v);
     }
 
@@ -232,7 +159,7 @@ public final class FlightSimulator implements Simulator {
         if (!old.gone) {
             throw new IllegalArgumentException("vehicle " + v.id() + " is still flying; only a lost or landed vehicle rejoins");
         }
-        Body b = new Body(v);
+        Body b = new Body(v, config, dynamics != null && dynamics.flies(v));
         b.spawned = true;
         bodies.put(v.id(), b);
         startExternal(b);
@@ -271,13 +198,26 @@ public final class FlightSimulator implements Simulator {
 
     /** A fixed-wing flies a step toward the course {@code desired} at its speed: kinematically, or by its dynamics. */
     private void fly(Body b, double desired, double dt) {
+        double heading = air.headingFor(b.speed, desired);
         if (b.external) {
-            b.set(dynamics.step(b.spec.id(), b.state(), desired, b.speed, b.height, dt));
+            b.set(dynamics.step(b.spec.id(), b.state(), heading, b.speed, b.height, dt));
             return;
         }
-        b.heading = Guidance.turned(b.heading, desired, b.turnRate() * dt);
-        b.x += b.speed * dt * Math.cos(b.heading);
-        b.y += b.speed * dt * Math.sin(b.heading);
+        b.heading = Guidance.turned(b.heading, heading, b.turnRate() * dt);
+        b.x += b.speed * dt * Math.cos(b.heading) + air.x() * dt;
+        b.y += b.speed * dt * Math.sin(b.heading) + air.y() * dt;
+    }
+
+    /**
+     * The air from now on: fixed-wings fly at their airspeed relative to it, crabbing on their
+     * course (the steady part; gusts push them about), quads make their ground speed against it.
+     */
+    @Override
+    public void setWind(org.uavta.model.Wind wind) {
+        air.set(Objects.requireNonNull(wind, "wind"));
+        if (dynamics != null) {
+            dynamics.setWind(wind);
+        }
     }
 
     /** The ids of the registered vehicles, in registration order. */
@@ -366,6 +306,7 @@ public final class FlightSimulator implements Simulator {
     /** Advances time by one step and delivers the way-point events of the step. */
     public void step() {
         double dt = config.stepMillis() / 1000.0;
+        air.step(dt);
         AbsoluteTime next = now.plusMillis(config.stepMillis());
         List<WayPointEvent> events = new ArrayList<>();
         for (Map.Entry<String, Body> e : bodies.entrySet()) {
@@ -420,7 +361,9 @@ public final class FlightSimulator implements Simulator {
             flyTo(b, wp, dt);
             double d = Math.hypot(wp.point().x() - b.x, wp.point().y() - b.y);
             double bearing = Math.atan2(wp.point().y() - b.y, wp.point().x() - b.x);
-            boolean passed = !b.spec.canHover() && d <= 2 * b.turnRadius() && Math.cos(bearing - b.heading) < 0;
+            // over the ground a turn in wind is wider by what the wind carries it: a way-point inside that is passed too
+            double radius = b.turnRadius() + (air.wind().isCalm() ? 0 : air.wind().speed() / b.turnRate());
+            boolean passed = !b.spec.canHover() && d <= 2 * radius && Math.cos(bearing - b.heading) < 0;
             // a fixed-wing flying through the start or end of a task reaches it when it passes it, not a few metres
             // short: a flight begins no earlier than its window and a formation starts together
             boolean exact = !b.spec.canHover() && !wp.holds() && (wp.startsTask().isPresent() || wp.endsTask().isPresent()) && !wp.tracking();
@@ -460,13 +403,14 @@ public final class FlightSimulator implements Simulator {
             double left = wp.expectedAt().get().secondsSince(now);
             desiredSpeed = left <= dt ? b.spec.vMax() : d / left;
         }
-        b.speed = Math.max(b.spec.vMin(), Math.min(b.spec.vMax(), desiredSpeed));
         double bearing = Math.atan2(dy, dx);
+        // the speed asked for is over the ground: the airspeed that makes it on this course
+        b.speed = Math.max(b.spec.vMin(), Math.min(b.spec.vMax(), air.airspeedFor(desiredSpeed, bearing)));
         if (b.spec.canHover()) {
             b.heading = bearing;
-            double stepLen = Math.min(b.speed * dt, d);
-            b.x += stepLen * Math.cos(bearing);
-            b.y += stepLen * Math.sin(bearing);
+            double stepLen = Math.min(air.groundSpeed(b.speed, bearing) * dt, d);
+            b.x += stepLen * Math.cos(bearing) + (air.x() - air.wind().x()) * dt;
+            b.y += stepLen * Math.sin(bearing) + (air.y() - air.wind().y()) * dt;
         } else {
             b.height = wp.height();
             fly(b, b.external && b.legFrom != null

@@ -133,6 +133,12 @@ public final class JsbsimDynamics implements FixedWingDynamics {
         return new State(a.path("x").asDouble(), a.path("y").asDouble(), a.path("heading").asDouble(), a.path("speed").asDouble());
     }
 
+    /** The steady wind, in every aircraft's atmosphere (JSBSim's {@code atmosphere/wind-north-fps}, {@code -east-fps}). */
+    @Override
+    public void setWind(org.uavta.model.Wind wind) {
+        ask(JSON.createObjectNode().put("op", "wind").put("east", wind.x()).put("north", wind.y()));
+    }
+
     @Override
     public void stop(String vehicleId) {
         ask(JSON.createObjectNode().put("op", "remove").put("id", vehicleId));

@@ -31,7 +31,7 @@ public final class ScenarioRuns {
     /** The travel model of a run unless told otherwise: the command line's default. */
     public static final TravelModel DEFAULT_TRAVEL = TravelModel.TURN_AWARE;
 
-    private final Scenario scenario;
+    private Scenario scenario;
     private long seed = 1;
     private long iterations = 1500;
     private Duration budget = Duration.ofMinutes(10);
@@ -65,6 +65,12 @@ public final class ScenarioRuns {
     }
 
     private org.uavta.planning.Stability stability = org.uavta.planning.Stability.NONE;
+
+    /** Flies the scenario with {@code w} blowing throughout in place of its own wind ({@link Scenario#withWind}). */
+    public ScenarioRuns wind(org.uavta.model.Wind w) {
+        this.scenario = scenario.withWind(w);
+        return this;
+    }
 
     /** The seed of the planner and the controller (default 1). */
     public ScenarioRuns seed(long s) {

@@ -8,9 +8,12 @@ JSON lines on stdin, one answer line each on stdout (nothing else is printed the
    "speed": m/s, "height": m}                              -> {"x": m, "y": m, "height": m,
                                                                "heading": rad, "speed": m/s}
   {"op": "remove", "id": ID}                               -> {"ok": true}
+  {"op": "wind", "east": m/s, "north": m/s}                -> {"ok": true}
   {"op": "quit"}                                           -> (exits)
 Positions are the scenario's local metres (x east, y north) about the origin, headings radians
-counter-clockwise from east, speeds over the ground; an error is {"error": text}. The guidance
+counter-clockwise from east; the speed of a step is the true airspeed to hold, the speed and heading
+answered are over the ground (the track); the wind is the air's motion, for every aircraft, those
+added later too; an error is {"error": text}. The guidance
 (which course and speed to fly) is uavta's; this side holds them: the aircraft's own autopilot
 holds the heading and the altitude (the c172x's ap/heading_hold and ap/altitude_hold), and a PI
 loop on the throttle, here, the true airspeed (the c172x's autopilot has no airspeed channel).
@@ -42,6 +45,7 @@ KT = 1852.0 / 3600.0
 R_EARTH = 6371000.0
 
 origin = {"lat": 0.0, "lon": 0.0}
+wind = {"east": 0.0, "north": 0.0}
 fdms = {}
 # the throttle's PI loop on the true airspeed, per vehicle: its integral
 throttle_i = {}
@@ -77,6 +81,7 @@ def add(m):
     fdm["ic/psi-true-deg"] = psi_deg(m["heading"])
     fdm["ic/vc-kts"] = m["speed"] / KT
     fdm.run_ic()
+    blow(fdm)   # after the initial conditions, which reset the atmosphere's wind
     fdm["propulsion/set-running"] = -1
     fdm["fcs/mixture-cmd-norm"] = 0.87
     fdm["fcs/throttle-cmd-norm"] = 0.8
@@ -87,6 +92,13 @@ def add(m):
     fdms[m["id"]] = fdm
     throttle_i[m["id"]] = 0.0
     return {"ok": True, "dt": fdm.get_delta_t()}
+
+
+def blow(fdm):
+    """The wind, as the air's motion in feet per second (north, east, down)."""
+    fdm["atmosphere/wind-north-fps"] = wind["north"] / FT
+    fdm["atmosphere/wind-east-fps"] = wind["east"] / FT
+    fdm["atmosphere/wind-down-fps"] = 0.0
 
 
 def hold_speed(vid, fdm, speed, dt):
@@ -129,6 +141,11 @@ def main():
                 out = add(m)
             elif op == "step":
                 out = step(m)
+            elif op == "wind":
+                wind["east"], wind["north"] = float(m["east"]), float(m["north"])
+                for f in fdms.values():
+                    blow(f)
+                out = {"ok": True}
             elif op == "remove":
                 fdms.pop(m["id"], None)
                 throttle_i.pop(m["id"], None)

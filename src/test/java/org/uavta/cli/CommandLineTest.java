@@ -370,6 +370,22 @@ class CommandLineTest {
         assertThat(old.code()).isEqualTo(Main.EXIT_BAD_INPUT);
         assertThat(old.err()).contains("Unknown option: '--drift'");
         assertThat(rs.out()).doesNotContain("| variant ");
+        Run rw = run("bench", "wind", "--share", "2");
+        assertThat(rw.code()).isEqualTo(Main.EXIT_BAD_INPUT);
+        assertThat(rw.err()).contains("--share: value 2.0 must be in [0, 0.9]");
+        assertThat(rw.out()).doesNotContain("| scenario ");
+    }
+
+    @Test
+    void benchWindFliesEachScenarioInStillAirAndFromTheFourQuarters() throws Exception {
+        Path folder = Files.createDirectories(dir.resolve("one"));
+        Files.copy(org.uavta.TestScenarios.path("mapping"), folder.resolve("mapping.json"));
+        Run r = run("bench", "wind", "--scenarios", folder.toString(), "--iterations", "100");
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out().lines().filter(l -> l.startsWith("| mapping ")).toList()).hasSize(5)
+                .anySatisfy(l -> assertThat(l).contains("| calm "))
+                .anySatisfy(l -> assertThat(l).contains("4.5 m/s from 270 deg"));
+        assertThat(r.out()).contains("in wind: met on 4 of 4 runs");
     }
 
     @Test
@@ -390,7 +406,7 @@ class CommandLineTest {
             }
         }
         assertThat(cl.getSubcommands().get("bench").getSubcommands().keySet()).containsExactlyInAnyOrder("drift", "replan", "bounds",
-                "turns", "airspace", "console");
+                "turns", "airspace", "console", "wind");
         assertThat(run("--help").out()).contains("Usage: uavta");
     }
 

@@ -69,6 +69,7 @@ class RandomOperationsProperties {
         RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).run();
         RunAssert.assertThat(r).everyPlanIsValid().booksAreStraight().neverInNoFlyZone().nothingPlannedForVehiclesOut()
                 .neverBelowReserve();
+        Statistics.label("wind").collect(!s.winds().isEmpty());
         Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
         Statistics.label("sent home").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleSentHome));
         Statistics.label("lost").coverage(c -> c.check(true).percentage(p -> p > 0));
@@ -116,8 +117,8 @@ class RandomOperationsProperties {
      * Everything together, under the command line's defaults (turn-aware travel): a fleet of
      * quads and fixed-wings with payloads, missions of every kind that require sensors or
      * equipment, zones from the start and zones added during the run (some ending), losses,
-     * rejoins, links down, landings, short endurance, and a crash at a random moment resumed from
-     * the journal. Over the whole operation: every plan after the restart valid, the books
+     * rejoins, links down, landings, short endurance, wind (steady, changing, gusty), and a crash at
+     * a random moment resumed from the journal. Over the whole operation: every plan after the restart valid, the books
      * straight (every task ends once, across the restart), no flown position inside an active
      * zone, nothing planned for a vehicle out, none below its reserve unless heading home, no task
      * flown by two vehicles at once.
@@ -125,7 +126,7 @@ class RandomOperationsProperties {
     @Property(tries = 200, seed = "20261219")
     void everythingTogetherSurvivesARestart(@ForAll @LongRange(min = 1, max = 1_000_000) long seed) {
         SplittableRandom rnd = new SplittableRandom(seed);
-        Scenario s = withZones(rnd, withFaults(rnd, withPayloads(rnd, operation(rnd, "together-" + seed))));
+        Scenario s = withWind(rnd, withZones(rnd, withFaults(rnd, withPayloads(rnd, operation(rnd, "together-" + seed)))));
         long end = s.endAt().orElseThrow().millis();
         java.time.Duration crash = java.time.Duration.ofMillis(6_000 + rnd.nextLong(end - 6_000));
         RunResult r = ScenarioRuns.of(s).seed(seed).iterations(150).tRep(3 + rnd.nextDouble() * 17).runWithRestartAt(crash);
@@ -136,6 +137,7 @@ class RandomOperationsProperties {
         }
         Statistics.label("zone added").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.ZoneAdded z
                 && z.at().millis() > 0));
+        Statistics.label("wind").collect(!s.winds().isEmpty());
         Statistics.label("lost").collect(r.record().events().stream().anyMatch(e -> e instanceof RunEvent.VehicleLost));
         Statistics.label("replanned before the crash").collect(!r.record().earlier().isEmpty());
         Statistics.label("replanned before the crash").coverage(c -> c.check(true).percentage(p -> p > 0));
@@ -215,6 +217,30 @@ class RandomOperationsProperties {
         events.addAll(base.events());
         events.sort(java.util.Comparator.comparing(ScenarioEvent::at));
         return new Scenario(base.name(), base.description() + ", zones", WORLD, Constants.DEFAULT, base.spawnAt(), base.fleet(), events,
+                base.endAt());
+    }
+
+    /**
+     * In three operations of four, a wind of up to 40 % of the slowest fixed-wing's v_opt from
+     * anywhere (faster than some quads: they make no way against it), in half of those changing
+     * once during the run, with gusts of up to 1 m/s.
+     */
+    static Scenario withWind(SplittableRandom rnd, Scenario base) {
+        if (rnd.nextInt(4) == 0) {
+            return base;
+        }
+        double slowest = base.fleet().stream().map(FleetEntry::vehicle).filter(v -> !v.canHover()).mapToDouble(v -> v.vOpt()).min()
+                .orElse(10);
+        List<ScenarioEvent> events = new ArrayList<>();
+        events.add(new ScenarioEvent.SetWind(AbsoluteTime.ZERO, new org.uavta.model.Wind(rnd.nextDouble() * 0.4 * slowest,
+                rnd.nextDouble() * 360, rnd.nextDouble())));
+        if (rnd.nextBoolean()) {
+            events.add(new ScenarioEvent.SetWind(AbsoluteTime.ofMillis(10_000 + rnd.nextLong(base.endAt().orElseThrow().millis() / 2)),
+                    new org.uavta.model.Wind(rnd.nextDouble() * 0.4 * slowest, rnd.nextDouble() * 360, rnd.nextDouble())));
+        }
+        events.addAll(base.events());
+        events.sort(java.util.Comparator.comparing(ScenarioEvent::at));
+        return new Scenario(base.name(), base.description() + ", wind", WORLD, Constants.DEFAULT, base.spawnAt(), base.fleet(), events,
                 base.endAt());
     }
 

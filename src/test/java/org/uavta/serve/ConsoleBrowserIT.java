@@ -329,6 +329,21 @@ class ConsoleBrowserIT {
             wait.until(b -> b.findElement(By.id("settingsNote")).getText().startsWith("applied"));
             assertThat(get(base, "/api/settings").path("tRep").asDouble()).isEqualTo(12.0);
 
+            // the wind: a bad direction said by the server, a good one set and planned for
+            WebElement from = browser.findElement(By.id("windFrom"));
+            WebElement speed = browser.findElement(By.id("windSpeed"));
+            speed.clear();
+            speed.sendKeys("4");
+            from.clear();
+            from.sendKeys("400");
+            browser.findElement(By.id("applyWind")).click();
+            wait.until(b -> b.findElement(By.id("windNote")).getText().startsWith("$.from: "));
+            from.clear();
+            from.sendKeys("250");
+            browser.findElement(By.id("applyWind")).click();
+            wait.until(b -> b.findElement(By.id("windNote")).getText().startsWith("set"));
+            assertThat(get(base, "/api/wind").path("from").asDouble()).isEqualTo(250.0);
+
             WebElement uav = browser.findElement(By.cssSelector("#fleetList li[data-vehicle='UAV_2']"));
             uav.findElements(By.tagName("button")).stream().filter(x -> x.getText().equals("set home")).findFirst().orElseThrow().click();
             wait.until(b -> b.findElement(By.id("homeHint")).getText().contains("UAV_2"));

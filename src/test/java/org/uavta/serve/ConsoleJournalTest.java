@@ -98,6 +98,7 @@ class ConsoleJournalTest {
             until(op, 70_000);
             assertThat(send(server, "DELETE", "/api/zones/ZA", null)).isEqualTo(200);
             assertThat(send(server, "PUT", "/api/vehicles/UAV_1/home", "{\"position\": [-500, 100]}")).isEqualTo(200);
+            assertThat(send(server, "PUT", "/api/wind", "{\"speed\": 3, \"from\": 45}")).isEqualTo(200);
             until(op, 90_000);
             world = op.call(w -> w).get();
         }
@@ -107,8 +108,9 @@ class ConsoleJournalTest {
         Journal.Read read = Journal.read(j);
         assertThat(read.entries().get(0).path("type").asText()).isEqualTo("Operation");
         assertThat(read.ofType("Command")).extracting(c -> c.get("event").has("add") ? "add" : c.get("event").has("addZone") ? "addZone"
-                : c.get("event").has("removeZone") ? "removeZone" : c.get("event").has("setHome") ? "setHome" : "?")
-                .containsExactly("add", "addZone", "removeZone", "setHome");
+                : c.get("event").has("removeZone") ? "removeZone" : c.get("event").has("setHome") ? "setHome"
+                : c.get("event").has("addWind") ? "addWind" : "?")
+                .containsExactly("add", "addZone", "removeZone", "setHome", "addWind");
         String added = read.ofType("Command").get(0).get("event").get("add").path("id").asText();
         assertThat(read.ofType("Command").get(0).get("event").path("priority").asDouble()).isEqualTo(2.0);
         assertThat(read.ofType("Command").get(0).get("event").path("stability").asDouble()).isEqualTo(4.0);
@@ -119,6 +121,7 @@ class ConsoleJournalTest {
         assertThat(r.model().mission(added).orElseThrow().stability()).hasValue(4.0);
         assertThat(r.model().mission(added).orElseThrow().priority()).isEqualTo(2.0);
         assertThat(r.model().zones()).extracting(z -> z.id()).containsExactly("ZA");
+        assertThat(r.model().wind()).as("the operator's wind").isEqualTo(org.uavta.model.Wind.of(3, 45));
         assertThat(r.model().zones().get(0).until()).as("the operator's removal is in the restored zone's interval").isPresent();
         Set<String> doneAfter = r.model().tasks().stream().filter(t -> t.state() == TaskState.COMPLETED).map(Task::id).collect(Collectors.toSet());
         // the journal's last entries may lag the model by the step that was under way
@@ -133,12 +136,13 @@ class ConsoleJournalTest {
             assertThat(op.call(w -> w.recorder().replannings().get(0).reason()).get()).startsWith("resumed from the journal");
             assertThat(op.call(w -> w.model().mission(added).isPresent()).get()).isTrue();
             assertThat(op.call(w -> w.model().home("UAV_1")).get()).as("the home the operator set").hasValue(org.uavta.model.Point.of(-500, 100));
+            assertThat(op.call(w -> w.model().wind()).get()).as("the wind the operator set").isEqualTo(org.uavta.model.Wind.of(3, 45));
             assertThat(op.call(w -> doneAfter.stream().allMatch(id -> w.model().task(id).orElseThrow().state() == TaskState.COMPLETED)).get())
                     .as("done before the restart, done after").isTrue();
         }
         Journal.Read second = Journal.read(j2);
         assertThat(second.operation()).as("a resumed run journaled to a new file can be resumed from it alone").isPresent();
-        assertThat(second.ofType("Command")).hasSize(4);
+        assertThat(second.ofType("Command")).hasSize(5);
         assertThat(second.ofType("Resumed")).hasSize(1);
         assertThat(Restoration.of(second).model().mission(added)).isPresent();
     }

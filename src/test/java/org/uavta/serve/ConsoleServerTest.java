@@ -140,6 +140,19 @@ class ConsoleServerTest {
         assertThat(send("PUT", "/api/vehicles/U9/home", "{\"position\": [0, 0]}").statusCode()).isEqualTo(400);
     }
 
+    @Test
+    void theOperatorSetsTheWindAndABadOneIsRefusedNamingItsField() throws Exception {
+        assertThat(JSON.readTree(send("GET", "/api/wind", null).body()).path("speed").asDouble()).isZero();
+        HttpResponse<String> bad = send("PUT", "/api/wind", "{\"speed\": 5, \"from\": 400}");
+        assertThat(bad.statusCode()).isEqualTo(400);
+        assertThat(JSON.readTree(bad.body()).path("errors").get(0).asText()).startsWith("$.from: ").contains("400");
+        assertThat(send("PUT", "/api/wind", "{\"speed\": 5, \"from\": 90, \"gust\": 1}").statusCode()).isEqualTo(200);
+        JsonNode w = JSON.readTree(send("GET", "/api/wind", null).body());
+        assertThat(w.path("speed").asDouble()).isEqualTo(5.0);
+        assertThat(w.path("from").asDouble()).isEqualTo(90.0);
+        assertThat(w.path("gust").asDouble()).isEqualTo(1.0);
+    }
+
     /** Every task with its state as the map draws it; the planned paths and the flown tracks by vehicle. */
     @Test
     void tasksPathsAndTracksForTheMap() throws Exception {

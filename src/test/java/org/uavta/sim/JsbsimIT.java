@@ -100,6 +100,32 @@ class JsbsimIT {
         assertThat(Files.readString(run.resolve("events.jsonl"))).doesNotContain("\"Incursion\"");
     }
 
+    /**
+     * The JSBSim patrol in a wind of 12 m/s from the north (30 % of the c172x-uav's v_opt): the
+     * aircraft fly in JSBSim's atmosphere with that wind, crabbing on the plan's courses, and keep
+     * to plans made for it (measured 2026-12-23: p90 0.7 s, max 0.9 s; the bound is 3 s).
+     */
+    @Test
+    void theJsbsimPatrolIsFlownInWind() throws Exception {
+        com.fasterxml.jackson.databind.node.ObjectNode sc = (com.fasterxml.jackson.databind.node.ObjectNode) new com.fasterxml.jackson
+                .databind.ObjectMapper().readTree(Path.of("scenarios/jsbsim/patrol.json").toFile());
+        sc.putObject("wind").put("speed", 12).put("from", 0);
+        sc.put("uavTypes", Path.of("scenarios/jsbsim").toAbsolutePath().resolve(sc.path("uavTypes").asText("uav-types.json")).toString());
+        Path file = dir.resolve("patrol-wind.json");
+        Files.writeString(file, sc.toString());
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.commandLine(new PrintWriter(out, true), new PrintWriter(err, true)).execute("run", file.toString(), "--sim",
+                "jsbsim", "--python", python, "--out", dir.resolve("wind").toString(), "--iterations", "300");
+        assertThat(code).as(out + "\n" + err).isZero();
+        assertThat(out.toString()).contains("P1     patrol       12 / 12");
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("all +\\d+ completions +median +(-?[\\d.]+) s +p90 +(-?[\\d.]+) s +max +"
+                + "(-?[\\d.]+) s").matcher(out.toString());
+        assertThat(m.find()).as(out.toString()).isTrue();
+        assertThat(Double.parseDouble(m.group(2))).as("drift p90").isLessThanOrEqualTo(3.0);
+        assertThat(Files.readString(dir.resolve("wind").resolve("events.jsonl"))).contains("\"WindChanged\"");
+    }
+
     /** The console's live operation with JSBSim: in real time (50x) the aircraft fly at their airspeed and the patrol starts. */
     @Test
     void aLiveOperationFliesByJsbsim() throws Exception {

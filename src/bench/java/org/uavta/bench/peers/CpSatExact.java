@@ -66,6 +66,9 @@ public final class CpSatExact implements org.uavta.bench.ExactSolver {
         if (p.objective() != Objective.THESIS) {
             throw new IllegalArgumentException("the exact model is of the thesis' metric, not " + p.objective());
         }
+        if (!p.wind().isCalm()) {
+            throw new IllegalArgumentException("the exact model is of still air, not of " + p.wind());
+        }
         Loader.loadNativeLibraries();
         Model x = new Model(p);
         x.times();

@@ -57,8 +57,8 @@ public final class JspritBackend implements PeerBackend {
 
     @Override
     public boolean canExpress(PlanningProblem problem) {
-        // its transport costs here are straight lines: not the paths around no-fly zones, nor a fixed-wing's turns
-        return VisitsOnly.expressible(problem) && problem.travel().airspace().isEmpty()
+        // its transport costs here are straight lines in still air: not the paths around no-fly zones, a fixed-wing's turns, the wind
+        return VisitsOnly.expressible(problem) && problem.travel().airspace().isEmpty() && problem.wind().isCalm()
                 && !(problem.travel().turnAware() && problem.vehicles().stream().anyMatch(v -> v.turnRadius() > 0));
     }
 

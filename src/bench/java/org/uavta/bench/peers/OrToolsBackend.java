@@ -69,7 +69,8 @@ public final class OrToolsBackend implements PeerBackend {
 
     @Override
     public boolean canExpress(PlanningProblem problem) {
-        return !problem.tasks().isEmpty() && problem.objective().name().equals(Objective.THESIS.name());
+        // its travel times are lengths at v_opt: no wind
+        return !problem.tasks().isEmpty() && problem.objective().name().equals(Objective.THESIS.name()) && problem.wind().isCalm();
     }
 
     private static synchronized void load() {

@@ -93,14 +93,14 @@ final class Insertion {
         int prevPt = r.exitPoint(in, p - 1);
         int nextPt = p < n ? r.entryPoint(in, p) : -1;
         double oldLink = p < n ? r.linkIn[p] : 0.0;
-        double dur = in.duration(v, u);
         for (int m = 0; m < in.modeCount[u]; m++) {
+            double dur = in.duration(v, u, m);
             int en = in.entry[u][m];
             int ex = in.exit[u][m];
             double tIn = in.travel(v, prevPt, en);
             double s = Math.max(prevEnd + tIn, in.earliest[u]);
             double e = s + dur;
-            if (e > in.latest[u] + Route.EPS) {
+            if (e > in.latest[u] + Route.EPS || e == Double.POSITIVE_INFINITY) {
                 continue;
             }
             double newEnd;
@@ -168,7 +168,7 @@ final class Insertion {
                 break;
             }
             delta += charges ? in.shiftCost(k, s) - in.shiftCost(k, r.start[i]) : in.priority[k] * shift;
-            double e = s + in.duration(r.v, k);
+            double e = s + in.duration(r.v, k, r.mode[i]);
             a = i + 1 < r.n ? e + r.linkIn[i + 1] : e;
         }
         return delta;

@@ -69,8 +69,15 @@ final class Instance {
     final double[] latest;
     final boolean[] track;
     final boolean[] flight;
-    /** Duration of each task on each vehicle, {@code [v * nT + t]}: flights take their length at v_opt. */
+    /**
+     * Duration of each task on each vehicle, {@code [v * nT + t]}: flights take their length at
+     * v_opt (over the ground in the wind), the second mode (a reversible flight flown back) in
+     * {@link #durationsBack}.
+     */
     private final double[] durations;
+    private final double[] durationsBack;
+    /** Whether the problem has wind: then every vehicle is in a group of {@link #turnDist}, which holds times. */
+    private final boolean windy;
     final double[] priority;
     final boolean[][] capable;
     /** See {@link #neighbours(int)} and {@link #nearestStarts(int)}. */
@@ -101,6 +108,8 @@ final class Instance {
         track = new boolean[nT];
         flight = new boolean[nT];
         durations = new double[nV * nT];
+        durationsBack = new double[nV * nT];
+        windy = !p.wind().isCalm();
         priority = new double[nT];
         capable = new boolean[nV][nT];
         readTasks(p, places, turnAware);
@@ -185,7 +194,8 @@ final class Instance {
             priority[t] = pt.priority();
             for (int v = 0; v < nV; v++) {
                 capable[v][t] = pt.capable(vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
-                durations[v * nT + t] = pt.duration(vs.get(v));
+                durations[v * nT + t] = p.taskTime(pt, vs.get(v), false);
+                durationsBack[v * nT + t] = modeCount[t] == 2 ? p.taskTime(pt, vs.get(v), true) : durations[v * nT + t];
             }
             taskIndex.put(pt.id(), t);
         }
@@ -222,16 +232,19 @@ final class Instance {
         }
     }
 
-    /** Fills {@link #turnGroup}; the first vehicle of each group. */
+    /**
+     * Fills {@link #turnGroup}; the first vehicle of each group. In wind every vehicle is in the
+     * group of its turn radius and speed (its times depend on both).
+     */
     private ProblemVehicle[] turnGroups(PlanningProblem p, boolean turnAware) {
         List<ProblemVehicle> groups = new java.util.ArrayList<>();
         for (int v = 0; v < nV; v++) {
             ProblemVehicle pv = p.vehicles().get(v);
             turnGroup[v] = -1;
             // under straight travel too, a fixed-wing whose clearance is wider than the problem's has paths of its own
-            if (pv.turnRadius() > 0 && (turnAware || p.travel().airspace(pv) != p.travel().airspace())) {
+            if (windy || pv.turnRadius() > 0 && (turnAware || p.travel().airspace(pv) != p.travel().airspace())) {
                 for (int g = 0; g < groups.size() && turnGroup[v] < 0; g++) {
-                    if (groups.get(g).turnRadius() == pv.turnRadius()) {
+                    if (groups.get(g).turnRadius() == pv.turnRadius() && (!windy || groups.get(g).vOpt() == pv.vOpt())) {
                         turnGroup[v] = g;
                     }
                 }
@@ -420,13 +433,15 @@ final class Instance {
         float d = row[k];
         if (Float.isNaN(d)) {
             // computed once per pair and group; two threads may both compute it, to the same value
-            d = (float) problem.travel().distance(groupVehicle[g], points[from], heading[from], points[to], heading[to]);
+            d = windy ? (float) problem.moveTime(groupVehicle[g], points[from], heading[from], points[to], heading[to])
+                    : (float) problem.travel().distance(groupVehicle[g], points[from], heading[from], points[to], heading[to]);
             row[k] = d;
         }
-        return d * vInvSpeed[v];
+        return windy ? d : d * vInvSpeed[v];
     }
 
-    double duration(int v, int t) {
-        return durations[v * nT + t];
+    /** Seconds vehicle {@code v} takes for task {@code t} in mode {@code m}. */
+    double duration(int v, int t, int m) {
+        return m == 0 ? durations[v * nT + t] : durationsBack[v * nT + t];
     }
 }

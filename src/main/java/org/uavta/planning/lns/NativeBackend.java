@@ -147,9 +147,9 @@ public final class NativeBackend implements PlanningBackend {
                 anyCapable = true;
                 for (int m = 0; m < in.modeCount[t]; m++) {
                     double s = Math.max(in.vAvail[v] + in.travel(v, in.vStart[v], in.entry[t][m]), in.earliest[t]);
-                    double e = s + in.duration(v, t);
+                    double e = s + in.duration(v, t, m);
                     bestEnd = Math.min(bestEnd, e);
-                    boolean w = e <= in.latest[t] + Route.EPS;
+                    boolean w = Double.isFinite(e) && e <= in.latest[t] + Route.EPS;
                     windowOk |= w;
                     feasible |= w && e + in.homeTime(v, in.exit[t][m]) <= in.vEndCap[v] + Route.EPS;
                 }
@@ -161,6 +161,9 @@ public final class NativeBackend implements PlanningBackend {
             ProblemTask pt = tasks.get(t);
             if (!anyCapable) {
                 out.add(new Unassigned(pt.id(), Unassigned.Reason.NO_CAPABLE_VEHICLE, noCapableVehicle(in.problem, pt, vs)));
+            } else if (bestEnd == Double.POSITIVE_INFINITY && !in.problem.wind().isCalm()) {
+                out.add(new Unassigned(pt.id(), Unassigned.Reason.WIND, "in the wind (" + in.problem.wind()
+                        + ") no capable vehicle makes way on its course or on the way there at its v_opt"));
             } else if (!windowOk) {
                 out.add(new Unassigned(pt.id(), Unassigned.Reason.WINDOW_UNREACHABLE, String.format(Locale.ROOT,
                         "the earliest any capable vehicle can end it is %.2f s; its deadline is %.2f s", bestEnd, pt.latest())));

@@ -218,8 +218,8 @@ final class Route {
             double kc = in.keepCost(v, k) + in.shiftCost(k, s);
             moves += tr + kc;
             keeps += kc;
-            double f = s + in.duration(v, k);
-            if (f > in.latest[k] + EPS) {
+            double f = s + in.duration(v, k, mode[i]);
+            if (f > in.latest[k] + EPS || f == Double.POSITIVE_INFINITY) {
                 ok = false;
             }
             start[i] = s;
@@ -240,7 +240,7 @@ final class Route {
         double nextLs = Double.POSITIVE_INFINITY;
         for (int i = n - 1; i >= 0; i--) {
             int k = task[i];
-            double dur = in.duration(v, k);
+            double dur = in.duration(v, k, mode[i]);
             double link = i == n - 1 ? 0.0 : linkIn[i + 1];
             double d = dur + link;
             fa[i] = d + fa[i + 1];

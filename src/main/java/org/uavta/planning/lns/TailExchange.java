@@ -157,7 +157,7 @@ final class TailExchange {
                 return Double.NaN;
             }
             double s = Math.max(t + in.travel(v, at, src.entryPt[k]), in.earliest[task]);
-            double e = s + in.duration(v, task);
+            double e = s + in.duration(v, task, src.mode[k]);
             if (e > in.latest[task] + Route.EPS) {
                 return Double.NaN;
             }

@@ -87,7 +87,8 @@ public final class PddlPlanWriter {
                     String from = loc(pddl, s.from(), h);
                     if (here != null && !here.equals(from)) {
                         // the same point with another heading (a fly-by turn between two flights): a move of the problem's own length
-                        double length = Math.max(p.travel().distance(vehicle, s.from(), heading, s.from(), h), ProblemBuilder.shortest(vehicle));
+                        double length = Math.max(p.wind().isCalm() ? p.travel().distance(vehicle, s.from(), heading, s.from(), h)
+                                : p.moveTime(vehicle, s.from(), heading, s.from(), h) * vehicle.vOpt(), ProblemBuilder.shortest(vehicle));
                         actions.add(new Action("move " + v + " " + here + " " + from, e.start(), length / vehicle.vOpt(), true));
                     }
                     String to = t.kind() == TaskKind.FLIGHT ? loc(pddl, s.to(), h) : from;

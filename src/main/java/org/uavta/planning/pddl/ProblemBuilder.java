@@ -205,7 +205,7 @@ public final class ProblemBuilder {
                     if (v.home().isPresent()) {
                         for (int i = 0; i < distinct.size(); i++) {
                             double hq = turns && v.turnRadius() > 0 ? headings.get(i) : Double.NaN;
-                            back = Math.max(back, p.travel().distance(v, distinct.get(i), hq, v.home().get(), Double.NaN) / v.vOpt());
+                            back = Math.max(back, p.moveTime(v, distinct.get(i), hq, v.home().get(), Double.NaN));
                         }
                     }
                     double end = Math.max(0.001, v.enduranceEnd() - (Double.isFinite(back) ? back : 0));
@@ -268,6 +268,10 @@ public final class ProblemBuilder {
 
         private void distances() {
             double[][] between = p.travel().distances(distinct);
+            if (!p.wind().isCalm()) {
+                windDistances(between);
+                return;
+            }
             // per vehicle: the straight matrix, or under turn-aware travel (or an airspace of its own: a fixed-wing's wider
             // clearance) each turn radius's own, computed once per radius
             Map<Double, double[][]> byRadius = new java.util.HashMap<>();
@@ -284,16 +288,44 @@ public final class ProblemBuilder {
                     }
                     return m;
                 });
-                String vn = names.name("vehicle", v.id());
-                for (int i = 0; i < distinct.size(); i++) {
-                    for (int j = 0; j < distinct.size(); j++) {
-                        // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
-                        if (i != j && Double.isFinite(d[i][j])) {
-                            sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
-                                    .append(") ").append(num(Math.max(d[i][j], shortest(v)))).append(")\n");
-                        }
+                appendDistances(v, d);
+            }
+        }
+
+        private void appendDistances(ProblemVehicle v, double[][] d) {
+            String vn = names.name("vehicle", v.id());
+            for (int i = 0; i < distinct.size(); i++) {
+                for (int j = 0; j < distinct.size(); j++) {
+                    // the length of the shortest path around the no-fly zones; none where no path joins them, so no move does
+                    if (i != j && Double.isFinite(d[i][j])) {
+                        sb.append("    (= (distance ").append(vn).append(' ').append(locNames.get(i)).append(' ').append(locNames.get(j))
+                                .append(") ").append(num(Math.max(d[i][j], shortest(v)))).append(")\n");
                     }
                 }
+            }
+        }
+
+        /**
+         * In wind: per vehicle, each way's time in the wind at its v_opt as a length
+         * ({@code time * v_opt}, so that the domain's {@code distance / speed} is that time), a
+         * flight's own pair of places included; one matrix per turn radius and speed.
+         */
+        private void windDistances(double[][] between) {
+            Map<List<Double>, double[][]> byKind = new java.util.HashMap<>();
+            for (ProblemVehicle v : p.vehicles()) {
+                boolean poses = turns && v.turnRadius() > 0;
+                double[][] d = byKind.computeIfAbsent(List.of(v.turnRadius(), v.vOpt()), k -> {
+                    double[][] m = new double[distinct.size()][distinct.size()];
+                    for (int i = 0; i < distinct.size(); i++) {
+                        for (int j = 0; j < distinct.size(); j++) {
+                            m[i][j] = i == j || !Double.isFinite(between[i][j]) ? between[i][j]
+                                    : p.moveTime(v, distinct.get(i), poses ? headings.get(i) : Double.NaN, distinct.get(j),
+                                    poses ? headings.get(j) : Double.NaN) * v.vOpt();
+                        }
+                    }
+                    return m;
+                });
+                appendDistances(v, d);
             }
         }
 

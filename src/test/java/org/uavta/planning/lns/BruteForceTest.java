@@ -130,7 +130,7 @@ class BruteForceTest {
                 for (int m = 0; m < in.modeCount[k]; m++) {
                     double tr = in.travel(v, at, in.entry[k][m]);
                     double s = Math.max(t + tr, in.earliest[k]);
-                    double e = s + in.duration(v, k);
+                    double e = s + in.duration(v, k, m);
                     if (e > in.latest[k] + 1e-9 || e > in.vEndCap[v] + 1e-9) {
                         continue;
                     }
