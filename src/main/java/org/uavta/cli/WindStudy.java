@@ -32,7 +32,8 @@ import picocli.CommandLine.Spec;
  */
 @Command(name = "wind", mixinStandardHelpOptions = true, description = {"Fly every scenario of --scenarios in the bundled simulator",
         "in still air and in a steady wind of --share of its slowest fixed-wing's v_opt (its slowest UAV's if it has none) from",
-        "north, east, south and west, and print the drift (completion minus planned end) and what the wind costs.",
+        "north, east, south and west, and print the drift (completion minus planned end) and what the wind costs: the",
+        "metric of the first plan and when the last task was done, against still air.",
         "Exit 1 when the validator rejects a plan of a run."})
 final class WindStudy implements Callable<Integer> {
 
@@ -78,9 +79,9 @@ final class WindStudy implements Callable<Integer> {
         List<Path> files = listed.get();
         out.printf(Locale.ROOT, "wind: %.0f %% of the slowest fixed-wing's v_opt, gusts %.1f m/s, turn-aware travel, %d iterations per"
                 + " planning, seed %d, virtual time%n", share * 100, gust, budget.iterations, inputs.seed);
-        out.printf(Locale.ROOT, "| %-16s | %-20s | %6s | %6s | %6s | %8s | %8s | %-6s |%n", "scenario", "wind", "done", "p90", "max",
-                "last done", "vs still", "target");
-        out.println("|------------------|----------------------|--------|--------|--------|----------|----------|--------|");
+        out.printf(Locale.ROOT, "| %-16s | %-20s | %6s | %6s | %6s | %8s | %8s | %9s | %8s | %-6s |%n", "scenario", "wind", "done", "p90",
+                "max", "plan 1", "vs still", "last done", "vs still", "target");
+        out.println("|------------------|----------------------|--------|--------|--------|----------|----------|-----------|----------|--------|");
         int code = 0;
         List<String> missed = new ArrayList<>();
         int rows = 0;
@@ -101,22 +102,30 @@ final class WindStudy implements Callable<Integer> {
                 }
                 Row row = Row.of(r.summary());
                 still = still == null ? row : still;
+                // a run with no completion has no drift to judge (every task left out: e.g. a track no UAV can follow in this wind)
+                boolean judged = row.done > 0;
                 boolean met = row.p90 <= BenchStudies.DRIFT_P90_S + 0.05 && row.max <= BenchStudies.DRIFT_MAX_S + 0.05;
-                if (!w.isCalm()) {
+                if (!w.isCalm() && judged) {
                     rows++;
                     if (!met) {
                         missed.add(String.format(Locale.ROOT, "%s %s (%.1f / %.1f s)", sc.name(), w, row.p90, row.max));
                     }
                 }
-                out.printf(Locale.ROOT, "| %-16s | %-20s | %6d | %4.1f s | %4.1f s | %6.0f s | %+6.1f %% | %-6s |%n", sc.name(), w,
-                        row.done, row.p90, row.max, row.lastDone, 100 * (row.lastDone / Math.max(1e-9, still.lastDone) - 1),
-                        met ? "met" : "missed");
+                out.printf(Locale.ROOT, "| %-16s | %-20s | %6d | %4.1f s | %4.1f s | %8.2f | %+6.1f %% | %7.0f s | %+6.1f %% | %-6s |%n",
+                        sc.name(), w, row.done, row.p90, row.max, row.firstMetric, change(row.firstMetric, still.firstMetric),
+                        row.lastDone, change(row.lastDone, still.lastDone), !judged ? "-" : met ? "met" : "missed");
                 out.flush();
             }
         }
-        out.printf(Locale.ROOT, "drift target p90 <= %.0f s and max <= %.0f s in wind: met on %d of %d runs%s%n", BenchStudies.DRIFT_P90_S,
-                BenchStudies.DRIFT_MAX_S, rows - missed.size(), rows, missed.isEmpty() ? "" : "; missed: " + String.join(", ", missed));
+        out.printf(Locale.ROOT, "drift target p90 <= %.0f s and max <= %.0f s in wind: met on %d of %d runs with a completion%s%n",
+                BenchStudies.DRIFT_P90_S, BenchStudies.DRIFT_MAX_S, rows - missed.size(), rows,
+                missed.isEmpty() ? "" : "; missed: " + String.join(", ", missed));
         return code;
+    }
+
+    /** The change from {@code still} to {@code windy}, per cent. */
+    private static double change(double windy, double still) {
+        return 100 * (windy / Math.max(1e-9, still) - 1);
     }
 
     /** Still air, then {@code speed} m/s from each quarter (with the gusts asked for). */
@@ -132,13 +141,18 @@ final class WindStudy implements Callable<Integer> {
                 .orElse(s.fleet().stream().mapToDouble(e -> e.vehicle().vOpt()).min().orElse(0));
     }
 
-    /** What one run did: tasks done, the drift over all its completions, when its last task was done (s). */
-    private record Row(int done, double p90, double max, double lastDone) {
+    /**
+     * What one run did: tasks done, the drift over all its completions, the thesis' metric of its
+     * first applied plan, when its last task was done (s).
+     */
+    private record Row(int done, double p90, double max, double firstMetric, double lastDone) {
         static Row of(RunSummary s) {
             Drift all = s.drift().stream().filter(d -> d.type().equals(Drift.ALL)).findFirst().orElse(null);
             List<RunSummary.TaskLine> done = s.tasks().stream()
                     .filter(t -> t.outcome() == TaskOutcome.DONE || t.outcome() == TaskOutcome.DONE_LATE).toList();
-            return new Row(done.size(), all == null ? 0 : all.p90S(), all == null ? 0 : all.maxS(),
+            double first = s.replannings().stream().filter(RunSummary.ReplanningLine::applied).findFirst()
+                    .map(r -> r.variant().equals("interrupting") ? r.costInterrupting() : r.costNonInterrupting()).orElse(Double.NaN);
+            return new Row(done.size(), all == null ? 0 : all.p90S(), all == null ? 0 : all.maxS(), first,
                     done.stream().mapToLong(RunSummary.TaskLine::atMs).max().orElse(0) / 1000.0);
         }
     }

@@ -315,10 +315,11 @@ public final class PlanValidator {
                     + "; the vehicle carries " + v.payload().describe()));
         }
         if (t.kind() == TaskKind.TRACK) {
-            if (!t.speedCapable(v)) {
+            if (!t.speedCapable(v, problem.wind())) {
                 out.add(new Violation(Violation.Rule.TRACK, v.id(), t.id(), String.format(Locale.ROOT,
-                        "vehicle speeds [%.1f, %.1f] m/s do not cover the target's [%.1f, %.1f] m/s",
-                        v.vMin(), v.vMax(), t.targetMinSpeed(), t.targetMaxSpeed())));
+                        "vehicle speeds [%.1f, %.1f] m/s do not cover the target's [%.1f, %.1f] m/s%s",
+                        v.vMin(), v.vMax(), t.targetMinSpeed(), t.targetMaxSpeed(),
+                        problem.wind().isCalm() ? "" : " over the ground in the wind (" + problem.wind() + ")")));
             }
             return true;
         }

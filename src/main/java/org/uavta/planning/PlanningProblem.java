@@ -120,6 +120,11 @@ public final class PlanningProblem {
         return InWind.moveTime(travel, wind, v, a, ha, b, hb);
     }
 
+    /** Whether {@code v} may take {@code t} in this problem's wind: its payload, and a track's speed range over the ground. */
+    public boolean capable(ProblemTask t, ProblemVehicle v) {
+        return t.capable(v, wind);
+    }
+
     /** Seconds {@code v} takes for task {@code t} flown forward or {@code reversed}, in this problem's wind. */
     public double taskTime(ProblemTask t, ProblemVehicle v, boolean reversed) {
         return InWind.taskTime(wind, t, v, reversed);

@@ -76,6 +76,25 @@ public record ProblemTask(String id, String missionId, TaskKind kind, Point a, P
         return kind != TaskKind.TRACK || (v.vMin() <= targetMinSpeed && v.vMax() >= targetMaxSpeed);
     }
 
+    /** {@link #capable(ProblemVehicle)} in {@code wind}: a track's speed range over the ground ({@link #speedCapable(ProblemVehicle, org.uavta.model.Wind)}). */
+    public boolean capable(ProblemVehicle v, org.uavta.model.Wind wind) {
+        return speedCapable(v, wind) && requires.metBy(v.payload());
+    }
+
+    /**
+     * Whether {@code v} can follow a track task's target over the ground in {@code wind}, whichever
+     * way the target goes: at a target speed u the airspeed needed lies between |u - w| and u + w,
+     * so the fastest target needs {@code vMax >= targetMax + w} and the slowest, for a vehicle that
+     * cannot hover, {@code vMin <= targetMin - w} (true for other kinds).
+     */
+    public boolean speedCapable(ProblemVehicle v, org.uavta.model.Wind wind) {
+        if (wind.isCalm()) {
+            return speedCapable(v);
+        }
+        return kind != TaskKind.TRACK || (v.vMin() <= 0 || v.vMin() + wind.speed() <= targetMinSpeed)
+                && v.vMax() - wind.speed() >= targetMaxSpeed;
+    }
+
     /** The same task with a requirement on the payload. */
     public ProblemTask withRequirement(Requirement r) {
         return new ProblemTask(id, missionId, kind, a, b, reversible, visitDuration, earliest, latest, targetMinSpeed, targetMaxSpeed,

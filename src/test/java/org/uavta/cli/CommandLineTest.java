@@ -385,7 +385,7 @@ class CommandLineTest {
         assertThat(r.out().lines().filter(l -> l.startsWith("| mapping ")).toList()).hasSize(5)
                 .anySatisfy(l -> assertThat(l).contains("| calm "))
                 .anySatisfy(l -> assertThat(l).contains("4.5 m/s from 270 deg"));
-        assertThat(r.out()).contains("in wind: met on 4 of 4 runs");
+        assertThat(r.out()).contains("in wind: met on 4 of 4 runs with a completion");
     }
 
     @Test

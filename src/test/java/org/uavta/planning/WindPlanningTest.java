@@ -81,6 +81,29 @@ class WindPlanningTest {
         assertThat(plan.unassigned()).first().extracting(Unassigned::detail).asString().contains("18.0 m/s from 90 deg");
     }
 
+    @Test
+    void aTrackersSpeedRangeMustCoverTheTargetsOverTheGroundWhicheverWayItGoes() {
+        ProblemTask target = ProblemTask.track("T", "M", Point.of(300, 0), 12, 18);
+        ProblemVehicle wing = new ProblemVehicle("W", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 5, 15, 20, Payload.EMPTY, 20, 0);
+        ProblemVehicle quad = new ProblemVehicle("Q", Point.of(0, 0), 0, Double.POSITIVE_INFINITY, 0, 15, 25, Payload.EMPTY, 0, 0);
+        assertThat(target.capable(wing, Wind.CALM)).isTrue();
+        // 18 m/s into 4.5 m/s takes 22.5 m/s of airspeed; 12 m/s downwind 7.5: the wing reaches the first only in still air
+        assertThat(target.capable(wing, Wind.of(4.5, 90))).isFalse();
+        assertThat(target.capable(wing, Wind.of(2, 90))).isTrue();
+        assertThat(target.capable(quad, Wind.of(4.5, 90))).isTrue();
+        PlanningProblem p = PlanningProblem.builder("follow", Timeline.SIMULATION).wind(Wind.of(4.5, 90)).vehicle(wing).task(target).build();
+        Plan plan = TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(50, 1)));
+        assertThat(plan.unassigned()).singleElement().satisfies(u -> {
+            assertThat(u.reason()).isEqualTo(Unassigned.Reason.NO_CAPABLE_VEHICLE);
+            assertThat(u.detail()).contains("over the ground in the wind (4.5 m/s from 90 deg)").contains("vMax >= 22.5");
+        });
+        // a plan that gives it to the wing anyway is refused by the validator
+        Plan forced = new Plan(Timeline.SIMULATION, java.util.Map.of("W", List.of(new PlanElement.Move(Point.of(0, 0), Point.of(300, 0), 0,
+                p.moveTime(wing, Point.of(0, 0), 0, Point.of(300, 0), Double.NaN)), new PlanElement.TaskStep("T", Point.of(300, 0),
+                Point.of(300, 0), p.moveTime(wing, Point.of(0, 0), 0, Point.of(300, 0), Double.NaN), 1))), List.of());
+        assertThat(PlanValidator.validate(p, forced)).extracting(Violation::rule).contains(Violation.Rule.TRACK);
+    }
+
     private static PlanningProblem problem(Wind w, TravelModel t) {
         PlanningProblem.Builder b = PlanningProblem.builder("strips", Timeline.SIMULATION).travel(t).wind(w).vehicle(WING).vehicle(QUAD);
         for (int i = 0; i < 4; i++) {

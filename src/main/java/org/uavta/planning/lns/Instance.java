@@ -193,7 +193,7 @@ final class Instance {
             latest[t] = pt.latest();
             priority[t] = pt.priority();
             for (int v = 0; v < nV; v++) {
-                capable[v][t] = pt.capable(vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
+                capable[v][t] = p.capable(pt, vs.get(v)) && p.airspaceAllows(vs.get(v), pt);
                 durations[v * nT + t] = p.taskTime(pt, vs.get(v), false);
                 durationsBack[v * nT + t] = modeCount[t] == 2 ? p.taskTime(pt, vs.get(v), true) : durations[v * nT + t];
             }

@@ -186,8 +186,14 @@ public final class NativeBackend implements PlanningBackend {
         if (!pt.requires().isNone() && vs.stream().noneMatch(v -> pt.requires().metBy(v.payload()))) {
             return "it requires " + pt.requires().describe() + "; no vehicle carries it";
         }
-        if (vs.stream().anyMatch(v -> pt.capable(v)) && vs.stream().filter(pt::capable).noneMatch(v -> p.airspaceAllows(v, pt))) {
+        if (vs.stream().anyMatch(v -> p.capable(pt, v)) && vs.stream().filter(v -> p.capable(pt, v)).noneMatch(v -> p.airspaceAllows(v, pt))) {
             return "the vehicles that could fly it keep a clearance from the no-fly zones it lies within (their turns need it)";
+        }
+        if (!p.wind().isCalm() && vs.stream().anyMatch(pt::capable)) {
+            return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s over the ground in the wind (%s); no vehicle%s has"
+                    + " vMin <= %.1f (or hovers) and vMax >= %.1f", pt.targetMinSpeed(), pt.targetMaxSpeed(), p.wind(),
+                    pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(), pt.targetMinSpeed() - p.wind().speed(),
+                    pt.targetMaxSpeed() + p.wind().speed());
         }
         return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s; no vehicle%s has vMin <= %.1f and vMax >= %.1f",
                 pt.targetMinSpeed(), pt.targetMaxSpeed(), pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(),

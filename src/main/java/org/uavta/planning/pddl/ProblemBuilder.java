@@ -212,8 +212,10 @@ public final class ProblemBuilder {
                     sb.append(" (at ").append(num(end + PlanValidator.WINDOW_SLACK)).append(" (not (has-endurance ").append(n).append(")))");
                 }
                 sb.append(" (= (speed ").append(n).append(") ").append(num(v.vOpt())).append(')');
-                sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin())).append(')');
-                sb.append(" (= (max-speed ").append(n).append(") ").append(num(v.vMax())).append(")\n");
+                // in wind, the speeds over the ground it can hold whichever way a target goes (ProblemTask.speedCapable)
+                double w = p.wind().speed();
+                sb.append(" (= (min-speed ").append(n).append(") ").append(num(v.vMin() <= 0 || w == 0 ? v.vMin() : v.vMin() + w)).append(')');
+                sb.append(" (= (max-speed ").append(n).append(") ").append(num(v.vMax() - w)).append(")\n");
             }
         }
 
