@@ -238,7 +238,10 @@ final class FleetWatch {
             double home = HomeFlight.seconds(v, at, h, guard.of(id), model.wind());
             double reserve = reserve(v);
             if (left <= home + reserve) {
-                sendHome(id, String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
+                sendHome(id, Double.isInfinite(home)
+                        ? String.format(java.util.Locale.ROOT, "the wind (%s) leaves it no way home at v_opt; %.0f s of endurance left",
+                        model.wind(), left)
+                        : String.format(java.util.Locale.ROOT, "endurance: %.0f s left, %.0f s to fly home and %.0f s of reserve",
                         left, home, reserve));
             }
         }

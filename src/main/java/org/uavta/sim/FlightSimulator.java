@@ -404,7 +404,8 @@ public final class FlightSimulator implements Simulator {
             desiredSpeed = left <= dt ? b.spec.vMax() : d / left;
         }
         double bearing = Math.atan2(dy, dx);
-        // the speed asked for is over the ground: the airspeed that makes it on this course
+        // the speed asked for is over the ground (v_opt without a time: flying v_opt in the air there instead
+        // made the wind scenario's drift worse, 55.9 s at the worst): the airspeed that makes it on this course
         b.speed = Math.max(b.spec.vMin(), Math.min(b.spec.vMax(), air.airspeedFor(desiredSpeed, bearing)));
         if (b.spec.canHover()) {
             b.heading = bearing;
