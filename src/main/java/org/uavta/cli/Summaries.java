@@ -33,6 +33,12 @@ final class Summaries {
                 o.printf(Locale.ROOT, "  %6.1f s  %-6s %s%n", f.atMs() / 1000.0, f.vehicle(), f.what());
             }
         }
+        if (!s.winds().isEmpty()) {
+            o.println("wind:");
+            for (RunSummary.WindLine w : s.winds()) {
+                o.printf(Locale.ROOT, "  %6.1f s  %s%n", w.atMs() / 1000.0, new org.uavta.model.Wind(w.speed(), w.fromDeg(), w.gust()));
+            }
+        }
         o.println("drift (completion minus planned end):");
         for (org.uavta.report.Drift d : s.drift()) {
             o.printf(Locale.ROOT, "  %-10s %4d completions  median %6.1f s  p90 %6.1f s  max %6.1f s%n", d.type(), d.completions(),

@@ -26,9 +26,14 @@ import org.uavta.scenario.ScenarioEvent;
  * @param replannings  per replanning
  * @param drift        completion minus planned end: over all completions, then per UAV type
  * @param fleet        what happened to the fleet: losses, link losses, returns home, landings, rejoins, hand-overs
+ * @param winds        the wind plans were made for, from each change on (empty: still air throughout)
  */
 public record RunSummary(String scenario, long endMs, List<MissionLine> missions, List<TaskLine> tasks, List<VehicleLine> vehicles,
-                         List<ReplanningLine> replannings, List<Drift> drift, List<FleetLine> fleet) {
+                         List<ReplanningLine> replannings, List<Drift> drift, List<FleetLine> fleet, List<WindLine> winds) {
+
+    /** The wind from {@code atMs} on: m/s, where it blows from (degrees clockwise from north), gusts m/s. */
+    public record WindLine(long atMs, double speed, double fromDeg, double gust) {
+    }
 
     /**
      * One thing that happened to a vehicle.
@@ -192,7 +197,10 @@ public record RunSummary(String scenario, long endMs, List<MissionLine> missions
                     rp.chosen().map(v -> v.name().toLowerCase(java.util.Locale.ROOT).replace('_', '-')).orElse("none"), rp.costInterrupting(),
                     rp.costNonInterrupting(), rp.planningTime().toMillis(), rp.applied(), rp.superseded(), rp.unassigned(), churn));
         }
-        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r), fleet(r));
+        List<WindLine> winds = r.events().stream().filter(e -> e instanceof org.uavta.record.RunEvent.WindChanged)
+                .map(e -> (org.uavta.record.RunEvent.WindChanged) e).map(w -> new WindLine(w.at().millis(), w.speed(), w.fromDeg(), w.gust()))
+                .toList();
+        return new RunSummary(s.name(), r.end().millis(), ml, tl, vl, rl, Drift.of(s, r), fleet(r), winds);
     }
 
     /**

@@ -38,6 +38,8 @@ class WindIT {
             assertThat(p.requestedAt().millis()).isEqualTo(120_000L);
         });
         assertThat(r.record().replannings()).allSatisfy(p -> assertThat(p.problem().wind().isCalm()).isFalse());
+        assertThat(r.summary().winds()).extracting(org.uavta.report.RunSummary.WindLine::atMs, org.uavta.report.RunSummary.WindLine::fromDeg)
+                .containsExactly(org.assertj.core.groups.Tuple.tuple(0L, 270.0), org.assertj.core.groups.Tuple.tuple(120_000L, 0.0));
     }
 
     @Test
