@@ -206,6 +206,7 @@ class CommandLineTest {
         JsonNode summary = new ObjectMapper().readTree(out.resolve("summary.json").toFile());
         assertThat(summary.get("allOk").asBoolean()).isTrue();
         assertThat(summary.get("missions").get(0).get("done").asInt()).isEqualTo(12);
+        assertThat(summary.get("winds")).as("still air throughout").isEmpty();
         int tasksByUavs = 0;
         for (JsonNode v : summary.get("vehicles")) {
             tasksByUavs += v.get("tasks").asInt();

@@ -234,6 +234,8 @@ public final class ReportWriter {
                     .put("unassigned", l.unassigned());
             n.putObject("churn").put("common", l.churn().common()).put("moved", l.churn().moved()).put("shifted", l.churn().shifted());
         }
+        ArrayNode ws = root.putArray("winds");
+        s.winds().forEach(w -> ws.addObject().put("atMs", w.atMs()).put("speed", w.speed()).put("from", w.fromDeg()).put("gust", w.gust()));
         return root;
     }
 

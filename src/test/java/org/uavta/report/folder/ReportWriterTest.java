@@ -54,4 +54,14 @@ class ReportWriterTest {
         org.assertj.core.api.Assertions.assertThatThrownBy(() -> ReportWriter.prepare(out)).hasMessageContaining("missions/notes.txt");
         assertThat(out.resolve("report.html")).exists();
     }
+
+    @Test
+    void theSummaryFileListsTheWindFromEachChangeOn() throws Exception {
+        RunResult r = ScenarioRuns.of(org.uavta.TestScenarios.load("tracking")).wind(new org.uavta.model.Wind(1, 45, 0.5)).iterations(50).run();
+        com.fasterxml.jackson.databind.JsonNode w = ReportWriter.summaryTree(r.summary()).path("winds");
+        assertThat(w).hasSize(1);
+        assertThat(w.get(0).path("atMs").asLong()).isZero();
+        assertThat(w.get(0).path("from").asDouble()).isEqualTo(45.0);
+        assertThat(w.get(0).path("gust").asDouble()).isEqualTo(0.5);
+    }
 }
