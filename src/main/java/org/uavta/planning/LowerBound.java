@@ -64,12 +64,16 @@ public record LowerBound(double makespan, double moveTime) {
     /**
      * The bound of a problem.
      *
-     * @throws IllegalArgumentException if the problem is not judged by the thesis' metric
+     * @throws IllegalArgumentException if the problem is not judged by the thesis' metric, or has
+     *                                  wind (a tailwind beats its straight lines at v_opt: it would be no bound)
      */
     public static LowerBound of(PlanningProblem p) {
         Objects.requireNonNull(p, "p");
         if (p.objective() != Objective.THESIS) {
             throw new IllegalArgumentException("a lower bound of the thesis' metric only, not of " + p.objective().name());
+        }
+        if (!p.wind().isCalm()) {
+            throw new IllegalArgumentException("a lower bound of still air only, not in " + p.wind());
         }
         List<ProblemTask> tasks = p.tasks();
         List<ProblemVehicle> vehicles = p.vehicles();

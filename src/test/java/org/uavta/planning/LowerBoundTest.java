@@ -31,6 +31,9 @@ class LowerBoundTest {
         assertThat(PlanValidator.validate(p, plan)).isEmpty();
         assertThat(lb.proves(plan.thesisMetric())).isTrue();
         assertThat(lb.gap(plan.thesisMetric())).isLessThan(1e-6);
+        // in a tailwind the plan beats the still-air bound: there is none in wind
+        PlanningProblem windy = p.toBuilder().wind(org.uavta.model.Wind.of(5, 225)).build();
+        assertThatThrownBy(() -> LowerBound.of(windy)).hasMessageContaining("still air only").hasMessageContaining("5.0 m/s from 225 deg");
     }
 
     /** On random mixed problems (visits, reversible flights, tracks, windows, vehicles of three speeds available at different times), never above the embedded planner's valid plans. */
