@@ -75,6 +75,91 @@ class PackageLayersTest {
         assertThat(over).as("files over 500 lines").isEmpty();
     }
 
+    /**
+     * A method or constructor: modifiers, a return type (none for a constructor), a name and its
+     * parameters opening on the line; not a type, a call, an assignment or a statement.
+     */
+    private static final Pattern METHOD = Pattern.compile(
+            "^\\s*(?:(?:public|protected|private|static|final|synchronized|default|abstract)\\s+)*(?:<[^>]+>\\s+)?"
+                    + "(?:[\\w.<>\\[\\],? ]+\\s+)?\\w+\\s*\\([^;]*$");
+    private static final Pattern NOT_A_METHOD = Pattern.compile("^\\s*(?:.*\\b(?:class|record|interface|enum|new|return|throw)\\b.*"
+            + "|(?:if|for|while|switch|catch|try|else|do|synchronized)\\b.*|.*=.*|.*->.*|@.*)$");
+
+    /**
+     * The lines of each method of {@code lines} (from its declaration to its closing brace, an
+     * anonymous class or lambda inside it counted in it), by the line it starts at.
+     */
+    static Map<Integer, Integer> methodLengths(java.util.List<String> lines) {
+        Map<Integer, Integer> out = new TreeMap<>();
+        for (int i = 0; i < lines.size(); i++) {
+            String l = lines.get(i);
+            if (!METHOD.matcher(l).matches() || NOT_A_METHOD.matcher(l).matches()) {
+                continue;
+            }
+            int j = i;
+            while (j < lines.size() && !lines.get(j).contains("{") && !lines.get(j).contains(";")) {
+                j++;
+            }
+            if (j == lines.size() || !lines.get(j).contains("{") || lines.get(j).contains(";") && lines.get(j).indexOf(';') < lines.get(j).indexOf('{')) {
+                continue;   // an abstract or interface method
+            }
+            int depth = 0;
+            int k = j;
+            for (; k < lines.size(); k++) {
+                String code = lines.get(k).replaceAll("\"(?:[^\"\\\\]|\\\\.)*\"|'(?:[^'\\\\]|\\\\.)'|//.*$", "");
+                depth += code.chars().filter(c -> c == '{').count() - code.chars().filter(c -> c == '}').count();
+                if (depth <= 0) {
+                    break;
+                }
+            }
+            out.put(i + 1, k - i + 1);
+            i = k;
+        }
+        return out;
+    }
+
+    /** No method of the library, the applications or the peers' adapters is over 80 lines (docs/architecture.md). */
+    @Test
+    void noMethodIsOver80Lines() throws IOException {
+        Map<String, Integer> over = new TreeMap<>();
+        for (String root : java.util.List.of("src/main/java", "src/bench/java")) {
+            try (Stream<Path> files = Files.walk(Path.of(root))) {
+                for (Path f : files.filter(p -> p.toString().endsWith(".java")).toList()) {
+                    methodLengths(Files.readAllLines(f)).forEach((line, n) -> {
+                        if (n > 80) {
+                            over.put(f + ":" + line, n);
+                        }
+                    });
+                }
+            }
+        }
+        assertThat(over).as("methods over 80 lines").isEmpty();
+    }
+
+    /** The method scan measures a method with a string brace, an anonymous class and a lambda inside, and no type or call. */
+    @Test
+    void theMethodScanSeesMethodsOnly() {
+        java.util.List<String> code = java.util.List.of(
+                "final class A {",
+                "    private final int x = f(1);",
+                "    public record R(int a, int b) {",
+                "    }",
+                "    static int f(int a,",
+                "                 int b) {",
+                "        String s = \"{\";",
+                "        Runnable r = new Runnable() {",
+                "            public void run() {",
+                "            }",
+                "        };",
+                "        return a;",
+                "    }",
+                "    abstract void g();",
+                "    A() {",
+                "    }",
+                "}");
+        assertThat(methodLengths(code)).containsExactly(Map.entry(5, 9), Map.entry(15, 2));
+    }
+
     /** The check sees a use, and not one in a comment. */
     @Test
     void aUseAgainstTheLayersIsSeen() {
