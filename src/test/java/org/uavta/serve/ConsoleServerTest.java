@@ -236,7 +236,7 @@ class ConsoleServerTest {
             documented.add(m.group(1) + " " + m.group(2));
         }
         assertThat(documented).contains("GET /api/fleet", "POST /api/missions", "DELETE /api/missions/{id}", "PUT /api/settings",
-                "GET /api/events", "GET /api/replannings");
+                "GET /api/events", "GET /api/replannings", "PUT /api/wind", "GET /api/wind");
         for (String route : documented) {
             String[] mp = route.split(" ");
             if (mp[1].equals("/api/events")) {
