@@ -12,7 +12,6 @@ import org.uavta.model.Wind;
 import org.uavta.record.TaskOutcome;
 import org.uavta.report.Drift;
 import org.uavta.report.RunSummary;
-import org.uavta.scenario.FleetEntry;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
 import org.uavta.testkit.RunAssert;
@@ -137,8 +136,7 @@ final class WindStudy implements Callable<Integer> {
 
     /** The slowest fixed-wing's v_opt; the slowest vehicle's without one. */
     static double slowest(Scenario s) {
-        return s.fleet().stream().map(FleetEntry::vehicle).filter(v -> !v.canHover()).mapToDouble(v -> v.vOpt()).min()
-                .orElse(s.fleet().stream().mapToDouble(e -> e.vehicle().vOpt()).min().orElse(0));
+        return s.slowestFixedWingSpeed().orElse(s.fleet().stream().mapToDouble(e -> e.vehicle().vOpt()).min().orElse(0));
     }
 
     /**

@@ -73,10 +73,7 @@ final class EventReader {
                     return;
                 }
                 if (hasWind) {
-                    Optional<JsonNode> w = o.field("addWind", true);
-                    o.done();
-                    w.flatMap(wn -> wind(in, wn, o.path("addWind")))
-                            .ifPresent(wind -> at.ifPresent(t -> out.add(new ScenarioEvent.SetWind(AbsoluteTime.ofMillis(t), wind))));
+                    addWind(c, o, at);
                 } else if (hasAddZone) {
                     addZone(c, o, at);
                 } else if (hasRemoveZone) {
@@ -116,6 +113,14 @@ final class EventReader {
             }
             return Optional.of(new org.uavta.model.Wind(speed.get(), from.get(), gust.orElse(0.0)));
         });
+    }
+
+    /** {@code addWind}: the wind from the event's time on. */
+    private static void addWind(Context c, JsonInput.Obj o, Optional<Long> at) {
+        Optional<JsonNode> w = o.field("addWind", true);
+        o.done();
+        w.flatMap(wn -> wind(c.in(), wn, o.path("addWind")))
+                .ifPresent(wind -> at.ifPresent(t -> c.out().add(new ScenarioEvent.SetWind(AbsoluteTime.ofMillis(t), wind))));
     }
 
     /** {@code addZone}: a zone known from the event's time, active from its {@code from}. */

@@ -52,6 +52,11 @@ public record Scenario(String name, String description, WorldBounds world, Const
         return List.copyOf(zs.values());
     }
 
+    /** The v_opt of its slowest fixed-wing (a vehicle that cannot hover); empty when it has none. */
+    public java.util.OptionalDouble slowestFixedWingSpeed() {
+        return fleet.stream().map(FleetEntry::vehicle).filter(v -> !v.canHover()).mapToDouble(org.uavta.model.Vehicle::vOpt).min();
+    }
+
     /** The wind of its events: each change, in order ({@link ScenarioEvent.SetWind}); empty for still air throughout. */
     public List<ScenarioEvent.SetWind> winds() {
         return events.stream().filter(ScenarioEvent.SetWind.class::isInstance).map(ScenarioEvent.SetWind.class::cast).toList();

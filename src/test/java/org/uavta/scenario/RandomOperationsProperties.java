@@ -229,8 +229,7 @@ class RandomOperationsProperties {
         if (rnd.nextInt(4) == 0) {
             return base;
         }
-        double slowest = base.fleet().stream().map(FleetEntry::vehicle).filter(v -> !v.canHover()).mapToDouble(v -> v.vOpt()).min()
-                .orElse(10);
+        double slowest = base.slowestFixedWingSpeed().orElse(10);
         List<ScenarioEvent> events = new ArrayList<>();
         events.add(new ScenarioEvent.SetWind(AbsoluteTime.ZERO, new org.uavta.model.Wind(rnd.nextDouble() * 0.4 * slowest,
                 rnd.nextDouble() * 360, rnd.nextDouble())));

@@ -60,8 +60,7 @@ class WindIT {
     @MethodSource("quarters")
     void theThesisScenariosInWindFromEachQuarterKeepToTheirPlans(String name, double from) throws Exception {
         Scenario s = ScenarioLoader.load(TestScenarios.path(name)).orElseThrow();
-        double speed = 0.3 * s.fleet().stream().map(FleetEntry::vehicle).filter(v -> !v.canHover()).mapToDouble(v -> v.vOpt()).min()
-                .orElseThrow();
+        double speed = 0.3 * s.slowestFixedWingSpeed().orElseThrow();
         RunResult r = ScenarioRuns.of(TestScenarios.path(name)).wind(Wind.of(speed, from)).seed(1).iterations(1500).run();
         RunAssert.assertThat(r).everyPlanIsValid().neverBelowReserve().driftAtMost(1.0, 3.0);
         assertThat(r.record().replannings()).allSatisfy(p -> assertThat(p.problem().wind()).isEqualTo(Wind.of(speed, from)));

@@ -70,13 +70,8 @@ final class IdleSplit {
         re.update(in);
         ra.n = bestCut;
         ra.update(in, bestCut);
-        for (int i = 0; i < re.n; i++) {
-            s.routeOf[re.task[i]] = bestE;
-        }
-        s.reindex(bestA);
-        s.reindex(bestE);
-        s.touched[bestA] = true;
-        s.touched[bestE] = true;
+        s.reassigned(bestA);
+        s.reassigned(bestE);
         return true;
     }
 

@@ -189,15 +189,13 @@ public final class NativeBackend implements PlanningBackend {
         if (vs.stream().anyMatch(v -> p.capable(pt, v)) && vs.stream().filter(v -> p.capable(pt, v)).noneMatch(v -> p.airspaceAllows(v, pt))) {
             return "the vehicles that could fly it keep a clearance from the no-fly zones it lies within (their turns need it)";
         }
-        if (!p.wind().isCalm() && vs.stream().anyMatch(pt::capable)) {
-            return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s over the ground in the wind (%s); no vehicle%s has"
-                    + " vMin <= %.1f (or hovers) and vMax >= %.1f", pt.targetMinSpeed(), pt.targetMaxSpeed(), p.wind(),
-                    pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(), pt.targetMinSpeed() - p.wind().speed(),
-                    pt.targetMaxSpeed() + p.wind().speed());
-        }
-        return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s; no vehicle%s has vMin <= %.1f and vMax >= %.1f",
-                pt.targetMinSpeed(), pt.targetMaxSpeed(), pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(),
-                pt.targetMinSpeed(), pt.targetMaxSpeed());
+        // in wind, the speeds over the ground a tracker must hold whichever way the target goes (ProblemTask.speedCapable)
+        boolean calm = p.wind().isCalm();
+        double w = p.wind().speed();
+        return String.format(Locale.ROOT, "target speeds [%.1f, %.1f] m/s%s; no vehicle%s has vMin <= %.1f%s and vMax >= %.1f",
+                pt.targetMinSpeed(), pt.targetMaxSpeed(), calm ? "" : " over the ground in the wind (" + p.wind() + ")",
+                pt.requires().isNone() ? "" : " carrying " + pt.requires().describe(), pt.targetMinSpeed() - w, calm ? "" : " (or hovers)",
+                pt.targetMaxSpeed() + w);
     }
 
     static Plan toPlan(Instance in, Solution s, List<Unassigned> impossible, boolean[] excluded) {

@@ -72,6 +72,16 @@ final class Solution {
         }
     }
 
+    /** Route {@code r} holds other tasks than before: each is its, at its position, and the route is touched. */
+    void reassigned(int r) {
+        Route route = routes[r];
+        for (int i = 0; i < route.n; i++) {
+            routeOf[route.task[i]] = r;
+        }
+        reindex(r);
+        touched[r] = true;
+    }
+
     double makespan() {
         double m = 0;
         for (Route r : routes) {

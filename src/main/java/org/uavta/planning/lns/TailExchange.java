@@ -206,16 +206,8 @@ final class TailExchange {
             b.copyFrom(oldB);
             return false;
         }
-        for (int x = 0; x < a.n; x++) {
-            s.routeOf[a.task[x]] = ra;
-        }
-        for (int x = 0; x < b.n; x++) {
-            s.routeOf[b.task[x]] = rb;
-        }
-        s.reindex(ra);
-        s.reindex(rb);
-        s.touched[ra] = true;
-        s.touched[rb] = true;
+        s.reassigned(ra);
+        s.reassigned(rb);
         prefix[ra] = prefixMoves(a);
         prefix[rb] = prefixMoves(b);
         return true;
