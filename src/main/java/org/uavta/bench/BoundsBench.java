@@ -16,9 +16,9 @@ import org.uavta.planning.lns.NativeBackend;
 /**
  * How far from optimal: per instance, the best metric known (the best any solver found, the
  * embedded planner's of this run, or the exact solver's if lower), the proven lower bound of the
- * linear relaxation ({@link LowerBound}), and, with an exact solver built in ({@link ExactSolver},
- * profile {@code peers}), its proven optimum or its best bound after its budget, seeded with the
- * embedded planner's plan; the gap of the embedded planner's plan to the best bound, and whether
+ * linear relaxation ({@link LowerBound}), and, with exact solvers built in ({@link ExactSolver},
+ * profile {@code peers}), the proven optimum or the best bound after their budgets (each that takes
+ * the instance in turn, until one proves it), seeded with the embedded planner's plan; the gap of the embedded planner's plan to the best bound, and whether
  * it is proven optimal. Every plan is validated; a bound above a valid plan fails the table.
  */
 public final class BoundsBench {
@@ -36,13 +36,13 @@ public final class BoundsBench {
      *
      * @return false if a plan broke a rule or a bound exceeded a valid plan's metric (the bound would be wrong)
      */
-    public static boolean table(List<BenchInstance> instances, SolveLimits limits, Optional<ExactSolver> exact, Duration exactBudget,
+    public static boolean table(List<BenchInstance> instances, SolveLimits limits, List<ExactSolver> exact, Duration exactBudget,
                                 PrintWriter out) {
-        String head = "| %-14s | %5s | %4s | %10s | %10s | %10s | %-33s | %8s | %7s | %-7s |%n";
+        String head = "| %-14s | %5s | %4s | %10s | %10s | %10s | %-40s | %8s | %7s | %-7s |%n";
         out.printf(Locale.ROOT, head, "instance", "tasks", "uavs", "best known", "this run", "LP bound",
-                exact.map(e -> e.name() + " optimum / bound").orElse("exact (not built in)"), "exact s", "gap", "optimal");
+                exact.isEmpty() ? "exact (not built in)" : "exact optimum / bound", "exact s", "gap", "optimal");
         out.printf(Locale.ROOT, "|%s|%s|%s|%s|%s|%s|%s|%s|%s|%s|%n", "-".repeat(16), "-".repeat(7), "-".repeat(6), "-".repeat(12),
-                "-".repeat(12), "-".repeat(12), "-".repeat(35), "-".repeat(10), "-".repeat(9), "-".repeat(9));
+                "-".repeat(12), "-".repeat(12), "-".repeat(42), "-".repeat(10), "-".repeat(9), "-".repeat(9));
         boolean ok = true;
         for (BenchInstance in : instances) {
             long t0 = System.nanoTime();
@@ -65,25 +65,16 @@ public final class BoundsBench {
             String exactCell = "-";
             String exactSecs = "-";
             boolean optimal = Double.isFinite(best) && lb.proves(best);
-            if (exact.isPresent()) {
-                ExactSolver.Result r = exact.get().solve(in.problem(), runPlan, exactBudget, limits.threads());
-                exactSecs = String.format(Locale.ROOT, "%.1f", r.seconds());
-                double exactPlan = Double.NaN;
-                if (r.plan().isPresent()) {
-                    if (PlanValidator.validate(in.problem(), r.plan().get()).isEmpty()) {
-                        exactPlan = r.plan().get().thesisMetric();
-                        best = Math.min(best, exactPlan);
-                    } else {
-                        out.println("  (the exact plan of " + in.name() + " breaks a rule by the model's millisecond rounding: not counted)");
-                    }
+            Optional<Exact> x = exact(in, runPlan, exact, exactBudget, limits.threads(), out);
+            if (x.isPresent()) {
+                Exact e = x.get();
+                exactSecs = String.format(Locale.ROOT, "%.1f", e.seconds());
+                best = Math.min(best, e.plan());
+                if (Double.isFinite(e.bound())) {
+                    bound = Math.max(bound, Math.min(e.bound(), e.plan()));
                 }
-                if (Double.isFinite(r.bound())) {
-                    bound = Math.max(bound, Math.min(r.bound(), Double.isNaN(exactPlan) ? r.bound() : exactPlan));
-                }
-                optimal = optimal || r.optimal() && !Double.isNaN(exactPlan) && exactPlan <= best + 1e-6;
-                exactCell = r.optimal() && !Double.isNaN(exactPlan) ? String.format(Locale.ROOT, "= %.2f", exactPlan)
-                        : String.format(Locale.ROOT, ">= %.2f%s (%s)", r.bound(),
-                        Double.isNaN(exactPlan) ? "" : String.format(Locale.ROOT, ", plan %.2f", exactPlan), r.status().toLowerCase(Locale.ROOT));
+                optimal = optimal || e.optimal() && e.plan() <= best + 1e-6;
+                exactCell = e.cell();
             }
             boolean have = Double.isFinite(best);
             // the exact optimum is rounded down to whole milliseconds per step: a valid plan may lie a little below
@@ -93,7 +84,7 @@ public final class BoundsBench {
                 ok = false;
             }
             double gap = Double.isNaN(run) ? Double.NaN : run <= 0 ? 0 : Math.max(0, (run - bound) / run);
-            out.printf(Locale.ROOT, "| %-14s | %5d | %4d | %10s | %10s | %10.2f | %-33s | %8s | %7s | %-7s |%n", in.name(),
+            out.printf(Locale.ROOT, "| %-14s | %5d | %4d | %10s | %10s | %10.2f | %-40s | %8s | %7s | %-7s |%n", in.name(),
                     in.problem().tasks().size(), in.problem().vehicles().size(),
                     have ? String.format(Locale.ROOT, "%.2f", best) : "-",
                     Double.isNaN(run) ? "-" : String.format(Locale.ROOT, "%.2f", run), lb.value(), exactCell, exactSecs,
@@ -105,5 +96,51 @@ public final class BoundsBench {
             }
         }
         return ok;
+    }
+
+    /** The exact solvers' best on one instance: its cell, seconds, best valid plan's metric (inf: none), best bound. */
+    private record Exact(String cell, double seconds, double plan, double bound, boolean optimal) {
+    }
+
+    /**
+     * Each exact solver that takes the instance, in turn, until one proves its plan optimal; the
+     * best valid plan and the best bound of them (empty: none takes it).
+     */
+    private static Optional<Exact> exact(BenchInstance in, Optional<Plan> runPlan, List<ExactSolver> solvers, Duration budget, int threads,
+                                         PrintWriter out) {
+        String cell = null;
+        double seconds = 0;
+        double plan = Double.POSITIVE_INFINITY;
+        double bound = Double.NEGATIVE_INFINITY;
+        for (ExactSolver solver : solvers) {
+            Optional<String> no = solver.unsupported(in.problem());
+            if (no.isPresent()) {
+                out.println("  (" + solver.name() + " leaves out " + in.name() + ": " + no.get() + ")");
+                continue;
+            }
+            ExactSolver.Result r = solver.solve(in.problem(), runPlan, budget, threads);
+            seconds += r.seconds();
+            double mine = Double.POSITIVE_INFINITY;
+            if (r.plan().isPresent()) {
+                if (PlanValidator.validate(in.problem(), r.plan().get()).isEmpty()) {
+                    mine = r.plan().get().thesisMetric();
+                } else {
+                    out.println("  (the " + solver.name() + " plan of " + in.name() + " breaks a rule by the model's rounding: not counted)");
+                }
+            }
+            plan = Math.min(plan, mine);
+            boolean optimal = r.optimal() && Double.isFinite(mine);
+            if (optimal || cell == null || r.bound() > bound) {
+                cell = optimal ? String.format(Locale.ROOT, "= %.2f %s", mine, solver.name())
+                        : String.format(Locale.ROOT, ">= %.2f%s (%s %s)", r.bound(),
+                        Double.isFinite(mine) ? String.format(Locale.ROOT, ", plan %.2f", mine) : "", solver.name(),
+                        r.status().toLowerCase(Locale.ROOT));
+            }
+            bound = Math.max(bound, r.bound());
+            if (optimal) {
+                return Optional.of(new Exact(cell, seconds, plan, bound, true));
+            }
+        }
+        return cell == null ? Optional.empty() : Optional.of(new Exact(cell, seconds, plan, bound, false));
     }
 }

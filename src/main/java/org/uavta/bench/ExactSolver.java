@@ -8,8 +8,9 @@ import org.uavta.planning.PlanningProblem;
 
 /**
  * An exact solver of the thesis' problem, to prove optima and bounds in {@code uavta bench
- * --bounds}: CP-SAT's model in the Maven profile {@code peers} ({@code bench.peers.CpSatExact}),
- * found through {@link java.util.ServiceLoader}; the bench runs without it.
+ * --bounds}: in the Maven profile {@code peers}, branch-and-price over routes
+ * ({@code bench.peers.RouteExact}) and CP-SAT's circuit model ({@code bench.peers.CpSatExact}),
+ * found through {@link java.util.ServiceLoader}; the bench runs without them.
  */
 public interface ExactSolver {
 
@@ -31,15 +32,22 @@ public interface ExactSolver {
     /** Its name in the table. */
     String name();
 
+    /** Why it does not take {@code p}, if it does not (the bench then leaves it out for that instance). */
+    default Optional<String> unsupported(PlanningProblem p) {
+        return Optional.empty();
+    }
+
     /** Solves {@code p} within {@code budget} on {@code threads} threads, from {@code hint} if given. */
     Result solve(PlanningProblem p, Optional<Plan> hint, Duration budget, int threads);
 
-    /** The exact solver built in, if one is. */
-    static Optional<ExactSolver> find() {
+    /** The exact solvers built in, in the order of their services file. */
+    static java.util.List<ExactSolver> all() {
         try {
-            return java.util.ServiceLoader.load(ExactSolver.class).findFirst();
+            java.util.List<ExactSolver> out = new java.util.ArrayList<>();
+            java.util.ServiceLoader.load(ExactSolver.class).forEach(out::add);
+            return out;
         } catch (java.util.ServiceConfigurationError e) {
-            return Optional.empty();
+            return java.util.List.of();
         }
     }
 }

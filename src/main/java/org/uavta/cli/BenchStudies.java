@@ -253,8 +253,8 @@ final class BenchStudies {
         Duration budget;
 
         @Option(names = "--exact-budget", paramLabel = "TIME", defaultValue = "10s", converter = DurationConverter.class,
-                description = {"the exact solver's budget per instance (CP-SAT, when built with the profile peers;",
-                        "default: ${DEFAULT-VALUE})"})
+                description = {"each exact solver's budget per instance (the route model, then CP-SAT, when built with the",
+                        "profile peers; default: ${DEFAULT-VALUE})"})
         Duration exactBudget;
 
         @Option(names = "--threads", paramLabel = "N", defaultValue = "2",
@@ -273,9 +273,10 @@ final class BenchStudies {
                 return Main.EXIT_BAD_INPUT;
             }
             machine(out, String.format(Locale.ROOT, "; embedded planner %d ms per instance, seed %d", budget.toMillis(), inputs.seed));
-            var exact = ExactSolver.find();
-            out.println(exact.map(e -> "exact solver: " + e.name() + ", " + exactBudget.toSeconds() + " s per instance, seeded with the"
-                    + " embedded planner's plan").orElse("exact solver: not built in (mvn -Ppeers package)"));
+            List<ExactSolver> exact = ExactSolver.all();
+            out.println(exact.isEmpty() ? "exact solvers: not built in (mvn -Ppeers package)"
+                    : "exact solvers: " + exact.stream().map(ExactSolver::name).collect(java.util.stream.Collectors.joining(", "))
+                    + " in turn, each up to " + exactBudget.toSeconds() + " s per instance, seeded with the embedded planner's plan");
             return BoundsBench.table(which, SolveLimits.wallClock(budget).withSeed(inputs.seed).withThreads(threads), exact, exactBudget, out)
                     ? 0 : Main.EXIT_FAILED;
         }

@@ -18,7 +18,7 @@ class BoundsBenchTest {
     void eachRowGivesTheBoundTheGapAndWhetherTheBestIsProvenOptimal() throws Exception {
         List<BenchInstance> instances = BenchInstances.load(TestScenarios.path("mapping").getParent(), List.of("grid-25", "mapping"));
         StringWriter w = new StringWriter();
-        boolean ok = BoundsBench.table(instances, SolveLimits.iterations(300, 1), java.util.Optional.empty(), java.time.Duration.ZERO,
+        boolean ok = BoundsBench.table(instances, SolveLimits.iterations(300, 1), List.of(), java.time.Duration.ZERO,
                 new PrintWriter(w));
         assertThat(ok).as(w.toString()).isTrue();
         List<String> lines = w.toString().lines().toList();

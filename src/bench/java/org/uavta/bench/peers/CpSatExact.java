@@ -55,6 +55,12 @@ public final class CpSatExact implements org.uavta.bench.ExactSolver {
         return "CP-SAT";
     }
 
+    @Override
+    public Optional<String> unsupported(PlanningProblem p) {
+        return p.objective() != Objective.THESIS ? Optional.of("the objective " + p.objective().name())
+                : p.wind().isCalm() ? Optional.empty() : Optional.of("wind");
+    }
+
     /**
      * Solves {@code p} (thesis metric) within {@code budget} on {@code workers} threads, from
      * {@code hint}'s sequences if given.

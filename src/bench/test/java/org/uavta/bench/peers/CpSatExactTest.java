@@ -4,10 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
 import java.time.Duration;
-import java.util.ArrayList;
-import java.util.LinkedHashMap;
-import java.util.List;
-import java.util.Map;
 import java.util.Optional;
 import java.util.Random;
 
@@ -20,7 +16,6 @@ import org.uavta.planning.PlanValidator;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.ProblemTask;
 import org.uavta.planning.ProblemVehicle;
-import org.uavta.planning.Sequences;
 import org.uavta.planning.TravelModel;
 
 /**
@@ -38,7 +33,7 @@ class CpSatExactTest {
         int infeasible = 0;
         for (int k = 0; k < 30; k++) {
             PlanningProblem p = instance(rnd, k % 2 == 0 ? TravelModel.STRAIGHT_LINE : TravelModel.TURN_AWARE);
-            double best = enumerate(p);
+            double best = Enumeration.best(p);
             org.uavta.bench.ExactSolver.Result r = new CpSatExact().solve(p, Optional.empty(), Duration.ofSeconds(20), 2);
             if (!Double.isFinite(best)) {
                 assertThat(r.status()).as("instance " + k + ": no valid plan, so none proven").isIn("INFEASIBLE", "OPTIMAL");
@@ -58,7 +53,7 @@ class CpSatExactTest {
         }
         assertThat(compared).as("instances with a plan").isGreaterThanOrEqualTo(20);
         assertThat(compared + infeasible).isEqualTo(30);
-        assertThat(org.uavta.bench.ExactSolver.find()).as("found as a service").get().extracting(org.uavta.bench.ExactSolver::name).isEqualTo("CP-SAT");
+        assertThat(org.uavta.bench.ExactSolver.all()).as("found as services").extracting(org.uavta.bench.ExactSolver::name).containsExactly("routes", "CP-SAT");
     }
 
     @Test
@@ -97,74 +92,5 @@ class CpSatExactTest {
             b.task(ProblemTask.track("T", "MT", Point.of(rnd.nextInt(300), rnd.nextInt(300)), 5, 9));
         }
         return b.build();
-    }
-
-    /** The best valid plan's metric over every assignment, order and direction (infinity: none is valid). */
-    private static double enumerate(PlanningProblem p) {
-        List<ProblemTask> tasks = p.tasks();
-        List<ProblemVehicle> vs = p.vehicles();
-        double best = Double.POSITIVE_INFINITY;
-        int n = tasks.size();
-        int[] owner = new int[n];
-        int assignments = (int) Math.pow(vs.size(), n);
-        for (int a = 0; a < assignments; a++) {
-            int x = a;
-            for (int i = 0; i < n; i++) {
-                owner[i] = x % vs.size();
-                x /= vs.size();
-            }
-            List<List<Integer>> mine = new ArrayList<>();
-            for (int v = 0; v < vs.size(); v++) {
-                List<Integer> l = new ArrayList<>();
-                for (int i = 0; i < n; i++) {
-                    if (owner[i] == v) {
-                        l.add(i);
-                    }
-                }
-                mine.add(l);
-            }
-            best = Math.min(best, bestOrders(p, mine, 0, new LinkedHashMap<>()));
-        }
-        return best;
-    }
-
-    private static double bestOrders(PlanningProblem p, List<List<Integer>> mine, int v, Map<String, List<Sequences.Step>> chosen) {
-        if (v == mine.size()) {
-            Plan plan = Sequences.toPlan(p, chosen, List.of());
-            return PlanValidator.validate(p, plan).isEmpty() ? plan.thesisMetric() : Double.POSITIVE_INFINITY;
-        }
-        double best = Double.POSITIVE_INFINITY;
-        for (List<Sequences.Step> order : orders(p, mine.get(v))) {
-            Map<String, List<Sequences.Step>> next = new LinkedHashMap<>(chosen);
-            if (!order.isEmpty()) {
-                next.put(p.vehicles().get(v).id(), order);
-            }
-            best = Math.min(best, bestOrders(p, mine, v + 1, next));
-        }
-        return best;
-    }
-
-    /** Every order of the tasks, each reversible flight both ways. */
-    private static List<List<Sequences.Step>> orders(PlanningProblem p, List<Integer> tasks) {
-        List<List<Sequences.Step>> out = new ArrayList<>();
-        permute(p, new ArrayList<>(tasks), 0, new ArrayList<>(), out);
-        return out;
-    }
-
-    private static void permute(PlanningProblem p, List<Integer> left, int depth, List<Sequences.Step> prefix, List<List<Sequences.Step>> out) {
-        if (left.isEmpty()) {
-            out.add(List.copyOf(prefix));
-            return;
-        }
-        for (int i = 0; i < left.size(); i++) {
-            int t = left.remove(i);
-            ProblemTask k = p.tasks().get(t);
-            for (boolean rev : k.reversible() ? new boolean[]{false, true} : new boolean[]{false}) {
-                prefix.add(new Sequences.Step(k.id(), rev));
-                permute(p, left, depth + 1, prefix, out);
-                prefix.remove(prefix.size() - 1);
-            }
-            left.add(i, t);
-        }
     }
 }
