@@ -47,6 +47,54 @@ public final class ReplanBench {
         }
     }
 
+    /**
+     * What one solved problem did to the tasks it was to keep ({@link PlanningProblem#keepWith}):
+     * how many it planned, how many of those it gave another vehicle, and of those how many it
+     * had to: their vehicle is no longer in the problem, or now ends its route with a track
+     * (which takes it out of the rest). The rest it moved for the objective.
+     */
+    record Displaced(int kept, int moved, int gone, int tracking) {
+
+        static final Displaced NONE = new Displaced(0, 0, 0, 0);
+
+        static Displaced of(PlanningProblem p, Plan plan) {
+            java.util.Map<String, String> now = new java.util.HashMap<>();
+            java.util.Set<String> tracks = new java.util.HashSet<>();
+            plan.routes().forEach((vehicle, route) -> route.forEach(e -> {
+                if (e instanceof org.uavta.planning.PlanElement.TaskStep t) {
+                    now.put(t.taskId(), vehicle);
+                    if (p.task(t.taskId()).map(k -> k.kind() == org.uavta.planning.TaskKind.TRACK).orElse(false)) {
+                        tracks.add(vehicle);
+                    }
+                }
+            }));
+            int kept = 0;
+            int moved = 0;
+            int gone = 0;
+            int tracking = 0;
+            for (java.util.Map.Entry<String, String> e : p.keepWith().entrySet()) {
+                String v = now.get(e.getKey());
+                if (v == null) {
+                    continue;
+                }
+                kept++;
+                if (!v.equals(e.getValue())) {
+                    moved++;
+                    if (p.vehicle(e.getValue()).isEmpty()) {
+                        gone++;
+                    } else if (tracks.contains(e.getValue())) {
+                        tracking++;
+                    }
+                }
+            }
+            return new Displaced(kept, moved, gone, tracking);
+        }
+
+        Displaced plus(Displaced o) {
+            return new Displaced(kept + o.kept, moved + o.moved, gone + o.gone, tracking + o.tracking);
+        }
+    }
+
     /** The variants of the table. */
     public static final List<Variant> VARIANTS = List.of(new Variant("from scratch", false, 0, 60), new Variant("warm start", true, 0, 60),
             new Variant("warm + 1 / 900 s", true, 1, 900), new Variant("warm + 2 / 900 s", true, 2, 900),
@@ -82,6 +130,8 @@ public final class ReplanBench {
          * there), and the iterations of the whole from-scratch planning.
          */
         final List<double[]> toTarget = new ArrayList<>();
+        /** What the solved problems did to the tasks they were to keep. */
+        Displaced displaced = Displaced.NONE;
 
         Paired(PlanningBackend used, PlanningBackend scratch) {
             this(used, scratch, false);
@@ -104,6 +154,11 @@ public final class ReplanBench {
             if (limits.cancellation().isCancelled()) {
                 // superseded: its search was cut short, nothing to compare
                 return o;
+            }
+            if (o instanceof PlanningOutcome.Solved a) {
+                synchronized (pairs) {
+                    displaced = displaced.plus(Displaced.of(p, a.plan()));
+                }
             }
             PlanningProblem plain = p.toBuilder().stability(Stability.NONE, java.util.Map.of(), java.util.Map.of())
                     .initialRoutes(java.util.Map.of()).build();
@@ -195,6 +250,12 @@ public final class ReplanBench {
             out.printf(Locale.ROOT, "| %-18s | %5d | %6d | %6.1f%% | %8.1f%% | %9.2f%% | %9.2f%% | %6s | %-6s |%n", v.name(), t.plans, t.common,
                     100.0 * churn, t.common == 0 ? 0 : 100.0 * t.shifted / t.common, 100 * mean, 100 * t.priceMax, "+" + t.coversMore,
                     ok ? "met" : t.worseCoverage ? "leaves" : "");
+            if (t.displaced.kept() > 0) {
+                Displaced d = t.displaced;
+                thirds.add(String.format(Locale.ROOT, "%s: of %d tasks the solved problems were to keep, %d moved: %d because their"
+                        + " vehicle was gone, %d because it took a tracking, %d for the objective", v.name(), d.kept(), d.moved(), d.gone(),
+                        d.tracking(), d.moved() - d.gone() - d.tracking()));
+            }
             if (t.thirds > 0) {
                 thirds.add(String.format(Locale.ROOT, "%s with a third of the iterations: within 1 %% of the from-scratch final on %d of %d"
                         + " problems (target: all; from scratch with a third: %d)", v.name(), t.reached, t.thirds, t.scratchReached));
@@ -254,6 +315,7 @@ public final class ReplanBench {
         int priced;
         int coversMore;
         boolean worseCoverage;
+        Displaced displaced = Displaced.NONE;
         int thirds;
         long reached;
         long scratchReached;
@@ -293,6 +355,7 @@ public final class ReplanBench {
                     priced++;
                 }
             }
+            displaced = displaced.plus(paired.displaced);
             thirds += paired.inAThird.size();
             reached += paired.inAThird.stream().filter(b -> b).count();
             scratchReached += paired.scratchInAThird.stream().filter(b -> b).count();

@@ -42,6 +42,31 @@ class ReplanBenchTest {
         assertThat(plain.inAThird).isEmpty();
     }
 
+    /** Of the tasks a problem keeps, those moved are told apart: their vehicle gone, taken by a tracking, or moved for the objective. */
+    @Test
+    void movesOfKeptTasksAreToldApartByCause() {
+        org.uavta.model.Point o = org.uavta.model.Point.of(0, 0);
+        PlanningProblem.Builder b = PlanningProblem.builder("kept", org.uavta.model.Timeline.SIMULATION);
+        b.vehicle(org.uavta.planning.ProblemVehicle.builder("A", o).speeds(1, 10, 12).build());
+        b.vehicle(org.uavta.planning.ProblemVehicle.builder("B", o).speeds(1, 10, 12).build());
+        for (String t : List.of("stays", "forObjective", "vehicleGone", "displacedByTrack")) {
+            b.task(org.uavta.planning.ProblemTask.visit(t, "M", o, 1));
+        }
+        b.task(org.uavta.planning.ProblemTask.track("T.track", "T", o, 0, 5));
+        java.util.Map<String, String> keep = java.util.Map.of("stays", "A", "forObjective", "A", "vehicleGone", "C",
+                "displacedByTrack", "B", "notPlanned", "A");
+        PlanningProblem p = b.stability(org.uavta.planning.Stability.moves(2, 900), keep, java.util.Map.of()).build();
+        org.uavta.planning.Plan plan = new org.uavta.planning.Plan(org.uavta.model.Timeline.SIMULATION, java.util.Map.of(
+                "A", List.of(step("stays", 0), step("displacedByTrack", 1)),
+                "B", List.of(step("forObjective", 0), step("vehicleGone", 1), step("T.track", 2))), List.of());
+        assertThat(ReplanBench.Displaced.of(p, plan)).isEqualTo(new ReplanBench.Displaced(4, 3, 1, 1));
+    }
+
+    private static org.uavta.planning.PlanElement step(String task, double at) {
+        org.uavta.model.Point o = org.uavta.model.Point.of(0, 0);
+        return new org.uavta.planning.PlanElement.TaskStep(task, o, o, at, 1);
+    }
+
     /** With several seeds a row pools the runs: its plans and common tasks are those of the runs one by one, added. */
     @Test
     void aRowPoolsTheRunsOfItsSeeds() throws Exception {
