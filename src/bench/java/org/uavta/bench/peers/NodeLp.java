@@ -180,17 +180,17 @@ final class NodeLp {
         Pricing pricing = new Pricing(r.metres[v], bits, prize, required, (1 + mu) / r.speed[v], mu * r.free[v] - sigma, -epsilon);
         long steps = 1L << bits.length;
         int parts = steps < 1 << 16 ? 1 : s.threads;
-        List<java.util.concurrent.Future<Pricing.Part>> parts2 = new ArrayList<>();
+        List<java.util.concurrent.Future<Pricing.Part>> futures = new ArrayList<>();
         for (int i = 0; i < parts; i++) {
             long from = steps * i / parts;
             long to = steps * (i + 1) / parts;
-            parts2.add(s.workers.submit(() -> pricing.range(from, to)));
+            futures.add(s.workers.submit(() -> pricing.range(from, to)));
         }
         double least = Double.POSITIVE_INFINITY;
         int[] keep = new int[COLUMNS];
         double[] keepRc = new double[COLUMNS];
         int kept = 0;
-        for (java.util.concurrent.Future<Pricing.Part> f : parts2) {
+        for (java.util.concurrent.Future<Pricing.Part> f : futures) {
             Pricing.Part part;
             try {
                 part = f.get();

@@ -113,7 +113,6 @@ public final class RouteExact implements ExactSolver {
         double relaxedOnly = Double.POSITIVE_INFINITY;
         /** The bound of a node the deadline interrupted. */
         double interrupted = Double.POSITIVE_INFINITY;
-        int nodes;
         final int threads;
         final java.util.concurrent.ExecutorService workers;
 
@@ -191,7 +190,6 @@ public final class RouteExact implements ExactSolver {
                 if (node.bound() >= upper - tolerance()) {
                     continue;
                 }
-                nodes++;
                 new NodeLp(this, node).solve();
             }
         }

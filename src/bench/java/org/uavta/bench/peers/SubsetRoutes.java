@@ -226,15 +226,7 @@ final class SubsetRoutes {
             }
         }
         for (int v = 0; v < nv; v++) {
-            float best = set == 0 ? 0 : Float.POSITIVE_INFINITY;
-            float[] row = fromStart[v];
-            for (int i = 0; i < k; i++) {
-                float x = row[succ[i]] + succRest[i];
-                if (x < best) {
-                    best = x;
-                }
-            }
-            metres[v][set] = best;
+            metres[v][set] = least(fromStart[v], succ, succRest, k, set == 0);
         }
         for (int t = 0; t < n; t++) {
             if ((set & (1 << t)) != 0) {
@@ -244,17 +236,21 @@ final class SubsetRoutes {
                 if (track(u)) {
                     continue;
                 }
-                float best = set == 0 ? 0 : Float.POSITIVE_INFINITY;
-                float[] row = between[u];
-                for (int i = 0; i < k; i++) {
-                    float x = row[succ[i]] + succRest[i];
-                    if (x < best) {
-                        best = x;
-                    }
-                }
-                rest[u][without(set, t)] = best;
+                rest[u][without(set, t)] = least(between[u], succ, succRest, k, set == 0);
             }
         }
+    }
+
+    /** The fewest metres of a move by {@code row} to one of the first {@code k} successors and on through the rest of the set. */
+    private static float least(float[] row, int[] succ, float[] succRest, int k, boolean empty) {
+        float best = empty ? 0 : Float.POSITIVE_INFINITY;
+        for (int i = 0; i < k; i++) {
+            float x = row[succ[i]] + succRest[i];
+            if (x < best) {
+                best = x;
+            }
+        }
+        return best;
     }
 
     /** The fewest metres {@code v} moves through the tasks of {@code set} from its start. */
