@@ -17,9 +17,9 @@ import org.uavta.planning.lns.NativeBackend;
  * How far from optimal: per instance, the best metric known (the best any solver found, the
  * embedded planner's of this run, or the exact solver's if lower), the proven lower bound of the
  * linear relaxation ({@link LowerBound}), and, with exact solvers built in ({@link ExactSolver},
- * profile {@code peers}), the proven optimum or the best bound after their budgets (each that takes
- * the instance in turn, until one proves it), seeded with the embedded planner's plan; the gap of the embedded planner's plan to the best bound, and whether
- * it is proven optimal. Every plan is validated; a bound above a valid plan fails the table.
+ * profile {@code peers}), the proven optimum or the best bound after their budgets (each that
+ * takes the instance in turn, until one proves it), seeded with the embedded planner's plan; the
+ * gap of the embedded planner's plan to the best bound, and whether it is proven optimal. Every plan is validated; a bound above a valid plan fails the table.
  */
 public final class BoundsBench {
 
@@ -132,7 +132,8 @@ public final class BoundsBench {
             boolean optimal = r.optimal() && Double.isFinite(mine);
             if (optimal || cell == null || r.bound() > bound) {
                 cell = optimal ? String.format(Locale.ROOT, "= %.2f %s", mine, solver.name())
-                        : String.format(Locale.ROOT, ">= %.2f%s (%s %s)", r.bound(),
+                        : String.format(Locale.ROOT, "%s%s (%s %s)",
+                        Double.isFinite(r.bound()) ? String.format(Locale.ROOT, ">= %.2f", r.bound()) : "no bound",
                         Double.isFinite(mine) ? String.format(Locale.ROOT, ", plan %.2f", mine) : "", solver.name(),
                         r.status().toLowerCase(Locale.ROOT));
             }
