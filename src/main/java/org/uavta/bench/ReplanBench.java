@@ -60,14 +60,14 @@ public final class ReplanBench {
         static Displaced of(PlanningProblem p, Plan plan) {
             java.util.Map<String, String> now = new java.util.HashMap<>();
             java.util.Set<String> tracks = new java.util.HashSet<>();
-            plan.routes().forEach((vehicle, route) -> route.forEach(e -> {
-                if (e instanceof org.uavta.planning.PlanElement.TaskStep t) {
+            for (String vehicle : plan.routes().keySet()) {
+                for (org.uavta.planning.PlanElement.TaskStep t : plan.taskSteps(vehicle)) {
                     now.put(t.taskId(), vehicle);
                     if (p.task(t.taskId()).map(k -> k.kind() == org.uavta.planning.TaskKind.TRACK).orElse(false)) {
                         tracks.add(vehicle);
                     }
                 }
-            }));
+            }
             int kept = 0;
             int moved = 0;
             int gone = 0;

@@ -65,15 +65,13 @@ public final class CpSatExact implements org.uavta.bench.ExactSolver {
      * Solves {@code p} (thesis metric) within {@code budget} on {@code workers} threads, from
      * {@code hint}'s sequences if given.
      *
-     * @throws IllegalArgumentException for a problem under another objective
+     * @throws IllegalArgumentException for a problem {@link #unsupported} names
      */
     @Override
     public Result solve(PlanningProblem p, Optional<Plan> hint, Duration budget, int workers) {
-        if (p.objective() != Objective.THESIS) {
-            throw new IllegalArgumentException("the exact model is of the thesis' metric, not " + p.objective());
-        }
-        if (!p.wind().isCalm()) {
-            throw new IllegalArgumentException("the exact model is of still air, not of " + p.wind());
+        Optional<String> no = unsupported(p);
+        if (no.isPresent()) {
+            throw new IllegalArgumentException("the exact model does not take this problem: " + no.get());
         }
         Loader.loadNativeLibraries();
         Model x = new Model(p);

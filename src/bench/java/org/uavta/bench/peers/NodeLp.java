@@ -179,27 +179,18 @@ final class NodeLp {
         }
         Pricing pricing = new Pricing(r.metres[v], bits, prize, required, (1 + mu) / r.speed[v], mu * r.free[v] - sigma, -epsilon);
         long steps = 1L << bits.length;
-        int parts = steps < 1 << 16 ? 1 : s.threads;
-        List<java.util.concurrent.Future<Pricing.Part>> futures = new ArrayList<>();
+        int parts = steps < 1 << 16 ? 1 : s.workers.threads;
+        List<java.util.concurrent.Callable<Pricing.Part>> ranges = new ArrayList<>();
         for (int i = 0; i < parts; i++) {
             long from = steps * i / parts;
             long to = steps * (i + 1) / parts;
-            futures.add(s.workers.submit(() -> pricing.range(from, to)));
+            ranges.add(() -> pricing.range(from, to));
         }
         double least = Double.POSITIVE_INFINITY;
         int[] keep = new int[COLUMNS];
         double[] keepRc = new double[COLUMNS];
         int kept = 0;
-        for (java.util.concurrent.Future<Pricing.Part> f : futures) {
-            Pricing.Part part;
-            try {
-                part = f.get();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IllegalStateException("pricing interrupted", e);
-            } catch (java.util.concurrent.ExecutionException e) {
-                throw new IllegalStateException("pricing failed", e.getCause());
-            }
+        for (Pricing.Part part : s.workers.all(ranges)) {
             least = Math.min(least, part.least());
             for (int i = 0; i < part.kept(); i++) {
                 kept = keepBest(keep, keepRc, kept, part.sets()[i], part.costs()[i]);

@@ -83,18 +83,16 @@ public final class RouteExact implements ExactSolver {
         }
         long t0 = System.nanoTime();
         long deadline = t0 + budget.toNanos();
-        Optional<SubsetRoutes> tables = SubsetRoutes.of(p, deadline, threads);
-        if (tables.isEmpty()) {
-            return new Result("UNKNOWN", hint, Double.NEGATIVE_INFINITY, (System.nanoTime() - t0) / 1e9);
-        }
-        Loader.loadNativeLibraries();
-        Search s = new Search(p, tables.get(), deadline, threads);
-        try {
+        try (Workers workers = new Workers(threads)) {
+            Optional<SubsetRoutes> tables = SubsetRoutes.of(p, deadline, workers);
+            if (tables.isEmpty()) {
+                return new Result("UNKNOWN", hint, Double.NEGATIVE_INFINITY, (System.nanoTime() - t0) / 1e9);
+            }
+            Loader.loadNativeLibraries();
+            Search s = new Search(p, tables.get(), deadline, workers);
             hint.ifPresent(s::start);
             s.run();
             return s.result((System.nanoTime() - t0) / 1e9);
-        } finally {
-            s.workers.shutdownNow();
         }
     }
 
@@ -113,19 +111,13 @@ public final class RouteExact implements ExactSolver {
         double relaxedOnly = Double.POSITIVE_INFINITY;
         /** The bound of a node the deadline interrupted. */
         double interrupted = Double.POSITIVE_INFINITY;
-        final int threads;
-        final java.util.concurrent.ExecutorService workers;
+        final Workers workers;
 
-        Search(PlanningProblem p, SubsetRoutes r, long deadline, int threads) {
+        Search(PlanningProblem p, SubsetRoutes r, long deadline, Workers workers) {
             this.p = p;
             this.r = r;
             this.deadline = deadline;
-            this.threads = Math.max(1, threads);
-            this.workers = java.util.concurrent.Executors.newFixedThreadPool(this.threads, task -> {
-                Thread t = new Thread(task, "route-pricing");
-                t.setDaemon(true);
-                return t;
-            });
+            this.workers = workers;
             capable = new int[r.nv];
             for (int v = 0; v < r.nv; v++) {
                 for (int t = 0; t < r.n; t++) {

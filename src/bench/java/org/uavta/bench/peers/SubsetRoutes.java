@@ -143,12 +143,12 @@ final class SubsetRoutes {
     }
 
     /**
-     * The tables of {@code p}, which {@link #unsupported} accepts, filled on {@code threads}
-     * threads; empty if {@code deadline} (System.nanoTime) passes first.
+     * The tables of {@code p}, which {@link #unsupported} accepts, filled by {@code workers};
+     * empty if {@code deadline} (System.nanoTime) passes first.
      */
-    static Optional<SubsetRoutes> of(PlanningProblem p, long deadline, int threads) {
+    static Optional<SubsetRoutes> of(PlanningProblem p, long deadline, Workers workers) {
         SubsetRoutes r = new SubsetRoutes(p);
-        return r.fill(deadline, Math.max(1, threads)) ? Optional.of(r) : Optional.empty();
+        return r.fill(deadline, workers) ? Optional.of(r) : Optional.empty();
     }
 
     /** Index of {@code set} (a set of tasks without task {@code t}) in {@code t}'s nodes' rows. */
@@ -164,7 +164,7 @@ final class SubsetRoutes {
      * Layer by layer (sets of k tasks need only those of k - 1), each layer's sets split among the
      * threads in blocks.
      */
-    private boolean fill(long deadline, int threads) {
+    private boolean fill(long deadline, Workers workers) {
         int full = 1 << n;
         for (int u = 0; u < taskOf.length; u++) {
             rest[u] = track(u) ? null : new float[full >>> 1];
@@ -172,47 +172,32 @@ final class SubsetRoutes {
         for (int v = 0; v < nv; v++) {
             metres[v] = new float[full];
         }
-        int blocks = Math.max(1, Math.min(full, 64 * threads));
+        int blocks = Math.max(1, Math.min(full, 64 * workers.threads));
         int per = (full + blocks - 1) / blocks;
-        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(threads, task -> {
-            Thread t = new Thread(task, "subset-tables");
-            t.setDaemon(true);
-            return t;
-        });
-        try {
-            for (int k = 0; k <= n; k++) {
-                if (System.nanoTime() > deadline) {
-                    return false;
-                }
-                int layer = k;
-                java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
-                List<java.util.concurrent.Future<?>> work = new ArrayList<>();
-                for (int th = 0; th < threads; th++) {
-                    work.add(pool.submit(() -> {
-                        int[] succ = new int[taskOf.length];
-                        float[] succRest = new float[taskOf.length];
-                        for (int b = next.getAndIncrement(); b < blocks; b = next.getAndIncrement()) {
-                            for (int set = b * per, end = Math.min(full, set + per); set < end; set++) {
-                                if (Integer.bitCount(set) == layer) {
-                                    step(set, succ, succRest);
-                                }
+        for (int k = 0; k <= n; k++) {
+            if (System.nanoTime() > deadline) {
+                return false;
+            }
+            int layer = k;
+            java.util.concurrent.atomic.AtomicInteger next = new java.util.concurrent.atomic.AtomicInteger();
+            List<java.util.concurrent.Callable<Void>> work = new ArrayList<>();
+            for (int th = 0; th < workers.threads; th++) {
+                work.add(() -> {
+                    int[] succ = new int[taskOf.length];
+                    float[] succRest = new float[taskOf.length];
+                    for (int b = next.getAndIncrement(); b < blocks; b = next.getAndIncrement()) {
+                        for (int set = b * per, end = Math.min(full, set + per); set < end; set++) {
+                            if (Integer.bitCount(set) == layer) {
+                                step(set, succ, succRest);
                             }
                         }
-                    }));
-                }
-                for (java.util.concurrent.Future<?> f : work) {
-                    f.get();
-                }
+                    }
+                    return null;
+                });
             }
-            return true;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            return false;
-        } catch (java.util.concurrent.ExecutionException e) {
-            throw new IllegalStateException("filling the subset tables failed", e.getCause());
-        } finally {
-            pool.shutdownNow();
+            workers.all(work);
         }
+        return true;
     }
 
     /** One set: every vehicle's fewest metres through it, and every other node's fewest metres through it after that node. */
