@@ -150,7 +150,7 @@ public final class CpSatExact implements org.uavta.bench.ExactSolver {
                 for (int i = 0; i < n; i++) {
                     Node a = nodes.get(i);
                     ProblemTask k = tasks.get(a.task());
-                    can[v][i] = k.capable(pv) && p.airspaceAllows(pv, k);
+                    can[v][i] = p.capable(k, pv) && p.airspaceAllows(pv, k);
                     dur[v][i] = ms(k.duration(pv));
                     fromStart[v][i] = ms(move(p, pv, turns, pv.start(), turns ? pv.startHeading() : Double.NaN, a.from(), a.entry()));
                     home[v][i] = pv.home().isPresent() ? ms(p.travel().distance(pv, a.to(), turns ? a.exit() : Double.NaN,

@@ -99,7 +99,7 @@ final class SubsetRoutes {
                 fromStart[v][u] = (float) p.travel().distance(pv.start(), begin[u]);
             }
             for (int t = 0; t < n; t++) {
-                can[v][t] = tasks.get(t).capable(pv) && p.airspaceAllows(pv, tasks.get(t));
+                can[v][t] = p.capable(tasks.get(t), pv) && p.airspaceAllows(pv, tasks.get(t));
                 duration[v][t] = tasks.get(t).duration(pv);
             }
         }
