@@ -30,7 +30,8 @@ class SelfContainedTest {
             s.filter(Files::isRegularFile).filter(p -> !p.startsWith(root.resolve("src/test/resources/fixtures")))
                     .filter(p -> !p.toString().endsWith(".png")).forEach(files::add);
         }
-        for (String top : List.of("pom.xml", "uavta", ".ci/run", "pddl/install-lpg.sh", "pddl/solve.sh")) {
+        for (String top : List.of("pom.xml", "modules/core/pom.xml", "modules/console/pom.xml", "modules/bench/pom.xml",
+                "modules/cli/pom.xml", "uavta", ".ci/run", "pddl/install-lpg.sh", "pddl/solve.sh")) {
             if (Files.exists(root.resolve(top))) {
                 files.add(root.resolve(top));
             }

@@ -32,18 +32,14 @@ public final class TestScenarios {
 
     /**
      * The recorded planner transcripts and reference data, {@code src/test/resources/fixtures/}
-     * (on the test class path as {@code /fixtures}).
+     * (read where they are: the tests of the other modules have them in the core's test jar).
      */
     public static Path fixtures() {
-        java.net.URL url = TestScenarios.class.getResource("/fixtures/README.md");
-        if (url == null) {
-            throw new IllegalStateException("no fixtures/README.md on the test class path");
+        Path dir = root().resolve("src/test/resources/fixtures");
+        if (!Files.isRegularFile(dir.resolve("README.md"))) {
+            throw new IllegalStateException("no fixtures/README.md in " + dir);
         }
-        try {
-            return Path.of(url.toURI()).getParent();
-        } catch (java.net.URISyntaxException e) {
-            throw new IllegalStateException("fixtures at " + url + " are not a file", e);
-        }
+        return dir;
     }
 
     /** The scenario {@code scenarios/NAME.json}; fails the test if it does not load. */

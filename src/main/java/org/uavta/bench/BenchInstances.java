@@ -21,6 +21,7 @@ import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioEvent;
 import org.uavta.scenario.ScenarioLoader;
 import org.uavta.scenario.ScenarioModels;
+import org.uavta.testkit.InstanceGenerator;
 
 /** The named instances of {@code uavta bench}. */
 public final class BenchInstances {

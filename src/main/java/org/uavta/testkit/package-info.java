@@ -12,5 +12,7 @@
  * RunAssert.assertThat(run).replanning(1).costAtMost(40.0);
  * }</pre>
  * Failures are {@link java.lang.AssertionError}s that say what was expected and what happened.
+ * {@link org.uavta.testkit.InstanceGenerator} and {@link org.uavta.testkit.RandomOperations} make
+ * reproducible random planning problems and operations for experiments of one's own.
  */
 package org.uavta.testkit;

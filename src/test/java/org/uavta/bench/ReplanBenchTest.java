@@ -10,6 +10,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.uavta.scenario.Scenario;
 import org.uavta.scenario.ScenarioLoader;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.planning.PlanningOutcome;
 import org.uavta.planning.PlanningProblem;
 import org.uavta.planning.SolveLimits;

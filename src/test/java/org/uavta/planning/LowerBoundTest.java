@@ -6,7 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.model.Payload;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;

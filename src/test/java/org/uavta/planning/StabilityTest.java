@@ -7,7 +7,7 @@ import java.util.Map;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.planning.lns.NativeBackend;
 
 /** The stability term: the search keeps tasks with the vehicle the flown plan gave them, at a price it reports. */

@@ -10,7 +10,7 @@ import java.util.List;
 import java.util.Map;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;
 import org.uavta.planning.Objective;

@@ -6,7 +6,7 @@ import java.util.Arrays;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 
 class RouteTest {
 

@@ -6,7 +6,7 @@ import static org.assertj.core.api.Assertions.within;
 import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.planning.PlanningProblem;
 
 class SoftMakespanTest {

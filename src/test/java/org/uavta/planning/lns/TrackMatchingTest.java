@@ -3,7 +3,7 @@ package org.uavta.planning.lns;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.api.Test;
-import org.uavta.bench.InstanceGenerator;
+import org.uavta.testkit.InstanceGenerator;
 import org.uavta.model.Payload;
 import org.uavta.model.Point;
 import org.uavta.model.Timeline;

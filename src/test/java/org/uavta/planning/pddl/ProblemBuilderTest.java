@@ -152,7 +152,7 @@ class ProblemBuilderTest {
     /** A problem whose distances alone would outgrow memory is refused before any text is built, and a backend says why. */
     @Test
     void aProblemTooLargeForPddlIsRefusedNotBuilt() {
-        PlanningProblem big = org.uavta.bench.InstanceGenerator.generate("gen-1000-50", 1000, 50, 1000);
+        PlanningProblem big = org.uavta.testkit.InstanceGenerator.generate("gen-1000-50", 1000, 50, 1000);
         assertThatThrownBy(() -> ProblemBuilder.build(big)).isInstanceOf(PddlTooLargeException.class)
                 .hasMessageStartingWith("the PDDL problem of gen-1000-50 would hold ").hasMessageContaining("50 vehicles x ")
                 .hasMessageContaining("ProblemBuilder.MAX_DISTANCE_FACTS");
@@ -160,6 +160,6 @@ class ProblemBuilderTest {
         PlanningOutcome o = new LpgBackend(Optional.empty()).solve(big, SolveLimits.wallClock(java.time.Duration.ofSeconds(1)));
         assertThat(o).isInstanceOfSatisfying(PlanningOutcome.Refused.class, r -> assertThat(r.reason()).contains("gen-1000-50"));
         // a small one is written as before
-        assertThat(ProblemBuilder.build(org.uavta.bench.InstanceGenerator.generate("g", 30, 3, 30)).text()).contains("(distance ");
+        assertThat(ProblemBuilder.build(org.uavta.testkit.InstanceGenerator.generate("g", 30, 3, 30)).text()).contains("(distance ");
     }
 }

@@ -1,4 +1,4 @@
-package org.uavta.bench;
+package org.uavta.testkit;
 
 import java.util.SplittableRandom;
 
