@@ -62,7 +62,24 @@ final class LnsSearch {
         }
         int[] rest = warmStart(cur, Arrays.copyOf(all, c));
         boolean warm = rest.length < c;
-        recreate(cur, rest, in.nT <= opt.regretConstructionLimit() ? 2 : 1, 0.0);
+        int regret = in.nT <= opt.regretConstructionLimit() ? 2 : 1;
+        recreate(cur, rest, regret, 0.0);
+        if (warm && tracksLeftOut(cur)) {
+            // a track ends its vehicle's route, so the plan being flown may hold the only vehicle
+            // a new tracking can have: first one vehicle's route makes room for it; when a
+            // construction from scratch still plans more, the search starts from that (hot, as
+            // any search from scratch). Only for trackings: the search itself recovers the other
+            // tasks, with fewer moves (docs/performance.md#warm-start-and-trackings)
+            cur = makeRoom(cur, regret);
+            if (tracksLeftOut(cur)) {
+                Solution scratch = new Solution(in);
+                recreate(scratch, Arrays.copyOf(all, c), regret, 0.0);
+                if (scratch.unassignedCount < cur.unassignedCount) {
+                    cur = scratch;
+                    warm = false;
+                }
+            }
+        }
         boolean polishing = c <= opt.polishUpTo();
         if (polishing) {
             local.polish(cur);
@@ -302,6 +319,78 @@ final class LnsSearch {
             }
         }
         return Arrays.copyOf(out, k);
+    }
+
+    /** At most this many trials of {@link #makeRoom}. */
+    private static final int ROOM_TRIALS = 64;
+
+    /**
+     * The warm start with fewer tasks left out, where emptying one vehicle's route makes room:
+     * for each track task left out, each vehicle that may do it is tried (the track alone on the
+     * vehicle, emptied, and the vehicle's tasks and the others left out are inserted again); of
+     * the trials that leave fewer out, the one that gives the fewest of the warm start's tasks
+     * another vehicle is kept (the first on a tie) and the next tasks try from it; at most
+     * {@link #ROOM_TRIALS} trials.
+     */
+    private Solution makeRoom(Solution warm, int regret) {
+        Solution best = warm;
+        int trials = 0;
+        for (int t = 0; t < in.nT && tracksLeftOut(best) && trials < ROOM_TRIALS; t++) {
+            if (excluded[t] || best.routeOf[t] >= 0 || !in.track[t]) {
+                continue;
+            }
+            Solution chosen = null;
+            int fewest = Integer.MAX_VALUE;
+            for (int v = 0; v < in.nV && trials < ROOM_TRIALS; v++) {
+                if (!in.capable[v][t]) {
+                    continue;
+                }
+                Solution trial = best.copy();
+                Route r = trial.routes[v];
+                int[] moved = Arrays.copyOf(r.task, r.n);
+                for (int x : moved) {
+                    trial.routeOf[x] = -1;
+                }
+                r.n = 0;
+                if (!r.appendBest(in, t)) {
+                    continue;   // not even alone
+                }
+                trials++;
+                trial.reassigned(v);
+                trial.unassignedCount--;
+                recreate(trial, withUnassigned(trial, moved), regret, 0.0);
+                int elsewhere = reassignedFrom(warm, trial);
+                if (trial.unassignedCount < best.unassignedCount && elsewhere < fewest) {
+                    chosen = trial;
+                    fewest = elsewhere;
+                }
+            }
+            if (chosen != null) {
+                best = chosen;
+            }
+        }
+        return best;
+    }
+
+    /** Whether {@code s} leaves a track task out. */
+    private boolean tracksLeftOut(Solution s) {
+        for (int t = 0; t < in.nT && s.unassignedCount > 0; t++) {
+            if (!excluded[t] && in.track[t] && s.routeOf[t] < 0) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** How many tasks {@code from} plans that {@code to} gives another vehicle or leaves out. */
+    private int reassignedFrom(Solution from, Solution to) {
+        int n = 0;
+        for (int t = 0; t < in.nT; t++) {
+            if (from.routeOf[t] >= 0 && to.routeOf[t] != from.routeOf[t]) {
+                n++;
+            }
+        }
+        return n;
     }
 
     /** The removed tasks plus those the solution had left out (they get another chance). */

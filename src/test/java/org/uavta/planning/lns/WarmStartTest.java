@@ -9,7 +9,11 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.uavta.planning.Plan;
 import org.uavta.planning.PlanElement;
+import org.uavta.model.Point;
+import org.uavta.model.Timeline;
 import org.uavta.planning.PlanningProblem;
+import org.uavta.planning.ProblemTask;
+import org.uavta.planning.ProblemVehicle;
 import org.uavta.planning.SolveLimits;
 import org.uavta.planning.TestProblems;
 
@@ -42,5 +46,34 @@ class WarmStartTest {
         // without the option the hint is ignored
         Plan cold = TestProblems.solvedAndValid(partial, new NativeBackend().solve(partial, SolveLimits.iterations(0, 9)));
         assertThat(routes(cold)).isEqualTo(routes(TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(0, 9)))));
+    }
+
+    /**
+     * The plan being flown gives A the visits v1 and v2; a new tracking T that only A is fast
+     * enough for must begin by 12 s, and a track ends its vehicle's route: after v1 and v2 it is
+     * too late. The warm start alone leaves T out; the first plan makes room on A: T there, v1 and
+     * v2 to B, which is near them.
+     */
+    @Test
+    void aTrackingTheWarmStartLeavesOutGetsTheVehicleItNeeds() {
+        PlanningProblem p = PlanningProblem.builder("room", Timeline.SIMULATION)
+                .vehicle(ProblemVehicle.builder("A", Point.of(0, 0)).speeds(5, 10, 20).build())
+                .vehicle(ProblemVehicle.builder("B", Point.of(150, 0)).speeds(5, 10, 10).build())
+                .task(ProblemTask.track("T", "T", Point.of(-100, 0), 12, 15).withWindow(0, 12))
+                .task(ProblemTask.visit("v1", "V", Point.of(100, 0), 1).withWindow(0, 15))
+                .task(ProblemTask.visit("v2", "V", Point.of(200, 0), 1).withWindow(0, 30))
+                .initialRoutes(Map.of("A", List.of("v1", "v2")))
+                .build();
+        Plan first = TestProblems.solvedAndValid(p, WARM.solve(p, SolveLimits.iterations(0, 1)));
+        assertThat(first.unassigned()).isEmpty();
+        assertThat(routes(first)).containsEntry("A", List.of("T")).containsEntry("B", List.of("v1", "v2"));
+        // where the warm start leaves no tracking out, no route is emptied: v1 stays on A (the idle B
+        // takes A's tail, as on any first plan of a small instance)
+        PlanningProblem onlyV = PlanningProblem.builder("kept", Timeline.SIMULATION)
+                .vehicle(p.vehicles().get(0)).vehicle(p.vehicles().get(1))
+                .task(p.tasks().get(1)).task(p.tasks().get(2))
+                .initialRoutes(Map.of("A", List.of("v1", "v2"))).build();
+        Plan kept = TestProblems.solvedAndValid(onlyV, WARM.solve(onlyV, SolveLimits.iterations(0, 1)));
+        assertThat(routes(kept)).containsEntry("A", List.of("v1")).containsEntry("B", List.of("v2"));
     }
 }
