@@ -6,7 +6,7 @@
 
   <!-- The build: four modules in the data flow's order, over the one source tree at the top
        (src/main/java, src/test/java; each module compiles its packages of it, docs/architecture.md):
-         uavta-core     the library: model, decompose, planning, record, control, sim, scenario,
+         uavta-core     the library: json, model, decompose, planning, record, control, sim, scenario,
                         operation, report data, testkit (Jackson, JTS, SLF4J, proj4j, JGraphT,
                         Commons Math only)
          uavta-console  the operator console (Javalin, Leaflet)
