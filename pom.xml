@@ -187,6 +187,9 @@
   </dependencies>
 
   <build>
+    <!-- every module compiles from the one source tree (its compiler includes say which packages) -->
+    <sourceDirectory>${uavta.root}/src/main/java</sourceDirectory>
+    <testSourceDirectory>${uavta.root}/src/test/java</testSourceDirectory>
     <pluginManagement>
       <plugins>
         <plugin>

@@ -84,8 +84,6 @@
   </profiles>
 
   <build>
-    <sourceDirectory>${uavta.root}/src/main/java</sourceDirectory>
-    <testSourceDirectory>${uavta.root}/src/test/java</testSourceDirectory>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -54,8 +54,6 @@
   </dependencies>
 
   <build>
-    <sourceDirectory>${uavta.root}/src/main/java</sourceDirectory>
-    <testSourceDirectory>${uavta.root}/src/test/java</testSourceDirectory>
     <resources>
       <resource>
         <directory>${uavta.root}/src/main/resources</directory>

@@ -19,7 +19,8 @@ import org.uavta.planning.lns.NativeBackend;
  * linear relaxation ({@link LowerBound}), and, with exact solvers built in ({@link ExactSolver},
  * profile {@code peers}), the proven optimum or the best bound after their budgets (each that
  * takes the instance in turn, until one proves it), seeded with the embedded planner's plan; the
- * gap of the embedded planner's plan to the best bound, and whether it is proven optimal. Every plan is validated; a bound above a valid plan fails the table.
+ * gap of the embedded planner's plan to the best bound, and whether it is proven optimal. Every
+ * plan is validated; a bound above a valid plan fails the table.
  */
 public final class BoundsBench {
 

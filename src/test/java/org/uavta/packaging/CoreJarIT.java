@@ -11,12 +11,8 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.spi.ToolProvider;
 
-import javax.xml.parsers.DocumentBuilderFactory;
-
 import org.junit.jupiter.api.Test;
 import org.w3c.dom.Element;
-import org.w3c.dom.Node;
-import org.w3c.dom.NodeList;
 
 /**
  * The library a program embeds holds none of the command line, the console or the bench: the
@@ -44,20 +40,12 @@ class CoreJarIT {
     /** The direct dependencies of the module uavta-core: the six libraries, none optional. */
     @Test
     void theLibraryModuleDependsOnItsSixLibrariesOnly() throws Exception {
-        var doc = DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(Path.of("modules/core/pom.xml").toFile());
-        Element project = doc.getDocumentElement();
         Set<String> reached = new TreeSet<>();
-        for (Node n = project.getFirstChild(); n != null; n = n.getNextSibling()) {
-            if (n instanceof Element e && e.getTagName().equals("dependencies")) {
-                NodeList deps = e.getElementsByTagName("dependency");
-                for (int i = 0; i < deps.getLength(); i++) {
-                    Element d = (Element) deps.item(i);
-                    String scope = text(d, "scope", "compile");
-                    if (scope.equals("compile") || scope.equals("runtime")) {
-                        assertThat(text(d, "optional", "false")).as("optional " + text(d, "artifactId", "")).isEqualTo("false");
-                        reached.add(text(d, "artifactId", ""));
-                    }
-                }
+        for (Element d : Pom.children(Pom.child(Pom.module("core"), "dependencies"), "dependency")) {
+            String scope = Pom.text(d, "scope", "compile");
+            if (scope.equals("compile") || scope.equals("runtime")) {
+                assertThat(Pom.text(d, "optional", "false")).as("optional " + Pom.text(d, "artifactId", "")).isEqualTo("false");
+                reached.add(Pom.text(d, "artifactId", ""));
             }
         }
         assertThat(reached).as("the dependencies of uavta-core").isEqualTo(new TreeSet<>(LIBRARY_DEPENDENCIES));
@@ -129,14 +117,5 @@ class CoreJarIT {
             throw new AssertionError("no system property " + name + ": run this test with mvn verify");
         }
         return v;
-    }
-
-    private static String text(Element d, String tag, String otherwise) {
-        for (Node n = d.getFirstChild(); n != null; n = n.getNextSibling()) {
-            if (n instanceof Element e && e.getTagName().equals(tag)) {
-                return e.getTextContent().trim();
-            }
-        }
-        return otherwise;
     }
 }

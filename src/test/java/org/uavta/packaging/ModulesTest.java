@@ -14,8 +14,6 @@ import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.stream.Stream;
 
-import javax.xml.parsers.DocumentBuilderFactory;
-
 import org.junit.jupiter.api.Test;
 import org.w3c.dom.Element;
 import org.w3c.dom.Node;
@@ -53,8 +51,8 @@ class ModulesTest {
         for (String f : files(List.of("src/main/resources"))) {
             List<String> in = new ArrayList<>();
             for (String m : MAY_USE.keySet()) {
-                for (Element r : children(child(pom(m), "build", "resources"), "resource")) {
-                    if (text(r, "directory").endsWith("/src/main/resources") && matches(patterns(r, "includes"), f)) {
+                for (Element r : Pom.children(Pom.child(Pom.module(m), "build", "resources"), "resource")) {
+                    if (Pom.text(r, "directory", "").endsWith("/src/main/resources") && matches(patterns(r, "includes"), f)) {
                         in.add(m);
                     }
                 }
@@ -69,9 +67,9 @@ class ModulesTest {
     void eachModuleDependsOnlyOnTheModulesBeforeIt() throws Exception {
         for (var e : MAY_USE.entrySet()) {
             Set<String> uses = new TreeSet<>();
-            for (Element d : children(child(pom(e.getKey()), "dependencies"), "dependency")) {
-                if (text(d, "groupId").equals("org.uavta") && !text(d, "scope").equals("test")) {
-                    uses.add(text(d, "artifactId"));
+            for (Element d : Pom.children(Pom.child(Pom.module(e.getKey()), "dependencies"), "dependency")) {
+                if (Pom.text(d, "groupId", "").equals("org.uavta") && !Pom.text(d, "scope", "").equals("test")) {
+                    uses.add(Pom.text(d, "artifactId", ""));
                 }
             }
             assertThat(e.getValue()).as("the modules uavta-%s may use", e.getKey()).containsAll(uses);
@@ -84,7 +82,7 @@ class ModulesTest {
         for (String f : files(roots)) {
             List<String> in = new ArrayList<>();
             for (String m : MAY_USE.keySet()) {
-                Element compiler = compiler(pom(m));
+                Element compiler = compiler(Pom.module(m));
                 if (matches(patterns(compiler, includes), f) && (excludes == null || !matches(patterns(compiler, excludes), f))) {
                     in.add(m);
                 }
@@ -123,15 +121,10 @@ class ModulesTest {
         return false;
     }
 
-    private static Element pom(String module) throws Exception {
-        return DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(Path.of("modules", module, "pom.xml").toFile())
-                .getDocumentElement();
-    }
-
     private static Element compiler(Element project) {
-        for (Element p : children(child(project, "build", "plugins"), "plugin")) {
-            if (text(p, "artifactId").equals("maven-compiler-plugin")) {
-                return child(p, "configuration");
+        for (Element p : Pom.children(Pom.child(project, "build", "plugins"), "plugin")) {
+            if (Pom.text(p, "artifactId", "").equals("maven-compiler-plugin")) {
+                return Pom.child(p, "configuration");
             }
         }
         throw new AssertionError("no maven-compiler-plugin in the module's build");
@@ -139,7 +132,7 @@ class ModulesTest {
 
     private static List<String> patterns(Element parent, String tag) {
         List<String> out = new ArrayList<>();
-        Element list = child(parent, tag);
+        Element list = Pom.child(parent, tag);
         if (list != null) {
             for (Node n = list.getFirstChild(); n != null; n = n.getNextSibling()) {
                 if (n instanceof Element e) {
@@ -148,35 +141,5 @@ class ModulesTest {
             }
         }
         return out;
-    }
-
-    /** The element reached by the tags in turn, or null. */
-    private static Element child(Element e, String... tags) {
-        Element at = e;
-        for (String tag : tags) {
-            List<Element> c = children(at, tag);
-            if (c.isEmpty()) {
-                return null;
-            }
-            at = c.get(0);
-        }
-        return at;
-    }
-
-    private static List<Element> children(Element e, String tag) {
-        List<Element> out = new ArrayList<>();
-        if (e != null) {
-            for (Node n = e.getFirstChild(); n != null; n = n.getNextSibling()) {
-                if (n instanceof Element c && c.getTagName().equals(tag)) {
-                    out.add(c);
-                }
-            }
-        }
-        return out;
-    }
-
-    private static String text(Element e, String tag) {
-        Element c = child(e, tag);
-        return c == null ? "" : c.getTextContent().trim();
     }
 }

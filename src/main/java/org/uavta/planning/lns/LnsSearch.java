@@ -346,13 +346,8 @@ final class LnsSearch {
                     continue;
                 }
                 Solution trial = best.copy();
-                Route r = trial.routes[v];
-                int[] moved = Arrays.copyOf(r.task, r.n);
-                for (int x : moved) {
-                    trial.routeOf[x] = -1;
-                }
-                r.n = 0;
-                if (!r.appendBest(in, t)) {
+                int[] moved = ruin.removeRoute(trial, v);
+                if (!trial.routes[v].appendBest(in, t)) {
                     continue;   // not even alone
                 }
                 trials++;

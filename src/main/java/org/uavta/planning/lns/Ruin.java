@@ -52,6 +52,18 @@ final class Ruin {
         return remove(s, mark);
     }
 
+    /** Removes every task of vehicle {@code v}'s route; returns them in the route's order. */
+    int[] removeRoute(Solution s, int v) {
+        Route r = s.routes[v];
+        int[] tasks = Arrays.copyOf(r.task, r.n);
+        boolean[] mark = new boolean[in.nT];
+        for (int t : tasks) {
+            mark[t] = true;
+        }
+        remove(s, mark);
+        return tasks;
+    }
+
     private int[] remove(Solution s, boolean[] mark) {
         int[] out = new int[in.nT];
         int k = 0;
