@@ -27,7 +27,7 @@ final class PlannerOptions {
             description = "${COMPLETION-CANDIDATES} (default: auto: OPTIC if one is configured or on the PATH, else the embedded planner)")
     BackendChoice planner;
 
-    @Option(names = "--budget", paramLabel = "TIME", defaultValue = "2s", converter = DurationConverter.class,
+    @Option(names = "--budget", paramLabel = "TIME", defaultValue = SolveLimits.DEFAULT_BUDGET_S + "s", converter = DurationConverter.class,
             description = "wall-clock budget of each planning, e.g. 500ms, 15s (default: ${DEFAULT-VALUE})")
     Duration budget;
 
@@ -38,11 +38,11 @@ final class PlannerOptions {
             description = "iteration budget of the embedded planner per search thread (default: none); with it, runs repeat exactly")
     Long iterations;
 
-    @Option(names = "--stall", paramLabel = "N", defaultValue = "2000",
+    @Option(names = "--stall", paramLabel = "N", defaultValue = "" + SolveLimits.DEFAULT_STALL,
             description = "the embedded planner stops after N iterations without improvement (default: ${DEFAULT-VALUE})")
     long stall;
 
-    @Option(names = "--threads", paramLabel = "N", defaultValue = "2",
+    @Option(names = "--threads", paramLabel = "N", defaultValue = "" + SolveLimits.DEFAULT_THREADS,
             description = "independent search threads of the embedded planner (default: ${DEFAULT-VALUE})")
     int threads;
 
@@ -190,14 +190,18 @@ final class PlannerOptions {
         Backends.Selection sel = Backends.select(choice, new Backends.Paths(optic, cfgOptic, lpg, cfgLpg, Path.of("").toAbsolutePath(),
                 System.getenv()));
         boolean embedded = sel.backend() instanceof org.uavta.planning.lns.NativeBackend;
-        if (warmStart == null ? embedded : warmStart) {
-            if (!embedded) {
+        if (!embedded) {
+            if (Boolean.TRUE.equals(warmStart)) {
                 throw new CommandLine.ParameterException(cmd, "--warm-start: only the embedded planner starts from the plan being flown, and "
                         + sel.how());
             }
-            return new Backends.Selection(new org.uavta.planning.lns.NativeBackend(
-                    org.uavta.planning.lns.NativeOptions.DEFAULT.toBuilder().warmStart(true).build(), System::nanoTime), sel.how() + ", warm start", true);
+            return sel;
         }
-        return sel;
+        if (Boolean.FALSE.equals(warmStart)) {
+            return new Backends.Selection(new org.uavta.planning.lns.NativeBackend(
+                    org.uavta.planning.lns.NativeOptions.FROM_SCRATCH, System::nanoTime),
+                    sel.how() + ", from scratch", true);
+        }
+        return new Backends.Selection(sel.backend(), sel.how() + ", warm start", true);
     }
 }

@@ -49,6 +49,25 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
         }
     }
 
+    /** The command line's wall-clock budget of each planning, in seconds ({@code --budget}). */
+    public static final int DEFAULT_BUDGET_S = 2;
+
+    /** The command line's stall limit ({@code --stall}). */
+    public static final long DEFAULT_STALL = 2000;
+
+    /** The command line's independent search threads ({@code --threads}). */
+    public static final int DEFAULT_THREADS = 2;
+
+    /**
+     * What {@code uavta run}, {@code serve} and {@code plan} use unless told otherwise: the budget
+     * {@link #DEFAULT_BUDGET_S}, the stall limit {@link #DEFAULT_STALL}, {@link #DEFAULT_THREADS}
+     * threads, seed 1 and no iteration budget. A search's schedule follows the wall clock under
+     * these limits, so two runs need not give the same plan.
+     */
+    public static SolveLimits commandLine() {
+        return wallClock(Duration.ofSeconds(DEFAULT_BUDGET_S)).withStall(DEFAULT_STALL).withThreads(DEFAULT_THREADS);
+    }
+
     /** A wall-clock budget only, seed 1, both cores. */
     public static SolveLimits wallClock(Duration d) {
         return new SolveLimits(d, Long.MAX_VALUE, Long.MAX_VALUE, 1, 2);

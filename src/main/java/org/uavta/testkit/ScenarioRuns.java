@@ -22,9 +22,11 @@ import org.uavta.sim.FlightSimulator;
 /**
  * Runs a scenario in the bundled simulator for a test: virtual time, the embedded planner
  * with an iteration budget and a seed (so the run repeats exactly), t_rep of 15 s, and
- * otherwise the settings {@code uavta run} uses by default (turn-aware travel, the commitment
- * of {@link ControllerConfig#COMMIT_S}), unless told otherwise; {@code travel(STRAIGHT_LINE)}
- * gives the thesis' straight lines.
+ * otherwise the settings {@code uavta run} uses by default (the embedded planner's
+ * {@link org.uavta.planning.lns.NativeOptions#DEFAULT} with its warm start, turn-aware travel,
+ * the commitment of {@link ControllerConfig#COMMIT_S}), unless told otherwise;
+ * {@code travel(STRAIGHT_LINE)} gives the thesis' straight lines and
+ * {@link #commandLineLimits()} the command line's own limits instead of the iteration budget.
  */
 public final class ScenarioRuns {
 
@@ -41,6 +43,7 @@ public final class ScenarioRuns {
     private PlanningBackend backend = new NativeBackend();
     private Optional<AbsoluteTime> until = Optional.empty();
     private double commitSeconds = ControllerConfig.COMMIT_S;
+    private boolean commandLineLimits;
 
     private ScenarioRuns(Scenario s) {
         this.scenario = Objects.requireNonNull(s, "scenario");
@@ -84,6 +87,16 @@ public final class ScenarioRuns {
             throw new IllegalArgumentException("iterations (" + n + ") must be >= 0");
         }
         this.iterations = n;
+        return this;
+    }
+
+    /**
+     * Each planning under the limits {@code uavta run} uses by default
+     * ({@link SolveLimits#commandLine()}, with this run's seed) instead of the iteration budget:
+     * what a user gets. The search then follows the wall clock, so the run need not repeat.
+     */
+    public ScenarioRuns commandLineLimits() {
+        this.commandLineLimits = true;
         return this;
     }
 
@@ -145,7 +158,8 @@ public final class ScenarioRuns {
 
     /** The player's options of this run. */
     public ScenarioPlayer.Options options() {
-        SolveLimits limits = SolveLimits.wallClock(budget).withIterations(iterations).withSeed(seed).withThreads(1);
+        SolveLimits limits = commandLineLimits ? SolveLimits.commandLine().withSeed(seed)
+                : SolveLimits.wallClock(budget).withIterations(iterations).withSeed(seed).withThreads(1);
         ControllerConfig cc = ControllerConfig.builder().tRep(tRep).limits(limits).objective(objective).travel(travel).seed(seed)
                 .stability(stability).commit(commitSeconds).build();
         return new ScenarioPlayer.Options(backend, cc, FlightSimulator.Config.DEFAULT, until, false, 1000, ScenarioPlayer.Progress.NONE);

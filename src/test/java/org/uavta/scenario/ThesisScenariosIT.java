@@ -25,8 +25,9 @@ import org.uavta.testkit.ScenarioRuns;
 /**
  * The six experiments of the thesis (chapter 8) flown in the bundled simulator, in virtual
  * time with a fixed seed, through the test API users get ({@link ScenarioRuns}, {@link RunAssert}):
- * under the command line's defaults (turn-aware travel, fly-by turns) and under the thesis'
- * straight lines, each with its thesis outcome.
+ * under the command line's defaults (the embedded planner's warm start, turn-aware travel, fly-by
+ * turns) with an iteration budget, under the thesis' straight lines, and under the command line's
+ * own wall-clock limits, each with its thesis outcome.
  */
 class ThesisScenariosIT {
 
@@ -57,7 +58,10 @@ class ThesisScenariosIT {
     @ParameterizedTest
     @MethodSource("bothTravelModels")
     void searchFliesInFormation(TravelModel travel) {
-        RunRecord r = run("search", 1, travel).record();
+        assertFormation(run("search", 1, travel).record());
+    }
+
+    private static void assertFormation(RunRecord r) {
         List<Long> starts = r.tasksOf("S1").stream().map(t -> t.startedAt().orElseThrow().millis()).toList();
         assertThat(starts).hasSize(4).allSatisfy(s -> assertThat(s).isBetween(70_000L, 70_500L));
         assertThat(r.tasksOf("S1").stream().map(t -> t.doneBy().orElseThrow()).distinct()).hasSize(4);
@@ -70,7 +74,10 @@ class ThesisScenariosIT {
     @ParameterizedTest
     @MethodSource("bothTravelModels")
     void trackingGivesT1ToUav2AndT2ToUav3WhoStayOnTarget(TravelModel travel) {
-        RunResult run = run("tracking", 1, travel);
+        assertTrackingOutcome(run("tracking", 1, travel));
+    }
+
+    private static void assertTrackingOutcome(RunResult run) {
         RunAssert.assertThat(run)
                 .task("T1.track").wasDoneBy("UAV_2").completedBefore(40_000).and()
                 .task("T2.track").wasDoneBy("UAV_3").completedBefore(40_000);
@@ -90,19 +97,36 @@ class ThesisScenariosIT {
     @ParameterizedTest
     @MethodSource("bothTravelModels")
     void replanGivesT1ToTheCloserUavAndEveryLaterPatrolPeriodToTheOther(TravelModel travel) {
-        RunResult run = run("replan", 1, travel);
-        RunRecord r = run.record();
-        // the thesis: the UAV closer to T1 when it appears tracks it (UAV_2 there) and the other takes over the whole patrol
-        Point target = Point.of(300, -200);
-        AbsoluteTime appears = AbsoluteTime.ofMillis(60_000);
-        java.util.function.Function<String, Double> away = uav -> r.trajectories().get(uav).stream()
-                .filter(x -> !x.at().isBefore(appears)).findFirst().orElseThrow().point().distanceTo(target);
-        String tracker = away.apply("UAV_1") < away.apply("UAV_2") ? "UAV_1" : "UAV_2";
-        String patroller = tracker.equals("UAV_1") ? "UAV_2" : "UAV_1";
+        String tracker = assertReplanOutcome(run("replan", 1, travel));
         if (travel == TravelModel.STRAIGHT_LINE) {
             assertThat(tracker).isEqualTo("UAV_2");
         }
-        RunAssert.assertThat(run).task("T1.track").wasDoneBy(tracker).completedBefore(100_000).and()
+    }
+
+    /** Checks replan's thesis outcome on {@code run}; returns the UAV that tracked T1. */
+    private static String assertReplanOutcome(RunResult run) {
+        RunRecord r = run.record();
+        // the thesis: the UAV closer to T1 tracks it (UAV_2 there) and the other takes over the whole
+        // patrol; closer where the plan that gives T1 a UAV starts (t_rep after T1 appears at 60 s),
+        // the positions its planner is given
+        Point target = Point.of(300, -200);
+        RunRecord.Replanning takes = r.replannings().stream()
+                .filter(rp -> rp.applied() && rp.plan().flatMap(p -> p.vehicleOf("T1.track")).isPresent()).findFirst().orElseThrow();
+        java.util.function.Function<String, Double> away = uav -> takes.problem().vehicles().stream()
+                .filter(v -> v.id().equals(uav)).findFirst().orElseThrow().start().distanceTo(target);
+        double d1 = away.apply("UAV_1");
+        double d2 = away.apply("UAV_2");
+        String tracker = r.tasksOf("T1").get(0).doneBy().orElseThrow();
+        // where both loiter at the same way-point then (a circle's width apart at most), they are
+        // equally close and either is the thesis' outcome
+        var fast = org.uavta.scenario.UavTypeCatalog.bundled().type("fast").orElseThrow();
+        double loiterWidth = 2 * fast.vOpt() / Math.toRadians(fast.turnRateDegPerS());
+        if (Math.abs(d1 - d2) > loiterWidth) {
+            assertThat(tracker).as("the UAV closer to T1 at %s (UAV_1 %.0f m, UAV_2 %.0f m away)", takes.offset(), d1, d2)
+                    .isEqualTo(d1 < d2 ? "UAV_1" : "UAV_2");
+        }
+        String patroller = tracker.equals("UAV_1") ? "UAV_2" : "UAV_1";
+        RunAssert.assertThat(run).task("T1.track").completedBefore(100_000).and()
                 .mission("P1").metItsGoal();
         assertStaysOnTarget(r, "T1", tracker, target);
         AbsoluteTime tracked = r.tasksOf("T1").get(0).completedAt().orElseThrow();
@@ -119,6 +143,36 @@ class ThesisScenariosIT {
             }
         }
         assertThat(r.events()).noneMatch(e -> e instanceof RunEvent.TasksMissed);
+        return tracker;
+    }
+
+    static Stream<Arguments> underTheCommandLinesLimits() {
+        return Stream.of("mapping", "tracking", "search", "patrol", "measurement", "replan")
+                .flatMap(n -> Stream.of(1L, 2L, 3L).map(seed -> Arguments.of(n, seed)));
+    }
+
+    /**
+     * The six under the limits {@code uavta run} uses by default (its wall-clock budget, two
+     * threads, the stall limit) instead of an iteration budget: what a user gets. The search then
+     * follows the wall clock and a run need not repeat, so each is flown with three seeds and
+     * checked for its thesis outcome, not for numbers.
+     */
+    @ParameterizedTest(name = "{0} seed {1}")
+    @MethodSource("underTheCommandLinesLimits")
+    void underTheCommandLinesOwnLimitsEveryThesisOutcomeHolds(String name, long seed) {
+        RunResult run = ScenarioRuns.of(TestScenarios.path(name)).seed(seed).commandLineLimits().run();
+        RunAssert.assertThat(run)
+                .everyPlanIsValid()
+                .everyMissionMetItsGoal()
+                .everyTaskFlownAsPlanned()
+                .booksAreStraight()
+                .neverInNoFlyZone();
+        switch (name) {
+            case "tracking" -> assertTrackingOutcome(run);
+            case "search" -> assertFormation(run.record());
+            case "replan" -> assertReplanOutcome(run);
+            default -> { }
+        }
     }
 
     @Test

@@ -62,6 +62,10 @@ final class LnsSearch {
         }
         int[] rest = warmStart(cur, Arrays.copyOf(all, c));
         boolean warm = rest.length < c;
+        boolean[] fresh = new boolean[in.nT];
+        for (int t : rest) {
+            fresh[t] = true;
+        }
         int regret = in.nT <= opt.regretConstructionLimit() ? 2 : 1;
         recreate(cur, rest, regret, 0.0);
         if (warm && tracksLeftOut(cur)) {
@@ -81,8 +85,13 @@ final class LnsSearch {
             }
         }
         boolean polishing = c <= opt.polishUpTo();
+        Solution placed = warm ? placeTrackings(cur, fresh, regret) : cur;
+        alternative = placed == cur ? null : placed;
         if (polishing) {
             local.polish(cur);
+            if (alternative != null) {
+                local.polish(alternative);
+            }
         }
         split = new IdleSplit(in);
         if (polishing && split.descend(cur)) {
@@ -95,6 +104,12 @@ final class LnsSearch {
         return new First(cur, c, warm, polishing);
     }
 
+    /**
+     * A warm start's new trackings placed by {@link #placeTrackings}, where that gave a cheaper
+     * first plan than the warm construction, or null: the search runs from the warm construction
+     * (fewer moves on a tie) and returns this instead when its best is not as cheap.
+     */
+    private Solution alternative;
     /** Tail exchange for new best candidates of large instances, or null (see {@link NativeOptions#tailNeighbours()}). */
     private TailExchange tails;
     /** Gives idle vehicles route tails: the first solution of a small instance (see {@link IdleSplit}). */
@@ -125,6 +140,15 @@ final class LnsSearch {
      * once its best leaves no task out at a cost of at most {@code target}.
      */
     Result run(long maxIterations, long stallIterations, long deadlineNanos, Cancellation cancel, double target) {
+        Result r = search(maxIterations, stallIterations, deadlineNanos, cancel, target);
+        if (alternative != null && alternative.cost(in) < r.cost() - 1e-9) {
+            return new Result(alternative, alternative.cost(in), r.firstNanos(), r.bestNanos(), r.bestIteration(), r.iterations(),
+                    r.improvements() + 1, r.stalled());
+        }
+        return r;
+    }
+
+    private Result search(long maxIterations, long stallIterations, long deadlineNanos, Cancellation cancel, double target) {
         long t0 = clock.getAsLong();
         First first = construct();
         Solution cur = first.solution();
@@ -326,8 +350,7 @@ final class LnsSearch {
 
     /**
      * The warm start with fewer tasks left out, where emptying one vehicle's route makes room:
-     * for each track task left out, each vehicle that may do it is tried (the track alone on the
-     * vehicle, emptied, and the vehicle's tasks and the others left out are inserted again); of
+     * for each track task left out, each vehicle that may do it is tried ({@link #emptiedFor}); of
      * the trials that leave fewer out, the one that gives the fewest of the warm start's tasks
      * another vehicle is kept (the first on a tie) and the next tasks try from it; at most
      * {@link #ROOM_TRIALS} trials.
@@ -342,18 +365,11 @@ final class LnsSearch {
             Solution chosen = null;
             int fewest = Integer.MAX_VALUE;
             for (int v = 0; v < in.nV && trials < ROOM_TRIALS; v++) {
-                if (!in.capable[v][t]) {
+                Solution trial = in.capable[v][t] ? emptiedFor(best, v, t, regret) : null;
+                if (trial == null) {
                     continue;
                 }
-                Solution trial = best.copy();
-                int[] moved = ruin.removeRoute(trial, v);
-                if (!trial.routes[v].appendBest(in, t)) {
-                    continue;   // not even alone
-                }
                 trials++;
-                trial.reassigned(v);
-                trial.unassignedCount--;
-                recreate(trial, withUnassigned(trial, moved), regret, 0.0);
                 int elsewhere = reassignedFrom(warm, trial);
                 if (trial.unassignedCount < best.unassignedCount && elsewhere < fewest) {
                     chosen = trial;
@@ -365,6 +381,73 @@ final class LnsSearch {
             }
         }
         return best;
+    }
+
+    /**
+     * The warm start with its new trackings on the vehicles that make it cheapest (the warm start
+     * itself when no trial is cheaper). The warm construction inserts a tracking the plan being
+     * flown did not have after the kept tasks, and a track ends its route, so it goes to whichever
+     * vehicle's kept tasks end near it, not to the vehicle that would reach it first; the search
+     * seldom undoes that, as it means moving that vehicle's whole route. For each such track task
+     * (in {@code fresh}), each vehicle that may do it is tried ({@link #emptiedFor}); a trial that
+     * leaves no more out is kept when it is cheaper than the plan so far or, as cheap, begins the
+     * track sooner, and the next tasks try from it; at most {@link #ROOM_TRIALS} trials.
+     */
+    private Solution placeTrackings(Solution warm, boolean[] fresh, int regret) {
+        Solution best = warm;
+        int trials = 0;
+        for (int t = 0; t < in.nT && trials < ROOM_TRIALS; t++) {
+            if (excluded[t] || !fresh[t] || !in.track[t] || best.routeOf[t] < 0) {
+                continue;
+            }
+            Solution chosen = best;
+            for (int v = 0; v < in.nV && trials < ROOM_TRIALS; v++) {
+                Solution trial = in.capable[v][t] ? emptiedFor(best, v, t, regret) : null;
+                if (trial == null) {
+                    continue;
+                }
+                trials++;
+                if (trial.unassignedCount <= best.unassignedCount && before(trial, chosen, t)) {
+                    chosen = trial;
+                }
+            }
+            best = chosen;
+        }
+        return best;
+    }
+
+    /** Whether {@code a} costs less than {@code b} or, as much, begins track task {@code t} sooner. */
+    private boolean before(Solution a, Solution b, int t) {
+        double ca = a.cost(in);
+        double cb = b.cost(in);
+        double tie = 1e-9 * Math.max(1.0, Math.abs(cb));
+        if (Math.abs(ca - cb) > tie) {
+            return ca < cb;
+        }
+        return a.routes[a.routeOf[t]].start[a.posOf[t]] < b.routes[b.routeOf[t]].start[b.posOf[t]] - 1e-9;
+    }
+
+    /**
+     * {@code s} with vehicle {@code v}'s route emptied for track task {@code t} (taken from its
+     * route if it has one): the track alone on {@code v}, then {@code v}'s tasks and those left
+     * out inserted again; null when {@code v} cannot do {@code t} even alone.
+     */
+    private Solution emptiedFor(Solution s, int v, int t, int regret) {
+        Solution trial = s.copy();
+        boolean out = s.routeOf[t] < 0;
+        if (!out && s.routeOf[t] != v) {
+            ruin.removeTask(trial, t);
+        }
+        int[] moved = Arrays.stream(ruin.removeRoute(trial, v)).filter(x -> x != t).toArray();
+        if (!trial.routes[v].appendBest(in, t)) {
+            return null;
+        }
+        trial.reassigned(v);
+        if (out) {
+            trial.unassignedCount--;
+        }
+        recreate(trial, withUnassigned(trial, moved), regret, 0.0);
+        return trial;
     }
 
     /** Whether {@code s} leaves a track task out. */

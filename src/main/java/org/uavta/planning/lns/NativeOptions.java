@@ -33,7 +33,8 @@ package org.uavta.planning.lns;
  *                                and joining it to one of its this many nearest tasks in another route; 0 never
  * @param warmStart               whether the first plan starts from the problem's
  *                                {@link org.uavta.planning.PlanningProblem#initialRoutes()} (the plan being flown) and
- *                                inserts only the rest, instead of inserting every task afresh
+ *                                inserts only the rest, instead of inserting every task afresh as the thesis' planner
+ *                                does (the default: on; a problem without a plan being flown is solved the same either way)
  * @param warmTemperature         start temperature of a search that starts from a warm start, same unit as
  *                                {@code startTemperature} (at most it): the plan being flown is already good, and the
  *                                usual start temperature takes the search far from it before it cools
@@ -48,8 +49,11 @@ public record NativeOptions(int minRemoved, int maxRemoved, double maxRemovedFra
     public static final NativeOptions DEFAULT = new Builder().minRemoved(2).maxRemoved(30).maxRemovedFraction(0.4)
             .maxStringLength(10).noise(0.15).startTemperature(0.01).endTemperature(0.0001).regretConstructionLimit(400)
             .polishWithin(0.0).scaleFrom(25).polishUpTo(200).heatAbove(100).heat(16.0).intensifyFrom(0.35).intensifyMaxRemoved(15)
-            .smoothMakespan(0.03).tailNeighbours(24).warmStart(false)
+            .smoothMakespan(0.03).tailNeighbours(24).warmStart(true)
             .warmTemperature(0.001).build();
+
+    /** {@link #DEFAULT} without the warm start: every replanning from scratch, as the thesis' planner. */
+    public static final NativeOptions FROM_SCRATCH = DEFAULT.toBuilder().warmStart(false).build();
 
     public NativeOptions {
         if (minRemoved < 1 || maxRemoved < minRemoved) {

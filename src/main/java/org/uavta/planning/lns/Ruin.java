@@ -64,6 +64,13 @@ final class Ruin {
         return tasks;
     }
 
+    /** Removes task {@code t} from its route. */
+    void removeTask(Solution s, int t) {
+        boolean[] mark = new boolean[in.nT];
+        mark[t] = true;
+        remove(s, mark);
+    }
+
     private int[] remove(Solution s, boolean[] mark) {
         int[] out = new int[in.nT];
         int k = 0;

@@ -44,8 +44,9 @@ class WarmStartTest {
         assertThat(grown.unassigned()).isEmpty();
         half.forEach((v, ts) -> ts.forEach(t -> assertThat(grown.vehicleOf(t)).as(t).contains(v)));
         // without the option the hint is ignored
-        Plan cold = TestProblems.solvedAndValid(partial, new NativeBackend().solve(partial, SolveLimits.iterations(0, 9)));
-        assertThat(routes(cold)).isEqualTo(routes(TestProblems.solvedAndValid(p, new NativeBackend().solve(p, SolveLimits.iterations(0, 9)))));
+        NativeBackend scratch = new NativeBackend(NativeOptions.FROM_SCRATCH, System::nanoTime);
+        Plan cold = TestProblems.solvedAndValid(partial, scratch.solve(partial, SolveLimits.iterations(0, 9)));
+        assertThat(routes(cold)).isEqualTo(routes(TestProblems.solvedAndValid(p, scratch.solve(p, SolveLimits.iterations(0, 9)))));
     }
 
     /**
@@ -75,5 +76,34 @@ class WarmStartTest {
                 .initialRoutes(Map.of("A", List.of("v1", "v2"))).build();
         Plan kept = TestProblems.solvedAndValid(onlyV, WARM.solve(onlyV, SolveLimits.iterations(0, 1)));
         assertThat(routes(kept)).containsEntry("A", List.of("v1")).containsEntry("B", List.of("v2"));
+    }
+
+    /**
+     * The plan being flown sends A (near the new tracking T) away east through v1 and v2, and B
+     * from the east back west through v3 and v4. Inserted after the kept tasks, T goes to B,
+     * whose route ends nearer it (makespan 125 s); the first plan gives T to A, which is next to
+     * it, and A's visits to B, which passes them (70 s), as the thesis' planner does.
+     */
+    @Test
+    void aNewTrackingGoesToTheVehicleThatMakesThePlanCheapestNotBehindTheKeptTasks() {
+        PlanningProblem p = PlanningProblem.builder("closer", Timeline.SIMULATION)
+                .vehicle(ProblemVehicle.builder("A", Point.of(0, 0)).speeds(5, 10, 20).build())
+                .vehicle(ProblemVehicle.builder("B", Point.of(1000, 0)).speeds(5, 10, 20).build())
+                .task(ProblemTask.track("T", "T", Point.of(-50, 0), 12, 15))
+                .task(ProblemTask.visit("v1", "V", Point.of(300, 0), 1))
+                .task(ProblemTask.visit("v2", "V", Point.of(600, 0), 1))
+                .task(ProblemTask.visit("v3", "V", Point.of(700, 0), 1))
+                .task(ProblemTask.visit("v4", "V", Point.of(400, 0), 1))
+                .initialRoutes(Map.of("A", List.of("v1", "v2"), "B", List.of("v3", "v4")))
+                .build();
+        Plan first = TestProblems.solvedAndValid(p, WARM.solve(p, SolveLimits.iterations(0, 1)));
+        assertThat(first.unassigned()).isEmpty();
+        assertThat(routes(first)).containsEntry("A", List.of("T"));
+        assertThat(routes(first).get("B")).containsExactlyInAnyOrder("v1", "v2", "v3", "v4");
+        // from the plan being flown as it is (T behind B's kept tasks) it would cost more
+        PlanningProblem behind = p.toBuilder().initialRoutes(Map.of("A", List.of("v1", "v2"), "B", List.of("v3", "v4", "T"))).build();
+        Plan asFlown = TestProblems.solvedAndValid(behind, WARM.solve(behind, SolveLimits.iterations(0, 1)));
+        assertThat(routes(asFlown).get("B")).endsWith("T");
+        assertThat(first.cost(p)).isLessThan(asFlown.cost(behind) - 1.0);
     }
 }
