@@ -323,7 +323,7 @@ public final class ReplanBench {
 
         /** Flies the scenario once with this variant and seed and adds what it measured. */
         void add(Scenario s, Variant v, long iterations, long seed) {
-            NativeBackend used = new NativeBackend(NativeOptions.DEFAULT.toBuilder().warmStart(v.warmStart()).build(), System::nanoTime);
+            NativeBackend used = new NativeBackend(v.warmStart() ? NativeOptions.DEFAULT : NativeOptions.FROM_SCRATCH, System::nanoTime);
             // warm start alone (the same objective as from scratch): also with a third of the iterations
             Paired paired = new Paired(used, new NativeBackend(NativeOptions.FROM_SCRATCH, System::nanoTime), v.warmStart() && !v.stability().any());
             RunResult r = ScenarioRuns.of(s).seed(seed).iterations(iterations).backend(paired).stability(v.stability()).run();

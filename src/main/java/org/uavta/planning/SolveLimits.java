@@ -68,9 +68,9 @@ public record SolveLimits(Duration wallClock, long maxIterations, long stallIter
         return wallClock(Duration.ofSeconds(DEFAULT_BUDGET_S)).withStall(DEFAULT_STALL).withThreads(DEFAULT_THREADS);
     }
 
-    /** A wall-clock budget only, seed 1, both cores. */
+    /** A wall-clock budget only, seed 1, {@link #DEFAULT_THREADS} threads. */
     public static SolveLimits wallClock(Duration d) {
-        return new SolveLimits(d, Long.MAX_VALUE, Long.MAX_VALUE, 1, 2);
+        return new SolveLimits(d, Long.MAX_VALUE, Long.MAX_VALUE, 1, DEFAULT_THREADS);
     }
 
     /** An iteration budget (with a generous wall-clock cap), one thread, reproducible. */

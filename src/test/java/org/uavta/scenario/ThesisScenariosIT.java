@@ -39,8 +39,11 @@ class ThesisScenariosIT {
         return ScenarioRuns.of(TestScenarios.path(name)).seed(seed).iterations(1500).travel(travel).run();
     }
 
+    /** The six experiments of chapter 8. */
+    private static final List<String> SIX = List.of("mapping", "tracking", "search", "patrol", "measurement", "replan");
+
     static Stream<Arguments> thesisScenarios() {
-        return Stream.of("mapping", "tracking", "search", "patrol", "measurement", "replan")
+        return SIX.stream()
                 .flatMap(n -> Stream.of(Arguments.of(n, TravelModel.TURN_AWARE), Arguments.of(n, TravelModel.STRAIGHT_LINE)));
     }
 
@@ -147,7 +150,7 @@ class ThesisScenariosIT {
     }
 
     static Stream<Arguments> underTheCommandLinesLimits() {
-        return Stream.of("mapping", "tracking", "search", "patrol", "measurement", "replan")
+        return SIX.stream()
                 .flatMap(n -> Stream.of(1L, 2L, 3L).map(seed -> Arguments.of(n, seed)));
     }
 
