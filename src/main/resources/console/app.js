@@ -92,7 +92,9 @@ map.on("moveend zoomend", drawGrid);
 /** The map tiles under a scenario placed on the Earth (fetched by the browser); when they fail, the plain background and a note. */
 async function drawTiles() {
   if (!world.tiles || tileList !== null) return;
-  tileList = await (await api("/api/tiles")).json();
+  tileList = [];  // taken: a refresh while the list is on its way draws no second set
+  const list = await (await api("/api/tiles")).json();
+  tileList = list;
   let failed = 0;
   for (const t of tileList) {
     const o = L.imageOverlay(t.url, [ll(t.west, t.south), ll(t.east, t.north)], { opacity: 0.55, className: "uav-tile", interactive: false });
